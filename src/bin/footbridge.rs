@@ -1,0 +1,193 @@
+//! `footbridge`: the command-line boundary over the core. JSON in (a file or
+//! `-` for stdin), JSON report on stdout; any error is one JSON line on stderr
+//! `{"error": {"field": ..., "message": ...}}` and exit status 2.
+
+use footbridge_crowd::error::{ErrorEnvelope, InputError};
+use footbridge_crowd::report::to_checked_value;
+use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
+use std::io::{Read, Write};
+use std::process::ExitCode;
+
+const USAGE: &str = "\
+footbridge — vertical footbridge vibration under pedestrian crowds (HiVOSS, GESM, M-GESM)
+
+USAGE:
+  footbridge assess FILE.json [--spectra] [--compact]
+  footbridge chart  FILE.json [--from HZ] [--to HZ] [--points N] [--compact]
+  footbridge --help | --version
+
+FILE.json is the assessment input (see README); `-` reads it from stdin.
+  assess   every method for every mode and density; --spectra adds the one-sided
+           psd of the modal force and of the acceleration, and the step pdfs.
+  chart    sweeps each mode's natural frequency (default 1.0 to 5.0 Hz, 400 points)
+           and reports a_max of every method at every density.
+Errors: one JSON line on stderr {\"error\": {\"field\", \"message\"}}, exit status 2.
+";
+
+/// Command-line arguments after the subcommand: one positional file and flags.
+struct Args {
+    file: Option<String>,
+    flags: Vec<(String, Option<String>)>,
+}
+
+impl Args {
+    /// Splits `raw` into the file and `--flag [value]` pairs; `valued` lists
+    /// the flags that take a value.
+    fn parse(raw: &[String], valued: &[&str], switches: &[&str]) -> Result<Self, InputError> {
+        let mut file = None;
+        let mut flags = Vec::new();
+        let mut iter = raw.iter();
+        while let Some(arg) = iter.next() {
+            if arg.starts_with("--") {
+                if valued.contains(&arg.as_str()) {
+                    let value = iter
+                        .next()
+                        .ok_or_else(|| InputError::new(arg.as_str(), "needs a value"))?;
+                    flags.push((arg.clone(), Some(value.clone())));
+                } else if switches.contains(&arg.as_str()) {
+                    flags.push((arg.clone(), None));
+                } else {
+                    return Err(InputError::new(
+                        arg.as_str(),
+                        "unknown option (see footbridge --help)",
+                    ));
+                }
+            } else if file.is_none() {
+                file = Some(arg.clone());
+            } else {
+                return Err(InputError::new(
+                    arg.as_str(),
+                    "unexpected argument: give one input file",
+                ));
+            }
+        }
+        Ok(Args { file, flags })
+    }
+
+    fn has(&self, name: &str) -> bool {
+        self.flags.iter().any(|(n, _)| n == name)
+    }
+
+    fn value(&self, name: &str) -> Option<&str> {
+        self.flags
+            .iter()
+            .rev()
+            .find(|(n, _)| n == name)
+            .and_then(|(_, v)| v.as_deref())
+    }
+
+    fn number(&self, name: &str, default: f64) -> Result<f64, InputError> {
+        match self.value(name) {
+            None => Ok(default),
+            Some(text) => text
+                .parse::<f64>()
+                .map_err(|_| InputError::new(name, format!("'{text}' is not a number"))),
+        }
+    }
+
+    fn input_text(&self) -> Result<String, InputError> {
+        let path = self
+            .file
+            .as_deref()
+            .ok_or_else(|| InputError::new("FILE", "give the input JSON file, or - for stdin"))?;
+        if path == "-" {
+            let mut text = String::new();
+            std::io::stdin()
+                .read_to_string(&mut text)
+                .map_err(|e| InputError::new("FILE", format!("cannot read stdin: {e}")))?;
+            Ok(text)
+        } else {
+            std::fs::read_to_string(path)
+                .map_err(|e| InputError::new("FILE", format!("cannot read {path}: {e}")))
+        }
+    }
+}
+
+fn run(argv: &[String]) -> Result<String, InputError> {
+    let (command, rest) = argv.split_first().ok_or_else(|| {
+        InputError::new(
+            "command",
+            "missing: assess or chart (see footbridge --help)",
+        )
+    })?;
+    let value = match command.as_str() {
+        "assess" => {
+            let args = Args::parse(rest, &[], &["--spectra", "--compact"])?;
+            let input = parse_assess_json(&args.input_text()?)?;
+            let report = assess(
+                &input,
+                AssessOptions {
+                    spectra: args.has("--spectra"),
+                },
+            );
+            (to_checked_value(&report)?, args.has("--compact"))
+        }
+        "chart" => {
+            let args = Args::parse(rest, &["--from", "--to", "--points"], &["--compact"])?;
+            let points = args.number("--points", 400.0)?;
+            if points.fract() != 0.0 || points < 0.0 {
+                return Err(InputError::new(
+                    "--points",
+                    format!("{points} is not a whole number"),
+                ));
+            }
+            let range = ChartRange::new(
+                args.number("--from", 1.0)?,
+                args.number("--to", 5.0)?,
+                points as usize,
+            )
+            .map_err(|e| InputError::new(format!("--{}", e.field), e.message))?;
+            let input = parse_assess_json(&args.input_text()?)?;
+            (
+                to_checked_value(&chart(&input, range))?,
+                args.has("--compact"),
+            )
+        }
+        other => {
+            return Err(InputError::new(
+                "command",
+                format!("unknown command '{other}': use assess or chart (see footbridge --help)"),
+            ))
+        }
+    };
+    let (json, compact) = value;
+    let text = if compact {
+        serde_json::to_string(&json)
+    } else {
+        serde_json::to_string_pretty(&json)
+    };
+    text.map_err(|e| InputError::new("(report)", e.to_string()))
+}
+
+fn main() -> ExitCode {
+    let argv: Vec<String> = std::env::args().skip(1).collect();
+    match argv.first().map(String::as_str) {
+        Some("--help" | "-h" | "help") => {
+            print!("{USAGE}");
+            return ExitCode::SUCCESS;
+        }
+        Some("--version" | "-V") => {
+            println!("footbridge {}", env!("CARGO_PKG_VERSION"));
+            return ExitCode::SUCCESS;
+        }
+        _ => {}
+    }
+    match run(&argv) {
+        Ok(text) => {
+            let mut out = std::io::stdout().lock();
+            // a closed pipe (e.g. `| head`) is not an error worth a panic
+            let _ = writeln!(out, "{text}");
+            ExitCode::SUCCESS
+        }
+        Err(error) => {
+            let line =
+                serde_json::to_string(&ErrorEnvelope { error: &error }).unwrap_or_else(|_| {
+                    String::from(
+                        "{\"error\":{\"field\":\"(internal)\",\"message\":\"unprintable error\"}}",
+                    )
+                });
+            eprintln!("{line}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,0 +1,22 @@
+//! footbridge-crowd: vertical vibration serviceability of footbridges under
+//! pedestrian crowds, after Venuti & Tubino, "Human-induced loading and
+//! dynamic response of footbridges in the vertical direction due to
+//! restricted pedestrian traffic".
+//!
+//! The crate is the pure domain core (no wasm or CLI types below `wasm` and
+//! `bin/`): [`input`] parses and validates, [`assess::assess`] computes every
+//! method, [`report`] is what comes back.
+
+pub mod assess;
+pub mod bridge;
+pub mod error;
+pub mod guidelines;
+pub mod input;
+pub mod numeric;
+pub mod pedestrian;
+pub mod report;
+pub mod spectral;
+
+pub use assess::{assess, chart, AssessOptions, ChartRange};
+pub use error::InputError;
+pub use input::{parse_assess_json, parse_assess_value, AssessInput};

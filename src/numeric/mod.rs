@@ -1,0 +1,5 @@
+//! Small numerical tools the physics needs: Gauss–Legendre quadrature and
+//! piecewise-linear interpolation. Not a general numerics library.
+
+pub mod interpolate;
+pub mod quadrature;

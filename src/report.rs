@@ -1,0 +1,179 @@
+//! The assessment report: what `assess` and `chart` return, serialised with
+//! the field names the CLI, the page and the tests share.
+
+use crate::error::InputError;
+use crate::guidelines::classes::{ComfortClass, TrafficClass};
+use serde::Serialize;
+
+/// `assess` output: per mode, per density, every method.
+#[derive(Debug, Clone, Serialize)]
+pub struct Report {
+    pub modes: Vec<ModeReport>,
+    /// Every distinct warning of the results, once.
+    pub warnings: Vec<String>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ModeReport {
+    pub index: usize,
+    pub frequency_hz: f64,
+    pub modal_mass_kg: f64,
+    pub damping_ratio: f64,
+    pub shape: String,
+    pub results: Vec<DensityResult>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub spectra: Option<ModeSpectra>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct DensityResult {
+    pub density_ped_m2: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub traffic_class: Option<TrafficClass>,
+    /// Np = ρ B L.
+    pub pedestrians: f64,
+    /// v_m of Eq 11 [m/s].
+    pub mean_speed_m_s: f64,
+    pub hivoss_sdof: SdofResult,
+    pub hivoss_rs: ResponseSpectraResult,
+    pub gesm: GesmResult,
+    pub mgesm: MgesmResult,
+    pub warnings: Vec<String>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct SdofResult {
+    pub a_max_m_s2: f64,
+    /// The paper's printed Eq 23 (ψ omitted), as its Figures 9 and 11 show.
+    pub a_max_without_psi_m_s2: f64,
+    pub psi: f64,
+    pub equivalent_pedestrians_per_m2: f64,
+    pub comfort_class: ComfortClass,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ResponseSpectraResult {
+    pub a_max_m_s2: f64,
+    pub sigma_m_s2: f64,
+    pub peak_factor: f64,
+    pub comfort_class: ComfortClass,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct GesmResult {
+    pub a_max_m_s2: f64,
+    pub sigma_m_s2: f64,
+    pub peak_factor: f64,
+    pub mean_step_hz: f64,
+    pub std_step_hz: f64,
+    /// χ of Eq 14 [m²].
+    pub admittance_m2: f64,
+    /// C of Eq 12 [1/m].
+    pub coherence_decay_per_m: f64,
+    pub modal_force_variance_n2: f64,
+    pub comfort_class: ComfortClass,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct MgesmResult {
+    pub a_max_m_s2: f64,
+    pub sigma_m_s2: f64,
+    pub peak_factor: f64,
+    pub mean_step_hz: f64,
+    pub std_step_hz: f64,
+    pub modal_force_variance_n2: f64,
+    pub comfort_class: ComfortClass,
+}
+
+/// One-sided spectra of one mode on a shared frequency grid (`--spectra`).
+#[derive(Debug, Clone, Serialize)]
+pub struct ModeSpectra {
+    pub frequency_hz: Vec<f64>,
+    pub densities: Vec<DensitySpectra>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct DensitySpectra {
+    pub density_ped_m2: f64,
+    pub gesm: MethodSpectra,
+    pub mgesm: MethodSpectra,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct MethodSpectra {
+    /// p_N(n) [1/Hz].
+    pub step_pdf_per_hz: Vec<f64>,
+    /// S_F(n) [N²/Hz].
+    pub modal_force_psd_n2_per_hz: Vec<f64>,
+    /// S_a(n) at the antinode [(m/s²)²/Hz].
+    pub acceleration_psd_m2_s4_per_hz: Vec<f64>,
+}
+
+/// `chart` output: a_max of every method against the swept natural frequency.
+#[derive(Debug, Clone, Serialize)]
+pub struct ChartReport {
+    pub frequency_hz: Vec<f64>,
+    pub modes: Vec<ChartMode>,
+    pub warnings: Vec<String>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ChartMode {
+    pub index: usize,
+    pub modal_mass_kg: f64,
+    pub damping_ratio: f64,
+    pub shape: String,
+    pub densities: Vec<ChartDensity>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ChartDensity {
+    pub density_ped_m2: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub traffic_class: Option<TrafficClass>,
+    pub hivoss_sdof_m_s2: Vec<f64>,
+    pub hivoss_sdof_without_psi_m_s2: Vec<f64>,
+    pub hivoss_rs_m_s2: Vec<f64>,
+    pub gesm_m_s2: Vec<f64>,
+    pub mgesm_m_s2: Vec<f64>,
+}
+
+/// Serialises `report` to a JSON value and refuses any non-finite number
+/// (serde_json writes NaN and ±∞ as null; no field of ours is ever null), so
+/// neither boundary can hand a user NaN or infinity.
+pub fn to_checked_value(report: &impl Serialize) -> Result<serde_json::Value, InputError> {
+    let value = serde_json::to_value(report)
+        .map_err(|e| InputError::new("(report)", format!("could not serialise: {e}")))?;
+    match find_null(&value, &mut String::new()) {
+        Some(path) => Err(InputError::new(
+            path,
+            "the computation produced a non-finite number for this input; please report it",
+        )),
+        None => Ok(value),
+    }
+}
+
+fn find_null(value: &serde_json::Value, path: &mut String) -> Option<String> {
+    use serde_json::Value;
+    match value {
+        Value::Null => Some(path.clone()),
+        Value::Array(items) => items.iter().enumerate().find_map(|(i, v)| {
+            let len = path.len();
+            path.push_str(&format!("[{i}]"));
+            let found = find_null(v, path);
+            path.truncate(len);
+            found
+        }),
+        Value::Object(map) => map.iter().find_map(|(k, v)| {
+            let len = path.len();
+            if !path.is_empty() {
+                path.push('.');
+            }
+            path.push_str(k);
+            let found = find_null(v, path);
+            path.truncate(len);
+            found
+        }),
+        _ => None,
+    }
+}

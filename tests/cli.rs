@@ -1,0 +1,267 @@
+//! The `footbridge` command line as a user runs it: report JSON on stdout,
+//! errors as one JSON line on stderr with exit status 2.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn footbridge(args: &[&str], stdin: Option<&str>) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_footbridge"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("binary runs");
+    if let Some(text) = stdin {
+        // the program may exit before reading (an argument error): ignore a broken pipe
+        let _ = child.stdin.take().unwrap().write_all(text.as_bytes());
+    } else {
+        drop(child.stdin.take());
+    }
+    child.wait_with_output().unwrap()
+}
+
+fn error_of(out: &Output) -> (String, String) {
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stderr.clone()).unwrap();
+    assert_eq!(text.trim_end().lines().count(), 1, "one line: {text}");
+    let v: serde_json::Value = serde_json::from_str(text.trim()).expect("stderr is JSON");
+    (
+        v["error"]["field"].as_str().unwrap().to_string(),
+        v["error"]["message"].as_str().unwrap().to_string(),
+    )
+}
+
+const GOOD: &str = r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [
+    {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005}]}}"#;
+
+#[test]
+fn assess_file_prints_report() {
+    let out = footbridge(&["assess", "examples/de-gasperi.json"], None);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let r = &v["modes"][0]["results"][0];
+    assert_eq!(r["density_ped_m2"], 0.3);
+    for method in ["hivoss_sdof", "hivoss_rs", "gesm", "mgesm"] {
+        assert!(r[method]["a_max_m_s2"].as_f64().unwrap() > 0.0, "{method}");
+        assert!(r[method]["comfort_class"]
+            .as_str()
+            .unwrap()
+            .starts_with("CL"));
+    }
+    assert!(v["warnings"].is_array());
+    assert!(v["modes"][0].get("spectra").is_none());
+}
+
+#[test]
+fn assess_stdin_defaults_to_the_papers_densities() {
+    let out = footbridge(&["assess", "-", "--compact"], Some(GOOD));
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let densities: Vec<f64> = v["modes"][0]["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["density_ped_m2"].as_f64().unwrap())
+        .collect();
+    assert_eq!(densities, vec![0.3, 0.7, 1.1, 1.5]);
+}
+
+#[test]
+fn spectra_integrate_to_the_reported_sigma() {
+    // The acceleration psd on the output grid, integrated by the trapezoid rule,
+    // must give back σ² (grid fine enough to resolve the resonance).
+    let out = footbridge(
+        &["assess", "examples/ideal-footbridge.json", "--spectra"],
+        None,
+    );
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let mode = &v["modes"][0];
+    let grid: Vec<f64> = mode["spectra"]["frequency_hz"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    for (i, d) in mode["spectra"]["densities"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .enumerate()
+    {
+        for method in ["gesm", "mgesm"] {
+            let psd: Vec<f64> = d[method]["acceleration_psd_m2_s4_per_hz"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
+            let area: f64 = grid
+                .windows(2)
+                .zip(psd.windows(2))
+                .map(|(x, y)| 0.5 * (y[0] + y[1]) * (x[1] - x[0]))
+                .sum();
+            let sigma = mode["results"][i][method]["sigma_m_s2"].as_f64().unwrap();
+            assert!(
+                (area / (sigma * sigma) - 1.0).abs() < 0.01,
+                "{method} {i}: {area} vs {}",
+                sigma * sigma
+            );
+        }
+    }
+}
+
+#[test]
+fn chart_sweeps_frequency() {
+    let out = footbridge(
+        &[
+            "chart",
+            "examples/de-gasperi.json",
+            "--from",
+            "1",
+            "--to",
+            "5",
+            "--points",
+            "401",
+            "--compact",
+        ],
+        None,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f = v["frequency_hz"].as_array().unwrap();
+    assert_eq!(f.len(), 401);
+    assert_eq!(f[0], 1.0);
+    assert_eq!(f[400], 5.0);
+    let d = &v["modes"][0]["densities"][0];
+    for key in [
+        "hivoss_sdof_m_s2",
+        "hivoss_sdof_without_psi_m_s2",
+        "hivoss_rs_m_s2",
+        "gesm_m_s2",
+        "mgesm_m_s2",
+    ] {
+        assert_eq!(d[key].as_array().unwrap().len(), 401, "{key}");
+    }
+    // ψ = 0 below 1.25 Hz: HiVOSS SDOF vanishes at 1.0 Hz; ψ = 1 at 1.9 Hz (index 90)
+    assert_eq!(d["hivoss_sdof_m_s2"][0], 0.0);
+    assert_eq!(
+        d["hivoss_sdof_m_s2"][90],
+        d["hivoss_sdof_without_psi_m_s2"][90]
+    );
+}
+
+#[test]
+fn bad_inputs_name_the_field() {
+    let cases: &[(&str, &str)] = &[
+        (
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [{"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.5}]}}"#,
+            "bridge.modes[0].damping_ratio",
+        ),
+        (
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [{"frequency_hz": 2.17, "modal_mass_kg": 0, "damping_ratio": 0.005}]}}"#,
+            "bridge.modes[0].modal_mass_kg",
+        ),
+        (
+            r#"{"bridge": {"length_m": -1, "width_m": 2.7, "modes": []}}"#,
+            "bridge.length_m",
+        ),
+        (
+            r#"{"bridge": {"length_m": 60, "width_m": 0, "modes": []}}"#,
+            "bridge.width_m",
+        ),
+        (
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [{"frequency_hz": 51, "modal_mass_kg": 1, "damping_ratio": 0.01}]}}"#,
+            "bridge.modes[0].frequency_hz",
+        ),
+        (
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [{"modal_mass_kg": 1, "damping_ratio": 0.01}]}}"#,
+            "bridge.modes[0].frequency_hz",
+        ),
+        (
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [{"frequency_hz": 2, "modal_mass_kg": 1, "damping_ratio": 0.01}]}, "densities_ped_m2": [0.3, 5.4]}"#,
+            "densities_ped_m2[1]",
+        ),
+        (
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [{"frequency_hz": 2, "modal_mass_kg": 1, "damping_ratio": 0.01, "colour": 1}]}}"#,
+            "bridge.modes[0].colour",
+        ),
+        (
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [{"frequency_hz": 2, "modal_mass_kg": 1, "damping_ratio": null}]}}"#,
+            "bridge.modes[0].damping_ratio",
+        ),
+        (
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [{"frequency_hz": "2", "modal_mass_kg": 1, "damping_ratio": 0.01}]}}"#,
+            "bridge.modes[0].frequency_hz",
+        ),
+        (
+            r#"{"bridge": {"length_m": 1e999, "width_m": 2.7, "modes": []}}"#,
+            "bridge.length_m",
+        ),
+        (
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [{"frequency_hz": 2, "modal_mass_kg": 1, "damping_ratio": 0.01, "shape": {"samples": [0, 1]}}]}}"#,
+            "bridge.modes[0].shape.samples",
+        ),
+        (
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [{"frequency_hz": 2, "modal_mass_kg": 1, "damping_ratio": 0.01}]}, "traffic_classes": ["TC9"]}"#,
+            "traffic_classes[0]",
+        ),
+        (r#"{"bridge": {"length_m": 60, "#, "(document)"),
+        ("", "(document)"),
+    ];
+    for (text, field) in cases {
+        let out = footbridge(&["assess", "-"], Some(text));
+        let (got, message) = error_of(&out);
+        assert_eq!(&got, field, "input {text}: {message}");
+        assert!(!message.is_empty());
+    }
+}
+
+#[test]
+fn range_message_states_the_allowed_interval() {
+    let text = r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [{"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.5}]}}"#;
+    let (_, message) = error_of(&footbridge(&["assess", "-"], Some(text)));
+    assert!(message.contains("[0.0001, 0.2]"), "{message}");
+}
+
+#[test]
+fn bad_command_lines_are_errors_too() {
+    assert_eq!(error_of(&footbridge(&["frobnicate"], None)).0, "command");
+    assert_eq!(error_of(&footbridge(&[], None)).0, "command");
+    assert_eq!(error_of(&footbridge(&["assess"], None)).0, "FILE");
+    assert_eq!(
+        error_of(&footbridge(&["assess", "no/such/file.json"], None)).0,
+        "FILE"
+    );
+    assert_eq!(
+        error_of(&footbridge(&["assess", "-", "--bogus"], Some(GOOD))).0,
+        "--bogus"
+    );
+    assert_eq!(
+        error_of(&footbridge(&["chart", "-", "--points", "1"], Some(GOOD))).0,
+        "--points"
+    );
+    assert_eq!(
+        error_of(&footbridge(
+            &["chart", "-", "--from", "3", "--to", "2"],
+            Some(GOOD)
+        ))
+        .0,
+        "--to"
+    );
+    assert_eq!(
+        error_of(&footbridge(&["chart", "-", "--to", "abc"], Some(GOOD))).0,
+        "--to"
+    );
+    assert!(footbridge(&["--help"], None).status.success());
+}
