@@ -15,7 +15,9 @@ pub mod input;
 pub mod numeric;
 pub mod pedestrian;
 pub mod report;
+pub mod signal;
 pub mod spectral;
+pub mod timedomain;
 
 pub use assess::{assess, chart, AssessOptions, ChartRange};
 pub use error::InputError;
