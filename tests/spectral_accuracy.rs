@@ -97,40 +97,16 @@ fn eq19_agrees_with_adaptive_simpson_on_paper_cases() {
 
 #[test]
 fn eq19_agrees_on_awkward_cases() {
-    // resonance exactly at the mean, very light damping, far-off resonance, near-zero mean
-    check(
-        &mode(1.6, 1e5, 0.0005),
-        GaussianStepPdf {
-            mean_hz: 1.6,
-            std_hz: 0.04,
-        },
-    );
-    check(
-        &mode(1.6, 1e5, 0.2),
-        GaussianStepPdf {
-            mean_hz: 1.6,
-            std_hz: 0.04,
-        },
-    );
-    check(
-        &mode(8.0, 1e5, 0.01),
-        GaussianStepPdf {
-            mean_hz: 1.5,
-            std_hz: 0.05,
-        },
-    );
-    check(
-        &mode(0.5, 1e5, 0.01),
-        GaussianStepPdf {
-            mean_hz: 1.8,
-            std_hz: 0.1,
-        },
-    );
-    check(
-        &mode(1.8, 1e5, 0.005),
-        GaussianStepPdf {
-            mean_hz: 0.1,
-            std_hz: 0.18,
-        },
-    );
+    // (n_j, M, ξ, mean, std): resonance at the mean with very light and very heavy
+    // damping, resonance far above and far below the load, a mean near zero
+    let cases = [
+        (1.6, 1e5, 0.0005, 1.6, 0.04),
+        (1.6, 1e5, 0.2, 1.6, 0.04),
+        (8.0, 1e5, 0.01, 1.5, 0.05),
+        (0.5, 1e5, 0.01, 1.8, 0.1),
+        (1.8, 1e5, 0.005, 0.1, 0.18),
+    ];
+    for (n_j, mass, xi, mean_hz, std_hz) in cases {
+        check(&mode(n_j, mass, xi), GaussianStepPdf { mean_hz, std_hz });
+    }
 }
