@@ -118,9 +118,9 @@ impl LoadModel {
                 mode.frequency_hz
             ));
         }
-        if !(1.25..=2.3).contains(&mode.frequency_hz) {
+        if !hivoss_rs::applies_at(mode.frequency_hz) {
             warnings.push(format!(
-                "HiVOSS response spectra: {} Hz is outside the range its coefficients were derived for (1.25-2.3 Hz)",
+                "HiVOSS response spectra: {} Hz is outside the critical range its coefficients were derived for (1.25-2.3 Hz); reported as 0 (no check required)",
                 mode.frequency_hz
             ));
         }

@@ -15,6 +15,16 @@ const B2: [f64; 3] = [-0.040, -0.045, -0.060];
 const B3: [f64; 3] = [-1.000, -1.000, -1.005];
 const G_HS: [f64; 3] = [3.92, 3.80, 3.74];
 
+/// Vertical natural frequencies [Hz] for which HiVOSS derived Table 1 (the
+/// first-harmonic critical range).
+pub const CRITICAL_RANGE_HZ: (f64, f64) = (1.25, 2.3);
+
+/// Whether the method applies at `frequency_hz`: outside the critical range
+/// HiVOSS requires no check, and the quadratic fits of k1, k2 are not valid.
+pub fn applies_at(frequency_hz: f64) -> bool {
+    (CRITICAL_RANGE_HZ.0..=CRITICAL_RANGE_HZ.1).contains(&frequency_hz)
+}
+
 /// Table 1's coefficients at one density, interpolated linearly between rows.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Coefficients {
@@ -41,8 +51,7 @@ pub fn coefficients(density_ped_m2: f64) -> (Coefficients, bool) {
 
 /// Eq 25: standard deviation of the peak-point acceleration σ_HS [m/s²]:
 /// σ² = k1 ξ^k2 C_σ σ_F² / M², k1 = a1n² + a2n + a3, k2 = b1n² + b2n + b3,
-/// σ_F² = k_F Np. k1 is held at zero where the quadratic turns negative
-/// (far above the method's frequency range).
+/// σ_F² = k_F Np. Zero outside the critical range (see [`applies_at`]).
 pub fn acceleration_std_m_s2(
     c: &Coefficients,
     frequency_hz: f64,
@@ -50,8 +59,11 @@ pub fn acceleration_std_m_s2(
     modal_mass_kg: f64,
     pedestrians: f64,
 ) -> f64 {
+    if !applies_at(frequency_hz) {
+        return 0.0;
+    }
     let n = frequency_hz;
-    let k1 = (c.a[0] * n * n + c.a[1] * n + c.a[2]).max(0.0);
+    let k1 = c.a[0] * n * n + c.a[1] * n + c.a[2];
     let k2 = c.b[0] * n * n + c.b[1] * n + c.b[2];
     let force_variance_n2 = c.k_f_n2 * pedestrians;
     (k1 * damping_ratio.powf(k2) * c.c_sigma * force_variance_n2).sqrt() / modal_mass_kg
@@ -71,6 +83,14 @@ mod tests {
         let sigma = acceleration_std_m_s2(&c, 1.65, 0.005, 151_000.0, 48.6);
         assert!((sigma - 0.13392).abs() < 2e-4, "{sigma}");
         assert!((sigma * c.peak_factor - 0.525).abs() < 1e-3);
+    }
+
+    #[test]
+    fn zero_outside_the_critical_range() {
+        let (c, _) = coefficients(0.3);
+        assert_eq!(acceleration_std_m_s2(&c, 1.2, 0.005, 151_000.0, 48.6), 0.0);
+        assert_eq!(acceleration_std_m_s2(&c, 2.4, 0.005, 151_000.0, 48.6), 0.0);
+        assert!(acceleration_std_m_s2(&c, 2.3, 0.005, 151_000.0, 48.6) > 0.0);
     }
 
     #[test]
