@@ -5,7 +5,8 @@
 //!
 //! The crate is the pure domain core (no wasm or CLI types below `wasm` and
 //! `bin/`): [`input`] parses and validates, [`assess::assess`] computes every
-//! method, [`report`] is what comes back.
+//! method, [`report`] is what comes back. `wasm` (wasm32 only) is the browser
+//! boundary, `bin/footbridge.rs` the command line.
 
 pub mod assess;
 pub mod bridge;
@@ -18,6 +19,8 @@ pub mod report;
 pub mod signal;
 pub mod spectral;
 pub mod timedomain;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
 
 pub use assess::{assess, chart, AssessOptions, ChartRange};
 pub use error::InputError;

@@ -1,0 +1,107 @@
+//! The browser boundary: `assess` and `chart` over the core, taking and
+//! returning the same JSON shapes as the `footbridge` command line. Thin on
+//! purpose: JSON in, JSON out, every error a value `{error: {field, message}}`.
+//!
+//! Not here: any physics (that is [`crate::assess`]) or any DOM (that is www/).
+//! An escaped panic would trap; the panic hook installed at start-up puts its
+//! message on the console so the page can show a readable error.
+
+use crate::error::{ErrorEnvelope, InputError};
+use crate::report::to_checked_value;
+use crate::{AssessInput, AssessOptions, ChartRange};
+use serde::{Deserialize, Serialize};
+use wasm_bindgen::prelude::*;
+
+/// Runs once when the module is instantiated.
+#[wasm_bindgen(start)]
+pub fn start() {
+    console_error_panic_hook::set_once();
+}
+
+/// The options of `assess`: `{ spectra: true }` adds the psds and step pdfs.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AssessFlags {
+    #[serde(default)]
+    spectra: bool,
+}
+
+/// Every method for every mode and density, as `footbridge assess` prints it
+/// (`options.spectra` as `--spectra`). `input` is the CLI's input document, as
+/// an object or as JSON text. Returns the report or `{error: {field, message}}`.
+#[wasm_bindgen]
+pub fn assess(input: JsValue, options: JsValue) -> JsValue {
+    let result = parse_flags(options).and_then(|flags| {
+        let input = parse_input(input)?;
+        to_checked_value(&crate::assess(
+            &input,
+            AssessOptions {
+                spectra: flags.spectra,
+            },
+        ))
+    });
+    to_js(result)
+}
+
+/// The design chart, as `footbridge chart --from --to --points` prints it:
+/// each mode's natural frequency swept from `from_hz` to `to_hz` in `points`
+/// steps. Returns the chart or `{error: {field, message}}`.
+#[wasm_bindgen]
+pub fn chart(input: JsValue, from_hz: f64, to_hz: f64, points: f64) -> JsValue {
+    let result = chart_range(from_hz, to_hz, points).and_then(|range| {
+        let input = parse_input(input)?;
+        to_checked_value(&crate::chart(&input, range))
+    });
+    to_js(result)
+}
+
+fn parse_flags(options: JsValue) -> Result<AssessFlags, InputError> {
+    if options.is_undefined() || options.is_null() {
+        return Ok(AssessFlags::default());
+    }
+    // through a JSON value, so that unknown fields are refused as in the CLI
+    serde_wasm_bindgen::from_value::<serde_json::Value>(options)
+        .map_err(|e| e.to_string())
+        .and_then(|value| serde_json::from_value(value).map_err(|e| e.to_string()))
+        .map_err(|e| InputError::new("options", format!("{e}; allowed: {{ spectra: boolean }}")))
+}
+
+fn parse_input(input: JsValue) -> Result<AssessInput, InputError> {
+    if let Some(text) = input.as_string() {
+        return crate::parse_assess_json(&text);
+    }
+    if input.is_undefined() || input.is_null() {
+        return Err(InputError::new(
+            "(document)",
+            "required: the input object { bridge, densities_ped_m2 | traffic_classes }",
+        ));
+    }
+    let value: serde_json::Value = serde_wasm_bindgen::from_value(input)
+        .map_err(|e| InputError::new("(document)", format!("not a JSON document: {e}")))?;
+    crate::parse_assess_value(value)
+}
+
+fn chart_range(from_hz: f64, to_hz: f64, points: f64) -> Result<ChartRange, InputError> {
+    if !(points.is_finite() && points.fract() == 0.0 && points >= 0.0) {
+        return Err(InputError::new(
+            "points",
+            format!("{points} is not a whole number"),
+        ));
+    }
+    ChartRange::new(from_hz, to_hz, points as usize)
+}
+
+/// Report or error → a plain JS object (maps as objects, as JSON would be).
+fn to_js(result: Result<serde_json::Value, InputError>) -> JsValue {
+    let serializer = serde_wasm_bindgen::Serializer::json_compatible();
+    let converted = match &result {
+        Ok(value) => value.serialize(&serializer),
+        Err(error) => ErrorEnvelope { error }.serialize(&serializer),
+    };
+    converted.unwrap_or_else(|e| {
+        let error = InputError::new("(report)", format!("could not convert: {e}"));
+        ErrorEnvelope { error: &error }
+            .serialize(&serializer)
+            .unwrap_or(JsValue::NULL)
+    })
+}

@@ -1,0 +1,175 @@
+//! The browser boundary (`src/wasm.rs`) under wasm-bindgen-test, in Node and
+//! in headless Chromium (see the Makefile's `test-wasm-node`, `test-wasm-chrome`):
+//! it returns the numbers of the native command line for the paper's examples,
+//! and bad input comes back as an error value naming the field.
+//!
+//! The expected reports in `tests/fixtures/native/` are the native CLI's output
+//! (`make fixtures`); `tests/native_fixtures.rs` checks natively that they still
+//! are, so they cannot drift from the core.
+#![cfg(target_arch = "wasm32")]
+
+use footbridge_crowd::wasm;
+use serde::Serialize;
+use serde_json::{json, Value};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::wasm_bindgen_test;
+
+const DE_GASPERI: &str = include_str!("../examples/de-gasperi.json");
+const IDEAL: &str = include_str!("../examples/ideal-footbridge.json");
+const DE_GASPERI_REPORT: &str = include_str!("fixtures/native/de-gasperi.assess.json");
+const IDEAL_REPORT: &str = include_str!("fixtures/native/ideal-footbridge.assess.json");
+const DE_GASPERI_CHART: &str = include_str!("fixtures/native/de-gasperi.chart-1-5-41.json");
+
+/// JSON value → JS object, as the page passes it.
+fn js(value: &Value) -> JsValue {
+    value
+        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
+        .expect("converts")
+}
+
+fn rust(value: JsValue) -> Value {
+    serde_wasm_bindgen::from_value(value).expect("the boundary returns a JSON document")
+}
+
+fn parsed(text: &str) -> Value {
+    serde_json::from_str(text).expect("fixture is JSON")
+}
+
+/// Same shape, same strings, numbers within 1e-9 relative (the wasm libm may
+/// differ from the native one in the last bits).
+fn assert_same(actual: &Value, expected: &Value, path: &str) {
+    match (actual, expected) {
+        (Value::Number(a), Value::Number(e)) => {
+            let (a, e) = (a.as_f64().unwrap(), e.as_f64().unwrap());
+            assert!(
+                (a - e).abs() <= 1e-9 * e.abs().max(1e-12),
+                "{path}: wasm {a} vs native {e}"
+            );
+        }
+        (Value::Array(a), Value::Array(e)) => {
+            assert_eq!(a.len(), e.len(), "{path}: length");
+            for (i, (a, e)) in a.iter().zip(e).enumerate() {
+                assert_same(a, e, &format!("{path}[{i}]"));
+            }
+        }
+        (Value::Object(a), Value::Object(e)) => {
+            let keys = |m: &serde_json::Map<String, Value>| m.keys().cloned().collect::<Vec<_>>();
+            assert_eq!(keys(a), keys(e), "{path}: keys");
+            for (key, e) in e {
+                assert_same(&a[key], e, &format!("{path}.{key}"));
+            }
+        }
+        _ => assert_eq!(actual, expected, "{path}"),
+    }
+}
+
+fn error_of(value: &Value) -> (&str, &str) {
+    let field = value["error"]["field"].as_str();
+    let message = value["error"]["message"].as_str();
+    match (field, message) {
+        (Some(field), Some(message)) => (field, message),
+        _ => panic!("not an error value: {value}"),
+    }
+}
+
+#[wasm_bindgen_test]
+fn de_gasperi_report_matches_the_native_cli() {
+    let report = rust(wasm::assess(js(&parsed(DE_GASPERI)), JsValue::UNDEFINED));
+    assert_same(&report, &parsed(DE_GASPERI_REPORT), "report");
+    // a headline figure, read off the CLI's output by hand: M-GESM at 0.3 ped/m²
+    let a = report["modes"][0]["results"][0]["mgesm"]["a_max_m_s2"]
+        .as_f64()
+        .unwrap();
+    assert!((a - 0.2306).abs() < 1e-4, "{a}");
+}
+
+#[wasm_bindgen_test]
+fn ideal_footbridge_report_matches_the_native_cli_from_json_text() {
+    let report = rust(wasm::assess(JsValue::from_str(IDEAL), JsValue::NULL));
+    assert_same(&report, &parsed(IDEAL_REPORT), "report");
+    // the design check value of DESIGN.md reading 8: HiVOSS RS 0.525 m/s² at 0.3
+    let a = report["modes"][0]["results"][0]["hivoss_rs"]["a_max_m_s2"]
+        .as_f64()
+        .unwrap();
+    assert!((a - 0.525).abs() < 0.001, "{a}");
+}
+
+#[wasm_bindgen_test]
+fn design_chart_matches_the_native_cli() {
+    let chart = rust(wasm::chart(js(&parsed(DE_GASPERI)), 1.0, 5.0, 41.0));
+    assert_same(&chart, &parsed(DE_GASPERI_CHART), "chart");
+}
+
+#[wasm_bindgen_test]
+fn spectra_option_adds_the_spectra_of_every_density() {
+    let options = js(&json!({ "spectra": true }));
+    let report = rust(wasm::assess(js(&parsed(DE_GASPERI)), options));
+    let spectra = &report["modes"][0]["spectra"];
+    let grid = spectra["frequency_hz"].as_array().expect("grid").len();
+    assert!(grid > 100, "{grid} points");
+    let densities = spectra["densities"].as_array().unwrap();
+    assert_eq!(densities.len(), 4);
+    for method in ["gesm", "mgesm"] {
+        for series in [
+            "step_pdf_per_hz",
+            "modal_force_psd_n2_per_hz",
+            "acceleration_psd_m2_s4_per_hz",
+        ] {
+            assert_eq!(densities[0][method][series].as_array().unwrap().len(), grid);
+        }
+    }
+    // without the option there are none, as without --spectra
+    let plain = rust(wasm::assess(js(&parsed(DE_GASPERI)), JsValue::UNDEFINED));
+    assert!(plain["modes"][0].get("spectra").is_none());
+}
+
+#[wasm_bindgen_test]
+fn damping_out_of_range_is_an_error_value_naming_the_field() {
+    let mut input = parsed(DE_GASPERI);
+    input["bridge"]["modes"][0]["damping_ratio"] = json!(0.5);
+    let out = rust(wasm::assess(js(&input), JsValue::UNDEFINED));
+    let (field, message) = error_of(&out);
+    assert_eq!(field, "bridge.modes[0].damping_ratio");
+    assert!(message.contains("allowed [0.0001, 0.2]"), "{message}");
+}
+
+#[wasm_bindgen_test]
+fn missing_and_wrongly_typed_fields_are_error_values() {
+    let mut input = parsed(DE_GASPERI);
+    input["bridge"].as_object_mut().unwrap().remove("length_m");
+    let out = rust(wasm::assess(js(&input), JsValue::UNDEFINED));
+    assert_eq!(error_of(&out).0, "bridge.length_m");
+
+    let mut input = parsed(DE_GASPERI);
+    input["densities_ped_m2"] = json!([0.3, "dense"]);
+    let out = rust(wasm::assess(js(&input), JsValue::UNDEFINED));
+    assert_eq!(error_of(&out).0, "densities_ped_m2[1]");
+
+    let out = rust(wasm::assess(JsValue::UNDEFINED, JsValue::UNDEFINED));
+    assert_eq!(error_of(&out).0, "(document)");
+
+    let out = rust(wasm::assess(
+        JsValue::from_str("{\"bridge\": "),
+        JsValue::UNDEFINED,
+    ));
+    assert_eq!(error_of(&out).0, "(document)");
+
+    let out = rust(wasm::assess(
+        js(&parsed(DE_GASPERI)),
+        js(&json!({ "spectrum": true })),
+    ));
+    assert_eq!(error_of(&out).0, "options");
+}
+
+#[wasm_bindgen_test]
+fn chart_range_errors_name_the_argument() {
+    let input = js(&parsed(DE_GASPERI));
+    let out = rust(wasm::chart(input.clone(), 5.0, 1.0, 400.0));
+    assert_eq!(error_of(&out).0, "to");
+    let out = rust(wasm::chart(input.clone(), 1.0, 5.0, 1.5));
+    assert_eq!(error_of(&out).0, "points");
+    let out = rust(wasm::chart(input.clone(), f64::NAN, 5.0, 400.0));
+    assert_eq!(error_of(&out).0, "from");
+    let out = rust(wasm::chart(input, 1.0, 5.0, 1e9));
+    assert_eq!(error_of(&out).0, "points");
+}
