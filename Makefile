@@ -1,9 +1,19 @@
 # footbridge-crowd: `make serve` builds and serves the calculator, `make test` runs every test.
+# Every target installs the tools it lacks (a fresh machine has only Rust, Node.js and Python).
 SHELL := /bin/bash
 PORT ?= 8080
 CARGO ?= cargo
+WASM_TARGET := wasm32-unknown-unknown
+WASM_BINDGEN_VERSION := 0.2.130
+CHROMIUM ?= /usr/bin/chromium
+CHROMEDRIVER ?= /usr/bin/chromedriver
+# cargo-installed tools and npm's binaryen (its wasm-opt handles table.fill; Debian's does not)
+export PATH := $(HOME)/.cargo/bin:$(CURDIR)/node_modules/.bin:$(PATH)
+WASM_TEST := CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+	$(CARGO) test --target $(WASM_TARGET) --test web
 
-.PHONY: all serve test test-native build cli bench fmt lint clean
+.PHONY: all serve site test test-native test-wasm test-wasm-node test-wasm-chrome test-e2e \
+	bench bench-web fixtures cli tools-wasm tools-chromium fmt lint clean
 
 all: cli
 
@@ -11,28 +21,86 @@ all: cli
 cli:
 	$(CARGO) build --release --bin footbridge
 
-## Builds and serves the calculator (until the browser page lands: builds the CLI and shows its use)
-serve: cli
-	@echo "footbridge CLI built: target/release/footbridge"
-	@echo "try: target/release/footbridge assess examples/de-gasperi.json"
-	@./target/release/footbridge --help
+## Builds the calculator into site/ and serves it on http://127.0.0.1:$(PORT)/
+serve: site
+	@echo ""
+	@echo "footbridge calculator: http://127.0.0.1:$(PORT)/   (Ctrl-C stops it; site/ is a static folder)"
+	@cd site && exec python3 -m http.server $(PORT) --bind 127.0.0.1
 
-## Every test: unit, integration, CLI, property tests
-test: test-native
+## The self-contained static site: www/ + pkg/ (the wasm core) + vendored uPlot
+site: pkg/footbridge_crowd_bg.wasm node_modules/.package-lock.json
+	rm -rf site
+	mkdir -p site/pkg site/vendor
+	cp -r www/. site/
+	cp pkg/footbridge_crowd.js pkg/footbridge_crowd_bg.wasm site/pkg/
+	cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css node_modules/uplot/LICENSE site/vendor/
+	@echo "site/ assembled: $$(du -sh site | cut -f1)"
+
+# wasm-pack's build; cargo decides what is stale, so this runs whenever a source is newer
+pkg/footbridge_crowd_bg.wasm: $(shell find src -name '*.rs') Cargo.toml Cargo.lock pkg-config/package.json pkg-config/README.md | tools-wasm node_modules/.package-lock.json
+	wasm-pack build --target web --release
+	node scripts/apply-pkg-config.mjs pkg
+
+## npm packages, exactly as package-lock.json pins them
+node_modules/.package-lock.json: package.json package-lock.json
+	npm ci --no-audit --no-fund
+	@touch $@
+
+## The wasm target, wasm-bindgen-cli $(WASM_BINDGEN_VERSION) and wasm-pack; each skipped when present
+tools-wasm:
+	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup target add $(WASM_TARGET)
+	@wasm-bindgen --version 2>/dev/null | grep -qx "wasm-bindgen $(WASM_BINDGEN_VERSION)" \
+		|| $(CARGO) install wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION)
+	@command -v wasm-pack >/dev/null || $(CARGO) install wasm-pack --locked
+
+## Debian's Chromium and ChromeDriver for the browser tests; skipped when present
+tools-chromium:
+	@test -x $(CHROMIUM) && test -x $(CHROMEDRIVER) \
+		|| (apt-get update && apt-get install -y --no-install-recommends chromium chromium-driver)
+
+## Every test: native (unit, integration, CLI, property), wasm in Node and Chromium, end to end
+test: test-native test-wasm test-e2e
 
 test-native:
 	$(CARGO) test --release
+
+test-wasm: test-wasm-node test-wasm-chrome
+
+## The wasm boundary under wasm-bindgen-test in Node
+test-wasm-node: tools-wasm
+	$(WASM_TEST)
+
+## The same tests in headless Chromium (without WASM_BINDGEN_USE_BROWSER=1 they would run in Node)
+test-wasm-chrome: tools-wasm tools-chromium
+	WASM_BINDGEN_USE_BROWSER=1 CHROMEDRIVER=$(CHROMEDRIVER) $(WASM_TEST)
+
+## The served page driven like a user (playwright-core, Debian Chromium), against the native CLI
+test-e2e: site cli tools-chromium
+	node --test e2e/
+
+## Writes the native CLI's reports that tests/web.rs expects (tests/native_fixtures.rs checks them)
+fixtures: cli
+	target/release/footbridge assess examples/de-gasperi.json > tests/fixtures/native/de-gasperi.assess.json
+	target/release/footbridge assess examples/ideal-footbridge.json > tests/fixtures/native/ideal-footbridge.assess.json
+	target/release/footbridge chart examples/de-gasperi.json --from 1 --to 5 --points 41 \
+		> tests/fixtures/native/de-gasperi.chart-1-5-41.json
 
 ## Benchmarks (criterion); figures recorded in the README
 bench:
 	$(CARGO) bench --bench assess
 
+## Browser benchmarks on the served site (not a test); figures recorded in the README
+bench-web: site tools-chromium
+	node e2e/bench.mjs
+
 fmt:
 	$(CARGO) fmt --all
 
-lint:
+lint: tools-wasm
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --all-targets --release -- -D warnings
+	$(CARGO) clippy --all-targets --target $(WASM_TARGET) -- -D warnings
 
 clean:
 	$(CARGO) clean
+	rm -rf pkg site

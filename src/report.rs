@@ -153,6 +153,38 @@ pub fn to_checked_value(report: &impl Serialize) -> Result<serde_json::Value, In
     }
 }
 
+/// Serialises `report` to compact JSON text with the same refusal of
+/// non-finite numbers as [`to_checked_value`], without building the
+/// intermediate value (the browser boundary's fast path): the text is scanned
+/// for a `null` outside strings, and only then is the field looked up.
+pub fn to_checked_json(report: &impl Serialize) -> Result<String, InputError> {
+    let text = serde_json::to_string(report)
+        .map_err(|e| InputError::new("(report)", format!("could not serialise: {e}")))?;
+    if has_null_literal(&text) {
+        // names the field (and, should the scan be wrong, returns the value's text)
+        return to_checked_value(report).map(|value| value.to_string());
+    }
+    Ok(text)
+}
+
+/// Whether JSON text holds a `null` literal: outside strings, `n` starts nothing else.
+fn has_null_literal(json: &str) -> bool {
+    let mut in_string = false;
+    let mut escaped = false;
+    for byte in json.bytes() {
+        match (in_string, escaped, byte) {
+            (true, true, _) => escaped = false,
+            (true, false, b'\\') => escaped = true,
+            (true, false, b'"') => in_string = false,
+            (true, false, _) => {}
+            (false, _, b'"') => in_string = true,
+            (false, _, b'n') => return true,
+            (false, _, _) => {}
+        }
+    }
+    false
+}
+
 fn find_null(value: &serde_json::Value, path: &mut String) -> Option<String> {
     use serde_json::Value;
     match value {
@@ -175,5 +207,42 @@ fn find_null(value: &serde_json::Value, path: &mut String) -> Option<String> {
             found
         }),
         _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Serialize)]
+    struct Sample {
+        note: String,
+        values: Vec<f64>,
+    }
+
+    #[test]
+    fn checked_json_refuses_non_finite_numbers_by_field() {
+        let bad = Sample {
+            note: "x".into(),
+            values: vec![1.0, f64::NAN],
+        };
+        let error = to_checked_json(&bad).unwrap_err();
+        assert_eq!(error.field, "values[1]");
+        let infinite = Sample {
+            note: "x".into(),
+            values: vec![f64::INFINITY],
+        };
+        assert_eq!(to_checked_json(&infinite).unwrap_err().field, "values[0]");
+    }
+
+    #[test]
+    fn checked_json_passes_null_inside_strings() {
+        let good = Sample {
+            note: "null \\\"null\\\" n".into(),
+            values: vec![0.5],
+        };
+        let text = to_checked_json(&good).unwrap();
+        assert_eq!(text, serde_json::to_string(&good).unwrap());
+        assert_eq!(to_checked_value(&good).unwrap().to_string(), text);
     }
 }

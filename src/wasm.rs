@@ -2,14 +2,19 @@
 //! returning the same JSON shapes as the `footbridge` command line. Thin on
 //! purpose: JSON in, JSON out, every error a value `{error: {field, message}}`.
 //!
+//! Values cross as JSON text (`JSON.stringify` / `JSON.parse` on the JS side,
+//! serde_json on ours): several times faster than building the report's JS
+//! objects field by field, and exactly the CLI's documents.
+//!
 //! Not here: any physics (that is [`crate::assess`]) or any DOM (that is www/).
 //! An escaped panic would trap; the panic hook installed at start-up puts its
 //! message on the console so the page can show a readable error.
 
 use crate::error::{ErrorEnvelope, InputError};
-use crate::report::to_checked_value;
+use crate::report::to_checked_json;
 use crate::{AssessInput, AssessOptions, ChartRange};
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
+use serde_json::Value;
 use wasm_bindgen::prelude::*;
 
 /// Runs once when the module is instantiated.
@@ -33,7 +38,7 @@ struct AssessFlags {
 pub fn assess(input: JsValue, options: JsValue) -> JsValue {
     let result = parse_flags(options).and_then(|flags| {
         let input = parse_input(input)?;
-        to_checked_value(&crate::assess(
+        to_checked_json(&crate::assess(
             &input,
             AssessOptions {
                 spectra: flags.spectra,
@@ -50,7 +55,7 @@ pub fn assess(input: JsValue, options: JsValue) -> JsValue {
 pub fn chart(input: JsValue, from_hz: f64, to_hz: f64, points: f64) -> JsValue {
     let result = chart_range(from_hz, to_hz, points).and_then(|range| {
         let input = parse_input(input)?;
-        to_checked_value(&crate::chart(&input, range))
+        to_checked_json(&crate::chart(&input, range))
     });
     to_js(result)
 }
@@ -59,9 +64,7 @@ fn parse_flags(options: JsValue) -> Result<AssessFlags, InputError> {
     if options.is_undefined() || options.is_null() {
         return Ok(AssessFlags::default());
     }
-    // through a JSON value, so that unknown fields are refused as in the CLI
-    serde_wasm_bindgen::from_value::<serde_json::Value>(options)
-        .map_err(|e| e.to_string())
+    json_value(&options)
         .and_then(|value| serde_json::from_value(value).map_err(|e| e.to_string()))
         .map_err(|e| InputError::new("options", format!("{e}; allowed: {{ spectra: boolean }}")))
 }
@@ -76,7 +79,7 @@ fn parse_input(input: JsValue) -> Result<AssessInput, InputError> {
             "required: the input object { bridge, densities_ped_m2 | traffic_classes }",
         ));
     }
-    let value: serde_json::Value = serde_wasm_bindgen::from_value(input)
+    let value = json_value(&input)
         .map_err(|e| InputError::new("(document)", format!("not a JSON document: {e}")))?;
     crate::parse_assess_value(value)
 }
@@ -91,17 +94,21 @@ fn chart_range(from_hz: f64, to_hz: f64, points: f64) -> Result<ChartRange, Inpu
     ChartRange::new(from_hz, to_hz, points as usize)
 }
 
-/// Report or error → a plain JS object (maps as objects, as JSON would be).
-fn to_js(result: Result<serde_json::Value, InputError>) -> JsValue {
-    let serializer = serde_wasm_bindgen::Serializer::json_compatible();
-    let converted = match &result {
-        Ok(value) => value.serialize(&serializer),
-        Err(error) => ErrorEnvelope { error }.serialize(&serializer),
-    };
-    converted.unwrap_or_else(|e| {
-        let error = InputError::new("(report)", format!("could not convert: {e}"));
-        ErrorEnvelope { error: &error }
-            .serialize(&serializer)
-            .unwrap_or(JsValue::NULL)
-    })
+/// A JS value → JSON value, through `JSON.stringify` (undefined fields are
+/// left out, NaN becomes null, as JSON has it).
+fn json_value(value: &JsValue) -> Result<Value, String> {
+    let text = js_sys::JSON::stringify(value)
+        .map_err(|e| format!("{e:?}"))?
+        .as_string()
+        .ok_or_else(|| String::from("not representable as JSON"))?;
+    serde_json::from_str(&text).map_err(|e| e.to_string())
+}
+
+/// Report or error → a plain JS object, through `JSON.parse` of its JSON text.
+fn to_js(result: Result<String, InputError>) -> JsValue {
+    let text = result.or_else(|error| serde_json::to_string(&ErrorEnvelope { error: &error }));
+    let text = text.unwrap_or_else(|_| {
+        String::from(r#"{"error":{"field":"(report)","message":"could not serialise the report"}}"#)
+    });
+    js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
 }

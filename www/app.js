@@ -1,0 +1,138 @@
+// The calculator page: form → core input → the core (wasm) → table, verdicts,
+// warnings, plots; the URL mirrors the form. Wiring only: no physics here.
+import { loadCore, assessInput, chartInput } from "./core.js";
+import { EXAMPLES, exampleState } from "./examples.js";
+import { stateFromQuery, queryFromState, coreInput, trafficClassInput } from "./state.js";
+import { writeForm, readForm, markErrors } from "./form.js";
+import { inputErrors } from "./validation.js";
+import { renderTable, renderWarnings, renderVerdicts } from "./results.js";
+import { renderPlots } from "./plots.js";
+import { exportCsv, exportJson } from "./export.js";
+import { formatNumber } from "./methods.js";
+
+const DEBOUNCE_MS = 150;
+const DESIGN_CHART = { fromHz: 1, toHz: 5, points: 400 };
+const $ = (id) => document.getElementById(id);
+let shown = null; // { input, report, chart } of the results on screen
+
+function showStatus(kind, text) {
+  const status = $("status");
+  status.hidden = !text;
+  status.className = `status ${kind}`;
+  status.textContent = text ?? "";
+}
+
+function showResults(visible) {
+  for (const panel of document.querySelectorAll(".results .panel")) panel.classList.toggle("stale", !visible);
+}
+
+function fillSelect(select, labels, keep) {
+  const previous = keep ? select.value : "";
+  select.replaceChildren(...labels.map((label, i) => new Option(label, String(i))));
+  select.value = previous !== "" && labels[Number(previous)] !== undefined ? previous : "0";
+}
+
+function drawPlots() {
+  if (!shown) return;
+  renderPlots(shown.report, shown.chart, Number($("plot-mode").value || 0), Number($("chart-density").value || 0));
+}
+
+function update() {
+  const state = readForm();
+  history.replaceState(null, "", queryFromState(state));
+  const input = coreInput(state);
+  const report = assessInput(input, { spectra: true });
+  if (report.error) {
+    const unplaced = markErrors(inputErrors(input));
+    shown = null;
+    $("results-table").replaceChildren();
+    $("verdicts").replaceChildren();
+    showResults(false);
+    const detail = unplaced.map((e) => `${e.field}: ${e.message}`).join("; ");
+    showStatus("invalid", `No results: correct the marked fields.${detail ? " " + detail : ""}`);
+    document.body.dataset.state = "invalid";
+    return;
+  }
+  markErrors([]);
+  const chart = chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
+  const byTrafficClass = assessInput(trafficClassInput(input));
+  const failed = [chart, byTrafficClass].find((r) => r.error);
+  if (failed) {
+    showStatus("invalid", `${failed.error.field}: ${failed.error.message}`);
+    document.body.dataset.state = "invalid";
+    return;
+  }
+  shown = { input, report, chart };
+  showStatus("ok", "");
+  showResults(true);
+  renderTable($("results-table"), report);
+  renderWarnings($("warnings-panel"), $("warnings"), report);
+  renderVerdicts($("verdicts"), byTrafficClass);
+  fillSelect($("plot-mode"), report.modes.map((m) => `${m.index + 1} · ${formatNumber(m.frequency_hz)} Hz`), true);
+  $("plot-mode-label").hidden = report.modes.length < 2;
+  fillSelect($("chart-density"), report.modes[0].results.map((r) => `${r.traffic_class ? r.traffic_class + " · " : ""}${formatNumber(r.density_ped_m2)} ped/m²`), true);
+  drawPlots();
+  document.body.dataset.state = "ready";
+}
+
+function debounced(fn, ms) {
+  let timer;
+  return () => {
+    clearTimeout(timer);
+    timer = setTimeout(fn, ms);
+  };
+}
+
+function load(state) {
+  writeForm(state);
+  update();
+}
+
+function wire() {
+  const later = debounced(update, DEBOUNCE_MS);
+  const form = $("inputs");
+  form.addEventListener("input", later);
+  form.addEventListener("change", later);
+  form.addEventListener("submit", (e) => e.preventDefault());
+  $("add-mode").addEventListener("click", () => {
+    const state = readForm();
+    state.modes.push({ ...state.modes.at(-1) });
+    load(state);
+  });
+  $("modes").addEventListener("click", (e) => {
+    const button = e.target.closest(".remove-mode");
+    if (!button) return;
+    const state = readForm();
+    state.modes.splice(Number(button.dataset.mode), 1);
+    load(state);
+  });
+  const examples = $("examples");
+  for (const [key, { label }] of Object.entries(EXAMPLES)) examples.append(new Option(label, key));
+  examples.addEventListener("change", () => {
+    if (examples.value) load(exampleState(examples.value));
+    examples.value = "";
+  });
+  $("export-csv").addEventListener("click", () => shown && exportCsv(shown.report));
+  $("export-json").addEventListener("click", () => shown && exportJson(shown.input, shown.report));
+  $("print").addEventListener("click", () => window.print());
+  $("plot-mode").addEventListener("change", drawPlots);
+  $("chart-density").addEventListener("change", drawPlots);
+  window.addEventListener("resize", debounced(drawPlots, 200));
+  window.addEventListener("popstate", () => load(stateFromQuery(location.search)));
+}
+
+async function main() {
+  try {
+    await loadCore();
+  } catch (e) {
+    showStatus("invalid", `The calculation core could not be loaded: ${e?.message ?? e}`);
+    return;
+  }
+  const coreLoadedMs = performance.now();
+  wire();
+  load(stateFromQuery(location.search));
+  // for the browser benchmark: from navigation start to the first result on screen
+  window.footbridgeTimings = { coreLoadedMs, firstResultMs: performance.now() };
+}
+
+main();

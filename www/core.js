@@ -1,0 +1,30 @@
+// The footbridge-crowd core, compiled to WebAssembly: loads it once and calls
+// it. Every number on the page comes from here; nothing is computed in JS.
+import init, { assess, chart } from "./pkg/footbridge_crowd.js";
+
+let ready = null;
+
+/** Loads the wasm module (once). */
+export function loadCore() {
+  ready ??= init();
+  return ready;
+}
+
+/** A trap (an escaped panic) becomes an error value like any other. */
+function guarded(call) {
+  try {
+    return call();
+  } catch (e) {
+    return { error: { field: "(core)", message: `the calculation failed: ${e?.message ?? e}` } };
+  }
+}
+
+/** Every method for every mode and density; `spectra` adds psds and pdfs. */
+export function assessInput(input, { spectra = false } = {}) {
+  return guarded(() => assess(input, { spectra }));
+}
+
+/** The design chart: each mode's frequency swept from `fromHz` to `toHz`. */
+export function chartInput(input, fromHz, toHz, points) {
+  return guarded(() => chart(input, fromHz, toHz, points));
+}

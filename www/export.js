@@ -1,0 +1,41 @@
+// Export of the report shown: CSV (one row per mode and density, full
+// precision) and JSON (the input and the core's report as it came).
+import { METHODS } from "./methods.js";
+
+function download(filename, type, text) {
+  const url = URL.createObjectURL(new Blob([text], { type }));
+  const link = document.createElement("a");
+  link.href = url;
+  link.download = filename;
+  document.body.append(link);
+  link.click();
+  link.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+const csvField = (value) => (/[",\n]/.test(String(value)) ? `"${String(value).replaceAll('"', '""')}"` : String(value));
+
+/** The table as CSV text. */
+export function reportCsv(report) {
+  const header = [
+    "mode", "frequency_hz", "modal_mass_kg", "damping_ratio", "density_ped_m2", "traffic_class", "pedestrians",
+    ...METHODS.flatMap((m) => (m.comfort ? [`${m.key}_a_max_m_s2`, `${m.key}_comfort_class`] : [`${m.key}_a_max_m_s2`])),
+    "warnings",
+  ];
+  const rows = report.modes.flatMap((mode) =>
+    mode.results.map((r) => [
+      mode.index + 1, mode.frequency_hz, mode.modal_mass_kg, mode.damping_ratio, r.density_ped_m2, r.traffic_class ?? "", r.pedestrians,
+      ...METHODS.flatMap((m) => (m.comfort ? [m.value(r), m.comfort(r)] : [m.value(r)])),
+      r.warnings.join(" | "),
+    ]),
+  );
+  return [header, ...rows].map((row) => row.map(csvField).join(",")).join("\n") + "\n";
+}
+
+export function exportCsv(report) {
+  download("footbridge-report.csv", "text/csv", reportCsv(report));
+}
+
+export function exportJson(input, report) {
+  download("footbridge-report.json", "application/json", JSON.stringify({ input, report }, null, 2) + "\n");
+}

@@ -1,0 +1,114 @@
+// The five plots, drawn by uPlot (vendored from npm): a_max against density,
+// the design chart (both over comfort-class bands), and per density the modal
+// force psd, the acceleration psd and the step-frequency pdf.
+import uPlot from "./vendor/uPlot.esm.js";
+import { METHODS, COMFORT_BANDS, formatNumber } from "./methods.js";
+
+const DENSITY_COLORS = ["#1f5fa8", "#c0392b", "#1e8449", "#8e44ad", "#e67e22", "#16a085", "#7f8c8d", "#d35400"];
+const densityColor = (i) => DENSITY_COLORS[i % DENSITY_COLORS.length];
+const plots = new Map();
+
+/** uPlot hook: the HiVOSS comfort classes as coloured bands behind the curves. */
+function comfortBands(u) {
+  const { ctx, bbox } = u;
+  const [yMin, yMax] = [u.scales.y.min, u.scales.y.max];
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(bbox.left, bbox.top, bbox.width, bbox.height);
+  ctx.clip();
+  for (const band of COMFORT_BANDS) {
+    const lo = Math.max(band.from, yMin);
+    const hi = Math.min(band.to, yMax);
+    if (hi <= lo) continue;
+    const top = u.valToPos(hi, "y", true);
+    const bottom = u.valToPos(lo, "y", true);
+    ctx.fillStyle = band.fill;
+    ctx.fillRect(bbox.left, top, bbox.width, bottom - top);
+    if (bottom - top < 16 * devicePixelRatio) continue;
+    ctx.fillStyle = "rgba(60, 60, 60, 0.55)";
+    ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
+    ctx.fillText(band.cl, bbox.left + bbox.width - 30 * devicePixelRatio, top + 14 * devicePixelRatio);
+  }
+  ctx.restore();
+}
+
+/** Tick labels: plain numbers, or short exponents (6e7) for large and tiny values. */
+function tick(v) {
+  if (v == null) return "";
+  const abs = Math.abs(v);
+  if (v !== 0 && (abs >= 1e4 || abs < 1e-3)) return v.toExponential(1).replace("e+", "e").replace(".0e", "e");
+  return formatNumber(v);
+}
+const axisValues = (u, splits) => splits.map(tick);
+
+function draw(id, { xLabel, yLabel, series, data, bands = false, points = false }) {
+  const target = document.getElementById(id);
+  plots.get(id)?.destroy();
+  const width = Math.max(280, target.clientWidth || 460);
+  const options = {
+    width,
+    height: Math.round(Math.min(300, width * 0.6)),
+    scales: { x: { time: false }, y: { range: (u, min, max) => [0, max > 0 ? max * 1.08 : 1] } },
+    axes: [
+      { label: xLabel, values: axisValues, size: 40 },
+      { label: yLabel, values: axisValues, size: 58, labelSize: 22 },
+    ],
+    legend: { live: false },
+    cursor: { drag: { x: true, y: false } },
+    series: [
+      { label: xLabel },
+      ...series.map((s) => ({ width: 2, points: { show: points, size: 6 }, ...s })),
+    ],
+    hooks: bands ? { drawClear: [comfortBands] } : {},
+  };
+  plots.set(id, new uPlot(options, data, target));
+}
+
+/** a_max against density, every method (sorted by density: uPlot wants ascending x). */
+function drawAmaxByDensity(mode) {
+  const results = [...mode.results].sort((a, b) => a.density_ped_m2 - b.density_ped_m2);
+  draw("plot-amax", {
+    xLabel: "ρ [ped/m²]",
+    yLabel: "a_max [m/s²]",
+    bands: true,
+    points: true,
+    series: METHODS.map((m) => ({ label: m.short, stroke: m.color, dash: m.dash })),
+    data: [results.map((r) => r.density_ped_m2), ...METHODS.map((m) => results.map((r) => m.value(r)))],
+  });
+}
+
+/** GESM (solid) and M-GESM (dashed) of one spectrum kind, one colour per density. */
+function drawSpectra(id, mode, yLabel, series) {
+  const spectra = mode.spectra;
+  const lines = [];
+  const data = [spectra.frequency_hz];
+  spectra.densities.forEach((d, i) => {
+    for (const [method, dash] of [["gesm", undefined], ["mgesm", [6, 4]]]) {
+      lines.push({ label: `${method === "gesm" ? "GESM" : "M-GESM"} ρ ${formatNumber(d.density_ped_m2)}`, stroke: densityColor(i), dash });
+      data.push(d[method][series]);
+    }
+  });
+  draw(id, { xLabel: "n [Hz]", yLabel, series: lines, data });
+}
+
+/** The design chart of one mode at one density, every method. */
+function drawDesignChart(chart, modeIndex, densityIndex) {
+  const density = chart.modes[modeIndex].densities[densityIndex];
+  draw("plot-design", {
+    xLabel: "natural frequency n [Hz]",
+    yLabel: "a_max [m/s²]",
+    bands: true,
+    series: METHODS.map((m) => ({ label: m.short, stroke: m.color, dash: m.dash })),
+    data: [chart.frequency_hz, ...METHODS.map((m) => density[m.chart])],
+  });
+}
+
+/** Every plot for mode `modeIndex` of `report` (assessed with spectra) and `chart`. */
+export function renderPlots(report, chart, modeIndex, densityIndex) {
+  const mode = report.modes[modeIndex];
+  drawAmaxByDensity(mode);
+  drawSpectra("plot-force", mode, "S_F [N²/Hz]", "modal_force_psd_n2_per_hz");
+  drawSpectra("plot-accel", mode, "S_a [(m/s²)²/Hz]", "acceleration_psd_m2_s4_per_hz");
+  drawSpectra("plot-pdf", mode, "p_N [1/Hz]", "step_pdf_per_hz");
+  drawDesignChart(chart, modeIndex, densityIndex);
+}

@@ -1,0 +1,97 @@
+// The results table (every mode and density, every method, comfort classes
+// coloured, warnings beside the numbers), the verdicts and the warning list.
+import { METHODS, COMFORT_NAMES, formatNumber, methodsWarned } from "./methods.js";
+
+const el = (tag, className, text) => {
+  const node = document.createElement(tag);
+  if (className) node.className = className;
+  if (text !== undefined) node.textContent = text;
+  return node;
+};
+
+function comfortBadge(cl) {
+  const badge = el("span", `cl ${cl}`, cl);
+  badge.title = COMFORT_NAMES[cl];
+  return badge;
+}
+
+function densityLabel(result) {
+  const rho = formatNumber(result.density_ped_m2);
+  return result.traffic_class ? `${result.traffic_class} · ${rho}` : rho;
+}
+
+/** Renders the report's table; `notes` numbers the distinct warnings. */
+export function renderTable(container, report) {
+  const notes = report.warnings;
+  const table = el("table", "results-table");
+  const head = table.createTHead().insertRow();
+  const headers = ["Mode", "ρ [ped/m²]", "Np", ...METHODS.map((m) => `${m.short} [m/s²]`)];
+  for (const text of headers) head.append(el("th", "", text));
+  head.children[3].title = "HiVOSS SDOF with the reduction coefficient ψ";
+  head.children[4].title = "HiVOSS SDOF without ψ, the paper's printed Eq 23 (its Figures 9 and 11)";
+  const body = table.createTBody();
+  for (const mode of report.modes) {
+    mode.results.forEach((result, i) => {
+      const row = body.insertRow();
+      row.dataset.mode = mode.index;
+      row.dataset.density = result.density_ped_m2;
+      const modeCell = row.insertCell();
+      if (i === 0) {
+        modeCell.append(el("strong", "", `${mode.index + 1}`), el("span", "mode-info", ` ${formatNumber(mode.frequency_hz)} Hz`));
+      }
+      row.insertCell().textContent = densityLabel(result);
+      row.insertCell().textContent = formatNumber(result.pedestrians);
+      const warned = new Map();
+      for (const warning of result.warnings) {
+        for (const key of methodsWarned(warning)) {
+          warned.set(key, [...(warned.get(key) ?? []), notes.indexOf(warning) + 1]);
+        }
+      }
+      for (const method of METHODS) {
+        const cell = row.insertCell();
+        cell.className = "num";
+        cell.dataset.method = method.key;
+        const value = method.value(result);
+        cell.dataset.value = value;
+        cell.append(el("span", "value", formatNumber(value)));
+        const cl = method.comfort?.(result);
+        if (cl) cell.append(comfortBadge(cl));
+        const marks = warned.get(method.key);
+        if (marks) {
+          const mark = el("sup", "warn-mark", `⚠${marks.join(",")}`);
+          mark.title = marks.map((n) => notes[n - 1]).join("\n");
+          cell.append(mark);
+        }
+      }
+    });
+  }
+  container.replaceChildren(table);
+}
+
+/** The warnings, numbered as the table's marks. */
+export function renderWarnings(panel, list, report) {
+  panel.hidden = report.warnings.length === 0;
+  list.replaceChildren(...report.warnings.map((w, i) => el("li", "", `⚠${i + 1} ${w}`)));
+}
+
+const RANK = { CL1: 1, CL2: 2, CL3: 3, CL4: 4 };
+
+/** One line per traffic class: each method's comfort class, and the worst. */
+export function renderVerdicts(list, tcReport) {
+  const items = [];
+  for (const mode of tcReport.modes) {
+    for (const result of mode.results) {
+      const classed = METHODS.filter((m) => m.comfort).map((m) => ({ m, cl: m.comfort(result) }));
+      const worst = classed.reduce((a, b) => (RANK[b.cl] > RANK[a.cl] ? b : a));
+      const li = el("li", `verdict ${worst.cl}`);
+      const where = tcReport.modes.length > 1 ? ` · mode ${mode.index + 1}` : "";
+      li.append(el("strong", "", `${result.traffic_class}${where}`), el("span", "muted", ` ρ ${formatNumber(result.density_ped_m2)} ped/m²: `));
+      classed.forEach(({ m, cl }, i) => {
+        li.append(document.createTextNode(`${i ? " · " : ""}${m.short} `), comfortBadge(cl));
+      });
+      li.append(document.createTextNode(` — at worst ${COMFORT_NAMES[worst.cl]} (${worst.m.label}, ${formatNumber(worst.m.value(result))} m/s²)`));
+      items.push(li);
+    }
+  }
+  list.replaceChildren(...items);
+}

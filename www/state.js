@@ -1,0 +1,78 @@
+// The page state: the fields as typed (strings), to and from the URL
+// (?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7 or &tc=TC1,TC3), and
+// the core's input document built from it. Only shape, no physics.
+import { exampleState, DEFAULT_EXAMPLE } from "./examples.js";
+
+export const TRAFFIC_CLASSES = ["TC1", "TC2", "TC3", "TC4", "TC5"];
+const MODE_KEYS = ["f", "M", "xi", "k"];
+
+const list = (text) => (text ?? "").split(",").map((s) => s.trim());
+
+/** State from a URL query; missing parameters take the De Gasperi example's. */
+export function stateFromQuery(search) {
+  const params = new URLSearchParams(search);
+  const state = exampleState(DEFAULT_EXAMPLE);
+  if (params.has("L")) state.L = params.get("L");
+  if (params.has("B")) state.B = params.get("B");
+  if (MODE_KEYS.some((key) => params.has(key))) {
+    const columns = Object.fromEntries(MODE_KEYS.map((key) => [key, params.has(key) ? list(params.get(key)) : []]));
+    const count = Math.max(1, ...MODE_KEYS.map((key) => columns[key].length));
+    const fallback = state.modes[0];
+    state.modes = Array.from({ length: count }, (_, i) =>
+      Object.fromEntries(MODE_KEYS.map((key) => [key, columns[key][i] ?? (key === "k" ? "1" : fallback[key])])),
+    );
+  }
+  if (params.has("tc")) {
+    state.crowd = "tc";
+    state.tc = list(params.get("tc")).filter(Boolean);
+  } else if (params.has("rho")) {
+    state.crowd = "rho";
+    state.rho = list(params.get("rho")).join(", ");
+  }
+  return state;
+}
+
+/** The URL query of a state (commas kept readable). */
+export function queryFromState(state) {
+  const parts = [
+    ["L", state.L],
+    ["B", state.B],
+    ...MODE_KEYS.map((key) => [key, state.modes.map((m) => m[key].trim()).join(",")]),
+    state.crowd === "tc" ? ["tc", state.tc.join(",")] : ["rho", list(state.rho).filter(Boolean).join(",")],
+  ];
+  return "?" + parts.map(([key, value]) => `${key}=${encodeURIComponent(value).replaceAll("%2C", ",")}`).join("&");
+}
+
+/** A typed field → what the core should see: a number, the text itself (the
+ * core names it as not a number), or nothing (the core says it is required). */
+function typed(text) {
+  const trimmed = (text ?? "").trim();
+  if (trimmed === "") return undefined;
+  const value = Number(trimmed);
+  return Number.isFinite(value) ? value : trimmed;
+}
+
+function withoutUndefined(object) {
+  return Object.fromEntries(Object.entries(object).filter(([, v]) => v !== undefined));
+}
+
+/** The core's input document (the CLI's JSON shape) for this state. */
+export function coreInput(state) {
+  const modes = state.modes.map((m) => {
+    const k = typed(m.k);
+    return withoutUndefined({
+      frequency_hz: typed(m.f),
+      modal_mass_kg: typed(m.M),
+      damping_ratio: typed(m.xi),
+      shape: k === undefined ? undefined : { sine_half_waves: k },
+    });
+  });
+  const bridge = withoutUndefined({ length_m: typed(state.L), width_m: typed(state.B), modes });
+  if (state.crowd === "tc") return { bridge, traffic_classes: [...state.tc] };
+  return { bridge, densities_ped_m2: list(state.rho).filter(Boolean).map(typed) };
+}
+
+/** The same bridge at every HiVOSS traffic class (for the verdicts). */
+export function trafficClassInput(input) {
+  return { bridge: input.bridge, traffic_classes: [...TRAFFIC_CLASSES] };
+}

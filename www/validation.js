@@ -1,0 +1,51 @@
+// Every invalid field at once, each with the core's own message: the core
+// reports the first error it meets, so the field it names is set aside (given
+// a placeholder the core accepts) and the core is asked again.
+import { assessInput } from "./core.js";
+
+const MAX_ERRORS = 12;
+const PLACEHOLDERS = {
+  length_m: 60, width_m: 2.7, frequency_hz: 2.17, modal_mass_kg: 51000, damping_ratio: 0.005,
+  shape: { sine_half_waves: 1 }, sine_half_waves: 1, densities_ped_m2: [0.3], traffic_classes: ["TC3"],
+  modes: [{ frequency_hz: 2.17, modal_mass_kg: 51000, damping_ratio: 0.005 }],
+};
+
+/** `bridge.modes[0].damping_ratio` → ["bridge", "modes", 0, "damping_ratio"] */
+export function fieldPath(field) {
+  return [...field.matchAll(/([^.[\]]+)|\[(\d+)\]/g)].map((m) => (m[2] !== undefined ? Number(m[2]) : m[1]));
+}
+
+function placeholderAt(path) {
+  const last = path.at(-1);
+  if (typeof last === "number") {
+    const parent = path.at(-2);
+    return parent === "densities_ped_m2" ? 0.3 : parent === "traffic_classes" ? "TC3" : undefined;
+  }
+  return PLACEHOLDERS[last];
+}
+
+/** Replaces the value at `path` in `doc` with a valid placeholder; false if it cannot. */
+function setAside(doc, path) {
+  const value = placeholderAt(path);
+  if (value === undefined || path.length === 0) return false;
+  let node = doc;
+  for (const key of path.slice(0, -1)) {
+    if (node?.[key] === undefined || typeof node[key] !== "object") return false;
+    node = node[key];
+  }
+  node[path.at(-1)] = structuredClone(value);
+  return true;
+}
+
+/** The core's errors for `input`, every field that has one: [{field, message}]. */
+export function inputErrors(input) {
+  const doc = structuredClone(input);
+  const errors = [];
+  for (let i = 0; i < MAX_ERRORS; i += 1) {
+    const result = assessInput(doc);
+    if (!result.error) break;
+    errors.push(result.error);
+    if (!setAside(doc, fieldPath(result.error.field))) break;
+  }
+  return errors;
+}
