@@ -9,7 +9,6 @@
 #![cfg(target_arch = "wasm32")]
 
 use footbridge_crowd::wasm;
-use serde::Serialize;
 use serde_json::{json, Value};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -22,13 +21,14 @@ const DE_GASPERI_CHART: &str = include_str!("fixtures/native/de-gasperi.chart-1-
 
 /// JSON value → JS object, as the page passes it.
 fn js(value: &Value) -> JsValue {
-    value
-        .serialize(&serde_wasm_bindgen::Serializer::json_compatible())
-        .expect("converts")
+    js_sys::JSON::parse(&value.to_string()).expect("converts")
 }
 
+/// What the boundary returned, as a JSON value (a JS object, never a string).
 fn rust(value: JsValue) -> Value {
-    serde_wasm_bindgen::from_value(value).expect("the boundary returns a JSON document")
+    assert!(value.is_object(), "the boundary returns an object");
+    let text = js_sys::JSON::stringify(&value).expect("JSON").as_string().unwrap();
+    serde_json::from_str(&text).expect("the boundary returns a JSON document")
 }
 
 fn parsed(text: &str) -> Value {

@@ -33,16 +33,37 @@ function fillSelect(select, labels, keep) {
 }
 
 function drawPlots() {
-  if (!shown) return;
-  renderPlots(shown.report, shown.chart, Number($("plot-mode").value || 0), Number($("chart-density").value || 0));
+  if (!shown?.spectra) return;
+  renderPlots(shown.spectra, shown.chart, Number($("plot-mode").value || 0), Number($("chart-density").value || 0));
 }
 
+/** The spectra and the design chart, a moment after the table (they take milliseconds, not microseconds). */
+function computePlots(input, generation) {
+  setTimeout(() => {
+    if (generation !== updates || !shown) return;
+    const spectra = assessInput(input, { spectra: true });
+    const chart = chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
+    const failed = [spectra, chart].find((r) => r.error);
+    if (failed) {
+      showStatus("invalid", `${failed.error.field}: ${failed.error.message}`);
+      return;
+    }
+    Object.assign(shown, { spectra, chart });
+    drawPlots();
+    document.body.dataset.plots = String(generation);
+  }, 0);
+}
+
+let updates = 0;
+
 function update() {
+  updates += 1;
   const state = readForm();
   history.replaceState(null, "", queryFromState(state));
   const input = coreInput(state);
-  const report = assessInput(input, { spectra: true });
-  if (report.error) {
+  const report = assessInput(input);
+  const byTrafficClass = report.error ? report : assessInput(trafficClassInput(input));
+  if (report.error || byTrafficClass.error) {
     const unplaced = markErrors(inputErrors(input));
     shown = null;
     $("results-table").replaceChildren();
@@ -54,15 +75,7 @@ function update() {
     return;
   }
   markErrors([]);
-  const chart = chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
-  const byTrafficClass = assessInput(trafficClassInput(input));
-  const failed = [chart, byTrafficClass].find((r) => r.error);
-  if (failed) {
-    showStatus("invalid", `${failed.error.field}: ${failed.error.message}`);
-    document.body.dataset.state = "invalid";
-    return;
-  }
-  shown = { input, report, chart };
+  shown = { input, report };
   showStatus("ok", "");
   showResults(true);
   renderTable($("results-table"), report);
@@ -71,8 +84,8 @@ function update() {
   fillSelect($("plot-mode"), report.modes.map((m) => `${m.index + 1} · ${formatNumber(m.frequency_hz)} Hz`), true);
   $("plot-mode-label").hidden = report.modes.length < 2;
   fillSelect($("chart-density"), report.modes[0].results.map((r) => `${r.traffic_class ? r.traffic_class + " · " : ""}${formatNumber(r.density_ped_m2)} ped/m²`), true);
-  drawPlots();
   document.body.dataset.state = "ready";
+  computePlots(input, updates);
 }
 
 function debounced(fn, ms) {

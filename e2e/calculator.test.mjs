@@ -1,0 +1,177 @@
+// The served calculator driven like a user in Debian's headless Chromium:
+// a paper-example link, the table read off the page and checked against the
+// native command line (target/release/footbridge) to 3 significant digits, an
+// edit that changes table and URL, invalid input, CSV export, no console
+// error, no request leaving 127.0.0.1, and a screenshot (e2e/artifacts/).
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { execFileSync } from "node:child_process";
+import { mkdirSync, readFileSync } from "node:fs";
+import { join } from "node:path";
+import { ROOT, serveSite, startBrowser, watchPage } from "./serve.mjs";
+
+const CLI = join(ROOT, "target/release/footbridge");
+const ARTIFACTS = join(ROOT, "e2e/artifacts");
+const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
+const METHOD_VALUES = {
+  hivoss_sdof: (r) => r.hivoss_sdof.a_max_m_s2,
+  hivoss_sdof_without_psi: (r) => r.hivoss_sdof.a_max_without_psi_m_s2,
+  hivoss_rs: (r) => r.hivoss_rs.a_max_m_s2,
+  gesm: (r) => r.gesm.a_max_m_s2,
+  mgesm: (r) => r.mgesm.a_max_m_s2,
+};
+
+let site;
+let browser;
+let page;
+let problems;
+
+/** The native CLI's report for an input document. */
+function cliAssess(input) {
+  return JSON.parse(execFileSync(CLI, ["assess", "-"], { input: JSON.stringify(input) }));
+}
+
+/** Every number of the results table as shown: { "mode|density|method": text }. */
+async function readTable() {
+  return page.$$eval("table.results-table tbody tr", (rows) =>
+    rows.flatMap((row) =>
+      [...row.querySelectorAll("td[data-method]")].map((cell) => ({
+        mode: Number(row.dataset.mode),
+        density: Number(row.dataset.density),
+        method: cell.dataset.method,
+        shown: cell.querySelector(".value").textContent,
+        comfort: cell.querySelector(".cl")?.textContent ?? null,
+      })),
+    ),
+  );
+}
+
+/** `shown` agrees with `expected` to 3 significant digits (within half a unit of the third). */
+function assertThreeDigits(shown, expected, what) {
+  const value = Number(shown);
+  assert.ok(Number.isFinite(value), `${what}: "${shown}" is a number`);
+  const halfUnit = 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(expected))) - 2);
+  assert.ok(Math.abs(value - expected) <= halfUnit, `${what}: page ${shown}, CLI ${expected}`);
+}
+
+function assertTableMatches(cells, report) {
+  const expectedCells = report.modes.reduce((n, m) => n + m.results.length, 0) * Object.keys(METHOD_VALUES).length;
+  assert.equal(cells.length, expectedCells, "one cell per mode, density and method");
+  for (const cell of cells) {
+    const result = report.modes[cell.mode].results.find((r) => Math.abs(r.density_ped_m2 - cell.density) < 1e-12);
+    assert.ok(result, `CLI has mode ${cell.mode} density ${cell.density}`);
+    const what = `mode ${cell.mode + 1}, ρ ${cell.density}, ${cell.method}`;
+    assertThreeDigits(cell.shown, METHOD_VALUES[cell.method](result), what);
+    if (cell.method !== "hivoss_sdof_without_psi") assert.equal(cell.comfort, result[cell.method].comfort_class, what);
+  }
+}
+
+const settle = (generation) =>
+  page.waitForFunction((g) => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) >= g, generation);
+
+before(async () => {
+  site = await serveSite();
+  browser = await startBrowser();
+  page = await browser.context.newPage();
+  problems = watchPage(page);
+  mkdirSync(ARTIFACTS, { recursive: true });
+});
+
+after(async () => {
+  await browser?.close();
+  site?.stop();
+});
+
+test("a De Gasperi link shows the native CLI's numbers to 3 significant digits", async () => {
+  await page.goto(site.url + DE_GASPERI_URL);
+  await settle(1);
+  const expected = cliAssess(JSON.parse(readFileSync(join(ROOT, "examples/de-gasperi.json"), "utf8")));
+  assertTableMatches(await readTable(), expected);
+  assert.equal(await page.locator("#verdicts li").count(), 5, "one verdict per traffic class");
+  assert.equal(await page.locator(".plots canvas").count() >= 5, true, "five plots drawn");
+  await page.screenshot({ path: join(ARTIFACTS, "calculator.png"), fullPage: true });
+});
+
+test("editing the frequency changes the table and the URL", async () => {
+  const before = await readTable();
+  await page.fill("#f0", "1.65");
+  await page.waitForFunction(() => new URL(location.href).searchParams.get("f") === "1.65");
+  await page.waitForFunction(() => document.querySelector('td[data-method="mgesm"]')?.dataset.value !== undefined);
+  await page.waitForFunction(
+    (old) => document.querySelector('td[data-method="mgesm"] .value').textContent !== old,
+    before.find((c) => c.method === "mgesm").shown,
+  );
+  const url = new URL(page.url());
+  assert.equal(url.searchParams.get("f"), "1.65");
+  assert.equal(url.searchParams.get("M"), "51000");
+  const expected = cliAssess({
+    bridge: { length_m: 60, width_m: 2.7, modes: [{ frequency_hz: 1.65, modal_mass_kg: 51000, damping_ratio: 0.005, shape: { sine_half_waves: 1 } }] },
+    densities_ped_m2: [0.3, 0.7, 1.1, 1.5],
+  });
+  assertTableMatches(await readTable(), expected);
+});
+
+test("an ideal-footbridge link with two modes and traffic classes matches the CLI", async () => {
+  await page.goto(site.url + "?L=60&B=2.7&f=1.65,3.3&M=151000,151000&xi=0.005,0.005&k=1,2&tc=TC1,TC3");
+  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  const expected = cliAssess({
+    bridge: {
+      length_m: 60, width_m: 2.7,
+      modes: [
+        { frequency_hz: 1.65, modal_mass_kg: 151000, damping_ratio: 0.005, shape: { sine_half_waves: 1 } },
+        { frequency_hz: 3.3, modal_mass_kg: 151000, damping_ratio: 0.005, shape: { sine_half_waves: 2 } },
+      ],
+    },
+    traffic_classes: ["TC1", "TC3"],
+  });
+  const cells = await readTable();
+  assertTableMatches(cells, expected);
+  assert.equal(new Set(cells.map((c) => `${c.mode}|${c.density}`)).size, 4);
+  assert.ok(await page.locator("#warnings li").count() > 0, "3.3 Hz is outside HiVOSS RS's range: a warning");
+  assert.ok(await page.locator(".warn-mark").count() > 0, "warnings marked beside the numbers");
+});
+
+test("invalid damping is marked with the core's message and no results are shown", async () => {
+  await page.goto(site.url + DE_GASPERI_URL);
+  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  await page.fill("#xi0", "0.5");
+  await page.waitForFunction(() => document.body.dataset.state === "invalid");
+  const message = await page.locator('.field[data-field="xi0"] .field-error').textContent();
+  assert.match(message, /0\.5 is out of range: allowed \[0\.0001, 0\.2\]/);
+  assert.equal(await page.locator("table.results-table").count(), 0, "no table from invalid input");
+  await page.fill("#L", "abc");
+  await page.waitForFunction(() => document.querySelector('.field[data-field="L"]').classList.contains("invalid"));
+  assert.ok(await page.locator('.field[data-field="xi0"].invalid').count(), "both fields marked at once");
+  await page.fill("#xi0", "0.005");
+  await page.fill("#L", "60");
+  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  assert.equal(await page.locator(".field.invalid").count(), 0);
+});
+
+test("the paper-examples menu loads the ideal footbridge", async () => {
+  await page.selectOption("#examples", "ideal");
+  await page.waitForFunction(() => new URL(location.href).searchParams.get("M") === "151000");
+  const expected = cliAssess(JSON.parse(readFileSync(join(ROOT, "examples/ideal-footbridge.json"), "utf8")));
+  assertTableMatches(await readTable(), expected);
+});
+
+test("Export CSV downloads one row per mode and density with the table's numbers", async () => {
+  await page.goto(site.url + DE_GASPERI_URL);
+  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
+  assert.equal(download.suggestedFilename(), "footbridge-report.csv");
+  const path = join(ARTIFACTS, "footbridge-report.csv");
+  await download.saveAs(path);
+  const [header, ...rows] = readFileSync(path, "utf8").trim().split("\n");
+  assert.equal(rows.length, 4);
+  const columns = header.split(",");
+  const expected = cliAssess(JSON.parse(readFileSync(join(ROOT, "examples/de-gasperi.json"), "utf8")));
+  const first = rows[0].split(",");
+  assertThreeDigits(first[columns.indexOf("mgesm_a_max_m_s2")], expected.modes[0].results[0].mgesm.a_max_m_s2, "CSV M-GESM");
+  assert.equal(first[columns.indexOf("hivoss_rs_comfort_class")], expected.modes[0].results[0].hivoss_rs.comfort_class);
+});
+
+test("no console error and no request leaving 127.0.0.1", () => {
+  assert.deepEqual(problems.consoleErrors, []);
+  assert.deepEqual(problems.offHostRequests, []);
+});
