@@ -1,29 +1,39 @@
 //! Benchmarks of the analytic core: one `assess` of the paper's De Gasperi
 //! example and a 400-point design chart. Results are recorded in the README.
 
-use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
+// criterion does not build for wasm32 (`clippy --target wasm32-unknown-unknown`): there
+// this bench is an empty program.
+#[cfg(not(target_arch = "wasm32"))]
+mod native {
+    use criterion::{black_box, criterion_group, Criterion};
+    use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
 
-const DE_GASPERI: &str = include_str!("../examples/de-gasperi.json");
+    const DE_GASPERI: &str = include_str!("../examples/de-gasperi.json");
 
-fn benches(c: &mut Criterion) {
-    let input = parse_assess_json(DE_GASPERI).expect("example parses");
-    c.bench_function("assess de-gasperi (4 densities)", |b| {
-        b.iter(|| assess(black_box(&input), AssessOptions::default()))
-    });
-    c.bench_function("parse + assess de-gasperi", |b| {
-        b.iter(|| {
-            assess(
-                &parse_assess_json(black_box(DE_GASPERI)).unwrap(),
-                AssessOptions::default(),
-            )
-        })
-    });
-    let range = ChartRange::new(1.0, 5.0, 400).expect("valid range");
-    c.bench_function("chart 400 points x 4 densities", |b| {
-        b.iter(|| chart(black_box(&input), range))
-    });
+    fn benches(c: &mut Criterion) {
+        let input = parse_assess_json(DE_GASPERI).expect("example parses");
+        c.bench_function("assess de-gasperi (4 densities)", |b| {
+            b.iter(|| assess(black_box(&input), AssessOptions::default()))
+        });
+        c.bench_function("parse + assess de-gasperi", |b| {
+            b.iter(|| {
+                assess(
+                    &parse_assess_json(black_box(DE_GASPERI)).unwrap(),
+                    AssessOptions::default(),
+                )
+            })
+        });
+        let range = ChartRange::new(1.0, 5.0, 400).expect("valid range");
+        c.bench_function("chart 400 points x 4 densities", |b| {
+            b.iter(|| chart(black_box(&input), range))
+        });
+    }
+
+    criterion_group!(core, benches);
 }
 
-criterion_group!(core, benches);
-criterion_main!(core);
+#[cfg(not(target_arch = "wasm32"))]
+criterion::criterion_main!(native::core);
+
+#[cfg(target_arch = "wasm32")]
+fn main() {}

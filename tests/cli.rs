@@ -1,6 +1,9 @@
 //! The `footbridge` command line as a user runs it: report JSON on stdout,
 //! errors as one JSON line on stderr with exit status 2.
 
+// runs the native binary: not a wasm32 test
+#![cfg(not(target_arch = "wasm32"))]
+
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
 

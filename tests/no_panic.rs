@@ -1,6 +1,9 @@
 //! No input makes the core panic or return a non-finite number: random JSON
 //! documents, and valid documents with every number replaced by random values.
 
+// property tests need proptest, which is a native-only dev-dependency
+#![cfg(not(target_arch = "wasm32"))]
+
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
 use proptest::prelude::*;

@@ -21,7 +21,7 @@ function guarded(call) {
 
 /** Every method for every mode and density; `spectra` adds psds and pdfs. */
 export function assessInput(input, { spectra = false } = {}) {
-  return guarded(() => assess(input, { spectra }));
+  return guarded(() => assess(input, spectra ? { spectra } : undefined));
 }
 
 /** The design chart: each mode's frequency swept from `fromHz` to `toHz`. */

@@ -1,0 +1,80 @@
+// Browser benchmarks of the served calculator (`make bench-web`; not a test):
+// one assess, a 400-point design chart and an assess with spectra through the
+// wasm boundary in headless Chromium, the wasm size gzipped, and the time from
+// navigation start to the first result on screen. Prints a Markdown table.
+import { readFileSync } from "node:fs";
+import { gzipSync } from "node:zlib";
+import { join } from "node:path";
+import { chromium } from "playwright-core";
+import { ROOT, serveSite } from "./serve.mjs";
+
+const CHROMIUM_ARGS = [
+  "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+  "--disable-background-networking", "--disable-component-update", "--disable-sync",
+];
+const PAGE_LOADS = 7;
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+
+const site = await serveSite();
+const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium", args: CHROMIUM_ARGS });
+try {
+  // first result after page load: a fresh context (empty cache) per load
+  const firstResults = [];
+  for (let i = 0; i < PAGE_LOADS; i += 1) {
+    const context = await browser.newContext();
+    const page = await context.newPage();
+    await page.goto(site.url);
+    await page.waitForFunction(() => window.footbridgeTimings?.firstResultMs);
+    firstResults.push(await page.evaluate(() => window.footbridgeTimings.firstResultMs));
+    await context.close();
+  }
+
+  const context = await browser.newContext();
+  const page = await context.newPage();
+  await page.goto(site.url);
+  await page.waitForFunction(() => window.footbridgeTimings?.firstResultMs);
+  const calls = await page.evaluate(async () => {
+    const core = await import("./core.js");
+    const input = JSON.parse(JSON.stringify({
+      bridge: { length_m: 60, width_m: 2.7, modes: [{ frequency_hz: 2.17, modal_mass_kg: 51000, damping_ratio: 0.005, shape: { sine_half_waves: 1 } }] },
+      densities_ped_m2: [0.3, 0.7, 1.1, 1.5],
+    }));
+    // warm up (let the engine tier the wasm up), then the median of batches [ms per call]
+    function perCall(fn, perBatch, batches = 15) {
+      const until = performance.now() + 1000;
+      while (performance.now() < until) fn();
+      const times = [];
+      for (let b = 0; b < batches; b += 1) {
+        const t0 = performance.now();
+        for (let i = 0; i < perBatch; i += 1) fn();
+        times.push((performance.now() - t0) / perBatch);
+      }
+      times.sort((a, b) => a - b);
+      return { median: times[Math.floor(batches / 2)], best: times[0] };
+    }
+    const check = (r) => { if (r.error) throw new Error(r.error.message); return r; };
+    return {
+      assess: perCall(() => check(core.assessInput(input)), 200),
+      spectra: perCall(() => check(core.assessInput(input, { spectra: true })), 5),
+      chart: perCall(() => check(core.chartInput(input, 1, 5, 400)), 2),
+    };
+  });
+  await context.close();
+
+  const wasm = readFileSync(join(ROOT, "site/pkg/footbridge_crowd_bg.wasm"));
+  const gzipKB = gzipSync(wasm, { level: 9 }).length / 1024;
+  const rows = [
+    ["one `assess`, De Gasperi (1 mode, 4 densities), JS object in and out", "< 0.2 ms", calls.assess.median, calls.assess.best, "ms"],
+    ["400-point design chart (1 mode, 4 densities)", "< 50 ms", calls.chart.median, calls.chart.best, "ms"],
+    ["`assess` with spectra (psds and pdfs, 4 densities)", "", calls.spectra.median, calls.spectra.best, "ms"],
+    ["wasm, gzipped (raw " + (wasm.length / 1024).toFixed(0) + " KB)", "< 250 KB", gzipKB, gzipKB, "KB"],
+    [`first result after page load (navigation start → table, empty cache, ${PAGE_LOADS} loads)`, "< 500 ms", median(firstResults), Math.min(...firstResults), "ms"],
+  ];
+  const fmt = (x) => (x < 1 ? x.toFixed(3) : x < 10 ? x.toFixed(2) : x.toFixed(1));
+  console.log(`| benchmark | target | median | best |\n|---|---|---|---|`);
+  for (const [what, target, med, best, unit] of rows) console.log(`| ${what} | ${target} | ${fmt(med)} ${unit} | ${fmt(best)} ${unit} |`);
+  console.log(`\nChromium ${browser.version()}, load average ${(await import("node:os")).loadavg().map((x) => x.toFixed(2)).join(" ")}`);
+} finally {
+  await browser.close();
+  site.stop();
+}
