@@ -9,8 +9,6 @@ CHROMIUM ?= /usr/bin/chromium
 CHROMEDRIVER ?= /usr/bin/chromedriver
 # cargo-installed tools and npm's binaryen (its wasm-opt handles table.fill; Debian's does not)
 export PATH := $(HOME)/.cargo/bin:$(CURDIR)/node_modules/.bin:$(PATH)
-WASM_TEST := CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
-	$(CARGO) test --target $(WASM_TARGET) --test web
 
 .PHONY: all serve site test test-native test-wasm test-wasm-node test-wasm-chrome test-e2e \
 	bench bench-web fixtures cli tools-wasm tools-chromium fmt lint clean
@@ -66,13 +64,13 @@ test-native:
 
 test-wasm: test-wasm-node test-wasm-chrome
 
-## The wasm boundary under wasm-bindgen-test in Node
+## The wasm boundary (tests/web.rs) under wasm-bindgen-test in Node
 test-wasm-node: tools-wasm
-	$(WASM_TEST)
+	CARGO=$(CARGO) scripts/test-wasm.sh node
 
-## The same tests in headless Chromium (without WASM_BINDGEN_USE_BROWSER=1 they would run in Node)
+## The same tests in headless Chromium (WASM_BINDGEN_USE_BROWSER=1; the script checks they ran there)
 test-wasm-chrome: tools-wasm tools-chromium
-	WASM_BINDGEN_USE_BROWSER=1 CHROMEDRIVER=$(CHROMEDRIVER) $(WASM_TEST)
+	CARGO=$(CARGO) CHROMEDRIVER=$(CHROMEDRIVER) scripts/test-wasm.sh chrome
 
 ## The served page driven like a user (playwright-core, Debian Chromium), against the native CLI
 test-e2e: site cli tools-chromium
