@@ -27,7 +27,10 @@ fn js(value: &Value) -> JsValue {
 /// What the boundary returned, as a JSON value (a JS object, never a string).
 fn rust(value: JsValue) -> Value {
     assert!(value.is_object(), "the boundary returns an object");
-    let text = js_sys::JSON::stringify(&value).expect("JSON").as_string().unwrap();
+    let text = js_sys::JSON::stringify(&value)
+        .expect("JSON")
+        .as_string()
+        .unwrap();
     serde_json::from_str(&text).expect("the boundary returns a JSON document")
 }
 
@@ -172,4 +175,17 @@ fn chart_range_errors_name_the_argument() {
     assert_eq!(error_of(&out).0, "from");
     let out = rust(wasm::chart(input, 1.0, 5.0, 1e9));
     assert_eq!(error_of(&out).0, "points");
+}
+
+#[wasm_bindgen_test]
+fn nan_and_infinity_from_javascript_are_error_values() {
+    for bad in [f64::NAN, f64::INFINITY] {
+        let input = js(&parsed(DE_GASPERI));
+        let bridge = js_sys::Reflect::get(&input, &"bridge".into()).unwrap();
+        js_sys::Reflect::set(&bridge, &"width_m".into(), &JsValue::from_f64(bad)).unwrap();
+        let out = rust(wasm::assess(input, JsValue::UNDEFINED));
+        let (field, message) = error_of(&out);
+        assert_eq!(field, "bridge.width_m", "{bad}");
+        assert!(message.contains("[0.1, 50]"), "{message}");
+    }
 }
