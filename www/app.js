@@ -1,13 +1,12 @@
 // The calculator page: form → core input → the core (wasm) → table, verdicts,
 // warnings, plots; the URL mirrors the form. Wiring only: no physics here.
+// The plots (uPlot) and the export load after the first result, off its path.
 import { loadCore, assessInput, chartInput } from "./core.js";
 import { EXAMPLES, exampleState } from "./examples.js";
 import { stateFromQuery, queryFromState, coreInput, trafficClassInput } from "./state.js";
 import { writeForm, readForm, markErrors } from "./form.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts } from "./results.js";
-import { renderPlots } from "./plots.js";
-import { exportCsv, exportJson } from "./export.js";
 import { formatNumber } from "./methods.js";
 
 const DEBOUNCE_MS = 150;
@@ -32,8 +31,12 @@ function fillSelect(select, labels, keep) {
   select.value = previous !== "" && labels[Number(previous)] !== undefined ? previous : "0";
 }
 
-function drawPlots() {
+const plotsModule = () => import("./plots.js");
+const exportModule = () => import("./export.js");
+
+async function drawPlots() {
   if (!shown?.spectra) return;
+  const { renderPlots } = await plotsModule();
   renderPlots(shown.spectra, shown.chart, Number($("plot-mode").value || 0), Number($("chart-density").value || 0));
 }
 
@@ -49,8 +52,9 @@ function computePlots(input, generation) {
       return;
     }
     Object.assign(shown, { spectra, chart });
-    drawPlots();
-    document.body.dataset.plots = String(generation);
+    drawPlots().then(() => {
+      if (generation === updates) document.body.dataset.plots = String(generation);
+    });
   }, 0);
 }
 
@@ -125,8 +129,8 @@ function wire() {
     if (examples.value) load(exampleState(examples.value));
     examples.value = "";
   });
-  $("export-csv").addEventListener("click", () => shown && exportCsv(shown.report));
-  $("export-json").addEventListener("click", () => shown && exportJson(shown.input, shown.report));
+  $("export-csv").addEventListener("click", async () => shown && (await exportModule()).exportCsv(shown.report));
+  $("export-json").addEventListener("click", async () => shown && (await exportModule()).exportJson(shown.input, shown.report));
   $("print").addEventListener("click", () => window.print());
   $("plot-mode").addEventListener("change", drawPlots);
   $("chart-density").addEventListener("change", drawPlots);
