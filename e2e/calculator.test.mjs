@@ -155,7 +155,7 @@ test("the paper-examples menu loads the ideal footbridge", async () => {
   assertTableMatches(await readTable(), expected);
 });
 
-test("Export CSV downloads one row per mode and density with the table's numbers", async () => {
+test("Export CSV and JSON download the table's numbers", async () => {
   await page.goto(site.url + DE_GASPERI_URL);
   await page.waitForFunction(() => document.body.dataset.state === "ready");
   const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
@@ -169,6 +169,14 @@ test("Export CSV downloads one row per mode and density with the table's numbers
   const first = rows[0].split(",");
   assertThreeDigits(first[columns.indexOf("mgesm_a_max_m_s2")], expected.modes[0].results[0].mgesm.a_max_m_s2, "CSV M-GESM");
   assert.equal(first[columns.indexOf("hivoss_rs_comfort_class")], expected.modes[0].results[0].hivoss_rs.comfort_class);
+
+  const [json] = await Promise.all([page.waitForEvent("download"), page.click("#export-json")]);
+  const jsonPath = join(ARTIFACTS, "footbridge-report.json");
+  await json.saveAs(jsonPath);
+  const exported = JSON.parse(readFileSync(jsonPath, "utf8"));
+  assert.equal(exported.input.bridge.modes[0].frequency_hz, 2.17);
+  assert.equal(exported.report.modes[0].results.length, 4);
+  assertThreeDigits(String(exported.report.modes[0].results[3].gesm.a_max_m_s2), expected.modes[0].results[3].gesm.a_max_m_s2, "JSON GESM");
 });
 
 test("no console error and no request leaving 127.0.0.1", () => {

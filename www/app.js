@@ -12,7 +12,7 @@ import { formatNumber } from "./methods.js";
 const DEBOUNCE_MS = 150;
 const DESIGN_CHART = { fromHz: 1, toHz: 5, points: 400 };
 const $ = (id) => document.getElementById(id);
-let shown = null; // { input, report, chart } of the results on screen
+let shown = null; // { input, report, spectra, chart } of the results on screen
 
 function showStatus(kind, text) {
   const status = $("status");
@@ -35,9 +35,11 @@ const plotsModule = () => import("./plots.js");
 const exportModule = () => import("./export.js");
 
 async function drawPlots() {
-  if (!shown?.spectra) return;
+  const current = shown;
+  if (!current?.spectra) return;
   const { renderPlots } = await plotsModule();
-  renderPlots(shown.spectra, shown.chart, Number($("plot-mode").value || 0), Number($("chart-density").value || 0));
+  if (shown !== current) return; // a newer input came while uPlot loaded
+  renderPlots(current.spectra, current.chart, Number($("plot-mode").value || 0), Number($("chart-density").value || 0));
 }
 
 /** The spectra and the design chart, a moment after the table (they take milliseconds, not microseconds). */
