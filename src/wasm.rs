@@ -17,7 +17,7 @@ use serde::Deserialize;
 use serde_json::Value;
 use wasm_bindgen::prelude::*;
 
-/// Runs once when the module is instantiated.
+/// Installs the panic hook; runs when the module is instantiated (again: no effect).
 #[wasm_bindgen(start)]
 pub fn start() {
     console_error_panic_hook::set_once();
@@ -35,7 +35,7 @@ struct AssessFlags {
 /// (`options.spectra` as `--spectra`). `input` is the CLI's input document, as
 /// an object or as JSON text. Returns the report or `{error: {field, message}}`.
 #[wasm_bindgen]
-pub fn assess(input: JsValue, options: JsValue) -> JsValue {
+pub fn assess(input: JsValue, options: Option<JsValue>) -> JsValue {
     let result = parse_flags(options).and_then(|flags| {
         let input = parse_input(input)?;
         to_checked_json(&crate::assess(
@@ -60,10 +60,10 @@ pub fn chart(input: JsValue, from_hz: f64, to_hz: f64, points: f64) -> JsValue {
     to_js(result)
 }
 
-fn parse_flags(options: JsValue) -> Result<AssessFlags, InputError> {
-    if options.is_undefined() || options.is_null() {
+fn parse_flags(options: Option<JsValue>) -> Result<AssessFlags, InputError> {
+    let Some(options) = options.filter(|o| !o.is_undefined() && !o.is_null()) else {
         return Ok(AssessFlags::default());
-    }
+    };
     json_value(&options)
         .and_then(|value| serde_json::from_value(value).map_err(|e| e.to_string()))
         .map_err(|e| InputError::new("options", format!("{e}; allowed: {{ spectra: boolean }}")))

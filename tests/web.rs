@@ -77,7 +77,7 @@ fn error_of(value: &Value) -> (&str, &str) {
 
 #[wasm_bindgen_test]
 fn de_gasperi_report_matches_the_native_cli() {
-    let report = rust(wasm::assess(js(&parsed(DE_GASPERI)), JsValue::UNDEFINED));
+    let report = rust(wasm::assess(js(&parsed(DE_GASPERI)), None));
     assert_same(&report, &parsed(DE_GASPERI_REPORT), "report");
     // a headline figure, read off the CLI's output by hand: M-GESM at 0.3 ped/m²
     let a = report["modes"][0]["results"][0]["mgesm"]["a_max_m_s2"]
@@ -88,7 +88,7 @@ fn de_gasperi_report_matches_the_native_cli() {
 
 #[wasm_bindgen_test]
 fn ideal_footbridge_report_matches_the_native_cli_from_json_text() {
-    let report = rust(wasm::assess(JsValue::from_str(IDEAL), JsValue::NULL));
+    let report = rust(wasm::assess(JsValue::from_str(IDEAL), None));
     assert_same(&report, &parsed(IDEAL_REPORT), "report");
     // the design check value of DESIGN.md reading 8: HiVOSS RS 0.525 m/s² at 0.3
     let a = report["modes"][0]["results"][0]["hivoss_rs"]["a_max_m_s2"]
@@ -106,7 +106,7 @@ fn design_chart_matches_the_native_cli() {
 #[wasm_bindgen_test]
 fn spectra_option_adds_the_spectra_of_every_density() {
     let options = js(&json!({ "spectra": true }));
-    let report = rust(wasm::assess(js(&parsed(DE_GASPERI)), options));
+    let report = rust(wasm::assess(js(&parsed(DE_GASPERI)), Some(options)));
     let spectra = &report["modes"][0]["spectra"];
     let grid = spectra["frequency_hz"].as_array().expect("grid").len();
     assert!(grid > 100, "{grid} points");
@@ -122,7 +122,7 @@ fn spectra_option_adds_the_spectra_of_every_density() {
         }
     }
     // without the option there are none, as without --spectra
-    let plain = rust(wasm::assess(js(&parsed(DE_GASPERI)), JsValue::UNDEFINED));
+    let plain = rust(wasm::assess(js(&parsed(DE_GASPERI)), None));
     assert!(plain["modes"][0].get("spectra").is_none());
 }
 
@@ -130,7 +130,7 @@ fn spectra_option_adds_the_spectra_of_every_density() {
 fn damping_out_of_range_is_an_error_value_naming_the_field() {
     let mut input = parsed(DE_GASPERI);
     input["bridge"]["modes"][0]["damping_ratio"] = json!(0.5);
-    let out = rust(wasm::assess(js(&input), JsValue::UNDEFINED));
+    let out = rust(wasm::assess(js(&input), None));
     let (field, message) = error_of(&out);
     assert_eq!(field, "bridge.modes[0].damping_ratio");
     assert!(message.contains("allowed [0.0001, 0.2]"), "{message}");
@@ -140,26 +140,26 @@ fn damping_out_of_range_is_an_error_value_naming_the_field() {
 fn missing_and_wrongly_typed_fields_are_error_values() {
     let mut input = parsed(DE_GASPERI);
     input["bridge"].as_object_mut().unwrap().remove("length_m");
-    let out = rust(wasm::assess(js(&input), JsValue::UNDEFINED));
+    let out = rust(wasm::assess(js(&input), None));
     assert_eq!(error_of(&out).0, "bridge.length_m");
 
     let mut input = parsed(DE_GASPERI);
     input["densities_ped_m2"] = json!([0.3, "dense"]);
-    let out = rust(wasm::assess(js(&input), JsValue::UNDEFINED));
+    let out = rust(wasm::assess(js(&input), None));
     assert_eq!(error_of(&out).0, "densities_ped_m2[1]");
 
-    let out = rust(wasm::assess(JsValue::UNDEFINED, JsValue::UNDEFINED));
+    let out = rust(wasm::assess(JsValue::UNDEFINED, None));
     assert_eq!(error_of(&out).0, "(document)");
 
     let out = rust(wasm::assess(
         JsValue::from_str("{\"bridge\": "),
-        JsValue::UNDEFINED,
+        Some(JsValue::UNDEFINED),
     ));
     assert_eq!(error_of(&out).0, "(document)");
 
     let out = rust(wasm::assess(
         js(&parsed(DE_GASPERI)),
-        js(&json!({ "spectrum": true })),
+        Some(js(&json!({ "spectrum": true }))),
     ));
     assert_eq!(error_of(&out).0, "options");
 }
@@ -183,7 +183,7 @@ fn nan_and_infinity_from_javascript_are_error_values() {
         let input = js(&parsed(DE_GASPERI));
         let bridge = js_sys::Reflect::get(&input, &"bridge".into()).unwrap();
         js_sys::Reflect::set(&bridge, &"width_m".into(), &JsValue::from_f64(bad)).unwrap();
-        let out = rust(wasm::assess(input, JsValue::UNDEFINED));
+        let out = rust(wasm::assess(input, None));
         let (field, message) = error_of(&out);
         assert_eq!(field, "bridge.width_m", "{bad}");
         assert!(message.contains("[0.1, 50]"), "{message}");
