@@ -1,0 +1,114 @@
+//! The browser boundary: `assess` and `chart` over the core, taking and
+//! returning the same JSON shapes as the `footbridge` command line. Thin on
+//! purpose: JSON in, JSON out, every error a value `{error: {field, message}}`.
+//!
+//! Values cross as JSON text (`JSON.stringify` / `JSON.parse` on the JS side,
+//! serde_json on ours): several times faster than building the report's JS
+//! objects field by field, and exactly the CLI's documents.
+//!
+//! Not here: any physics (that is [`crate::assess`]) or any DOM (that is www/).
+//! An escaped panic would trap; the panic hook installed at start-up puts its
+//! message on the console so the page can show a readable error.
+
+use crate::error::{ErrorEnvelope, InputError};
+use crate::report::to_checked_json;
+use crate::{AssessInput, AssessOptions, ChartRange};
+use serde::Deserialize;
+use serde_json::Value;
+use wasm_bindgen::prelude::*;
+
+/// Installs the panic hook; runs when the module is instantiated (again: no effect).
+#[wasm_bindgen(start)]
+pub fn start() {
+    console_error_panic_hook::set_once();
+}
+
+/// The options of `assess`: `{ spectra: true }` adds the psds and step pdfs.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct AssessFlags {
+    #[serde(default)]
+    spectra: bool,
+}
+
+/// Every method for every mode and density, as `footbridge assess` prints it
+/// (`options.spectra` as `--spectra`). `input` is the CLI's input document, as
+/// an object or as JSON text. Returns the report or `{error: {field, message}}`.
+#[wasm_bindgen]
+pub fn assess(input: JsValue, options: Option<JsValue>) -> JsValue {
+    let result = parse_flags(options).and_then(|flags| {
+        let input = parse_input(input)?;
+        to_checked_json(&crate::assess(
+            &input,
+            AssessOptions {
+                spectra: flags.spectra,
+            },
+        ))
+    });
+    to_js(result)
+}
+
+/// The design chart, as `footbridge chart --from --to --points` prints it:
+/// each mode's natural frequency swept from `from_hz` to `to_hz` in `points`
+/// steps. Returns the chart or `{error: {field, message}}`.
+#[wasm_bindgen]
+pub fn chart(input: JsValue, from_hz: f64, to_hz: f64, points: f64) -> JsValue {
+    let result = chart_range(from_hz, to_hz, points).and_then(|range| {
+        let input = parse_input(input)?;
+        to_checked_json(&crate::chart(&input, range))
+    });
+    to_js(result)
+}
+
+fn parse_flags(options: Option<JsValue>) -> Result<AssessFlags, InputError> {
+    let Some(options) = options.filter(|o| !o.is_undefined() && !o.is_null()) else {
+        return Ok(AssessFlags::default());
+    };
+    json_value(&options)
+        .and_then(|value| serde_json::from_value(value).map_err(|e| e.to_string()))
+        .map_err(|e| InputError::new("options", format!("{e}; allowed: {{ spectra: boolean }}")))
+}
+
+fn parse_input(input: JsValue) -> Result<AssessInput, InputError> {
+    if let Some(text) = input.as_string() {
+        return crate::parse_assess_json(&text);
+    }
+    if input.is_undefined() || input.is_null() {
+        return Err(InputError::new(
+            "(document)",
+            "required: the input object { bridge, densities_ped_m2 | traffic_classes }",
+        ));
+    }
+    let value = json_value(&input)
+        .map_err(|e| InputError::new("(document)", format!("not a JSON document: {e}")))?;
+    crate::parse_assess_value(value)
+}
+
+fn chart_range(from_hz: f64, to_hz: f64, points: f64) -> Result<ChartRange, InputError> {
+    if !(points.is_finite() && points.fract() == 0.0 && points >= 0.0) {
+        return Err(InputError::new(
+            "points",
+            format!("{points} is not a whole number"),
+        ));
+    }
+    ChartRange::new(from_hz, to_hz, points as usize)
+}
+
+/// A JS value → JSON value, through `JSON.stringify` (undefined fields are
+/// left out, NaN becomes null, as JSON has it).
+fn json_value(value: &JsValue) -> Result<Value, String> {
+    let text = js_sys::JSON::stringify(value)
+        .map_err(|e| format!("{e:?}"))?
+        .as_string()
+        .ok_or_else(|| String::from("not representable as JSON"))?;
+    serde_json::from_str(&text).map_err(|e| e.to_string())
+}
+
+/// Report or error → a plain JS object, through `JSON.parse` of its JSON text.
+fn to_js(result: Result<String, InputError>) -> JsValue {
+    let text = result.or_else(|error| serde_json::to_string(&ErrorEnvelope { error: &error }));
+    let text = text.unwrap_or_else(|_| {
+        String::from(r#"{"error":{"field":"(report)","message":"could not serialise the report"}}"#)
+    });
+    js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
+}
