@@ -2,9 +2,10 @@
 //! returning the same JSON shapes as the `footbridge` command line. Thin on
 //! purpose: JSON in, JSON out, every error a value `{error: {field, message}}`.
 //!
-//! Values cross as JSON text (`JSON.stringify` / `JSON.parse` on the JS side,
-//! serde_json on ours): several times faster than building the report's JS
-//! objects field by field, and exactly the CLI's documents.
+//! Inputs come in through serde-wasm-bindgen (a JS object → JSON value, NaN
+//! and ±∞ becoming null so validation names the field); reports go out as
+//! JSON text through `JSON.parse`, about twice as fast as building the
+//! report's objects field by field, and exactly the CLI's documents.
 //!
 //! Not here: any physics (that is [`crate::assess`]) or any DOM (that is www/).
 //! An escaped panic would trap; the panic hook installed at start-up puts its
@@ -94,14 +95,11 @@ fn chart_range(from_hz: f64, to_hz: f64, points: f64) -> Result<ChartRange, Inpu
     ChartRange::new(from_hz, to_hz, points as usize)
 }
 
-/// A JS value → JSON value, through `JSON.stringify` (undefined fields are
-/// left out, NaN becomes null, as JSON has it).
+/// A JS value → JSON value through serde-wasm-bindgen (NaN and ±∞, which JSON
+/// cannot hold, become null, so validation reports the field as missing a
+/// finite number).
 fn json_value(value: &JsValue) -> Result<Value, String> {
-    let text = js_sys::JSON::stringify(value)
-        .map_err(|e| format!("{e:?}"))?
-        .as_string()
-        .ok_or_else(|| String::from("not representable as JSON"))?;
-    serde_json::from_str(&text).map_err(|e| e.to_string())
+    serde_wasm_bindgen::from_value(value.clone()).map_err(|e| e.to_string())
 }
 
 /// Report or error → a plain JS object, through `JSON.parse` of its JSON text.
