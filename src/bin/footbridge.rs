@@ -4,6 +4,7 @@
 
 use footbridge_crowd::error::{ErrorEnvelope, InputError};
 use footbridge_crowd::report::to_checked_value;
+use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate};
 use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
 use std::io::{Read, Write};
 use std::process::ExitCode;
@@ -14,6 +15,7 @@ footbridge — vertical footbridge vibration under pedestrian crowds (HiVOSS, GE
 USAGE:
   footbridge assess FILE.json [--spectra] [--compact]
   footbridge chart  FILE.json [--from HZ] [--to HZ] [--points N] [--compact]
+  footbridge simulate FILE.json [--quiet] [--compact]
   footbridge --help | --version
 
 FILE.json is the assessment input (see README); `-` reads it from stdin.
@@ -21,6 +23,9 @@ FILE.json is the assessment input (see README); `-` reads it from stdin.
            psd of the modal force and of the acceleration, and the step pdfs.
   chart    sweeps each mode's natural frequency (default 1.0 to 5.0 Hz, 400 points)
            and reports a_max of every method at every density.
+  simulate the time-domain Monte Carlo: FILE.json is the assess input plus
+           { \"traffic\": { \"model\": \"unrestricted\" }, \"runs\": 20, \"seed\": 1, \"duration_s\": 600 }
+           (those defaults); one progress line per run on stderr unless --quiet.
 Errors: one JSON line on stderr {\"error\": {\"field\", \"message\"}}, exit status 2.
 ";
 
@@ -107,7 +112,7 @@ fn run(argv: &[String]) -> Result<String, InputError> {
     let (command, rest) = argv.split_first().ok_or_else(|| {
         InputError::new(
             "command",
-            "missing: assess or chart (see footbridge --help)",
+            "missing: assess, chart or simulate (see footbridge --help)",
         )
     })?;
     let value = match command.as_str() {
@@ -143,10 +148,26 @@ fn run(argv: &[String]) -> Result<String, InputError> {
                 args.has("--compact"),
             )
         }
+        "simulate" => {
+            let args = Args::parse(rest, &[], &["--quiet", "--compact"])?;
+            let input = parse_simulate_json(&args.input_text()?)?;
+            let quiet = args.has("--quiet");
+            let report = simulate(&input, |p| {
+                if !quiet {
+                    eprintln!(
+                        "{{\"progress\":{{\"completed\":{},\"total\":{},\"density_ped_m2\":{},\"run\":{}}}}}",
+                        p.completed, p.total, p.density_ped_m2, p.run_index
+                    );
+                }
+            })?;
+            (to_checked_value(&report)?, args.has("--compact"))
+        }
         other => {
             return Err(InputError::new(
                 "command",
-                format!("unknown command '{other}': use assess or chart (see footbridge --help)"),
+                format!(
+                "unknown command '{other}': use assess, chart or simulate (see footbridge --help)"
+            ),
             ))
         }
     };

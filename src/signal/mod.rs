@@ -1,4 +1,7 @@
-//! Signal tools for the time-domain results: moving averages (and, with the
-//! time-domain engine, Welch spectra, histograms, fits). Not physics.
+//! Signal tools for the time-domain results: moving averages, Welch spectra,
+//! histograms with a Gaussian fit, and statistics over Monte Carlo runs. Not physics.
 
+pub mod ensemble;
+pub mod histogram;
 pub mod moving_average;
+pub mod welch;

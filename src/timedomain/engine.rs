@@ -1,0 +1,311 @@
+//! The time-domain load and response engine (paper Section 2.1): pedestrians
+//! as moving harmonic loads (Eq 5-6), the modal force of every mode (Eq 7,
+//! φ at each pedestrian's position, zero off the deck) on a 0.01-s force
+//! step with positions and step frequencies interpolated linearly between
+//! trajectory samples, and each mode's principal coordinate integrated
+//! exactly for a force linear within each step (Eq 3, [`ExactSdof`]).
+//! Acceleration is reported at the antinode (max |φ| = 1, so p̈ itself).
+//!
+//! Deterministic: no randomness here (phases come with the loads), a fixed
+//! summation order (walkers in order of first sample, then index). The run
+//! loop allocates nothing once its [`EngineWorkspace`] and [`Recording`]
+//! have grown to size; they are meant to be reused across runs.
+
+use crate::bridge::{Footbridge, ModeShape};
+use crate::signal::histogram::Histogram;
+use crate::timedomain::force::{force_over_interval, phase_advance_cycles, wrap_cycles};
+use crate::timedomain::sdof::{ExactSdof, SdofState};
+use crate::timedomain::walker::WalkerLoads;
+use std::f64::consts::PI;
+
+/// The force time step T_s of paper Section 3.3 [s].
+pub const FORCE_STEP_S: f64 = 0.01;
+
+/// Step-frequency histogram bins: 0.01 Hz from 0.5 to 3.5 Hz.
+pub const STEP_HISTOGRAM_LOWER_HZ: f64 = 0.5;
+pub const STEP_HISTOGRAM_BIN_HZ: f64 = 0.01;
+pub const STEP_HISTOGRAM_BINS: usize = 300;
+
+/// How a mode shape is evaluated along a pedestrian's path within one interval.
+#[derive(Debug, Clone)]
+enum ShapePath {
+    /// sin(κx), κ = kπ/L: a rotation recurrence while on the deck.
+    Sine { wavenumber_per_m: f64 },
+    /// Any other shape, evaluated at each force step.
+    General(ModeShape),
+}
+
+#[derive(Debug, Clone)]
+struct ModeEngine {
+    shape: ShapePath,
+    sdof: ExactSdof,
+}
+
+/// The bridge as the engine sees it, for one trajectory sample interval.
+#[derive(Debug, Clone)]
+pub struct Engine {
+    length_m: f64,
+    modes: Vec<ModeEngine>,
+    sample_interval_s: f64,
+    substeps: usize,
+    force_step_s: f64,
+}
+
+/// Which trajectory samples are recorded: [start_sample, end_sample).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RecordWindow {
+    pub start_sample: usize,
+    pub end_sample: usize,
+}
+
+/// Recorded time histories of one run (force step spacing) and the
+/// step-frequency histogram of the pedestrians on the deck in the window.
+#[derive(Debug, Clone)]
+pub struct Recording {
+    pub force_step_s: f64,
+    /// F_j(t) of Eq 7 [N], per mode.
+    pub modal_force_n: Vec<Vec<f64>>,
+    /// p̈_j(t) at the antinode [m/s²], per mode.
+    pub acceleration_m_s2: Vec<Vec<f64>>,
+    /// Instantaneous step frequencies of the pedestrians on the deck, one
+    /// value per pedestrian per trajectory sample in the window.
+    pub step_frequency_hz: Histogram,
+}
+
+impl Default for Recording {
+    fn default() -> Self {
+        Recording {
+            force_step_s: FORCE_STEP_S,
+            modal_force_n: Vec::new(),
+            acceleration_m_s2: Vec::new(),
+            step_frequency_hz: Histogram::new(
+                STEP_HISTOGRAM_LOWER_HZ,
+                STEP_HISTOGRAM_BIN_HZ,
+                STEP_HISTOGRAM_BINS,
+            ),
+        }
+    }
+}
+
+/// Reusable buffers of [`Engine::run`].
+#[derive(Debug, Clone, Default)]
+pub struct EngineWorkspace {
+    order: Vec<usize>,
+    active: Vec<usize>,
+    phase_cycles: Vec<f64>,
+    force: Vec<f64>,
+    shape: Vec<f64>,
+    modal_force: Vec<f64>,
+    states: Vec<SdofState>,
+    previous_force: Vec<f64>,
+}
+
+impl Engine {
+    /// The engine for every mode of `bridge` with trajectories sampled every
+    /// `sample_interval_s` (> 0): the force step is the interval divided by
+    /// the whole number of substeps nearest to interval / 0.01 s (0.01 s
+    /// exactly for the 0.2-s crowd sampling).
+    pub fn new(bridge: &Footbridge, sample_interval_s: f64) -> Self {
+        let substeps = ((sample_interval_s / FORCE_STEP_S).round() as usize).max(1);
+        let force_step_s = sample_interval_s / substeps as f64;
+        let modes = bridge
+            .modes
+            .iter()
+            .map(|mode| ModeEngine {
+                shape: match mode.shape {
+                    ModeShape::Sine { half_waves } => ShapePath::Sine {
+                        wavenumber_per_m: f64::from(half_waves) * PI / bridge.length_m,
+                    },
+                    ref other => ShapePath::General(other.clone()),
+                },
+                sdof: ExactSdof::new(
+                    mode.frequency_hz,
+                    mode.damping_ratio,
+                    mode.modal_mass_kg,
+                    force_step_s,
+                ),
+            })
+            .collect();
+        Engine {
+            length_m: bridge.length_m,
+            modes,
+            sample_interval_s,
+            substeps,
+            force_step_s,
+        }
+    }
+
+    pub fn force_step_s(&self) -> f64 {
+        self.force_step_s
+    }
+
+    /// Force steps per trajectory sample interval.
+    pub fn substeps(&self) -> usize {
+        self.substeps
+    }
+
+    pub fn sample_interval_s(&self) -> f64 {
+        self.sample_interval_s
+    }
+
+    /// Runs `loads` (sampled at this engine's interval) from rest at t = 0 and
+    /// records force steps [start·S, end·S) of `window` into `recording`
+    /// (cleared first; S = substeps). The last trajectory sample ends the run.
+    pub fn run(
+        &self,
+        loads: &WalkerLoads,
+        window: RecordWindow,
+        workspace: &mut EngineWorkspace,
+        recording: &mut Recording,
+    ) {
+        let substeps = self.substeps;
+        let modes = self.modes.len();
+        let ws = workspace;
+        let walkers = &loads.walkers;
+
+        ws.order.clear();
+        ws.order.extend(0..walkers.len());
+        ws.order.sort_by_key(|&i| walkers[i].first_sample);
+        ws.active.clear();
+        ws.phase_cycles.clear();
+        ws.phase_cycles
+            .extend(walkers.iter().map(|w| wrap_cycles(w.initial_phase_cycles)));
+        ws.force.resize(substeps, 0.0);
+        ws.shape.resize(substeps, 0.0);
+        ws.modal_force.resize(modes * substeps, 0.0);
+        ws.states.clear();
+        ws.states.resize(modes, SdofState::default());
+        ws.previous_force.clear();
+        ws.previous_force.resize(modes, 0.0);
+
+        let end_sample = window.end_sample.min(loads.samples.saturating_sub(1));
+        let start_sample = window.start_sample.min(end_sample);
+        let record_from = start_sample * substeps;
+        let record_to = end_sample * substeps;
+        recording.force_step_s = self.force_step_s;
+        recording.modal_force_n.resize_with(modes, Vec::new);
+        recording.acceleration_m_s2.resize_with(modes, Vec::new);
+        for series in recording
+            .modal_force_n
+            .iter_mut()
+            .chain(recording.acceleration_m_s2.iter_mut())
+        {
+            series.clear();
+            series.reserve(record_to - record_from);
+        }
+        let histogram = &mut recording.step_frequency_hz;
+        *histogram = Histogram::new(
+            STEP_HISTOGRAM_LOWER_HZ,
+            STEP_HISTOGRAM_BIN_HZ,
+            STEP_HISTOGRAM_BINS,
+        );
+
+        let interval = self.sample_interval_s;
+        let step = self.force_step_s;
+        let length = self.length_m;
+        let on_deck = |x: f64| (0.0..=length).contains(&x);
+        let mut next = 0;
+        for c in 0..loads.samples.saturating_sub(1) {
+            while next < ws.order.len() && walkers[ws.order[next]].first_sample <= c {
+                ws.active.push(ws.order[next]);
+                next += 1;
+            }
+            ws.active.retain(|&i| walkers[i].end_sample() > c + 1);
+            ws.modal_force.fill(0.0);
+            let recording_sample = (start_sample..end_sample).contains(&c);
+
+            for &i in &ws.active {
+                let walker = &walkers[i];
+                let j = c - walker.first_sample;
+                let (x0, x1) = (walker.position_m[j], walker.position_m[j + 1]);
+                let (n0, n1) = (walker.step_frequency_hz[j], walker.step_frequency_hz[j + 1]);
+                let phase = ws.phase_cycles[i];
+                ws.phase_cycles[i] =
+                    wrap_cycles(phase + phase_advance_cycles(n0, n1, interval, interval));
+                if recording_sample && on_deck(x0) {
+                    histogram.add(n0);
+                }
+                if (x0 < 0.0 && x1 < 0.0) || (x0 > length && x1 > length) {
+                    continue; // off the deck all interval: φ = 0 for every mode
+                }
+                force_over_interval(
+                    walker.force_amplitude_n,
+                    phase,
+                    n0,
+                    n1,
+                    interval,
+                    step,
+                    &mut ws.force,
+                );
+                let inside = on_deck(x0) && on_deck(x1);
+                let dx = (x1 - x0) / substeps as f64;
+                for (m, mode) in self.modes.iter().enumerate() {
+                    let out = &mut ws.modal_force[m * substeps..(m + 1) * substeps];
+                    match (&mode.shape, inside) {
+                        (ShapePath::Sine { wavenumber_per_m }, true) => {
+                            add_sine_modal_force(&ws.force, *wavenumber_per_m, x0, dx, out)
+                        }
+                        (ShapePath::Sine { wavenumber_per_m }, false) => {
+                            for (s, shape) in ws.shape.iter_mut().enumerate() {
+                                let x = x0 + dx * s as f64;
+                                *shape = if on_deck(x) {
+                                    (wavenumber_per_m * x).sin()
+                                } else {
+                                    0.0
+                                };
+                            }
+                            add_modal_force(&ws.force, &ws.shape, out);
+                        }
+                        (ShapePath::General(shape), _) => {
+                            for (s, value) in ws.shape.iter_mut().enumerate() {
+                                *value = shape.value(x0 + dx * s as f64, length);
+                            }
+                            add_modal_force(&ws.force, &ws.shape, out);
+                        }
+                    }
+                }
+            }
+
+            for (m, mode) in self.modes.iter().enumerate() {
+                let state = &mut ws.states[m];
+                let forces = &ws.modal_force[m * substeps..(m + 1) * substeps];
+                let mut previous = ws.previous_force[m];
+                for (s, &force) in forces.iter().enumerate() {
+                    let k = c * substeps + s;
+                    if k > 0 {
+                        mode.sdof.step(state, previous, force);
+                    }
+                    previous = force;
+                    if (record_from..record_to).contains(&k) {
+                        recording.modal_force_n[m].push(force);
+                        recording.acceleration_m_s2[m]
+                            .push(mode.sdof.acceleration_m_s2(state, force));
+                    }
+                }
+                ws.previous_force[m] = previous;
+            }
+        }
+    }
+}
+
+/// Eq 7 for one pedestrian on the deck all interval, sine mode: adds
+/// f(t_s) sin(κ x_s) with x_s = x0 + s dx, sin(κx) by a rotation recurrence.
+#[inline]
+fn add_sine_modal_force(force: &[f64], wavenumber_per_m: f64, x0: f64, dx: f64, out: &mut [f64]) {
+    let (mut ws, mut wc) = (wavenumber_per_m * x0).sin_cos();
+    let (rs, rc) = (wavenumber_per_m * dx).sin_cos();
+    for (o, &f) in out.iter_mut().zip(force) {
+        *o += f * ws;
+        let (s, c) = (ws * rc + wc * rs, wc * rc - ws * rs);
+        ws = s;
+        wc = c;
+    }
+}
+
+/// Eq 7 for one pedestrian: adds f(t_s) φ(x_s) to the modal force.
+#[inline]
+fn add_modal_force(force: &[f64], shape: &[f64], out: &mut [f64]) {
+    for ((o, &f), &phi) in out.iter_mut().zip(force).zip(shape) {
+        *o += f * phi;
+    }
+}

@@ -1,0 +1,94 @@
+//! One pedestrian's vertical force, Eq 6: f_i(t) = αG sin θ_i(t) with the
+//! phase the running integral of the instantaneous step frequency,
+//! θ_i(t) = θ_i0 + 2π ∫₀ᵗ n_i(τ) dτ (Eq 6's 2π n_m,i t + 2π ∫(n_i − n_m,i) dτ
+//! is the same integral split in two), so the force has no phase jump when
+//! the frequency changes. The step frequency is known at trajectory samples
+//! and linear between them; the phase is integrated exactly (quadratic
+//! within a sample interval) and kept in cycles, reduced to [0, 1).
+
+use std::f64::consts::TAU;
+
+/// Eq 6 at one instant: αG sin(2π θ) [N] with the phase θ in cycles.
+#[inline]
+pub fn pedestrian_force_n(amplitude_n: f64, phase_cycles: f64) -> f64 {
+    amplitude_n * (TAU * phase_cycles).sin()
+}
+
+/// ∫₀^τ n(s) ds [cycles] for a step frequency going linearly from `start_hz`
+/// to `end_hz` over `interval_s`, at elapsed time `elapsed_s` = τ.
+#[inline]
+pub fn phase_advance_cycles(start_hz: f64, end_hz: f64, interval_s: f64, elapsed_s: f64) -> f64 {
+    start_hz * elapsed_s + 0.5 * (end_hz - start_hz) / interval_s * elapsed_s * elapsed_s
+}
+
+/// Reduces a phase in cycles to [0, 1).
+#[inline]
+pub fn wrap_cycles(phase_cycles: f64) -> f64 {
+    phase_cycles - phase_cycles.floor()
+}
+
+/// Eq 6 over one sample interval: `out[s]` = αG sin 2π(θ₀ + ∫₀^{s h} n) for
+/// s = 0..out.len(), with h = `step_s` and n linear from `start_hz` to
+/// `end_hz` over `interval_s`. Evaluated by an exact rotation recurrence
+/// (z ← z r, r ← r q: the phase increment grows linearly for a linear
+/// frequency), three sin/cos per interval instead of one per sample; the
+/// caller restarts it from the exactly integrated phase every interval, so
+/// rounding never accumulates over more than one interval.
+#[inline]
+pub fn force_over_interval(
+    amplitude_n: f64,
+    start_phase_cycles: f64,
+    start_hz: f64,
+    end_hz: f64,
+    interval_s: f64,
+    step_s: f64,
+    out: &mut [f64],
+) {
+    let rate = (end_hz - start_hz) / interval_s; // dn/dt [Hz/s]
+    let (mut zs, mut zc) = (TAU * start_phase_cycles).sin_cos();
+    let (mut rs, mut rc) = (TAU * (start_hz * step_s + 0.5 * rate * step_s * step_s)).sin_cos();
+    if rate == 0.0 {
+        for f in out.iter_mut() {
+            *f = amplitude_n * zs;
+            let (s, c) = (zs * rc + zc * rs, zc * rc - zs * rs);
+            zs = s;
+            zc = c;
+        }
+    } else {
+        let (qs, qc) = (TAU * rate * step_s * step_s).sin_cos();
+        for f in out.iter_mut() {
+            *f = amplitude_n * zs;
+            let (s, c) = (zs * rc + zc * rs, zc * rc - zs * rs);
+            zs = s;
+            zc = c;
+            let (s, c) = (rs * qc + rc * qs, rc * qc - rs * qs);
+            rs = s;
+            rc = c;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn recurrence_matches_direct_eq6() {
+        // 20 steps of 0.01 s while n goes 1.6 → 1.8 Hz over 0.2 s
+        let mut out = [0.0; 20];
+        force_over_interval(280.0, 0.37, 1.6, 1.8, 0.2, 0.01, &mut out);
+        for (s, &f) in out.iter().enumerate() {
+            let tau = s as f64 * 0.01;
+            let direct = pedestrian_force_n(280.0, 0.37 + phase_advance_cycles(1.6, 1.8, 0.2, tau));
+            assert!((f - direct).abs() < 1e-11, "step {s}");
+        }
+    }
+
+    #[test]
+    fn phase_advance_hand_value() {
+        // 1.6 Hz → 1.8 Hz over 0.2 s: ∫ = mean frequency × time = 1.7 · 0.2 = 0.34 cycles
+        assert!((phase_advance_cycles(1.6, 1.8, 0.2, 0.2) - 0.34).abs() < 1e-15);
+        assert_eq!(wrap_cycles(3.25), 0.25);
+        assert_eq!(wrap_cycles(-0.25), 0.75);
+    }
+}
