@@ -1,0 +1,156 @@
+//! `footbridge simulate` as a user runs it: the report's fields, progress on
+//! stderr, and errors by field with exit status 2.
+
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
+
+fn footbridge(args: &[&str], stdin: &str) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_footbridge"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("binary runs");
+    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
+    child.wait_with_output().unwrap()
+}
+
+fn error_of(out: &Output) -> (String, String) {
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stderr.clone()).unwrap();
+    assert_eq!(text.trim_end().lines().count(), 1, "one line: {text}");
+    let v: serde_json::Value = serde_json::from_str(text.trim()).expect("stderr is JSON");
+    (
+        v["error"]["field"].as_str().unwrap().to_string(),
+        v["error"]["message"].as_str().unwrap().to_string(),
+    )
+}
+
+fn input(extra: &str) -> String {
+    format!(
+        r#"{{"bridge": {{"length_m": 60, "width_m": 2.7, "modes": [
+            {{"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005}}]}},
+          "densities_ped_m2": [0.3, 1.1]{extra}}}"#
+    )
+}
+
+#[test]
+fn prints_every_issue_field_and_progress() {
+    let out = footbridge(
+        &["simulate", "-"],
+        &input(r#", "traffic": {"model": "unrestricted"}, "runs": 2, "seed": 1, "duration_s": 60"#),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["modes"][0]["frequency_hz"], 2.17);
+    let results = v["modes"][0]["results"].as_array().unwrap();
+    assert_eq!(results.len(), 2);
+    let r = &results[1];
+    assert_eq!(r["density_ped_m2"], 1.1);
+    assert_eq!(r["runs"], 2);
+    for path in [
+        "/step_frequency/mean_hz",
+        "/step_frequency/std_hz",
+        "/modal_force_variance_n2",
+        "/acceleration/sigma_mean_m_s2",
+        "/acceleration/a_max_mean_m_s2",
+        "/acceleration/a_max_p95_m_s2",
+    ] {
+        assert!(r.pointer(path).unwrap().as_f64().unwrap() > 0.0, "{path}");
+    }
+    for (psd, values) in [
+        ("modal_force_psd", "psd_n2_per_hz"),
+        ("acceleration_psd", "psd_m2_s4_per_hz"),
+    ] {
+        let f = r[psd]["frequency_hz"].as_array().unwrap();
+        let s = r[psd][values].as_array().unwrap();
+        assert_eq!(f.len(), s.len());
+        // bins of 100 Hz / 4096 up to 5 Hz: 205 bins
+        assert_eq!(f.len(), 205);
+    }
+    // one progress line per run: 2 densities × 2 runs
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(stderr.lines().count(), 4, "{stderr}");
+    for line in stderr.lines() {
+        let p: serde_json::Value = serde_json::from_str(line).unwrap();
+        assert_eq!(p["progress"]["total"], 4);
+    }
+}
+
+#[test]
+fn quiet_and_defaults() {
+    let out = footbridge(
+        &["simulate", "-", "--quiet", "--compact"],
+        &input(r#", "runs": 1, "duration_s": 60"#),
+    );
+    assert!(out.status.success());
+    assert!(out.stderr.is_empty());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["traffic"], "unrestricted");
+    assert_eq!(v["seed"], 1);
+    assert_eq!(v["force_step_s"], 0.01);
+}
+
+#[test]
+fn errors_name_the_field_and_range() {
+    let cases = [
+        (r#", "runs": 0"#, "runs", "[1, 10000]"),
+        (r#", "runs": 2.5"#, "runs", "whole number"),
+        (r#", "seed": -1"#, "seed", "[0, "),
+        (r#", "duration_s": 10"#, "duration_s", "[60, 3600] s"),
+        (r#", "duration_s": "long""#, "duration_s", "number"),
+        (
+            r#", "traffic": {"model": "swarm"}"#,
+            "traffic.model",
+            "unrestricted",
+        ),
+        (
+            r#", "traffic": {"model": "crowd", "agents": 3}"#,
+            "traffic.agents",
+            "unknown",
+        ),
+        (r#", "traffic": "crowd""#, "traffic", "object"),
+        (r#", "unknown_key": 1"#, "unknown_key", "unknown"),
+    ];
+    for (extra, field, text) in cases {
+        let (f, message) = error_of(&footbridge(&["simulate", "-"], &input(extra)));
+        assert!(f.contains(field), "{extra}: field {f}");
+        assert!(message.contains(text), "{extra}: {message}");
+    }
+    // the assess input's own validation still applies
+    let bad = input("").replace("0.005", "0.5");
+    let (f, message) = error_of(&footbridge(&["simulate", "-"], &bad));
+    assert_eq!(f, "bridge.modes[0].damping_ratio");
+    assert!(message.contains("[0.0001, 0.2]"));
+}
+
+#[test]
+fn crowd_model_is_a_clear_error_for_now() {
+    let (f, message) = error_of(&footbridge(
+        &["simulate", "-", "--quiet"],
+        &input(r#", "traffic": {"model": "crowd"}, "runs": 1, "duration_s": 60"#),
+    ));
+    assert_eq!(f, "traffic.model");
+    assert!(message.contains("not available"), "{message}");
+}
+
+#[test]
+fn too_many_pedestrians_is_an_error() {
+    // 5 ped/m² on 2000 m × 50 m: 500 000 pedestrians on the deck
+    let text = r#"{"bridge": {"length_m": 2000, "width_m": 50, "modes": [
+        {"frequency_hz": 2.0, "modal_mass_kg": 1e6, "damping_ratio": 0.01}]},
+        "densities_ped_m2": [5.0]}"#;
+    let (f, message) = error_of(&footbridge(&["simulate", "-"], text));
+    assert_eq!(f, "densities_ped_m2[0]");
+    assert!(message.contains("at most 20000"), "{message}");
+}
