@@ -13,10 +13,13 @@
 
 use crate::bridge::{Footbridge, ModeShape};
 use crate::signal::histogram::Histogram;
-use crate::timedomain::force::{force_over_interval, phase_advance_cycles, wrap_cycles};
+use crate::timedomain::force::{
+    force_and_sine_modal_force_over_interval, force_over_interval, phase_advance_cycles,
+    wrap_cycles,
+};
+use crate::timedomain::phase::sin_cos_cycles;
 use crate::timedomain::sdof::{ExactSdof, SdofState};
 use crate::timedomain::walker::WalkerLoads;
-use std::f64::consts::PI;
 
 /// The force time step T_s of paper Section 3.3 [s].
 pub const FORCE_STEP_S: f64 = 0.01;
@@ -29,8 +32,8 @@ pub const STEP_HISTOGRAM_BINS: usize = 300;
 /// How a mode shape is evaluated along a pedestrian's path within one interval.
 #[derive(Debug, Clone)]
 enum ShapePath {
-    /// sin(κx), κ = kπ/L: a rotation recurrence while on the deck.
-    Sine { wavenumber_per_m: f64 },
+    /// sin(2π ν x), ν = k/(2L) [cycles/m]: a rotation recurrence while on the deck.
+    Sine { cycles_per_m: f64 },
     /// Any other shape, evaluated at each force step.
     General(ModeShape),
 }
@@ -114,7 +117,7 @@ impl Engine {
             .map(|mode| ModeEngine {
                 shape: match mode.shape {
                     ModeShape::Sine { half_waves } => ShapePath::Sine {
-                        wavenumber_per_m: f64::from(half_waves) * PI / bridge.length_m,
+                        cycles_per_m: f64::from(half_waves) / (2.0 * bridge.length_m),
                     },
                     ref other => ShapePath::General(other.clone()),
                 },
@@ -228,28 +231,47 @@ impl Engine {
                 if (x0 < 0.0 && x1 < 0.0) || (x0 > length && x1 > length) {
                     continue; // off the deck all interval: φ = 0 for every mode
                 }
-                force_over_interval(
-                    walker.force_amplitude_n,
-                    phase,
-                    n0,
-                    n1,
-                    interval,
-                    step,
-                    &mut ws.force,
-                );
                 let inside = on_deck(x0) && on_deck(x1);
                 let dx = (x1 - x0) / substeps as f64;
-                for (m, mode) in self.modes.iter().enumerate() {
+                let mut first_mode = 0;
+                match self.modes.first().map(|m| &m.shape) {
+                    Some(ShapePath::Sine { cycles_per_m }) if inside => {
+                        force_and_sine_modal_force_over_interval(
+                            walker.force_amplitude_n,
+                            phase,
+                            n0,
+                            n1,
+                            interval,
+                            step,
+                            *cycles_per_m,
+                            x0,
+                            dx,
+                            &mut ws.force,
+                            &mut ws.modal_force[..substeps],
+                        );
+                        first_mode = 1;
+                    }
+                    _ => force_over_interval(
+                        walker.force_amplitude_n,
+                        phase,
+                        n0,
+                        n1,
+                        interval,
+                        step,
+                        &mut ws.force,
+                    ),
+                }
+                for (m, mode) in self.modes.iter().enumerate().skip(first_mode) {
                     let out = &mut ws.modal_force[m * substeps..(m + 1) * substeps];
                     match (&mode.shape, inside) {
-                        (ShapePath::Sine { wavenumber_per_m }, true) => {
-                            add_sine_modal_force(&ws.force, *wavenumber_per_m, x0, dx, out)
+                        (ShapePath::Sine { cycles_per_m }, true) => {
+                            add_sine_modal_force(&ws.force, *cycles_per_m, x0, dx, out)
                         }
-                        (ShapePath::Sine { wavenumber_per_m }, false) => {
+                        (ShapePath::Sine { cycles_per_m }, false) => {
                             for (s, shape) in ws.shape.iter_mut().enumerate() {
                                 let x = x0 + dx * s as f64;
                                 *shape = if on_deck(x) {
-                                    (wavenumber_per_m * x).sin()
+                                    sin_cos_cycles(cycles_per_m * x).0
                                 } else {
                                     0.0
                                 };
@@ -289,11 +311,11 @@ impl Engine {
 }
 
 /// Eq 7 for one pedestrian on the deck all interval, sine mode: adds
-/// f(t_s) sin(κ x_s) with x_s = x0 + s dx, sin(κx) by a rotation recurrence.
+/// f(t_s) sin(2πν x_s) with x_s = x0 + s dx, by a rotation recurrence.
 #[inline]
-fn add_sine_modal_force(force: &[f64], wavenumber_per_m: f64, x0: f64, dx: f64, out: &mut [f64]) {
-    let (mut ws, mut wc) = (wavenumber_per_m * x0).sin_cos();
-    let (rs, rc) = (wavenumber_per_m * dx).sin_cos();
+fn add_sine_modal_force(force: &[f64], cycles_per_m: f64, x0: f64, dx: f64, out: &mut [f64]) {
+    let (mut ws, mut wc) = sin_cos_cycles(cycles_per_m * x0);
+    let (rs, rc) = sin_cos_cycles(cycles_per_m * dx);
     for (o, &f) in out.iter_mut().zip(force) {
         *o += f * ws;
         let (s, c) = (ws * rc + wc * rs, wc * rc - ws * rs);

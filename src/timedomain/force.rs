@@ -6,6 +6,7 @@
 //! and linear between them; the phase is integrated exactly (quadratic
 //! within a sample interval) and kept in cycles, reduced to [0, 1).
 
+use crate::timedomain::phase::sin_cos_cycles;
 use std::f64::consts::TAU;
 
 /// Eq 6 at one instant: αG sin(2π θ) [N] with the phase θ in cycles.
@@ -31,7 +32,8 @@ pub fn wrap_cycles(phase_cycles: f64) -> f64 {
 /// s = 0..out.len(), with h = `step_s` and n linear from `start_hz` to
 /// `end_hz` over `interval_s`. Evaluated by an exact rotation recurrence
 /// (z ← z r, r ← r q: the phase increment grows linearly for a linear
-/// frequency), three sin/cos per interval instead of one per sample; the
+/// frequency), three sin/cos per interval instead of one per sample (from
+/// [`sin_cos_cycles`]: the same bits on every platform); the
 /// caller restarts it from the exactly integrated phase every interval, so
 /// rounding never accumulates over more than one interval.
 #[inline]
@@ -45,8 +47,8 @@ pub fn force_over_interval(
     out: &mut [f64],
 ) {
     let rate = (end_hz - start_hz) / interval_s; // dn/dt [Hz/s]
-    let (mut zs, mut zc) = (TAU * start_phase_cycles).sin_cos();
-    let (mut rs, mut rc) = (TAU * (start_hz * step_s + 0.5 * rate * step_s * step_s)).sin_cos();
+    let (mut zs, mut zc) = sin_cos_cycles(start_phase_cycles);
+    let (mut rs, mut rc) = sin_cos_cycles(start_hz * step_s + 0.5 * rate * step_s * step_s);
     if rate == 0.0 {
         for f in out.iter_mut() {
             *f = amplitude_n * zs;
@@ -55,7 +57,7 @@ pub fn force_over_interval(
             zc = c;
         }
     } else {
-        let (qs, qc) = (TAU * rate * step_s * step_s).sin_cos();
+        let (qs, qc) = sin_cos_cycles(rate * step_s * step_s);
         for f in out.iter_mut() {
             *f = amplitude_n * zs;
             let (s, c) = (zs * rc + zc * rs, zc * rc - zs * rs);
@@ -90,5 +92,46 @@ mod tests {
         assert!((phase_advance_cycles(1.6, 1.8, 0.2, 0.2) - 0.34).abs() < 1e-15);
         assert_eq!(wrap_cycles(3.25), 0.25);
         assert_eq!(wrap_cycles(-0.25), 0.75);
+    }
+}
+
+/// [`force_over_interval`] fused with Eq 7 for one sine mode on the deck all
+/// interval: writes the force into `force` and adds f(t_s) sin(2πν x_s),
+/// x_s = x0 + s dx, to `modal_force`. The two rotation recurrences are
+/// independent, so the processor overlaps them.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub fn force_and_sine_modal_force_over_interval(
+    amplitude_n: f64,
+    start_phase_cycles: f64,
+    start_hz: f64,
+    end_hz: f64,
+    interval_s: f64,
+    step_s: f64,
+    cycles_per_m: f64,
+    x0_m: f64,
+    dx_m: f64,
+    force: &mut [f64],
+    modal_force: &mut [f64],
+) {
+    let rate = (end_hz - start_hz) / interval_s;
+    let (mut zs, mut zc) = sin_cos_cycles(start_phase_cycles);
+    let (mut rs, mut rc) = sin_cos_cycles(start_hz * step_s + 0.5 * rate * step_s * step_s);
+    let (qs, qc) = sin_cos_cycles(rate * step_s * step_s);
+    let (mut ws, mut wc) = sin_cos_cycles(cycles_per_m * x0_m);
+    let (vs, vc) = sin_cos_cycles(cycles_per_m * dx_m);
+    for (f, o) in force.iter_mut().zip(modal_force.iter_mut()) {
+        let value = amplitude_n * zs;
+        *f = value;
+        *o += value * ws;
+        let (s, c) = (zs * rc + zc * rs, zc * rc - zs * rs);
+        zs = s;
+        zc = c;
+        let (s, c) = (rs * qc + rc * qs, rc * qc - rs * qs);
+        rs = s;
+        rc = c;
+        let (s, c) = (ws * vc + wc * vs, wc * vc - ws * vs);
+        ws = s;
+        wc = c;
     }
 }

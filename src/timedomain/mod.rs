@@ -10,6 +10,7 @@
 
 pub mod engine;
 pub mod force;
+pub mod phase;
 pub mod sdof;
 pub mod simulate;
 pub mod trajectory;
