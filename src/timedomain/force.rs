@@ -70,31 +70,6 @@ pub fn force_over_interval(
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn recurrence_matches_direct_eq6() {
-        // 20 steps of 0.01 s while n goes 1.6 → 1.8 Hz over 0.2 s
-        let mut out = [0.0; 20];
-        force_over_interval(280.0, 0.37, 1.6, 1.8, 0.2, 0.01, &mut out);
-        for (s, &f) in out.iter().enumerate() {
-            let tau = s as f64 * 0.01;
-            let direct = pedestrian_force_n(280.0, 0.37 + phase_advance_cycles(1.6, 1.8, 0.2, tau));
-            assert!((f - direct).abs() < 1e-11, "step {s}");
-        }
-    }
-
-    #[test]
-    fn phase_advance_hand_value() {
-        // 1.6 Hz → 1.8 Hz over 0.2 s: ∫ = mean frequency × time = 1.7 · 0.2 = 0.34 cycles
-        assert!((phase_advance_cycles(1.6, 1.8, 0.2, 0.2) - 0.34).abs() < 1e-15);
-        assert_eq!(wrap_cycles(3.25), 0.25);
-        assert_eq!(wrap_cycles(-0.25), 0.75);
-    }
-}
-
 /// [`force_over_interval`] fused with Eq 7 for one sine mode on the deck all
 /// interval: writes the force into `force` and adds f(t_s) sin(2πν x_s),
 /// x_s = x0 + s dx, to `modal_force`. The two rotation recurrences are
@@ -133,5 +108,30 @@ pub fn force_and_sine_modal_force_over_interval(
         let (s, c) = (ws * vc + wc * vs, wc * vc - ws * vs);
         ws = s;
         wc = c;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn recurrence_matches_direct_eq6() {
+        // 20 steps of 0.01 s while n goes 1.6 → 1.8 Hz over 0.2 s
+        let mut out = [0.0; 20];
+        force_over_interval(280.0, 0.37, 1.6, 1.8, 0.2, 0.01, &mut out);
+        for (s, &f) in out.iter().enumerate() {
+            let tau = s as f64 * 0.01;
+            let direct = pedestrian_force_n(280.0, 0.37 + phase_advance_cycles(1.6, 1.8, 0.2, tau));
+            assert!((f - direct).abs() < 1e-11, "step {s}");
+        }
+    }
+
+    #[test]
+    fn phase_advance_hand_value() {
+        // 1.6 Hz → 1.8 Hz over 0.2 s: ∫ = mean frequency × time = 1.7 · 0.2 = 0.34 cycles
+        assert!((phase_advance_cycles(1.6, 1.8, 0.2, 0.2) - 0.34).abs() < 1e-15);
+        assert_eq!(wrap_cycles(3.25), 0.25);
+        assert_eq!(wrap_cycles(-0.25), 0.75);
     }
 }

@@ -330,26 +330,37 @@ fn run_planned(
     ws: &mut RunWorkspace,
 ) -> Result<RunResult, InputError> {
     let mut rng = run_rng(input.seed, density_index, run_index);
-    let loads = match input.traffic {
-        TrafficModel::Unrestricted => {
+    // Each model gives the loads of the run and the samples to record.
+    let (loads, window) = match input.traffic {
+        TrafficModel::Unrestricted => (
             plan.traffic
-                .generate(plan.samples, engine.sample_interval_s(), &mut rng)
-        }
+                .generate(plan.samples, engine.sample_interval_s(), &mut rng),
+            plan.window,
+        ),
         TrafficModel::Crowd => {
+            // To wire: trajectories from the crowd model with `rng`, then
+            // WalkerLoads::from_trajectories(&trajectories, αG, &mut rng) and
+            // the full-occupancy window of DESIGN.md reading 11.
             return Err(InputError::new(
                 "traffic.model",
                 "the crowd model is not available in this build yet: use \"unrestricted\"",
-            ))
+            ));
         }
     };
-    engine.run(&loads, plan.window, &mut ws.engine, &mut ws.recording);
-    Ok(reduce_recording(input, plan, density_index, run_index, ws))
+    engine.run(&loads, window, &mut ws.engine, &mut ws.recording);
+    Ok(reduce_recording(
+        input,
+        window,
+        density_index,
+        run_index,
+        ws,
+    ))
 }
 
 /// Reduces a run's recording to its statistics and spectra.
 fn reduce_recording(
     input: &SimulateInput,
-    plan: &DensityPlan,
+    window: RecordWindow,
     density_index: usize,
     run_index: usize,
     ws: &mut RunWorkspace,
@@ -377,7 +388,7 @@ fn reduce_recording(
             }
         })
         .collect();
-    let window_samples = plan.window.end_sample - plan.window.start_sample;
+    let window_samples = window.end_sample.saturating_sub(window.start_sample);
     RunResult {
         density_index,
         run_index,
