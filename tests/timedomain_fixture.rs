@@ -99,6 +99,6 @@ fn native_report_matches_fixture() {
     // FFT kernels; rustfft picks SIMD paths at run time).
     assert!(
         worst < 1e-12,
-        "worst relative difference {worst}, {differing} numbers differ"
+        "worst relative difference {worst} at {at}, {differing} numbers differ"
     );
 }
