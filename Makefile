@@ -26,6 +26,7 @@ test-native:
 ## Benchmarks (criterion); figures recorded in the README
 bench:
 	$(CARGO) bench --bench assess
+	$(CARGO) bench --bench timedomain
 
 fmt:
 	$(CARGO) fmt --all
