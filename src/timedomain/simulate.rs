@@ -35,6 +35,9 @@ pub const MAX_PEDESTRIANS_ON_DECK: usize = 20_000;
 /// Longest spin-up (one crossing at v_m) [s].
 pub const MAX_CROSSING_S: f64 = 3600.0;
 const DURATION_RANGE: Range = Range::closed(60.0, 3600.0, "s");
+/// Mode frequencies the time domain accepts: a 600-s record and 0.024-Hz
+/// Welch bins cannot resolve slower modes; 50 Hz is the 0.01-s step's Nyquist.
+pub const SIMULATED_FREQUENCY_RANGE: Range = Range::closed(0.1, 50.0, "Hz");
 /// Largest seed: every integer up to 2⁵³ is exact in JSON's doubles.
 pub const MAX_SEED: u64 = 1 << 53;
 
@@ -101,6 +104,12 @@ pub fn parse_simulate_value(mut value: serde_json::Value) -> Result<SimulateInpu
             }
         },
     };
+    for (i, mode) in assess.bridge.modes.iter().enumerate() {
+        SIMULATED_FREQUENCY_RANGE.check(
+            &format!("bridge.modes[{i}].frequency_hz"),
+            Some(mode.frequency_hz),
+        )?;
+    }
     let input = SimulateInput {
         assess,
         traffic,
