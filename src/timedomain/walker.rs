@@ -5,6 +5,8 @@
 //! speed) or directly by a model that knows its step frequencies (the
 //! `unrestricted` validation model).
 
+use crate::pedestrian::step_frequency_hz;
+use crate::signal::moving_average;
 use crate::timedomain::trajectory::Trajectories;
 use rand::Rng;
 
@@ -73,6 +75,42 @@ impl WalkerLoads {
     }
 }
 
+impl WalkerLoads {
+    /// As [`WalkerLoads::from_trajectories`], consuming the trajectories:
+    /// positions are moved and each speed buffer is reused for the step
+    /// frequencies, so a large crowd is not held twice in memory. Same numbers.
+    pub fn from_trajectories_owned(
+        trajectories: Trajectories,
+        force_amplitude_n: f64,
+        rng: &mut impl Rng,
+    ) -> Self {
+        let window = trajectories.step_frequency_window_samples();
+        let mut scratch = Vec::new();
+        let walkers = trajectories
+            .tracks
+            .into_iter()
+            .map(|track| {
+                moving_average::trailing_into(&track.speed_m_s, window, &mut scratch);
+                let mut frequencies = track.speed_m_s;
+                frequencies.clear();
+                frequencies.extend(scratch.iter().map(|&v| step_frequency_hz(v)));
+                WalkerLoad {
+                    first_sample: track.first_sample,
+                    position_m: track.position_m,
+                    step_frequency_hz: frequencies,
+                    force_amplitude_n,
+                    initial_phase_cycles: rng.random::<f64>(),
+                }
+            })
+            .collect();
+        WalkerLoads {
+            sample_interval_s: trajectories.sample_interval_s,
+            samples: trajectories.samples,
+            walkers,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -97,5 +135,8 @@ mod tests {
         // v = 1 m/s: Eq 10 gives 1.69 Hz
         assert!(w.step_frequency_hz.iter().all(|n| (n - 1.69).abs() < 1e-12));
         assert!((0.0..1.0).contains(&w.initial_phase_cycles));
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        let owned = WalkerLoads::from_trajectories_owned(trajectories, 280.0, &mut rng);
+        assert_eq!(owned, loads);
     }
 }
