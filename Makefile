@@ -60,7 +60,7 @@ tools-chromium:
 test: test-native test-wasm test-e2e
 
 test-native:
-	$(CARGO) test --release
+	$(CARGO) test --profile ci
 
 test-wasm: test-wasm-node test-wasm-chrome
 
@@ -86,6 +86,7 @@ fixtures: cli
 ## Benchmarks (criterion); figures recorded in the README
 bench:
 	$(CARGO) bench --bench assess
+	$(CARGO) bench --bench timedomain
 
 ## Browser benchmarks on the served site (not a test); figures recorded in the README
 bench-web: site tools-chromium
