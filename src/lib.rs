@@ -9,6 +9,7 @@
 
 pub mod assess;
 pub mod bridge;
+pub mod crowd;
 pub mod error;
 pub mod guidelines;
 pub mod input;

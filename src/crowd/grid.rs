@@ -1,0 +1,169 @@
+//! Uniform cell grid over the corridor for neighbour search: rebuilt every
+//! step by a counting sort (linear in agents, no allocation once warm).
+//! Cells are stored x-major, so the cells of one column across a band of y
+//! are one contiguous slice. Not a general spatial index: the corridor is a
+//! strip [x0, x1] × [0, B].
+
+/// What a neighbour query sees of an agent: a packed copy, contiguous per cell.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Neighbour {
+    pub x: f64,
+    pub y: f64,
+    pub vx: f64,
+    pub id: u32,
+}
+
+/// Cell grid of square cells of side `cell_m`.
+pub struct CellGrid {
+    cell_m: f64,
+    x0: f64,
+    nx: usize,
+    ny: usize,
+    /// start[c]..start[c+1] are cell c's items (after `build`).
+    start: Vec<u32>,
+    items: Vec<Neighbour>,
+    /// per-cell lists for incremental insertion (placement only)
+    buckets: Vec<Vec<Neighbour>>,
+    incremental: bool,
+}
+
+impl CellGrid {
+    pub fn new(cell_m: f64) -> Self {
+        CellGrid {
+            cell_m,
+            x0: 0.0,
+            nx: 0,
+            ny: 0,
+            start: Vec::new(),
+            items: Vec::new(),
+            buckets: Vec::new(),
+            incremental: false,
+        }
+    }
+
+    fn cell_x(&self, x: f64) -> usize {
+        (((x - self.x0) / self.cell_m).floor().max(0.0) as usize).min(self.nx - 1)
+    }
+
+    fn cell_y(&self, y: f64) -> usize {
+        ((y / self.cell_m).floor().max(0.0) as usize).min(self.ny - 1)
+    }
+
+    /// Sizes the grid for x in [x_min, x_max], y in [0, width], empty, for
+    /// incremental insertion ([`Self::insert_unsorted`]).
+    pub fn reset_bounds(&mut self, x_min: f64, x_max: f64, width: f64) {
+        self.x0 = x_min;
+        self.nx = (((x_max - x_min) / self.cell_m).ceil() as usize).max(1);
+        self.ny = ((width / self.cell_m).ceil() as usize).max(1);
+        self.buckets.clear();
+        self.buckets.resize(self.nx * self.ny, Vec::new());
+        self.incremental = true;
+    }
+
+    /// Adds one item (placement only; the step loop uses [`Self::build`]).
+    pub fn insert_unsorted(&mut self, x: f64, y: f64, vx: f64, id: u32) {
+        let c = self.cell_x(x) * self.ny + self.cell_y(y);
+        self.buckets[c].push(Neighbour { x, y, vx, id });
+    }
+
+    /// Rebuilds from `agents` (counting sort into cells). `width` is B.
+    pub fn build(&mut self, width: f64, agents: impl Iterator<Item = Neighbour> + Clone) {
+        self.incremental = false;
+        let (mut x_min, mut x_max) = (f64::INFINITY, f64::NEG_INFINITY);
+        let mut n = 0;
+        for a in agents.clone() {
+            x_min = x_min.min(a.x);
+            x_max = x_max.max(a.x);
+            n += 1;
+        }
+        if n == 0 {
+            x_min = 0.0;
+            x_max = 1.0;
+        }
+        self.x0 = x_min;
+        self.nx = (((x_max - x_min) / self.cell_m).floor() as usize) + 1;
+        self.ny = ((width / self.cell_m).ceil() as usize).max(1);
+        let cells = self.nx * self.ny;
+        self.start.clear();
+        self.start.resize(cells + 1, 0);
+        for a in agents.clone() {
+            let c = self.cell_x(a.x) * self.ny + self.cell_y(a.y);
+            self.start[c + 1] += 1;
+        }
+        for c in 0..cells {
+            self.start[c + 1] += self.start[c];
+        }
+        self.items.clear();
+        self.items.resize(n, Neighbour::default());
+        // fill using start[c] as a cursor, then shift back
+        for a in agents {
+            let c = self.cell_x(a.x) * self.ny + self.cell_y(a.y);
+            let slot = self.start[c] as usize;
+            self.items[slot] = a;
+            self.start[c] += 1;
+        }
+        for c in (1..=cells).rev() {
+            self.start[c] = self.start[c - 1];
+        }
+        self.start[0] = 0;
+    }
+
+    /// Calls `f` for every item in the cells touching the box
+    /// [x − behind, x + ahead] × [y − lateral, y + lateral].
+    #[inline]
+    pub fn for_each_near(
+        &self,
+        x: f64,
+        y: f64,
+        behind: f64,
+        ahead: f64,
+        lateral: f64,
+        mut f: impl FnMut(&Neighbour),
+    ) {
+        if self.nx == 0 {
+            return;
+        }
+        let (ix0, ix1) = (self.cell_x(x - behind), self.cell_x(x + ahead));
+        let (iy0, iy1) = (self.cell_y(y - lateral), self.cell_y(y + lateral));
+        for ix in ix0..=ix1 {
+            let (c0, c1) = (ix * self.ny + iy0, ix * self.ny + iy1);
+            if self.incremental {
+                for bucket in &self.buckets[c0..=c1] {
+                    bucket.iter().for_each(&mut f);
+                }
+            } else {
+                let (s, e) = (self.start[c0] as usize, self.start[c1 + 1] as usize);
+                self.items[s..e].iter().for_each(&mut f);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn query_finds_exactly_the_items_in_range() {
+        // 200 points on a lattice; every point within the box must be reported
+        let pts: Vec<Neighbour> = (0..200)
+            .map(|k| Neighbour {
+                x: (k % 40) as f64 * 0.37,
+                y: (k / 40) as f64 * 0.5 + 0.1,
+                vx: 0.0,
+                id: k,
+            })
+            .collect();
+        let mut grid = CellGrid::new(1.0);
+        grid.build(2.7, pts.iter().copied());
+        let (x, y) = (7.0, 1.2);
+        let mut found = Vec::new();
+        grid.for_each_near(x, y, 1.0, 2.0, 0.8, |p| found.push(p.id));
+        for p in &pts {
+            let inside = p.x >= x - 1.0 && p.x <= x + 2.0 && (p.y - y).abs() <= 0.8;
+            if inside {
+                assert!(found.contains(&p.id), "missed {}", p.id);
+            }
+        }
+    }
+}

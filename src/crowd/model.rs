@@ -1,0 +1,270 @@
+//! The operational model: how one agent moves in one time step, read only
+//! from the frozen current generation (so the update order does not matter
+//! and a seed gives one result). One small trait, one implementation: a
+//! social-force crowd after Helbing & Molnár (1995) with the two additions the
+//! paper's MassMotion has (§3.1, Table 3): a desired speed limited by the
+//! density around the agent (a fundamental diagram: Weidmann 1993, the form of Eq 11;
+//! MassMotion used Fruin 1971), and a lane choice that lets fast
+//! walkers overtake where the width allows.
+
+use super::grid::{CellGrid, Neighbour};
+use super::params::CrowdParams;
+
+/// One agent's kinematic state [m, m/s].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct AgentState {
+    pub x: f64,
+    pub y: f64,
+    pub vx: f64,
+    pub vy: f64,
+}
+
+/// The walkway: a strip of width B between two walls at y = 0 and y = B.
+#[derive(Debug, Clone, Copy)]
+pub struct Corridor {
+    pub width_m: f64,
+}
+
+/// Moves one agent one step. Implementations read `current` and `grid`
+/// (built from the same generation) and never anything written this step.
+pub trait OperationalModel: Sync {
+    /// Next state of agent `id` (state `me`, desired speed `desired_speed_m_s`),
+    /// `noise` two independent zero-mean, unit-variance numbers for this agent and step.
+    fn next_state(
+        &self,
+        id: u32,
+        me: AgentState,
+        desired_speed_m_s: f64,
+        grid: &CellGrid,
+        corridor: Corridor,
+        noise: [f64; 2],
+    ) -> AgentState;
+}
+
+/// Area [m²] of the disc of radius `r` centred at height `y` that lies within
+/// the strip 0 ≤ y ≤ b (two circular segments cut off by the walls; they are
+/// disjoint for any 0 ≤ y ≤ b).
+pub fn disc_area_in_strip(r: f64, y: f64, b: f64) -> f64 {
+    let segment = |d: f64| {
+        if d >= r {
+            0.0
+        } else {
+            let d = d.max(-r);
+            r * r * (d / r).acos() - d * (r * r - d * d).max(0.0).sqrt()
+        }
+    };
+    (std::f64::consts::PI * r * r - segment(y) - segment(b - y)).max(1e-9)
+}
+
+/// Two uniform numbers of unit variance from (seed, agent, step) by a
+/// counter-based hash (SplitMix64): the fluctuation of agent `id` at `step`
+/// does not depend on the order in which agents are updated.
+pub fn fluctuation(seed: u64, id: u32, step: u64) -> [f64; 2] {
+    let mix = |mut z: u64| {
+        z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    };
+    let h = mix(seed ^ mix((id as u64) << 32 ^ step));
+    let unit = |bits: u64| (bits >> 11) as f64 / (1u64 << 53) as f64; // [0, 1)
+    let s3 = 3f64.sqrt();
+    [s3 * (2.0 * unit(h) - 1.0), s3 * (2.0 * unit(mix(h)) - 1.0)]
+}
+
+/// Most candidate lanes on each side (bounds the stack array of lane gaps).
+pub const MAX_LANE_CANDIDATES: usize = 8;
+
+/// The social-force crowd of this project (parameters in [`CrowdParams`]).
+///
+/// For agent i with desired speed v⁰ᵢ:
+/// 1. local density ρᵢ = (neighbours within `density_radius_m`) / (that disc's
+///    area inside the walkway); desired speed vᵢ = v⁰ᵢ · max(f_min, 1 −
+///    exp[−γ(1/ρᵢ − 1/ρ_jam)]) (Weidmann 1993, the shape of Eq 11);
+/// 2. lane choice: for lateral offsets 0, ±δ, …, ±Kδ the free gap s_c to the
+///    nearest agent ahead whose disc overlaps that lane; expected speed
+///    min(vᵢ, s_c/T) minus `lane_change_cost_per_s`·|offset|; the best lane is
+///    the lateral target (overtaking);
+/// 3. preferred velocity: lateral g·(y_c − y) (at most a fraction of vᵢ),
+///    forward min(vᵢ, s₀/T) with s₀ the gap in the current lane;
+/// 4. Eq 27: dv/dt = (v_pref − v)/τ + Σ agent repulsion (V⁰/σ) e^{−r_ij/σ} (r_ij the
+///    centre distance, weight c behind) + wall repulsion (U⁰/R) e^{−y/R} from each wall (y the
+///    centre's distance to it, as in Helbing & Molnár 1995) + fluctuation, integrated
+///    semi-implicitly in the driving term: v' = (v + dt(v_pref/τ + F))/(1 + dt/τ);
+/// 5. limits: |v'| ≤ v⁰ᵢ, no walking backwards, a forward step never longer
+///    than the free gap s₀ (so no one walks into the agent ahead), contact
+///    overlaps removed by half each (Jacobi projection), walls impenetrable.
+pub struct SocialForce {
+    pub params: CrowdParams,
+}
+
+impl OperationalModel for SocialForce {
+    #[inline]
+    fn next_state(
+        &self,
+        id: u32,
+        me: AgentState,
+        desired_speed_m_s: f64,
+        grid: &CellGrid,
+        corridor: Corridor,
+        noise: [f64; 2],
+    ) -> AgentState {
+        let p = &self.params;
+        let r = p.body_radius_m;
+        let d = 2.0 * r;
+        let b = corridor.width_m;
+        let dt = p.time_step_s;
+        let k = p.lane_candidates.min(MAX_LANE_CANDIDATES);
+        let lanes = 2 * k + 1;
+        // lane offsets: index 0 is the current lane, then +δ, −δ, +2δ, −2δ, …
+        let mut lane_y = [0.0f64; 2 * MAX_LANE_CANDIDATES + 1];
+        let mut lane_ok = [false; 2 * MAX_LANE_CANDIDATES + 1];
+        let mut gap = [p.lookahead_m; 2 * MAX_LANE_CANDIDATES + 1];
+        for (c, (ly, ok)) in lane_y
+            .iter_mut()
+            .zip(lane_ok.iter_mut())
+            .enumerate()
+            .take(lanes)
+        {
+            let step = c.div_ceil(2) as f64 * p.lane_step_m;
+            *ly = if c % 2 == 1 { me.y + step } else { me.y - step };
+            *ok = c == 0 || (*ly >= r && *ly <= b - r);
+        }
+        let lateral_reach = k as f64 * p.lane_step_m + d;
+        let rho_r2 = p.density_radius_m * p.density_radius_m;
+        let cutoff = d + 3.0 * p.repulsion_range_m;
+        let cutoff2 = cutoff * cutoff;
+        let (inv_sigma, strength) = (
+            1.0 / p.repulsion_range_m,
+            p.repulsion_strength_m2_s2 / p.repulsion_range_m,
+        );
+        let mut count = 0u32;
+        let (mut fx, mut fy) = (0.0, 0.0);
+        let (mut push_x, mut push_y) = (0.0, 0.0);
+        let behind = p.density_radius_m.max(cutoff);
+        let ahead = p.density_radius_m.max(cutoff).max(p.lookahead_m + d);
+        let reach_y = p.density_radius_m.max(cutoff).max(lateral_reach);
+        grid.for_each_near(me.x, me.y, behind, ahead, reach_y, |n: &Neighbour| {
+            if n.id == id {
+                return;
+            }
+            let (dx, dy) = (n.x - me.x, n.y - me.y);
+            let dist2 = dx * dx + dy * dy;
+            if dist2 < rho_r2 {
+                count += 1;
+            }
+            if dist2 < cutoff2 {
+                let dist = dist2.sqrt().max(1e-9);
+                let surface = dist - d;
+                let (ex, ey) = (-dx / dist, -dy / dist); // from the neighbour towards me
+                let cos_view = dx / dist; // walking direction is +x
+                let weight = p.rear_weight + (1.0 - p.rear_weight) * 0.5 * (1.0 + cos_view);
+                let magnitude = strength * (-dist * inv_sigma).exp() * weight;
+                fx += magnitude * ex;
+                fy += magnitude * ey;
+                if surface < 0.0 {
+                    push_x += 0.5 * -surface * ex;
+                    push_y += 0.5 * -surface * ey;
+                }
+            }
+            if dx > 0.0 && dx < p.lookahead_m + d {
+                let free = dx - d;
+                for c in 0..lanes {
+                    if (n.y - lane_y[c]).abs() < d && free < gap[c] {
+                        gap[c] = free;
+                    }
+                }
+            }
+        });
+        // 1. density-limited desired speed (Fruin)
+        let rho = count as f64 / disc_area_in_strip(p.density_radius_m, me.y, b);
+        let factor = if rho <= 0.0 {
+            1.0
+        } else {
+            1.0 - (-p.weidmann_gamma_ped_m2 * (1.0 / rho - 1.0 / p.jam_density_ped_m2)).exp()
+        }
+        .max(p.min_speed_factor);
+        let v_des = desired_speed_m_s * factor;
+        // 2. lane choice
+        let expected = |c: usize| (gap[c].max(0.0) / p.time_gap_s).min(v_des);
+        let mut best = 0;
+        let mut best_utility = expected(0);
+        for c in 1..lanes {
+            if !lane_ok[c] {
+                continue;
+            }
+            let u = expected(c) - p.lane_change_cost_per_s * (lane_y[c] - me.y).abs();
+            if u > best_utility {
+                best = c;
+                best_utility = u;
+            }
+        }
+        // 3. preferred velocity
+        let w_max = p.max_lateral_speed_fraction * v_des;
+        let w_pref = (p.lateral_gain_per_s * (lane_y[best] - me.y)).clamp(-w_max, w_max);
+        let u_pref = expected(0).min((v_des * v_des - w_pref * w_pref).max(0.0).sqrt());
+        // 4. walls
+        let wall = p.wall_repulsion_strength_m2_s2 / p.wall_repulsion_range_m;
+        fy += wall * (-me.y / p.wall_repulsion_range_m).exp();
+        fy -= wall * (-(b - me.y) / p.wall_repulsion_range_m).exp();
+        fx += p.fluctuation_m_s2 * noise[0];
+        fy += p.fluctuation_m_s2 * noise[1];
+        let tau = p.relaxation_time_s;
+        let denom = 1.0 + dt / tau;
+        let mut vx = (me.vx + dt * (u_pref / tau + fx)) / denom;
+        let mut vy = (me.vy + dt * (w_pref / tau + fy)) / denom;
+        // 5. limits
+        vx = vx.max(0.0);
+        let w_cap = p.max_lateral_speed_fraction * desired_speed_m_s;
+        vy = vy.clamp(-w_cap, w_cap);
+        let speed = (vx * vx + vy * vy).sqrt();
+        if speed > desired_speed_m_s {
+            let s = desired_speed_m_s / speed;
+            vx *= s;
+            vy *= s;
+        }
+        vx = vx.min(gap[0].max(0.0) / dt);
+        let x = me.x + dt * vx + push_x.max(-0.5 * r).min(0.5 * r);
+        let mut y = me.y + dt * vy + push_y.clamp(-0.5 * r, 0.5 * r);
+        if y < r {
+            y = r;
+            vy = vy.max(0.0);
+        } else if y > b - r {
+            y = b - r;
+            vy = vy.min(0.0);
+        }
+        AgentState { x, y, vx, vy }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clipped_disc_area_limits() {
+        let pi = std::f64::consts::PI;
+        // centred in a wide strip: the whole disc
+        assert!((disc_area_in_strip(1.0, 5.0, 10.0) - pi).abs() < 1e-12);
+        // centre on a wall: half the disc
+        assert!((disc_area_in_strip(1.0, 0.0, 10.0) - pi / 2.0).abs() < 1e-12);
+        // strip of width 1 through the centre of a disc of radius 1: 2·(asin(½)·1 + ½·√(3)/2) = π/3 + √3/2
+        let expect = pi / 3.0 + 3f64.sqrt() / 2.0;
+        assert!((disc_area_in_strip(1.0, 0.5, 1.0) - expect).abs() < 1e-12);
+    }
+
+    #[test]
+    fn fluctuation_is_unit_variance_and_reproducible() {
+        let (mut s, mut s2, n) = (0.0, 0.0, 200_000);
+        for step in 0..n {
+            let [a, _] = fluctuation(7, 3, step);
+            s += a;
+            s2 += a * a;
+        }
+        let mean = s / n as f64;
+        assert!(mean.abs() < 0.01);
+        assert!((s2 / n as f64 - 1.0).abs() < 0.01);
+        assert_eq!(fluctuation(1, 2, 3), fluctuation(1, 2, 3));
+        assert_ne!(fluctuation(1, 2, 3), fluctuation(1, 3, 3));
+    }
+}

@@ -1,0 +1,233 @@
+//! Every parameter of the crowd model, its value, unit and source, and its
+//! validation by name against an allowed range. Not the model itself
+//! (see [`super::model`]).
+
+use crate::error::InputError;
+use serde::{Deserialize, Serialize};
+
+/// Parameters of the social-force crowd ([`super::model::SocialForce`]).
+/// Defaults are the calibrated values (README "Crowd engine"); each field says
+/// where its value comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CrowdParams {
+    /// Body radius r [m]: a disc of 0.44 m diameter, between Fruin's (1971) body
+    /// ellipse depth 0.33 m and shoulder breadth 0.46 m (Weidmann 1993: 0.46 m).
+    pub body_radius_m: f64,
+    /// Mean of the desired-speed Gaussian [m/s] (paper §3.1, MassMotion default profile after Fruin).
+    pub desired_speed_mean_m_s: f64,
+    /// Standard deviation of the desired-speed Gaussian [m/s] (paper §3.1).
+    pub desired_speed_std_m_s: f64,
+    /// Lower truncation of desired speed [m/s] (paper §3.1).
+    pub desired_speed_min_m_s: f64,
+    /// Upper truncation of desired speed [m/s] (paper §3.1).
+    pub desired_speed_max_m_s: f64,
+    /// Relaxation time τ of the driving term [s] (Helbing & Molnár 1995: 0.5 s).
+    pub relaxation_time_s: f64,
+    /// Time gap T of the following rule u ≤ s/T, s the free gap ahead in the
+    /// agent's corridor [s] (collision-free speed model, Tordeux et al. 2016:
+    /// T ≈ 1 s; calibrated against Table 4).
+    pub time_gap_s: f64,
+    /// How far ahead an agent looks for leaders and free lanes [m] (covers the
+    /// gap T·v_max needs; calibrated).
+    pub lookahead_m: f64,
+    /// Radius of the neighbourhood whose density limits the desired speed [m]
+    /// (calibrated; a few body widths, like MassMotion's local density).
+    pub density_radius_m: f64,
+    /// Weidmann's (1993) fundamental diagram, the shape of the paper's Eq 11:
+    /// the desired speed is multiplied by 1 − exp[−γ (1/ρ_local − 1/ρ_jam)].
+    /// γ [ped/m²] (Weidmann 1993: 1.913; Eq 11: 0.354 · 5.4 = 1.912).
+    pub weidmann_gamma_ped_m2: f64,
+    /// Jam density ρ_jam of that law [ped/m²] (Weidmann 1993 and Eq 11: 5.4).
+    pub jam_density_ped_m2: f64,
+    /// Floor of that factor, so a momentary local crush does not stop an agent [-].
+    pub min_speed_factor: f64,
+    /// Spacing of the candidate lateral lanes an agent compares when it looks
+    /// for a freer path (overtaking) [m] (about a half body width).
+    pub lane_step_m: f64,
+    /// Number of candidate lanes on each side of the current one [-].
+    pub lane_candidates: usize,
+    /// Cost of a lateral offset in the lane choice [m/s of expected speed per m
+    /// of offset] (calibrated: the reluctance to overtake).
+    pub lane_change_cost_per_s: f64,
+    /// Gain of the lateral approach to the chosen lane [1/s] (calibrated).
+    pub lateral_gain_per_s: f64,
+    /// Largest lateral walking speed, as a fraction of the desired speed [-].
+    pub max_lateral_speed_fraction: f64,
+    /// Strength V⁰ of the agent–agent repulsive potential [m²/s²] (Helbing & Molnár 1995: 2.1).
+    pub repulsion_strength_m2_s2: f64,
+    /// Range σ of the agent–agent repulsion [m] (Helbing & Molnár 1995: 0.3).
+    pub repulsion_range_m: f64,
+    /// Weight of interactions from behind (field of view 200°, Helbing & Molnár 1995: c = 0.5) [-].
+    pub rear_weight: f64,
+    /// Strength U⁰ of the wall repulsion [m²/s²] (Helbing & Molnár 1995: 10).
+    pub wall_repulsion_strength_m2_s2: f64,
+    /// Range R of the wall repulsion [m] (Helbing & Molnár 1995: 0.2).
+    pub wall_repulsion_range_m: f64,
+    /// Amplitude (standard deviation) of the fluctuation acceleration F′ of Eq 27 [m/s²].
+    pub fluctuation_m_s2: f64,
+    /// Integration time step [s] (semi-implicit Euler; stable for dt < τ).
+    pub time_step_s: f64,
+}
+
+impl Default for CrowdParams {
+    fn default() -> Self {
+        CrowdParams {
+            body_radius_m: 0.22,
+            desired_speed_mean_m_s: 1.35,
+            desired_speed_std_m_s: 0.25,
+            desired_speed_min_m_s: 0.65,
+            desired_speed_max_m_s: 2.05,
+            relaxation_time_s: 0.5,
+            time_gap_s: 1.0,
+            lookahead_m: 3.0,
+            density_radius_m: 1.5,
+            weidmann_gamma_ped_m2: 1.913,
+            jam_density_ped_m2: 5.4,
+            min_speed_factor: 0.1,
+            lane_step_m: 0.25,
+            lane_candidates: 3,
+            lane_change_cost_per_s: 0.3,
+            lateral_gain_per_s: 1.0,
+            max_lateral_speed_fraction: 0.4,
+            repulsion_strength_m2_s2: 2.1,
+            repulsion_range_m: 0.3,
+            rear_weight: 0.5,
+            wall_repulsion_strength_m2_s2: 10.0,
+            wall_repulsion_range_m: 0.2,
+            fluctuation_m_s2: 0.1,
+            time_step_s: 0.1,
+        }
+    }
+}
+
+/// Checks `value` of the field `name` against [min, max].
+fn check(name: &str, value: f64, min: f64, max: f64) -> Result<(), InputError> {
+    if value.is_finite() && value >= min && value <= max {
+        Ok(())
+    } else {
+        Err(InputError::new(
+            format!("traffic.crowd.{name}"),
+            format!("{value} is out of range: allowed [{min}, {max}]"),
+        ))
+    }
+}
+
+impl CrowdParams {
+    /// Every parameter against its allowed range; the error names the field.
+    pub fn validate(&self) -> Result<(), InputError> {
+        check("body_radius_m", self.body_radius_m, 0.1, 0.4)?;
+        check(
+            "desired_speed_mean_m_s",
+            self.desired_speed_mean_m_s,
+            0.3,
+            2.5,
+        )?;
+        check(
+            "desired_speed_std_m_s",
+            self.desired_speed_std_m_s,
+            0.0,
+            1.0,
+        )?;
+        check(
+            "desired_speed_min_m_s",
+            self.desired_speed_min_m_s,
+            0.1,
+            2.5,
+        )?;
+        check(
+            "desired_speed_max_m_s",
+            self.desired_speed_max_m_s,
+            0.1,
+            3.0,
+        )?;
+        if self.desired_speed_max_m_s <= self.desired_speed_min_m_s
+            || self.desired_speed_mean_m_s < self.desired_speed_min_m_s
+            || self.desired_speed_mean_m_s > self.desired_speed_max_m_s
+        {
+            return Err(InputError::new(
+                "traffic.crowd.desired_speed_max_m_s",
+                "need desired_speed_min_m_s ≤ desired_speed_mean_m_s ≤ desired_speed_max_m_s, min < max",
+            ));
+        }
+        check("relaxation_time_s", self.relaxation_time_s, 0.1, 5.0)?;
+        check("time_gap_s", self.time_gap_s, 0.2, 3.0)?;
+        check("lookahead_m", self.lookahead_m, 1.0, 10.0)?;
+        check("density_radius_m", self.density_radius_m, 0.5, 5.0)?;
+        check(
+            "weidmann_gamma_ped_m2",
+            self.weidmann_gamma_ped_m2,
+            0.1,
+            10.0,
+        )?;
+        check("jam_density_ped_m2", self.jam_density_ped_m2, 2.0, 10.0)?;
+        check("min_speed_factor", self.min_speed_factor, 0.0, 1.0)?;
+        check("lane_step_m", self.lane_step_m, 0.05, 1.0)?;
+        check("lane_candidates", self.lane_candidates as f64, 0.0, 8.0)?;
+        check(
+            "lane_change_cost_per_s",
+            self.lane_change_cost_per_s,
+            0.0,
+            10.0,
+        )?;
+        check("lateral_gain_per_s", self.lateral_gain_per_s, 0.1, 10.0)?;
+        check(
+            "max_lateral_speed_fraction",
+            self.max_lateral_speed_fraction,
+            0.0,
+            1.0,
+        )?;
+        check(
+            "repulsion_strength_m2_s2",
+            self.repulsion_strength_m2_s2,
+            0.0,
+            20.0,
+        )?;
+        check("repulsion_range_m", self.repulsion_range_m, 0.05, 1.0)?;
+        check("rear_weight", self.rear_weight, 0.0, 1.0)?;
+        check(
+            "wall_repulsion_strength_m2_s2",
+            self.wall_repulsion_strength_m2_s2,
+            0.0,
+            50.0,
+        )?;
+        check(
+            "wall_repulsion_range_m",
+            self.wall_repulsion_range_m,
+            0.05,
+            1.0,
+        )?;
+        check("fluctuation_m_s2", self.fluctuation_m_s2, 0.0, 2.0)?;
+        // stability of the semi-implicit update and of the following rule
+        // needs dt well below τ and T
+        check("time_step_s", self.time_step_s, 0.01, 0.2)?;
+        if self.time_step_s > 0.5 * self.relaxation_time_s.min(self.time_gap_s) {
+            return Err(InputError::new(
+                "traffic.crowd.time_step_s",
+                "must be at most half of relaxation_time_s and of time_gap_s",
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        assert!(CrowdParams::default().validate().is_ok());
+    }
+
+    #[test]
+    fn out_of_range_names_the_field() {
+        let p = CrowdParams {
+            time_gap_s: 9.0,
+            ..CrowdParams::default()
+        };
+        let e = p.validate().unwrap_err();
+        assert_eq!(e.field, "traffic.crowd.time_gap_s");
+        assert!(e.message.contains("[0.2, 3]"));
+    }
+}

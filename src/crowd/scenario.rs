@@ -1,0 +1,161 @@
+//! The paper's crowd scenario (Section 3.1): a deck L × B preceded by a
+//! starting area 10 L long and B wide, 10 ρ B L pedestrians placed there
+//! uniformly at random without overlaps, walls on both sides, everyone walking
+//! towards +x. Not the motion (see [`super::model`]).
+
+use super::grid::CellGrid;
+use super::params::CrowdParams;
+use crate::error::InputError;
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, Normal};
+
+/// Length of the starting area as a multiple of the deck length (paper §3.1).
+pub const START_AREA_FACTOR: f64 = 10.0;
+/// Extra clearance kept between placed discs [m], so no two start in contact.
+pub const PLACEMENT_CLEARANCE_M: f64 = 0.02;
+
+/// One crowd cell of the paper's study: deck length, width and density.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CrowdScenario {
+    pub deck_length_m: f64,
+    pub deck_width_m: f64,
+    pub density_ped_m2: f64,
+}
+
+impl CrowdScenario {
+    /// Validates the ranges the model supports (the error names the field).
+    pub fn new(
+        deck_length_m: f64,
+        deck_width_m: f64,
+        density_ped_m2: f64,
+    ) -> Result<Self, InputError> {
+        let check = |name: &str, v: f64, lo: f64, hi: f64| {
+            if v.is_finite() && v >= lo && v <= hi {
+                Ok(())
+            } else {
+                Err(InputError::new(
+                    name,
+                    format!("{v} is out of range for the crowd model: allowed [{lo}, {hi}]"),
+                ))
+            }
+        };
+        check("bridge.length_m", deck_length_m, 5.0, 500.0)?;
+        check("bridge.width_m", deck_width_m, 1.0, 10.0)?;
+        check("densities_ped_m2", density_ped_m2, 0.05, 2.5)?;
+        let scenario = CrowdScenario {
+            deck_length_m,
+            deck_width_m,
+            density_ped_m2,
+        };
+        if scenario.pedestrians() > 200_000 {
+            return Err(InputError::new(
+                "densities_ped_m2",
+                format!(
+                    "{} pedestrians (10ρBL) is more than the crowd model's 200000",
+                    scenario.pedestrians()
+                ),
+            ));
+        }
+        if scenario.pedestrians() < 1 {
+            return Err(InputError::new(
+                "densities_ped_m2",
+                "10ρBL rounds to no pedestrian",
+            ));
+        }
+        Ok(scenario)
+    }
+
+    /// Number of pedestrians generated, 10 ρ B L rounded (paper §3.1).
+    pub fn pedestrians(&self) -> usize {
+        (START_AREA_FACTOR * self.density_ped_m2 * self.deck_width_m * self.deck_length_m).round()
+            as usize
+    }
+
+    /// Np = ρ B L, the mean number on the deck (paper §3.1).
+    pub fn deck_pedestrians(&self) -> f64 {
+        self.density_ped_m2 * self.deck_width_m * self.deck_length_m
+    }
+
+    /// Length of the starting area [m].
+    pub fn start_area_length_m(&self) -> f64 {
+        START_AREA_FACTOR * self.deck_length_m
+    }
+}
+
+/// Initial position and desired speed of every pedestrian.
+pub struct Placement {
+    pub x_m: Vec<f64>,
+    pub y_m: Vec<f64>,
+    pub desired_speed_m_s: Vec<f64>,
+}
+
+/// Places 10ρBL discs of radius r uniformly in [−10L, 0] × [r, B − r] by
+/// random sequential addition (rejecting overlaps), and draws each desired
+/// speed from the truncated Gaussian of paper §3.1 (by rejection).
+pub fn place(
+    scenario: &CrowdScenario,
+    params: &CrowdParams,
+    rng: &mut ChaCha8Rng,
+) -> Result<Placement, InputError> {
+    let n = scenario.pedestrians();
+    let r = params.body_radius_m;
+    let b = scenario.deck_width_m;
+    if b < 2.0 * r + 0.1 {
+        return Err(InputError::new(
+            "bridge.width_m",
+            format!("{b} m is too narrow for pedestrians of radius {r} m"),
+        ));
+    }
+    let length = scenario.start_area_length_m();
+    let min_gap = 2.0 * r + PLACEMENT_CLEARANCE_M;
+    let mut grid = CellGrid::new(min_gap.max(0.5));
+    grid.reset_bounds(-length, 0.0, b);
+    let (mut x_m, mut y_m) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    let mut attempts_left = 2000 * n + 10_000;
+    while x_m.len() < n {
+        if attempts_left == 0 {
+            return Err(InputError::new(
+                "densities_ped_m2",
+                format!(
+                    "{} ped/m² cannot be placed without overlaps",
+                    scenario.density_ped_m2
+                ),
+            ));
+        }
+        attempts_left -= 1;
+        let x = -length + rng.random::<f64>() * length;
+        let y = r + rng.random::<f64>() * (b - 2.0 * r);
+        let mut free = true;
+        grid.for_each_near(x, y, min_gap, min_gap, min_gap, |p| {
+            let (dx, dy) = (p.x - x, p.y - y);
+            if dx * dx + dy * dy < min_gap * min_gap {
+                free = false;
+            }
+        });
+        if free {
+            grid.insert_unsorted(x, y, 0.0, x_m.len() as u32);
+            x_m.push(x);
+            y_m.push(y);
+        }
+    }
+    let normal = Normal::new(
+        params.desired_speed_mean_m_s,
+        params.desired_speed_std_m_s.max(1e-12),
+    )
+    .map_err(|e| InputError::new("traffic.crowd.desired_speed_std_m_s", e.to_string()))?;
+    let (lo, hi) = (params.desired_speed_min_m_s, params.desired_speed_max_m_s);
+    let desired_speed_m_s = (0..n)
+        .map(|_| loop {
+            let v = normal.sample(rng);
+            if (lo..=hi).contains(&v) {
+                break v;
+            }
+        })
+        .collect();
+    Ok(Placement {
+        x_m,
+        y_m,
+        desired_speed_m_s,
+    })
+}

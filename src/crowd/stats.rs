@@ -1,0 +1,216 @@
+//! Crowd statistics of paper §3.1-3.2 from one run's trajectories: the
+//! full-occupancy window T_full, the mean deck density and speed over it, and
+//! the step-frequency samples (Eq 10 of the 5-s moving average of speed) of
+//! the pedestrians on the deck during T_full, pooled so runs can be merged.
+
+use super::scenario::CrowdScenario;
+use crate::timedomain::Trajectories;
+use serde::{Deserialize, Serialize};
+
+/// Fraction of Np = ρBL on the deck that opens and closes T_full (paper §3.1).
+pub const FULL_OCCUPANCY_FRACTION: f64 = 0.95;
+/// Histogram of step frequencies: lower edge, bin width and bin count [Hz].
+pub const HISTOGRAM_FROM_HZ: f64 = 0.8;
+pub const HISTOGRAM_BIN_HZ: f64 = 0.01;
+pub const HISTOGRAM_BINS: usize = 180;
+
+/// Pooled step-frequency samples: moments and a histogram, mergeable.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StepFrequencyPool {
+    pub count: u64,
+    pub sum_hz: f64,
+    pub sum_sq_hz2: f64,
+    /// counts per bin from [`HISTOGRAM_FROM_HZ`] in steps of [`HISTOGRAM_BIN_HZ`]
+    /// (samples outside fall in the end bins).
+    pub histogram: Vec<u64>,
+}
+
+impl Default for StepFrequencyPool {
+    fn default() -> Self {
+        StepFrequencyPool {
+            count: 0,
+            sum_hz: 0.0,
+            sum_sq_hz2: 0.0,
+            histogram: vec![0; HISTOGRAM_BINS],
+        }
+    }
+}
+
+impl StepFrequencyPool {
+    pub fn add(&mut self, n_hz: f64) {
+        self.count += 1;
+        self.sum_hz += n_hz;
+        self.sum_sq_hz2 += n_hz * n_hz;
+        let bin = ((n_hz - HISTOGRAM_FROM_HZ) / HISTOGRAM_BIN_HZ)
+            .floor()
+            .clamp(0.0, (HISTOGRAM_BINS - 1) as f64);
+        self.histogram[bin as usize] += 1;
+    }
+
+    pub fn merge(&mut self, other: &StepFrequencyPool) {
+        self.count += other.count;
+        self.sum_hz += other.sum_hz;
+        self.sum_sq_hz2 += other.sum_sq_hz2;
+        for (a, b) in self.histogram.iter_mut().zip(&other.histogram) {
+            *a += b;
+        }
+    }
+
+    /// Mean [Hz] (0 when empty).
+    pub fn mean_hz(&self) -> f64 {
+        if self.count == 0 {
+            0.0
+        } else {
+            self.sum_hz / self.count as f64
+        }
+    }
+
+    /// Standard deviation [Hz] (population; 0 when empty).
+    pub fn std_hz(&self) -> f64 {
+        if self.count == 0 {
+            return 0.0;
+        }
+        let m = self.mean_hz();
+        (self.sum_sq_hz2 / self.count as f64 - m * m)
+            .max(0.0)
+            .sqrt()
+    }
+
+    /// Probability density per bin [1/Hz] (bin centres from [`Self::bin_centres_hz`]).
+    pub fn pdf_per_hz(&self) -> Vec<f64> {
+        let total = self.count.max(1) as f64 * HISTOGRAM_BIN_HZ;
+        self.histogram.iter().map(|&c| c as f64 / total).collect()
+    }
+
+    pub fn bin_centres_hz() -> Vec<f64> {
+        (0..HISTOGRAM_BINS)
+            .map(|k| HISTOGRAM_FROM_HZ + (k as f64 + 0.5) * HISTOGRAM_BIN_HZ)
+            .collect()
+    }
+}
+
+/// Statistics of one run over its full-occupancy window.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunStats {
+    /// Duration of T_full [s] (0 if the deck never held 95 % of Np).
+    pub full_occupancy_s: f64,
+    /// First and last sample of T_full (equal when empty).
+    pub full_from_sample: usize,
+    pub full_to_sample: usize,
+    /// Mean over T_full of (pedestrians on the deck)/(BL) [ped/m²].
+    pub deck_density_mean_ped_m2: f64,
+    /// Mean speed of the pedestrians on the deck over T_full [m/s] (all agent-samples).
+    pub speed_mean_m_s: f64,
+    pub step_frequency: StepFrequencyPool,
+}
+
+/// T_full and the pooled statistics of `trajectories` for `scenario`.
+pub fn run_stats(scenario: &CrowdScenario, trajectories: &Trajectories) -> RunStats {
+    let l = scenario.deck_length_m;
+    let samples = trajectories.samples;
+    let mut on_deck = vec![0u32; samples];
+    for track in &trajectories.tracks {
+        for (k, &x) in track.position_m.iter().enumerate() {
+            if (0.0..=l).contains(&x) {
+                on_deck[track.first_sample + k] += 1;
+            }
+        }
+    }
+    let threshold = FULL_OCCUPANCY_FRACTION * scenario.deck_pedestrians();
+    let full = |k: &usize| on_deck[*k] as f64 >= threshold;
+    let first = (0..samples).find(full);
+    let last = (0..samples).rev().find(full);
+    let mut stats = RunStats {
+        full_occupancy_s: 0.0,
+        full_from_sample: 0,
+        full_to_sample: 0,
+        deck_density_mean_ped_m2: 0.0,
+        speed_mean_m_s: 0.0,
+        step_frequency: StepFrequencyPool::default(),
+    };
+    let (Some(first), Some(last)) = (first, last) else {
+        return stats;
+    };
+    stats.full_from_sample = first;
+    stats.full_to_sample = last;
+    stats.full_occupancy_s = (last - first) as f64 * trajectories.sample_interval_s;
+    let area = scenario.deck_length_m * scenario.deck_width_m;
+    let occupied: f64 = on_deck[first..=last].iter().map(|&c| c as f64).sum();
+    stats.deck_density_mean_ped_m2 = occupied / ((last - first + 1) as f64 * area);
+    let window = trajectories.step_frequency_window_samples();
+    let (mut scratch, mut frequency) = (Vec::new(), Vec::new());
+    let mut speed_sum = 0.0;
+    let mut speed_count = 0u64;
+    for track in &trajectories.tracks {
+        let (from, to) = (track.first_sample, track.end_sample());
+        if to <= first || from > last {
+            continue;
+        }
+        track.step_frequency_into(window, &mut scratch, &mut frequency);
+        for k in from.max(first)..to.min(last + 1) {
+            let j = k - from;
+            if (0.0..=l).contains(&track.position_m[j]) {
+                stats.step_frequency.add(frequency[j]);
+                speed_sum += track.speed_m_s[j];
+                speed_count += 1;
+            }
+        }
+    }
+    stats.speed_mean_m_s = if speed_count > 0 {
+        speed_sum / speed_count as f64
+    } else {
+        0.0
+    };
+    stats
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::timedomain::Track;
+
+    #[test]
+    fn pool_moments_match_hand_values() {
+        // samples 1.5, 1.7: mean 1.6, population std 0.1
+        let mut p = StepFrequencyPool::default();
+        p.add(1.5);
+        p.add(1.7);
+        assert!((p.mean_hz() - 1.6).abs() < 1e-12);
+        assert!((p.std_hz() - 0.1).abs() < 1e-9);
+        let mut q = StepFrequencyPool::default();
+        q.merge(&p);
+        assert_eq!(q, p);
+    }
+
+    #[test]
+    fn full_occupancy_window_of_a_steady_stream() {
+        // deck 10 m × 1 m at ρ 0.5: Np = 5, threshold 4.75 → need 5 on the deck.
+        // Pedestrians every 2 m at 1 m/s: one enters every 2 s; 5 on the deck
+        // from the 5th entry on. Speed 1 m/s → Eq 10: 1.69 Hz for all.
+        let scenario = CrowdScenario::new(10.0, 1.0, 0.5).unwrap();
+        let dt = 0.2;
+        let samples = 400;
+        let tracks = (0..20)
+            .map(|p| {
+                let start = -2.0 * p as f64 - 6.0;
+                Track {
+                    first_sample: 0,
+                    position_m: (0..samples).map(|k| start + k as f64 * dt).collect(),
+                    speed_m_s: vec![1.0; samples],
+                }
+            })
+            .collect();
+        let t = Trajectories {
+            sample_interval_s: dt,
+            samples,
+            tracks,
+        };
+        let s = run_stats(&scenario, &t);
+        assert!(s.full_occupancy_s > 0.0);
+        assert!((s.step_frequency.mean_hz() - 1.69).abs() < 1e-9);
+        assert!(s.step_frequency.std_hz() < 1e-6);
+        assert!((s.speed_mean_m_s - 1.0).abs() < 1e-12);
+        // 5 or 6 on a 10 m² deck: mean density between 0.5 and 0.6
+        assert!(s.deck_density_mean_ped_m2 >= 0.5 && s.deck_density_mean_ped_m2 <= 0.6);
+    }
+}
