@@ -29,8 +29,11 @@ pub struct CrowdRun {
     pub completed: bool,
     /// Simulated agent-seconds (active agents × dt summed over steps).
     pub agent_seconds: f64,
-    /// Largest overlap of two discs seen at any sample [m].
+    /// Largest overlap of two discs seen at the checked samples (every 5 s) [m].
     pub max_overlap_m: f64,
+    /// Smallest clearance between a disc and a wall at the checked samples [m]
+    /// (negative would be a wall crossing).
+    pub min_wall_clearance_m: f64,
 }
 
 /// Simulates one run of `scenario` with the social-force model.
@@ -96,6 +99,7 @@ pub fn simulate_with<M: OperationalModel>(
     let mut sample: usize = 0;
     let mut agent_seconds = 0.0;
     let mut max_overlap: f64 = 0.0;
+    let mut min_clearance = f64::INFINITY;
     loop {
         if step % steps_per_sample == 0 {
             // a trajectory sample at t = sample · 0.2 s
@@ -113,6 +117,10 @@ pub fn simulate_with<M: OperationalModel>(
             }
             if sample % 25 == 0 {
                 max_overlap = max_overlap.max(largest_overlap(&grid, &now, &active, r));
+                for &id in &active {
+                    let y = now[id as usize].y;
+                    min_clearance = min_clearance.min(y - r).min(corridor.width_m - r - y);
+                }
             }
             active.retain(|&id| now[id as usize].x <= deck_end);
             sample += 1;
@@ -166,6 +174,7 @@ pub fn simulate_with<M: OperationalModel>(
         completed,
         agent_seconds,
         max_overlap_m: max_overlap,
+        min_wall_clearance_m: min_clearance,
     })
 }
 

@@ -79,8 +79,10 @@ pub const MAX_LANE_CANDIDATES: usize = 8;
 ///
 /// For agent i with desired speed v⁰ᵢ:
 /// 1. local density ρᵢ = (neighbours within `density_radius_m`) / (that disc's
-///    area inside the walkway); desired speed vᵢ = v⁰ᵢ · max(f_min, 1 −
-///    exp[−γ(1/ρᵢ − 1/ρ_jam)]) (Weidmann 1993, the shape of Eq 11);
+///    area inside the walkway); desired speed vᵢ = v⁰ᵢ when alone in it, else min(v⁰ᵢ, V(ρᵢ)), at least
+///    f_min·v⁰ᵢ, with the speed limit V(ρ) = V_f {1 − exp[−γ(1/ρ − 1/ρ_jam)]}
+///    (Weidmann 1993, the form of Eq 11): a dense neighbourhood caps everyone's
+///    speed, so speeds equalise as the crowd thickens (paper §3.2, Table 4 std);
 /// 2. lane choice: for lateral offsets 0, ±δ, …, ±Kδ the free gap s_c to the
 ///    nearest agent ahead whose disc overlaps that lane; expected speed
 ///    min(vᵢ, s_c/T) minus `lane_change_cost_per_s`·|offset|; the best lane is
@@ -141,7 +143,7 @@ impl OperationalModel for SocialForce {
         let mut count = 0u32;
         let (mut fx, mut fy) = (0.0, 0.0);
         let (mut push_x, mut push_y) = (0.0, 0.0);
-        let behind = p.density_radius_m.max(cutoff);
+        let behind = p.density_radius_m.max(cutoff).max(d);
         let ahead = p.density_radius_m.max(cutoff).max(p.lookahead_m + d);
         let reach_y = p.density_radius_m.max(cutoff).max(lateral_reach);
         grid.for_each_near(me.x, me.y, behind, ahead, reach_y, |n: &Neighbour| {
@@ -167,9 +169,12 @@ impl OperationalModel for SocialForce {
                     push_y += 0.5 * -surface * ey;
                 }
             }
-            if dx > 0.0 && dx < p.lookahead_m + d {
+            if dx > -d && dx < p.lookahead_m + d {
+                // the current lane is blocked by those ahead; another lane also
+                // by anyone alongside in it (no sidestep into a neighbour)
                 let free = dx - d;
-                for c in 0..lanes {
+                let from = if dx > 0.0 { 0 } else { 1 };
+                for c in from..lanes {
                     if (n.y - lane_y[c]).abs() < d && free < gap[c] {
                         gap[c] = free;
                     }
@@ -178,13 +183,16 @@ impl OperationalModel for SocialForce {
         });
         // 1. density-limited desired speed (Fruin)
         let rho = count as f64 / disc_area_in_strip(p.density_radius_m, me.y, b);
-        let factor = if rho <= 0.0 {
-            1.0
+        let limit = if count == 0 {
+            desired_speed_m_s // alone: free walking
+        } else if rho <= 1.0 / p.jam_density_ped_m2 {
+            p.free_speed_limit_m_s
         } else {
-            1.0 - (-p.weidmann_gamma_ped_m2 * (1.0 / rho - 1.0 / p.jam_density_ped_m2)).exp()
-        }
-        .max(p.min_speed_factor);
-        let v_des = desired_speed_m_s * factor;
+            p.free_speed_limit_m_s
+                * (1.0
+                    - (-p.weidmann_gamma_ped_m2 * (1.0 / rho - 1.0 / p.jam_density_ped_m2)).exp())
+        };
+        let v_des = desired_speed_m_s.min(limit.max(p.min_speed_factor * desired_speed_m_s));
         // 2. lane choice
         let expected = |c: usize| (gap[c].max(0.0) / p.time_gap_s).min(v_des);
         let mut best = 0;

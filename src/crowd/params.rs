@@ -34,13 +34,17 @@ pub struct CrowdParams {
     /// Radius of the neighbourhood whose density limits the desired speed [m]
     /// (calibrated; a few body widths, like MassMotion's local density).
     pub density_radius_m: f64,
-    /// Weidmann's (1993) fundamental diagram, the shape of the paper's Eq 11:
-    /// the desired speed is multiplied by 1 − exp[−γ (1/ρ_local − 1/ρ_jam)].
+    /// Free speed V_f of the density speed limit V(ρ) = V_f {1 − exp[−γ (1/ρ − 1/ρ_jam)]}
+    /// (Weidmann 1993, the form of Eq 11); the desired speed is min(v⁰, V(ρ_local))
+    /// [m/s] (Eq 11: 1.34; calibrated against Table 4).
+    pub free_speed_limit_m_s: f64,
+    /// γ of that law
     /// γ [ped/m²] (Weidmann 1993: 1.913; Eq 11: 0.354 · 5.4 = 1.912).
     pub weidmann_gamma_ped_m2: f64,
     /// Jam density ρ_jam of that law [ped/m²] (Weidmann 1993 and Eq 11: 5.4).
     pub jam_density_ped_m2: f64,
-    /// Floor of that factor, so a momentary local crush does not stop an agent [-].
+    /// Floor of the limited desired speed as a fraction of v⁰, so a momentary
+    /// local crush does not stop an agent [-].
     pub min_speed_factor: f64,
     /// Spacing of the candidate lateral lanes an agent compares when it looks
     /// for a freer path (overtaking) [m] (about a half body width).
@@ -73,15 +77,16 @@ pub struct CrowdParams {
 impl Default for CrowdParams {
     fn default() -> Self {
         CrowdParams {
-            body_radius_m: 0.22,
+            body_radius_m: 0.18,
             desired_speed_mean_m_s: 1.35,
             desired_speed_std_m_s: 0.25,
             desired_speed_min_m_s: 0.65,
             desired_speed_max_m_s: 2.05,
             relaxation_time_s: 0.5,
-            time_gap_s: 1.0,
-            lookahead_m: 3.0,
-            density_radius_m: 1.5,
+            time_gap_s: 0.4,
+            lookahead_m: 2.0,
+            density_radius_m: 2.0,
+            free_speed_limit_m_s: 1.26,
             weidmann_gamma_ped_m2: 1.913,
             jam_density_ped_m2: 5.4,
             min_speed_factor: 0.1,
@@ -90,13 +95,13 @@ impl Default for CrowdParams {
             lane_change_cost_per_s: 0.3,
             lateral_gain_per_s: 1.0,
             max_lateral_speed_fraction: 0.4,
-            repulsion_strength_m2_s2: 2.1,
+            repulsion_strength_m2_s2: 0.5,
             repulsion_range_m: 0.3,
             rear_weight: 0.5,
-            wall_repulsion_strength_m2_s2: 10.0,
+            wall_repulsion_strength_m2_s2: 0.3,
             wall_repulsion_range_m: 0.2,
             fluctuation_m_s2: 0.1,
-            time_step_s: 0.1,
+            time_step_s: 0.2,
         }
     }
 }

@@ -42,7 +42,7 @@ impl CrowdScenario {
         };
         check("bridge.length_m", deck_length_m, 5.0, 500.0)?;
         check("bridge.width_m", deck_width_m, 1.0, 10.0)?;
-        check("densities_ped_m2", density_ped_m2, 0.05, 2.5)?;
+        check("densities_ped_m2", density_ped_m2, 0.001, 2.5)?;
         let scenario = CrowdScenario {
             deck_length_m,
             deck_width_m,

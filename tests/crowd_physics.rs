@@ -1,0 +1,101 @@
+//! Physics of the crowd engine: limits and invariants that hold whatever the
+//! calibration (short decks so the suite stays fast).
+
+use footbridge_crowd::crowd::{run_stats, simulate, CrowdParams, CrowdScenario};
+
+#[test]
+fn lone_agent_reaches_its_desired_speed() {
+    // 10ρBL = 10 · 0.01 · 1 · 10 = 1 pedestrian, up to 100 m before a 10 m deck
+    let scenario = CrowdScenario::new(10.0, 1.0, 0.01).unwrap();
+    for seed in 0..5 {
+        let run = simulate(&scenario, &CrowdParams::default(), seed).unwrap();
+        assert!(run.completed);
+        let track = &run.trajectories.tracks[0];
+        let v0 = run.desired_speed_m_s[0];
+        let on_deck: Vec<f64> = track
+            .position_m
+            .iter()
+            .zip(&track.speed_m_s)
+            .filter(|(x, _)| (0.0..=10.0).contains(*x))
+            .map(|(_, v)| *v)
+            .collect();
+        assert!(!on_deck.is_empty());
+        for v in on_deck {
+            // the fluctuation (0.1 m/s² · τ 0.5 s) moves it by a few cm/s at most; never above v0
+            assert!(v <= v0 + 1e-12, "speed {v} above desired {v0}");
+            assert!(v > 0.95 * v0, "speed {v} far below desired {v0}");
+        }
+    }
+}
+
+#[test]
+fn no_overlaps_beyond_tolerance_and_no_wall_crossing() {
+    // dense and narrow: 10 · 1.5 · 1.5 · 10 = 225 pedestrians
+    let scenario = CrowdScenario::new(10.0, 1.5, 1.5).unwrap();
+    let params = CrowdParams::default();
+    let run = simulate(&scenario, &params, 3).unwrap();
+    assert!(run.completed);
+    // stated tolerance: overlap below 15 % of a body diameter (2r = 0.36 m → 0.054 m)
+    assert!(
+        run.max_overlap_m < 0.15 * 2.0 * params.body_radius_m,
+        "overlap {}",
+        run.max_overlap_m
+    );
+    assert!(
+        run.min_wall_clearance_m >= -1e-12,
+        "wall crossed by {}",
+        -run.min_wall_clearance_m
+    );
+    // nobody faster than the fastest desired speed (2.05 m/s, paper §3.1)
+    let vmax = run
+        .trajectories
+        .tracks
+        .iter()
+        .flat_map(|t| t.speed_m_s.iter())
+        .fold(0.0f64, |a, &b| a.max(b));
+    assert!(vmax <= params.desired_speed_max_m_s + 1e-12);
+}
+
+#[test]
+fn speed_falls_with_density() {
+    let params = CrowdParams::default();
+    let speed = |rho: f64| {
+        let scenario = CrowdScenario::new(20.0, 2.7, rho).unwrap();
+        let mut sum = 0.0;
+        for seed in 0..2 {
+            let run = simulate(&scenario, &params, seed).unwrap();
+            sum += run_stats(&scenario, &run.trajectories).speed_mean_m_s;
+        }
+        sum / 2.0
+    };
+    let (v03, v07, v15) = (speed(0.3), speed(0.7), speed(1.5));
+    assert!(v03 > v07 && v07 > v15, "{v03} {v07} {v15}");
+    // and within the desired-speed range of paper §3.1
+    assert!(v03 < 1.35 && v15 > 0.65);
+}
+
+#[test]
+fn same_seed_same_trajectories() {
+    let scenario = CrowdScenario::new(10.0, 2.7, 0.7).unwrap();
+    let params = CrowdParams::default();
+    let a = simulate(&scenario, &params, 11).unwrap();
+    let b = simulate(&scenario, &params, 11).unwrap();
+    let c = simulate(&scenario, &params, 12).unwrap();
+    assert_eq!(a.trajectories, b.trajectories);
+    assert_ne!(a.trajectories, c.trajectories);
+}
+
+#[test]
+fn bad_parameters_are_errors_that_name_the_field() {
+    let scenario = CrowdScenario::new(10.0, 2.7, 0.7).unwrap();
+    let params = CrowdParams {
+        relaxation_time_s: -1.0,
+        ..CrowdParams::default()
+    };
+    let e = simulate(&scenario, &params, 1).unwrap_err();
+    assert_eq!(e.field, "traffic.crowd.relaxation_time_s");
+    let e = CrowdScenario::new(10.0, 2.7, 9.0).unwrap_err();
+    assert_eq!(e.field, "densities_ped_m2");
+    let e = CrowdScenario::new(f64::NAN, 2.7, 0.5).unwrap_err();
+    assert_eq!(e.field, "bridge.length_m");
+}
