@@ -8,12 +8,17 @@ use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRan
 use std::io::{Read, Write};
 use std::process::ExitCode;
 
+#[path = "footbridge/study.rs"]
+mod study;
+
 const USAGE: &str = "\
 footbridge — vertical footbridge vibration under pedestrian crowds (HiVOSS, GESM, M-GESM)
 
 USAGE:
   footbridge assess FILE.json [--spectra] [--compact]
   footbridge chart  FILE.json [--from HZ] [--to HZ] [--points N] [--compact]
+  footbridge study --runs N --out DIR [--shard I/N] [--threads N] [--seed S]
+  footbridge merge --out DIR SHARD.json...
   footbridge --help | --version
 
 FILE.json is the assessment input (see README); `-` reads it from stdin.
@@ -21,6 +26,11 @@ FILE.json is the assessment input (see README); `-` reads it from stdin.
            psd of the modal force and of the acceleration, and the step pdfs.
   chart    sweeps each mode's natural frequency (default 1.0 to 5.0 Hz, 400 points)
            and reports a_max of every method at every density.
+  study    the paper's crowd study (Section 3): widths 1.5, 2.7, 4.5 m x densities
+           0.3, 0.7, 1.1, 1.5 ped/m2, N runs per cell on every core; writes
+           study.json, table4.csv, summary.md in DIR (with --shard I/N only
+           shard-I-of-N.json, joined later by merge). Progress on stderr.
+  merge    joins shard files into study.json, table4.csv and summary.md in DIR.
 Errors: one JSON line on stderr {\"error\": {\"field\", \"message\"}}, exit status 2.
 ";
 
@@ -103,6 +113,40 @@ impl Args {
     }
 }
 
+/// `merge --out DIR FILE...`: many positional files.
+struct MultiArgs {
+    out: String,
+    files: Vec<String>,
+}
+
+impl MultiArgs {
+    fn parse(raw: &[String]) -> Result<Self, InputError> {
+        let (mut out, mut files) = (None, Vec::new());
+        let mut iter = raw.iter();
+        while let Some(arg) = iter.next() {
+            if arg == "--out" {
+                out = Some(
+                    iter.next()
+                        .ok_or_else(|| InputError::new("--out", "needs a value"))?
+                        .clone(),
+                );
+            } else if arg.starts_with("--") {
+                return Err(InputError::new(
+                    arg.as_str(),
+                    "unknown option (see footbridge --help)",
+                ));
+            } else {
+                files.push(arg.clone());
+            }
+        }
+        let out = out.ok_or_else(|| InputError::new("--out", "give the output directory"))?;
+        if files.is_empty() {
+            return Err(InputError::new("FILE", "give one or more shard files"));
+        }
+        Ok(MultiArgs { out, files })
+    }
+}
+
 fn run(argv: &[String]) -> Result<String, InputError> {
     let (command, rest) = argv.split_first().ok_or_else(|| {
         InputError::new(
@@ -143,10 +187,22 @@ fn run(argv: &[String]) -> Result<String, InputError> {
                 args.has("--compact"),
             )
         }
+        "study" => {
+            let args = Args::parse(
+                rest,
+                &["--runs", "--out", "--shard", "--threads", "--seed"],
+                &["--compact"],
+            )?;
+            (study::run_study(&args)?, args.has("--compact"))
+        }
+        "merge" => {
+            let args = MultiArgs::parse(rest)?;
+            (study::merge(&args.out, &args.files)?, false)
+        }
         other => {
             return Err(InputError::new(
                 "command",
-                format!("unknown command '{other}': use assess or chart (see footbridge --help)"),
+                format!("unknown command '{other}': use assess, chart, study or merge (see footbridge --help)"),
             ))
         }
     };

@@ -82,6 +82,7 @@ pub fn simulate_with<M: OperationalModel>(
             y,
             vx: 0.0,
             vy: 0.0,
+            density_ped_m2: -1.0,
         })
         .collect();
     let mut next = now.clone();

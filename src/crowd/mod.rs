@@ -13,9 +13,11 @@
 pub mod engine;
 pub mod grid;
 pub mod model;
+pub mod parallel;
 pub mod params;
 pub mod scenario;
 pub mod stats;
+pub mod study;
 
 pub use engine::{simulate, CrowdRun};
 pub use params::CrowdParams;

@@ -17,6 +17,9 @@ pub struct AgentState {
     pub y: f64,
     pub vx: f64,
     pub vy: f64,
+    /// The density the agent perceives [ped/m²]: the window count relaxed with
+    /// time constant `density_memory_s`; negative before the first step.
+    pub density_ped_m2: f64,
 }
 
 /// The walkway: a strip of width B between two walls at y = 0 and y = B.
@@ -41,21 +44,6 @@ pub trait OperationalModel: Sync {
     ) -> AgentState;
 }
 
-/// Area [m²] of the disc of radius `r` centred at height `y` that lies within
-/// the strip 0 ≤ y ≤ b (two circular segments cut off by the walls; they are
-/// disjoint for any 0 ≤ y ≤ b).
-pub fn disc_area_in_strip(r: f64, y: f64, b: f64) -> f64 {
-    let segment = |d: f64| {
-        if d >= r {
-            0.0
-        } else {
-            let d = d.max(-r);
-            r * r * (d / r).acos() - d * (r * r - d * d).max(0.0).sqrt()
-        }
-    };
-    (std::f64::consts::PI * r * r - segment(y) - segment(b - y)).max(1e-9)
-}
-
 /// Two uniform numbers of unit variance from (seed, agent, step) by a
 /// counter-based hash (SplitMix64): the fluctuation of agent `id` at `step`
 /// does not depend on the order in which agents are updated.
@@ -78,9 +66,11 @@ pub const MAX_LANE_CANDIDATES: usize = 8;
 /// The social-force crowd of this project (parameters in [`CrowdParams`]).
 ///
 /// For agent i with desired speed v⁰ᵢ:
-/// 1. local density ρᵢ = (neighbours within `density_radius_m`) / (that disc's
-///    area inside the walkway); desired speed vᵢ = v⁰ᵢ when alone in it, else min(v⁰ᵢ, V(ρᵢ)), at least
-///    f_min·v⁰ᵢ, with the speed limit V(ρ) = V_f {1 − exp[−γ(1/ρ − 1/ρ_jam)]}
+/// 1. local density ρᵢ = (neighbours in a window of area A: a band of width
+///    min(B, b_max) across the walkway, A/width long, centred on the agent) / A;
+///    desired speed vᵢ = v⁰ᵢ when alone in it, else min(v⁰ᵢ, V(ρᵢ)·(v⁰ᵢ/v̄⁰)^β), at least
+///    f_min·v⁰ᵢ (ρᵢ relaxed in time over `density_memory_s`: perception of a crowd, not
+///    of every step's count), with the speed limit V(ρ) = V_f {1 − exp[−γ(1/ρ − 1/ρ_jam)]}
 ///    (Weidmann 1993, the form of Eq 11): a dense neighbourhood caps everyone's
 ///    speed, so speeds equalise as the crowd thickens (paper §3.2, Table 4 std);
 /// 2. lane choice: for lateral offsets 0, ±δ, …, ±Kδ the free gap s_c to the
@@ -133,7 +123,12 @@ impl OperationalModel for SocialForce {
             *ok = c == 0 || (*ly >= r && *ly <= b - r);
         }
         let lateral_reach = k as f64 * p.lane_step_m + d;
-        let rho_r2 = p.density_radius_m * p.density_radius_m;
+        // density window: a band of width min(B, band_max) around the agent
+        // (inside the walls), long enough that its area is density_area_m2
+        let band = p.density_band_max_m.min(b);
+        let band_lo = (me.y - 0.5 * band).clamp(0.0, b - band);
+        let band_hi = band_lo + band;
+        let half_length = 0.5 * p.density_area_m2 / band;
         let cutoff = d + 3.0 * p.repulsion_range_m;
         let cutoff2 = cutoff * cutoff;
         let (inv_sigma, strength) = (
@@ -143,16 +138,19 @@ impl OperationalModel for SocialForce {
         let mut count = 0u32;
         let (mut fx, mut fy) = (0.0, 0.0);
         let (mut push_x, mut push_y) = (0.0, 0.0);
-        let behind = p.density_radius_m.max(cutoff).max(d);
-        let ahead = p.density_radius_m.max(cutoff).max(p.lookahead_m + d);
-        let reach_y = p.density_radius_m.max(cutoff).max(lateral_reach);
+        let behind = half_length.max(cutoff).max(d);
+        let ahead = half_length.max(cutoff).max(p.lookahead_m + d);
+        let reach_y = (me.y - band_lo)
+            .max(band_hi - me.y)
+            .max(cutoff)
+            .max(lateral_reach);
         grid.for_each_near(me.x, me.y, behind, ahead, reach_y, |n: &Neighbour| {
             if n.id == id {
                 return;
             }
             let (dx, dy) = (n.x - me.x, n.y - me.y);
             let dist2 = dx * dx + dy * dy;
-            if dist2 < rho_r2 {
+            if dx.abs() < half_length && n.y >= band_lo && n.y < band_hi {
                 count += 1;
             }
             if dist2 < cutoff2 {
@@ -182,8 +180,13 @@ impl OperationalModel for SocialForce {
             }
         });
         // 1. density-limited desired speed (Fruin)
-        let rho = count as f64 / disc_area_in_strip(p.density_radius_m, me.y, b);
-        let limit = if count == 0 {
+        let instant = count as f64 / p.density_area_m2;
+        let rho = if me.density_ped_m2 < 0.0 {
+            instant
+        } else {
+            me.density_ped_m2 + (dt / p.density_memory_s).min(1.0) * (instant - me.density_ped_m2)
+        };
+        let limit = if count == 0 && rho < 1.0 / p.density_area_m2 {
             desired_speed_m_s // alone: free walking
         } else if rho <= 1.0 / p.jam_density_ped_m2 {
             p.free_speed_limit_m_s
@@ -241,25 +244,19 @@ impl OperationalModel for SocialForce {
             y = b - r;
             vy = vy.min(0.0);
         }
-        AgentState { x, y, vx, vy }
+        AgentState {
+            x,
+            y,
+            vx,
+            vy,
+            density_ped_m2: rho,
+        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn clipped_disc_area_limits() {
-        let pi = std::f64::consts::PI;
-        // centred in a wide strip: the whole disc
-        assert!((disc_area_in_strip(1.0, 5.0, 10.0) - pi).abs() < 1e-12);
-        // centre on a wall: half the disc
-        assert!((disc_area_in_strip(1.0, 0.0, 10.0) - pi / 2.0).abs() < 1e-12);
-        // strip of width 1 through the centre of a disc of radius 1: 2·(asin(½)·1 + ½·√(3)/2) = π/3 + √3/2
-        let expect = pi / 3.0 + 3f64.sqrt() / 2.0;
-        assert!((disc_area_in_strip(1.0, 0.5, 1.0) - expect).abs() < 1e-12);
-    }
 
     #[test]
     fn fluctuation_is_unit_variance_and_reproducible() {

@@ -31,9 +31,20 @@ pub struct CrowdParams {
     /// How far ahead an agent looks for leaders and free lanes [m] (covers the
     /// gap T·v_max needs; calibrated).
     pub lookahead_m: f64,
-    /// Radius of the neighbourhood whose density limits the desired speed [m]
-    /// (calibrated; a few body widths, like MassMotion's local density).
-    pub density_radius_m: f64,
+    /// Area A of the window whose density limits the desired speed [m²]: a band
+    /// across the walkway (at most `density_band_max_m` wide) A/width long, so the
+    /// estimate is equally noisy on every width (calibrated).
+    pub density_area_m2: f64,
+    /// Time constant of the perceived density [s]. One time step (0.2 s) is an
+    /// instantaneous perception; memories of seconds delay the reaction to a
+    /// thickening crowd and make stop-and-go waves (tried: 10 s quadruples the
+    /// high-density std of Table 4), so the default is one step.
+    pub density_memory_s: f64,
+    /// Widest band of that window [m] (on wider decks the window is local laterally).
+    pub density_band_max_m: f64,
+    /// β: how much an agent's own pace survives in a crowd, the density limit
+    /// being V(ρ)·(v⁰/v̄⁰)^β (0: one limit for all; 1: proportional) [-] (calibrated).
+    pub own_pace_exponent: f64,
     /// Free speed V_f of the density speed limit V(ρ) = V_f {1 − exp[−γ (1/ρ − 1/ρ_jam)]}
     /// (Weidmann 1993, the form of Eq 11); the desired speed is min(v⁰, V(ρ_local))
     /// [m/s] (Eq 11: 1.34; calibrated against Table 4).
@@ -85,14 +96,17 @@ impl Default for CrowdParams {
             relaxation_time_s: 0.5,
             time_gap_s: 0.4,
             lookahead_m: 2.0,
-            density_radius_m: 2.0,
-            free_speed_limit_m_s: 1.26,
-            weidmann_gamma_ped_m2: 1.913,
+            density_area_m2: 20.0,
+            density_band_max_m: 3.0,
+            density_memory_s: 0.2,
+            own_pace_exponent: 0.3,
+            free_speed_limit_m_s: 1.32,
+            weidmann_gamma_ped_m2: 1.8,
             jam_density_ped_m2: 5.4,
             min_speed_factor: 0.1,
             lane_step_m: 0.25,
             lane_candidates: 3,
-            lane_change_cost_per_s: 0.3,
+            lane_change_cost_per_s: 2.5,
             lateral_gain_per_s: 1.0,
             max_lateral_speed_fraction: 0.4,
             repulsion_strength_m2_s2: 0.5,
@@ -100,7 +114,7 @@ impl Default for CrowdParams {
             rear_weight: 0.5,
             wall_repulsion_strength_m2_s2: 0.3,
             wall_repulsion_range_m: 0.2,
-            fluctuation_m_s2: 0.1,
+            fluctuation_m_s2: 0.01,
             time_step_s: 0.2,
         }
     }
@@ -158,7 +172,10 @@ impl CrowdParams {
         check("relaxation_time_s", self.relaxation_time_s, 0.1, 5.0)?;
         check("time_gap_s", self.time_gap_s, 0.2, 3.0)?;
         check("lookahead_m", self.lookahead_m, 1.0, 10.0)?;
-        check("density_radius_m", self.density_radius_m, 0.5, 5.0)?;
+        check("density_area_m2", self.density_area_m2, 2.0, 60.0)?;
+        check("density_memory_s", self.density_memory_s, 0.2, 60.0)?;
+        check("density_band_max_m", self.density_band_max_m, 0.5, 10.0)?;
+        check("own_pace_exponent", self.own_pace_exponent, 0.0, 1.0)?;
         check(
             "weidmann_gamma_ped_m2",
             self.weidmann_gamma_ped_m2,

@@ -1,0 +1,40 @@
+//! Crowd engine speed on the paper's scenario (L 60 m + 600 m starting area,
+//! B 2.7 m, 10ρBL agents, default parameters): simulated agent-seconds per
+//! CPU-second of one thread, at ρ 0.3 and 1.5. `cargo bench --bench crowd`.
+//! CPU time is the thread's own (Linux /proc/thread-self/schedstat), so other
+//! processes on a shared machine do not count; elsewhere wall time is used.
+
+use footbridge_crowd::crowd::{simulate, CrowdParams, CrowdScenario};
+use std::time::Instant;
+
+fn thread_cpu_s() -> Option<f64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: f64 = text.split_whitespace().next()?.parse().ok()?;
+    Some(ns * 1e-9)
+}
+
+fn main() {
+    let params = CrowdParams::default();
+    println!("| B [m] | ρ [ped/m²] | agents | agent-s simulated | CPU s | agent-s per CPU-s | JuPedSim SFM (issue) | ratio |");
+    println!("|---|---|---|---|---|---|---|---|");
+    for (rho, jupedsim) in [(0.3, 8.5e3), (1.5, 3.9e3)] {
+        let scenario = CrowdScenario::new(60.0, 2.7, rho).expect("valid scenario");
+        let (mut agent_s, mut cpu) = (0.0, 0.0);
+        for seed in 0..3 {
+            let (c0, w0) = (thread_cpu_s(), Instant::now());
+            let run = simulate(&scenario, &params, seed).expect("run");
+            let wall = w0.elapsed().as_secs_f64();
+            cpu += match (c0, thread_cpu_s()) {
+                (Some(a), Some(b)) => b - a,
+                _ => wall,
+            };
+            agent_s += run.agent_seconds;
+        }
+        let rate = agent_s / cpu;
+        println!(
+            "| 2.7 | {rho} | {} | {agent_s:.3e} | {cpu:.2} | {rate:.0} | {jupedsim:.0} | {:.0}× |",
+            scenario.pedestrians(),
+            rate / jupedsim
+        );
+    }
+}

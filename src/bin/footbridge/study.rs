@@ -1,0 +1,137 @@
+//! `study` and `merge` arms: argument checks, files and progress; the work
+//! is in `footbridge_crowd::crowd::{study, parallel}`.
+
+use super::Args;
+use footbridge_crowd::crowd::parallel::run_jobs;
+use footbridge_crowd::crowd::study::{
+    markdown, shard, study_jobs, summarize, table4_csv, JobResult,
+};
+use footbridge_crowd::crowd::CrowdParams;
+use footbridge_crowd::error::InputError;
+use serde_json::{json, Value};
+use std::path::Path;
+use std::time::Instant;
+
+fn whole(args: &Args, name: &str, default: f64, lo: f64, hi: f64) -> Result<u64, InputError> {
+    let v = args.number(name, default)?;
+    if v.fract() != 0.0 || v < lo || v > hi {
+        return Err(InputError::new(
+            name,
+            format!("{v} is out of range: allowed whole numbers [{lo}, {hi}]"),
+        ));
+    }
+    Ok(v as u64)
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> Result<String, InputError> {
+    let path = dir.join(name);
+    std::fs::write(&path, text)
+        .map_err(|e| InputError::new("--out", format!("cannot write {}: {e}", path.display())))?;
+    Ok(path.display().to_string())
+}
+
+fn to_json(value: &impl serde::Serialize) -> Result<String, InputError> {
+    serde_json::to_string_pretty(value).map_err(|e| InputError::new("(report)", e.to_string()))
+}
+
+/// Writes study.json, table4.csv and summary.md for `results`.
+fn write_summary(dir: &Path, results: &[JobResult], elapsed_s: f64) -> Result<Value, InputError> {
+    let summary = summarize(results);
+    let files = vec![
+        write(
+            dir,
+            "study.json",
+            &to_json(&json!({ "summary": summary, "elapsed_s": elapsed_s }))?,
+        )?,
+        write(dir, "table4.csv", &table4_csv(&summary))?,
+        write(dir, "summary.md", &markdown(&summary, None))?,
+    ];
+    Ok(json!({
+        "runs": results.len(),
+        "worst_mean_error_hz": summary.worst_mean_error_hz,
+        "worst_std_ratio_error": summary.worst_std_ratio_error,
+        "elapsed_s": elapsed_s,
+        "files": files,
+    }))
+}
+
+pub fn run_study(args: &Args) -> Result<Value, InputError> {
+    let runs = whole(args, "--runs", 100.0, 1.0, 10_000.0)? as usize;
+    let cores = std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1) as f64;
+    let threads = whole(args, "--threads", cores, 1.0, 256.0)? as usize;
+    let seed = whole(args, "--seed", 1.0, 0.0, 1e15)?;
+    let out = args
+        .value("--out")
+        .ok_or_else(|| InputError::new("--out", "give the output directory"))?;
+    let dir = Path::new(out);
+    std::fs::create_dir_all(dir)
+        .map_err(|e| InputError::new("--out", format!("cannot create {out}: {e}")))?;
+    let all = study_jobs(runs, seed);
+    let (jobs, shard_name) = match args.value("--shard") {
+        None => (all, None),
+        Some(text) => {
+            let bad = || InputError::new("--shard", format!("'{text}' is not I/N with 0 ≤ I < N"));
+            let (i, n) = text.split_once('/').ok_or_else(bad)?;
+            let (i, n): (usize, usize) =
+                (i.parse().map_err(|_| bad())?, n.parse().map_err(|_| bad())?);
+            if n == 0 || i >= n {
+                return Err(bad());
+            }
+            (shard(&all, i, n), Some(format!("shard-{i}-of-{n}.json")))
+        }
+    };
+    let params = CrowdParams::default();
+    let started = Instant::now();
+    let progress = |done: usize, total: usize, r: &JobResult| {
+        eprintln!(
+            "study: {done}/{total} B {} m ρ {} run {} n_m {:.4} Hz ({:.0} s elapsed)",
+            r.width_m,
+            r.density_ped_m2,
+            r.job.run,
+            r.stats.step_frequency.mean_hz(),
+            started.elapsed().as_secs_f64()
+        );
+    };
+    let results = run_jobs(&jobs, &params, threads, &progress)?;
+    let elapsed = started.elapsed().as_secs_f64();
+    match shard_name {
+        Some(name) => {
+            let file = write(dir, &name, &to_json(&results)?)?;
+            Ok(json!({ "runs": results.len(), "elapsed_s": elapsed, "files": [file] }))
+        }
+        None => write_summary(dir, &results, elapsed),
+    }
+}
+
+pub fn merge(out: &str, files: &[String]) -> Result<Value, InputError> {
+    let mut results: Vec<JobResult> = Vec::new();
+    for f in files {
+        let text = std::fs::read_to_string(f)
+            .map_err(|e| InputError::new("FILE", format!("cannot read {f}: {e}")))?;
+        let mut part: Vec<JobResult> = serde_json::from_str(&text)
+            .map_err(|e| InputError::new("FILE", format!("{f} is not a study shard: {e}")))?;
+        results.append(&mut part);
+    }
+    results.sort_by_key(|r| {
+        (
+            r.job.width_index,
+            r.job.density_index,
+            r.job.run,
+            r.job.seed,
+        )
+    });
+    results.dedup_by_key(|r| {
+        (
+            r.job.width_index,
+            r.job.density_index,
+            r.job.run,
+            r.job.seed,
+        )
+    });
+    let dir = Path::new(out);
+    std::fs::create_dir_all(dir)
+        .map_err(|e| InputError::new("--out", format!("cannot create {out}: {e}")))?;
+    write_summary(dir, &results, 0.0)
+}

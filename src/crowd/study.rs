@@ -1,0 +1,302 @@
+//! The paper's crowd study (Section 3.2): widths 1.5, 2.7, 4.5 m × densities
+//! 0.3, 0.7, 1.1, 1.5 ped/m² on the L = 60 m deck, many runs per cell; job
+//! lists that can be split into shards, per-run results that merge, and the
+//! summary beside the paper (Table 4, Figure 2 / Eq 11). Pure: no threads or
+//! files here (see [`super::parallel`] and the CLI).
+
+use super::engine::simulate;
+use super::params::CrowdParams;
+use super::scenario::CrowdScenario;
+use super::stats::{run_stats, RunStats, StepFrequencyPool};
+use crate::error::InputError;
+use crate::pedestrian::{mean_speed_m_s, step_frequency_hz};
+use crate::spectral::mgesm::{TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS};
+use serde::{Deserialize, Serialize};
+
+/// Deck length of the paper's study [m] (§3.1).
+pub const STUDY_DECK_LENGTH_M: f64 = 60.0;
+
+/// One run of one cell.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct StudyJob {
+    pub width_index: usize,
+    pub density_index: usize,
+    pub run: usize,
+    pub seed: u64,
+}
+
+/// Every job of a study with `runs` runs per cell; seeds `base_seed + 100000·cell + run`.
+pub fn study_jobs(runs: usize, base_seed: u64) -> Vec<StudyJob> {
+    let mut jobs = Vec::with_capacity(12 * runs);
+    for width_index in 0..TABLE4_WIDTHS.len() {
+        for density_index in 0..TABLE4_DENSITIES.len() {
+            let cell = (width_index * TABLE4_DENSITIES.len() + density_index) as u64;
+            for run in 0..runs {
+                jobs.push(StudyJob {
+                    width_index,
+                    density_index,
+                    run,
+                    seed: base_seed + 100_000 * cell + run as u64,
+                });
+            }
+        }
+    }
+    jobs
+}
+
+/// The jobs of shard `index` of `count` (every count-th job, so shards are balanced).
+pub fn shard(jobs: &[StudyJob], index: usize, count: usize) -> Vec<StudyJob> {
+    jobs.iter()
+        .enumerate()
+        .filter(|(k, _)| k % count.max(1) == index)
+        .map(|(_, j)| *j)
+        .collect()
+}
+
+/// What one job produced.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct JobResult {
+    pub job: StudyJob,
+    pub width_m: f64,
+    pub density_ped_m2: f64,
+    pub stats: RunStats,
+    pub agent_seconds: f64,
+    pub completed: bool,
+}
+
+/// Runs one job of the study.
+pub fn run_job(job: StudyJob, params: &CrowdParams) -> Result<JobResult, InputError> {
+    let width_m = TABLE4_WIDTHS[job.width_index];
+    let density_ped_m2 = TABLE4_DENSITIES[job.density_index];
+    let scenario = CrowdScenario::new(STUDY_DECK_LENGTH_M, width_m, density_ped_m2)?;
+    let run = simulate(&scenario, params, job.seed)?;
+    let stats = run_stats(&scenario, &run.trajectories);
+    Ok(JobResult {
+        job,
+        width_m,
+        density_ped_m2,
+        stats,
+        agent_seconds: run.agent_seconds,
+        completed: run.completed,
+    })
+}
+
+/// One cell of the summary: ours beside the paper's.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct CellSummary {
+    pub width_m: f64,
+    pub density_ped_m2: f64,
+    pub runs: usize,
+    /// runs whose deck never held 95 % of ρBL (no T_full)
+    pub runs_without_full_occupancy: usize,
+    pub step_mean_hz: f64,
+    pub step_std_hz: f64,
+    pub paper_step_mean_hz: f64,
+    pub paper_step_std_hz: f64,
+    /// standard error of the mean step frequency from the run-to-run spread [Hz]
+    pub step_mean_standard_error_hz: f64,
+    pub speed_mean_m_s: f64,
+    /// v from Eq 10 inverted at the paper's n_m [m/s]
+    pub paper_speed_m_s: f64,
+    pub eq11_speed_m_s: f64,
+    pub deck_density_mean_ped_m2: f64,
+    pub full_occupancy_mean_s: f64,
+    pub step_frequency: StepFrequencyPool,
+}
+
+/// Summary of a whole study.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct StudySummary {
+    pub cells: Vec<CellSummary>,
+    pub runs_total: usize,
+    pub agent_seconds_total: f64,
+    pub worst_mean_error_hz: f64,
+    pub worst_std_ratio_error: f64,
+}
+
+/// Speed whose Eq 10 step frequency is `n_hz` (bisection on [0, 3] m/s, where Eq 10 is increasing).
+pub fn speed_for_step_frequency(n_hz: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, 3.0);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if step_frequency_hz(mid) < n_hz {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+/// Aggregates job results by cell (pooled step frequencies; run means averaged).
+pub fn summarize(results: &[JobResult]) -> StudySummary {
+    let mut cells = Vec::new();
+    let (mut worst_mean, mut worst_std) = (0.0f64, 0.0f64);
+    for (w, &width_m) in TABLE4_WIDTHS.iter().enumerate() {
+        for (d, &density_ped_m2) in TABLE4_DENSITIES.iter().enumerate() {
+            let mine: Vec<&JobResult> = results
+                .iter()
+                .filter(|r| r.job.width_index == w && r.job.density_index == d)
+                .collect();
+            if mine.is_empty() {
+                continue;
+            }
+            let full: Vec<&&JobResult> = mine
+                .iter()
+                .filter(|r| r.stats.full_occupancy_s > 0.0)
+                .collect();
+            let mut pool = StepFrequencyPool::default();
+            let (mut speed, mut density, mut duration) = (0.0, 0.0, 0.0);
+            let run_means: Vec<f64> = full
+                .iter()
+                .map(|r| r.stats.step_frequency.mean_hz())
+                .collect();
+            for r in &full {
+                pool.merge(&r.stats.step_frequency);
+                speed += r.stats.speed_mean_m_s;
+                density += r.stats.deck_density_mean_ped_m2;
+                duration += r.stats.full_occupancy_s;
+            }
+            let k = full.len().max(1) as f64;
+            let mean_of_means = run_means.iter().sum::<f64>() / k;
+            let spread = if run_means.len() > 1 {
+                (run_means
+                    .iter()
+                    .map(|m| (m - mean_of_means).powi(2))
+                    .sum::<f64>()
+                    / (k - 1.0))
+                    .sqrt()
+            } else {
+                0.0
+            };
+            let (pm, ps) = (TABLE4_MEAN_HZ[w][d], TABLE4_STD_HZ[w][d]);
+            if !full.is_empty() {
+                worst_mean = worst_mean.max((pool.mean_hz() - pm).abs());
+                worst_std = worst_std.max((pool.std_hz() / ps - 1.0).abs());
+            } else {
+                worst_mean = f64::max(worst_mean, pm);
+                worst_std = f64::max(worst_std, 1.0);
+            }
+            cells.push(CellSummary {
+                width_m,
+                density_ped_m2,
+                runs: mine.len(),
+                runs_without_full_occupancy: mine.len() - full.len(),
+                step_mean_hz: pool.mean_hz(),
+                step_std_hz: pool.std_hz(),
+                paper_step_mean_hz: pm,
+                paper_step_std_hz: ps,
+                step_mean_standard_error_hz: spread / k.sqrt(),
+                speed_mean_m_s: speed / k,
+                paper_speed_m_s: speed_for_step_frequency(pm),
+                eq11_speed_m_s: mean_speed_m_s(density_ped_m2),
+                deck_density_mean_ped_m2: density / k,
+                full_occupancy_mean_s: duration / k,
+                step_frequency: pool,
+            });
+        }
+    }
+    StudySummary {
+        cells,
+        runs_total: results.len(),
+        agent_seconds_total: results.iter().map(|r| r.agent_seconds).sum(),
+        worst_mean_error_hz: worst_mean,
+        worst_std_ratio_error: worst_std,
+    }
+}
+
+/// CSV of Table 4, ours beside the paper's.
+pub fn table4_csv(summary: &StudySummary) -> String {
+    let mut out = String::from(
+        "width_m,density_ped_m2,runs,step_mean_hz,paper_step_mean_hz,step_std_hz,paper_step_std_hz,speed_mean_m_s,paper_speed_m_s,eq11_speed_m_s,deck_density_mean_ped_m2,full_occupancy_mean_s\n",
+    );
+    for c in &summary.cells {
+        out.push_str(&format!(
+            "{},{},{},{:.4},{},{:.4},{},{:.4},{:.4},{:.4},{:.4},{:.1}\n",
+            c.width_m,
+            c.density_ped_m2,
+            c.runs,
+            c.step_mean_hz,
+            c.paper_step_mean_hz,
+            c.step_std_hz,
+            c.paper_step_std_hz,
+            c.speed_mean_m_s,
+            c.paper_speed_m_s,
+            c.eq11_speed_m_s,
+            c.deck_density_mean_ped_m2,
+            c.full_occupancy_mean_s
+        ));
+    }
+    out
+}
+
+/// Markdown summary: Table 4 beside the paper's and the speed–density relation beside Eq 11.
+pub fn markdown(summary: &StudySummary, response: Option<&str>) -> String {
+    let mut md = String::from("# Crowd study (Venuti & Tubino, Section 3)\n\n");
+    md.push_str(&format!(
+        "{} runs, {:.3e} simulated agent-seconds. Worst |Δn_m| {:.4} Hz, worst |n_std ratio − 1| {:.2}.\n\n",
+        summary.runs_total, summary.agent_seconds_total, summary.worst_mean_error_hz, summary.worst_std_ratio_error
+    ));
+    md.push_str("## Table 4: step frequency over T_full, ours beside the paper's\n\n");
+    md.push_str("| B [m] | ρ [ped/m²] | runs | n_m ours [Hz] | n_m paper | Δ [Hz] | n_std ours [Hz] | n_std paper | ratio | within ±0.03 Hz / ±25 % |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    for c in &summary.cells {
+        let dm = c.step_mean_hz - c.paper_step_mean_hz;
+        let ratio = c.step_std_hz / c.paper_step_std_hz;
+        let ok = dm.abs() <= 0.03
+            && (ratio - 1.0).abs() <= 0.25
+            && c.runs_without_full_occupancy < c.runs;
+        md.push_str(&format!(
+            "| {} | {} | {} | {:.4} | {:.4} | {:+.4} | {:.4} | {:.4} | {:.2} | {} |\n",
+            c.width_m,
+            c.density_ped_m2,
+            c.runs,
+            c.step_mean_hz,
+            c.paper_step_mean_hz,
+            dm,
+            c.step_std_hz,
+            c.paper_step_std_hz,
+            ratio,
+            if ok { "yes" } else { "no" }
+        ));
+    }
+    md.push_str("\n## Figure 2: speed–density over T_full beside Eq 11\n\n");
+    md.push_str("| B [m] | ρ target | deck ρ ours [ped/m²] | v ours [m/s] | v paper (Eq 10 inverse of Table 4 n_m) | v Eq 11 | T_full [s] | runs without T_full |\n|---|---|---|---|---|---|---|---|\n");
+    for c in &summary.cells {
+        md.push_str(&format!(
+            "| {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.0} | {} |\n",
+            c.width_m,
+            c.density_ped_m2,
+            c.deck_density_mean_ped_m2,
+            c.speed_mean_m_s,
+            c.paper_speed_m_s,
+            c.eq11_speed_m_s,
+            c.full_occupancy_mean_s,
+            c.runs_without_full_occupancy
+        ));
+    }
+    md.push_str("\n## Time-domain response (Figures 9, 11)\n\n");
+    md.push_str(response.unwrap_or(
+        "Pending: the time-domain engine (branch `timedomain`) was not available when this study ran.\n",
+    ));
+    md
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn jobs_and_shards_cover_every_run_once() {
+        let jobs = study_jobs(5, 1);
+        assert_eq!(jobs.len(), 60);
+        let mut seen: Vec<StudyJob> = (0..3).flat_map(|i| shard(&jobs, i, 3)).collect();
+        seen.sort_by_key(|j| (j.width_index, j.density_index, j.run));
+        assert_eq!(seen, jobs);
+    }
+
+    #[test]
+    fn eq10_inverse() {
+        // Eq 10 at v = 1: 1.69 Hz
+        assert!((speed_for_step_frequency(1.69) - 1.0).abs() < 1e-9);
+    }
+}
