@@ -11,8 +11,10 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CrowdParams {
-    /// Body radius r [m]: a disc of 0.44 m diameter, between Fruin's (1971) body
-    /// ellipse depth 0.33 m and shoulder breadth 0.46 m (Weidmann 1993: 0.46 m).
+    /// Body radius r [m]: a disc of 0.36 m diameter, between Fruin's (1971) body
+    /// ellipse depth 0.33 m and shoulder breadth 0.46 m, nearer the depth that
+    /// sets the spacing in the walking direction (JuPedSim CFSM default 0.2 m; calibrated:
+    /// 0.44 m discs jam below ρ 1.5 so the deck never reaches 95 % of ρBL).
     pub body_radius_m: f64,
     /// Mean of the desired-speed Gaussian [m/s] (paper §3.1, MassMotion default profile after Fruin).
     pub desired_speed_mean_m_s: f64,
@@ -26,7 +28,8 @@ pub struct CrowdParams {
     pub relaxation_time_s: f64,
     /// Time gap T of the following rule u ≤ s/T, s the free gap ahead in the
     /// agent's corridor [s] (collision-free speed model, Tordeux et al. 2016:
-    /// T ≈ 1 s; calibrated against Table 4).
+    /// T ≈ 1 s; calibrated: with T ≥ 0.5 s the flow falls with density above
+    /// ~1 ped/m², so the deck never fills at ρ 1.5).
     pub time_gap_s: f64,
     /// How far ahead an agent looks for leaders and free lanes [m] (covers the
     /// gap T·v_max needs; calibrated).
@@ -69,19 +72,23 @@ pub struct CrowdParams {
     pub lateral_gain_per_s: f64,
     /// Largest lateral walking speed, as a fraction of the desired speed [-].
     pub max_lateral_speed_fraction: f64,
-    /// Strength V⁰ of the agent–agent repulsive potential [m²/s²] (Helbing & Molnár 1995: 2.1).
+    /// Strength V⁰ of the agent–agent repulsive potential [m²/s²] (Helbing & Molnár
+    /// 1995: 2.1; calibrated lower, the following rule already keeps the spacing).
     pub repulsion_strength_m2_s2: f64,
     /// Range σ of the agent–agent repulsion [m] (Helbing & Molnár 1995: 0.3).
     pub repulsion_range_m: f64,
     /// Weight of interactions from behind (field of view 200°, Helbing & Molnár 1995: c = 0.5) [-].
     pub rear_weight: f64,
-    /// Strength U⁰ of the wall repulsion [m²/s²] (Helbing & Molnár 1995: 10).
+    /// Strength U⁰ of the wall repulsion [m²/s²] (Helbing & Molnár 1995: 10;
+    /// calibrated: 10 squeezes a 2.7 m deck into ~1.5 m and caps ρ near 1).
     pub wall_repulsion_strength_m2_s2: f64,
     /// Range R of the wall repulsion [m] (Helbing & Molnár 1995: 0.2).
     pub wall_repulsion_range_m: f64,
     /// Amplitude (standard deviation) of the fluctuation acceleration F′ of Eq 27 [m/s²].
     pub fluctuation_m_s2: f64,
-    /// Integration time step [s] (semi-implicit Euler; stable for dt < τ).
+    /// Integration time step [s] (semi-implicit in the driving term, stable for
+    /// dt < τ; a forward step never exceeds the free gap, so 0.2 s — one step per
+    /// trajectory sample — keeps overlaps below 15 % of a diameter; tests).
     pub time_step_s: f64,
 }
 

@@ -1,0 +1,51 @@
+//! A few cells of the paper's Table 4 (Section 3.2) from a few runs of the
+//! full scenario (L 60 m, 600 m starting area): the pooled mean step frequency
+//! within 0.03 Hz of the paper's plus three standard errors of the run-to-run
+//! spread, the std within 25 % plus the same allowance; and the width effect at
+//! low density (narrow decks slower). The study reproduces all 12 cells
+//! (README, `footbridge study`).
+
+use footbridge_crowd::crowd::study::{run_job, summarize, StudyJob};
+use footbridge_crowd::crowd::CrowdParams;
+
+fn cells(width_index: usize, density_index: usize, runs: usize) -> Vec<StudyJob> {
+    (0..runs)
+        .map(|run| StudyJob {
+            width_index,
+            density_index,
+            run,
+            seed: 7_000 + run as u64,
+        })
+        .collect()
+}
+
+#[test]
+fn low_density_cells_match_table4() {
+    let params = CrowdParams::default();
+    let mut jobs = cells(0, 0, 4); // B 1.5, ρ 0.3: Table 4 1.6509 Hz, 0.0931 Hz
+    jobs.extend(cells(1, 0, 3)); // B 2.7, ρ 0.3: Table 4 1.7894 Hz, 0.1042 Hz
+    let results: Vec<_> = jobs.iter().map(|&j| run_job(j, &params).unwrap()).collect();
+    let summary = summarize(&results);
+    for c in &summary.cells {
+        let allowance = 3.0 * c.step_mean_standard_error_hz;
+        assert!(
+            (c.step_mean_hz - c.paper_step_mean_hz).abs() <= 0.03 + allowance,
+            "B {} ρ {}: n_m {} vs paper {} (± {})",
+            c.width_m,
+            c.density_ped_m2,
+            c.step_mean_hz,
+            c.paper_step_mean_hz,
+            0.03 + allowance
+        );
+        let ratio = c.step_std_hz / c.paper_step_std_hz;
+        assert!(
+            (ratio - 1.0).abs() <= 0.25 + allowance / c.paper_step_std_hz,
+            "B {} ρ {}: std ratio {ratio}",
+            c.width_m,
+            c.density_ped_m2
+        );
+        assert_eq!(c.runs_without_full_occupancy, 0);
+    }
+    // narrower deck slower at low density (Table 4: 1.6509 < 1.7894 Hz)
+    assert!(summary.cells[0].step_mean_hz < summary.cells[1].step_mean_hz);
+}
