@@ -4,6 +4,7 @@
 
 use footbridge_crowd::error::{ErrorEnvelope, InputError};
 use footbridge_crowd::report::to_checked_value;
+use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate};
 use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
 use std::io::{Read, Write};
 use std::process::ExitCode;
@@ -17,6 +18,7 @@ footbridge — vertical footbridge vibration under pedestrian crowds (HiVOSS, GE
 USAGE:
   footbridge assess FILE.json [--spectra] [--compact]
   footbridge chart  FILE.json [--from HZ] [--to HZ] [--points N] [--compact]
+  footbridge simulate FILE.json [--quiet] [--compact]
   footbridge study --runs N --out DIR [--shard I/N] [--threads N] [--seed S]
   footbridge merge --out DIR SHARD.json...
   footbridge --help | --version
@@ -26,6 +28,9 @@ FILE.json is the assessment input (see README); `-` reads it from stdin.
            psd of the modal force and of the acceleration, and the step pdfs.
   chart    sweeps each mode's natural frequency (default 1.0 to 5.0 Hz, 400 points)
            and reports a_max of every method at every density.
+  simulate the time-domain Monte Carlo: FILE.json is the assess input plus
+           { \"traffic\": { \"model\": \"unrestricted\" }, \"runs\": 20, \"seed\": 1, \"duration_s\": 600 }
+           (those defaults); one progress line per run on stderr unless --quiet.
   study    the paper's crowd study (Section 3): widths 1.5, 2.7, 4.5 m x densities
            0.3, 0.7, 1.1, 1.5 ped/m2, N runs per cell on every core; writes
            study.json, table4.csv, summary.md in DIR (with --shard I/N only
@@ -151,7 +156,7 @@ fn run(argv: &[String]) -> Result<String, InputError> {
     let (command, rest) = argv.split_first().ok_or_else(|| {
         InputError::new(
             "command",
-            "missing: assess or chart (see footbridge --help)",
+            "missing: assess, chart or simulate (see footbridge --help)",
         )
     })?;
     let value = match command.as_str() {
@@ -187,6 +192,20 @@ fn run(argv: &[String]) -> Result<String, InputError> {
                 args.has("--compact"),
             )
         }
+        "simulate" => {
+            let args = Args::parse(rest, &[], &["--quiet", "--compact"])?;
+            let input = parse_simulate_json(&args.input_text()?)?;
+            let quiet = args.has("--quiet");
+            let report = simulate(&input, |p| {
+                if !quiet {
+                    eprintln!(
+                        "{{\"progress\":{{\"completed\":{},\"total\":{},\"density_ped_m2\":{},\"run\":{}}}}}",
+                        p.completed, p.total, p.density_ped_m2, p.run_index
+                    );
+                }
+            })?;
+            (to_checked_value(&report)?, args.has("--compact"))
+        }
         "study" => {
             let args = Args::parse(
                 rest,
@@ -202,7 +221,9 @@ fn run(argv: &[String]) -> Result<String, InputError> {
         other => {
             return Err(InputError::new(
                 "command",
-                format!("unknown command '{other}': use assess, chart, study or merge (see footbridge --help)"),
+                format!(
+                "unknown command '{other}': use assess, chart, simulate, study or merge (see footbridge --help)"
+            ),
             ))
         }
     };
