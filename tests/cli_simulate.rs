@@ -135,13 +135,47 @@ fn errors_name_the_field_and_range() {
 }
 
 #[test]
-fn crowd_model_is_a_clear_error_for_now() {
-    let (f, message) = error_of(&footbridge(
-        &["simulate", "-", "--quiet"],
-        &input(r#", "traffic": {"model": "crowd"}, "runs": 1, "duration_s": 60"#),
-    ));
-    assert_eq!(f, "traffic.model");
-    assert!(message.contains("not available"), "{message}");
+fn crowd_model_feeds_the_time_domain() {
+    // a short deck (20 m, 200 m starting area) keeps this fast
+    let text = r#"{"bridge": {"length_m": 20, "width_m": 2.7, "modes": [
+        {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005}]},
+        "densities_ped_m2": [0.3, 1.5], "traffic": {"model": "crowd"}, "runs": 1}"#;
+    let out = footbridge(&["simulate", "-", "--quiet"], text);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["traffic"], "crowd");
+    let results = v["modes"][0]["results"].as_array().unwrap();
+    let speed = |k: usize| results[k]["crowd"]["speed_mean_m_s"].as_f64().unwrap();
+    let density = |k: usize| {
+        results[k]["crowd"]["deck_density_mean_ped_m2"]
+            .as_f64()
+            .unwrap()
+    };
+    // speed falls with density, within the desired-speed range of paper §3.1
+    assert!(speed(0) > speed(1) && speed(1) > 0.65 && speed(0) < 2.05);
+    // over T_full the deck holds at least 95 % of ρBL
+    assert!(density(0) >= 0.95 * 0.3 && density(1) >= 0.95 * 1.5);
+    for r in results {
+        assert!(r["crowd"]["full_occupancy_s"].as_f64().unwrap() > 0.0);
+        let n = r["step_frequency"]["mean_hz"].as_f64().unwrap();
+        // between Eq 10 at the slowest (0.65 m/s: 1.33 Hz) and fastest (2.05 m/s: 2.34 Hz) desired speeds
+        assert!(n > 1.33 && n < 2.34, "{n}");
+        assert!(r["acceleration"]["a_max_mean_m_s2"].as_f64().unwrap() > 0.0);
+    }
+}
+
+#[test]
+fn crowd_model_rejects_what_it_cannot_simulate() {
+    let text = r#"{"bridge": {"length_m": 20, "width_m": 2.7, "modes": [
+        {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005}]},
+        "densities_ped_m2": [3.0], "traffic": {"model": "crowd"}, "runs": 1}"#;
+    let (f, message) = error_of(&footbridge(&["simulate", "-", "--quiet"], text));
+    assert_eq!(f, "densities_ped_m2");
+    assert!(message.contains("[0.001, 2.5]"), "{message}");
 }
 
 #[test]

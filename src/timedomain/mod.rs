@@ -8,6 +8,7 @@
 //! [`simulate::run_one`] reduces one run to a [`simulate::RunResult`] →
 //! [`simulate::aggregate`] averages runs into the report.
 
+pub mod crowd_traffic;
 pub mod engine;
 pub mod force;
 pub mod sdof;

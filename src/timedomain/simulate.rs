@@ -17,6 +17,7 @@ use crate::signal::ensemble;
 use crate::signal::histogram::Histogram;
 use crate::signal::welch::{self, Welch, WELCH_WINDOW_SAMPLES};
 use crate::spectral::{peak, response};
+use crate::timedomain::crowd_traffic::{self, CrowdRunStats};
 use crate::timedomain::engine::{Engine, EngineWorkspace, RecordWindow, Recording};
 use crate::timedomain::trajectory::CROWD_SAMPLE_INTERVAL_S;
 use crate::timedomain::unrestricted::UnrestrictedTraffic;
@@ -282,6 +283,9 @@ pub struct RunResult {
     /// Mean number of pedestrians on the deck over the recording.
     pub pedestrians_on_deck: f64,
     pub modes: Vec<ModeRun>,
+    /// The crowd run's own T_full statistics (crowd traffic only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub crowd: Option<CrowdRunStats>,
 }
 
 /// Reusable buffers for [`run_one`].
@@ -336,10 +340,22 @@ fn run_planned(
                 .generate(plan.samples, engine.sample_interval_s(), &mut rng)
         }
         TrafficModel::Crowd => {
-            return Err(InputError::new(
-                "traffic.model",
-                "the crowd model is not available in this build yet: use \"unrestricted\"",
-            ))
+            let bridge = &input.assess.bridge;
+            let (loads, window, own) = crowd_traffic::crowd_loads(
+                bridge.length_m,
+                bridge.width_m,
+                plan.density_ped_m2,
+                input.assess.constants.force_amplitude_n,
+                &mut rng,
+            )?;
+            engine.run(&loads, window, &mut ws.engine, &mut ws.recording);
+            let crowd_plan = DensityPlan {
+                window,
+                ..plan.clone()
+            };
+            let mut result = reduce_recording(input, &crowd_plan, density_index, run_index, ws);
+            result.crowd = Some(own);
+            return Ok(result);
         }
     };
     engine.run(&loads, plan.window, &mut ws.engine, &mut ws.recording);
@@ -385,6 +401,7 @@ fn reduce_recording(
             / window_samples.max(1) as f64,
         step_frequency: recording.step_frequency_hz.clone(),
         modes,
+        crowd: None,
     }
 }
 
@@ -460,7 +477,18 @@ pub struct SimulatedDensity {
     pub modal_force_psd: ForcePsdReport,
     pub acceleration_psd: AccelerationPsdReport,
     pub mgesm: SpectralReference,
+    /// Crowd traffic only: run means of the crowd's own T_full statistics.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub crowd: Option<CrowdDensityStats>,
     pub warnings: Vec<String>,
+}
+
+/// The crowd's statistics over T_full, averaged over runs (paper §3.1).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct CrowdDensityStats {
+    pub speed_mean_m_s: f64,
+    pub deck_density_mean_ped_m2: f64,
+    pub full_occupancy_s: f64,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -550,6 +578,17 @@ pub fn aggregate(
             .collect::<Vec<_>>(),
     );
     let bin_hz = 1.0 / (WELCH_WINDOW_SAMPLES as f64 * crate::timedomain::FORCE_STEP_S);
+    let crowd_runs: Vec<CrowdRunStats> = ordered.iter().filter_map(|r| r.crowd).collect();
+    let crowd = (!crowd_runs.is_empty()).then(|| {
+        let mean = |f: fn(&CrowdRunStats) -> f64| {
+            ensemble::mean(&crowd_runs.iter().map(f).collect::<Vec<_>>())
+        };
+        CrowdDensityStats {
+            speed_mean_m_s: mean(|c| c.speed_mean_m_s),
+            deck_density_mean_ped_m2: mean(|c| c.deck_density_mean_ped_m2),
+            full_occupancy_s: mean(|c| c.full_occupancy_s),
+        }
+    });
 
     bridge
         .modes
@@ -629,6 +668,7 @@ pub fn aggregate(
                     sigma_m_s2: mgesm_sigma,
                     a_max_m_s2: g * mgesm_sigma,
                 },
+                crowd,
                 warnings: warnings_of(plan, mode),
             }
         })
@@ -646,6 +686,12 @@ pub fn simulate(
     mut progress: impl FnMut(Progress),
 ) -> Result<SimulateReport, InputError> {
     let plans = input.density_plans();
+    if input.traffic == TrafficModel::Crowd {
+        let bridge = &input.assess.bridge;
+        for plan in &plans {
+            crowd_traffic::check_scenario(bridge.length_m, bridge.width_m, plan.density_ped_m2)?;
+        }
+    }
     let engine = Engine::new(&input.assess.bridge, CROWD_SAMPLE_INTERVAL_S);
     let mut workspace = RunWorkspace::default();
     let total = plans.len() * input.runs;

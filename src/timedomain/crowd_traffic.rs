@@ -1,0 +1,67 @@
+//! The agent-based crowd as a traffic model of `simulate` (paper §3): one
+//! crowd run on the bridge's deck, its loads (Eq 6 from the trajectories),
+//! and the recording window T_full over which the paper takes its
+//! statistics. Not the crowd itself (see [`crate::crowd`]).
+
+use crate::crowd::{run_stats, simulate as simulate_crowd, CrowdParams, CrowdScenario};
+use crate::error::InputError;
+use crate::timedomain::{RecordWindow, WalkerLoads};
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+
+/// One crowd run's own statistics over T_full.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CrowdRunStats {
+    pub speed_mean_m_s: f64,
+    pub deck_density_mean_ped_m2: f64,
+    pub full_occupancy_s: f64,
+}
+
+/// Checks that the crowd model accepts this deck and density (errors name the field).
+pub fn check_scenario(
+    length_m: f64,
+    width_m: f64,
+    density_ped_m2: f64,
+) -> Result<CrowdScenario, InputError> {
+    let scenario = CrowdScenario::new(length_m, width_m, density_ped_m2)?;
+    if CrowdParams::default().body_radius_m * 2.0 + 0.1 > width_m {
+        return Err(InputError::new(
+            "bridge.width_m",
+            format!("{width_m} m is too narrow for the crowd model"),
+        ));
+    }
+    Ok(scenario)
+}
+
+/// Simulates the crowd (seed drawn from `rng`), and returns its loads with
+/// phases from `rng`, the T_full window and the run's statistics.
+pub fn crowd_loads(
+    length_m: f64,
+    width_m: f64,
+    density_ped_m2: f64,
+    force_amplitude_n: f64,
+    rng: &mut impl Rng,
+) -> Result<(WalkerLoads, RecordWindow, CrowdRunStats), InputError> {
+    let scenario = check_scenario(length_m, width_m, density_ped_m2)?;
+    let run = simulate_crowd(&scenario, &CrowdParams::default(), rng.random::<u64>())?;
+    let stats = run_stats(&scenario, &run.trajectories);
+    if stats.full_occupancy_s <= 0.0 {
+        return Err(InputError::new(
+            "densities_ped_m2",
+            format!(
+                "{density_ped_m2} ped/m²: the crowd never put 95 % of ρBL on the deck (no full-occupancy window)"
+            ),
+        ));
+    }
+    let loads = WalkerLoads::from_trajectories(&run.trajectories, force_amplitude_n, rng);
+    let window = RecordWindow {
+        start_sample: stats.full_from_sample,
+        end_sample: stats.full_to_sample,
+    };
+    let own = CrowdRunStats {
+        speed_mean_m_s: stats.speed_mean_m_s,
+        deck_density_mean_ped_m2: stats.deck_density_mean_ped_m2,
+        full_occupancy_s: stats.full_occupancy_s,
+    };
+    Ok((loads, window, own))
+}
