@@ -25,7 +25,13 @@ fn low_density_cells_match_table4() {
     let mut jobs = cells(0, 0, 4); // B 1.5, ρ 0.3: Table 4 1.6509 Hz, 0.0931 Hz
     jobs.extend(cells(1, 0, 3)); // B 2.7, ρ 0.3: Table 4 1.7894 Hz, 0.1042 Hz
     let results: Vec<_> = jobs.iter().map(|&j| run_job(j, &params).unwrap()).collect();
+    // the B = 2.7 m runs also give both study bridges' time-domain peak
+    for r in results.iter().filter(|r| r.width_m == 2.7) {
+        assert_eq!(r.a_max_m_s2.len(), 2);
+        assert!(r.a_max_m_s2.iter().all(|a| a.is_finite() && *a > 0.0));
+    }
     let summary = summarize(&results);
+    assert_eq!(summary.response.len(), 2); // two bridges at ρ 0.3
     for c in &summary.cells {
         let allowance = 3.0 * c.step_mean_standard_error_hz;
         assert!(

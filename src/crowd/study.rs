@@ -8,9 +8,13 @@ use super::engine::simulate;
 use super::params::CrowdParams;
 use super::scenario::CrowdScenario;
 use super::stats::{run_stats, RunStats, StepFrequencyPool};
+use crate::assess::{assess, AssessOptions};
 use crate::error::InputError;
+use crate::input::{parse_assess_json, AssessInput};
 use crate::pedestrian::{mean_speed_m_s, step_frequency_hz};
 use crate::spectral::mgesm::{TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS};
+use crate::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording, WalkerLoads};
+use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 
 /// Deck length of the paper's study [m] (§3.1).
@@ -53,6 +57,29 @@ pub fn shard(jobs: &[StudyJob], index: usize, count: usize) -> Vec<StudyJob> {
         .collect()
 }
 
+/// The paper's two example bridges (§4.1 De Gasperi, §4.2 ideal): L 60 m, B 2.7 m.
+pub const STUDY_BRIDGES: [(&str, &str); 2] = [
+    (
+        "De Gasperi (2.17 Hz, 51 000 kg)",
+        include_str!("../../examples/de-gasperi.json"),
+    ),
+    (
+        "ideal footbridge (1.65 Hz, 151 000 kg)",
+        include_str!("../../examples/ideal-footbridge.json"),
+    ),
+];
+/// Width of the study's bridges [m]; the cells of this width also give the response.
+pub const STUDY_BRIDGE_WIDTH_M: f64 = 2.7;
+/// First-harmonic force amplitude αG of each pedestrian [N] (paper §3.3).
+pub const FORCE_AMPLITUDE_N: f64 = 280.0;
+
+fn study_bridges() -> Result<Vec<AssessInput>, InputError> {
+    STUDY_BRIDGES
+        .iter()
+        .map(|(_, text)| parse_assess_json(text))
+        .collect()
+}
+
 /// What one job produced.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct JobResult {
@@ -62,6 +89,10 @@ pub struct JobResult {
     pub stats: RunStats,
     pub agent_seconds: f64,
     pub completed: bool,
+    /// For the B = 2.7 m cells: max |antinode acceleration| over T_full of each
+    /// study bridge (first mode) from this run's trajectories [m/s²] (Eq 3, 6, 7).
+    #[serde(default)]
+    pub a_max_m_s2: Vec<f64>,
 }
 
 /// Runs one job of the study.
@@ -71,6 +102,25 @@ pub fn run_job(job: StudyJob, params: &CrowdParams) -> Result<JobResult, InputEr
     let scenario = CrowdScenario::new(STUDY_DECK_LENGTH_M, width_m, density_ped_m2)?;
     let run = simulate(&scenario, params, job.seed)?;
     let stats = run_stats(&scenario, &run.trajectories);
+    let mut a_max_m_s2 = Vec::new();
+    if width_m == STUDY_BRIDGE_WIDTH_M && stats.full_occupancy_s > 0.0 {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(job.seed ^ 0x5EED_F00D);
+        let loads = WalkerLoads::from_trajectories(&run.trajectories, FORCE_AMPLITUDE_N, &mut rng);
+        let window = RecordWindow {
+            start_sample: stats.full_from_sample,
+            end_sample: stats.full_to_sample,
+        };
+        let (mut workspace, mut recording) = (EngineWorkspace::default(), Recording::default());
+        for bridge in study_bridges()? {
+            let engine = Engine::new(&bridge.bridge, run.trajectories.sample_interval_s);
+            engine.run(&loads, window, &mut workspace, &mut recording);
+            let peak = recording
+                .acceleration_m_s2
+                .first()
+                .map_or(0.0, |a| a.iter().fold(0.0f64, |m, x| m.max(x.abs())));
+            a_max_m_s2.push(peak);
+        }
+    }
     Ok(JobResult {
         job,
         width_m,
@@ -78,6 +128,7 @@ pub fn run_job(job: StudyJob, params: &CrowdParams) -> Result<JobResult, InputEr
         stats,
         agent_seconds: run.agent_seconds,
         completed: run.completed,
+        a_max_m_s2,
     })
 }
 
@@ -104,6 +155,21 @@ pub struct CellSummary {
     pub step_frequency: StepFrequencyPool,
 }
 
+/// One bridge at one density: the time-domain mean a_max beside the spectral and guideline methods.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ResponseSummary {
+    pub bridge: String,
+    pub density_ped_m2: f64,
+    pub runs: usize,
+    pub time_domain_a_max_mean_m_s2: f64,
+    pub time_domain_a_max_standard_error_m_s2: f64,
+    pub mgesm_a_max_m_s2: f64,
+    pub gesm_a_max_m_s2: f64,
+    pub hivoss_sdof_a_max_m_s2: f64,
+    pub hivoss_sdof_without_psi_m_s2: f64,
+    pub hivoss_rs_a_max_m_s2: f64,
+}
+
 /// Summary of a whole study.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct StudySummary {
@@ -112,6 +178,7 @@ pub struct StudySummary {
     pub agent_seconds_total: f64,
     pub worst_mean_error_hz: f64,
     pub worst_std_ratio_error: f64,
+    pub response: Vec<ResponseSummary>,
 }
 
 /// Speed whose Eq 10 step frequency is `n_hz` (bisection on [0, 3] m/s, where Eq 10 is increasing).
@@ -197,12 +264,82 @@ pub fn summarize(results: &[JobResult]) -> StudySummary {
         }
     }
     StudySummary {
+        response: summarize_response(results),
         cells,
         runs_total: results.len(),
         agent_seconds_total: results.iter().map(|r| r.agent_seconds).sum(),
         worst_mean_error_hz: worst_mean,
         worst_std_ratio_error: worst_std,
     }
+}
+
+/// Per bridge and density of the B = 2.7 m cells: mean a_max of the runs, and
+/// what `assess` gives for the same bridge and density.
+pub fn summarize_response(results: &[JobResult]) -> Vec<ResponseSummary> {
+    let Ok(bridges) = study_bridges() else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for (b, input) in bridges.iter().enumerate() {
+        let report = assess(input, AssessOptions { spectra: false });
+        for (d, &density_ped_m2) in TABLE4_DENSITIES.iter().enumerate() {
+            let peaks: Vec<f64> = results
+                .iter()
+                .filter(|r| r.job.density_index == d && r.width_m == STUDY_BRIDGE_WIDTH_M)
+                .filter_map(|r| r.a_max_m_s2.get(b).copied())
+                .collect();
+            let Some(spectral) = report.modes.first().and_then(|m| m.results.get(d)) else {
+                continue;
+            };
+            if peaks.is_empty() {
+                continue;
+            }
+            let k = peaks.len() as f64;
+            let mean = peaks.iter().sum::<f64>() / k;
+            let se = if peaks.len() > 1 {
+                (peaks.iter().map(|p| (p - mean).powi(2)).sum::<f64>() / (k - 1.0) / k).sqrt()
+            } else {
+                0.0
+            };
+            out.push(ResponseSummary {
+                bridge: STUDY_BRIDGES[b].0.to_string(),
+                density_ped_m2,
+                runs: peaks.len(),
+                time_domain_a_max_mean_m_s2: mean,
+                time_domain_a_max_standard_error_m_s2: se,
+                mgesm_a_max_m_s2: spectral.mgesm.a_max_m_s2,
+                gesm_a_max_m_s2: spectral.gesm.a_max_m_s2,
+                hivoss_sdof_a_max_m_s2: spectral.hivoss_sdof.a_max_m_s2,
+                hivoss_sdof_without_psi_m_s2: spectral.hivoss_sdof.a_max_without_psi_m_s2,
+                hivoss_rs_a_max_m_s2: spectral.hivoss_rs.a_max_m_s2,
+            });
+        }
+    }
+    out
+}
+
+/// Markdown table of the response summary (Figures 9, 11), or None when no run gave one.
+pub fn response_markdown(summary: &StudySummary) -> Option<String> {
+    if summary.response.is_empty() {
+        return None;
+    }
+    let mut md = String::from("Time-domain a_max: maximum |antinode acceleration| over T_full of each B = 2.7 m crowd run (Eq 3, 6, 7, αG 280 N), mean of the runs ± standard error; beside the methods of `assess`.\n\n| bridge | ρ [ped/m²] | runs | time domain a_max [m/s²] | M-GESM | GESM | HiVOSS SDOF | HiVOSS SDOF without ψ (paper's Eq 23) | HiVOSS RS |\n|---|---|---|---|---|---|---|---|---|\n");
+    for r in &summary.response {
+        md.push_str(&format!(
+            "| {} | {} | {} | {:.3} ± {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |\n",
+            r.bridge,
+            r.density_ped_m2,
+            r.runs,
+            r.time_domain_a_max_mean_m_s2,
+            r.time_domain_a_max_standard_error_m_s2,
+            r.mgesm_a_max_m_s2,
+            r.gesm_a_max_m_s2,
+            r.hivoss_sdof_a_max_m_s2,
+            r.hivoss_sdof_without_psi_m_s2,
+            r.hivoss_rs_a_max_m_s2
+        ));
+    }
+    Some(md)
 }
 
 /// CSV of Table 4, ours beside the paper's.
@@ -275,8 +412,9 @@ pub fn markdown(summary: &StudySummary, response: Option<&str>) -> String {
         ));
     }
     md.push_str("\n## Time-domain response (Figures 9, 11)\n\n");
-    md.push_str(response.unwrap_or(
-        "Pending: the time-domain engine (branch `timedomain`) was not available when this study ran.\n",
+    let computed = response_markdown(summary);
+    md.push_str(response.or(computed.as_deref()).unwrap_or(
+        "No B = 2.7 m run reached full occupancy, so there is no time-domain response.\n",
     ));
     md
 }
