@@ -102,7 +102,7 @@ pub fn simulate_with<M: OperationalModel>(
     let mut max_overlap: f64 = 0.0;
     let mut min_clearance = f64::INFINITY;
     loop {
-        if step % steps_per_sample == 0 {
+        if step.is_multiple_of(steps_per_sample) {
             // a trajectory sample at t = sample · 0.2 s
             for &id in &active {
                 let i = id as usize;
@@ -116,7 +116,7 @@ pub fn simulate_with<M: OperationalModel>(
                     tracks[i].speed_m_s.push((s.vx * s.vx + s.vy * s.vy).sqrt());
                 }
             }
-            if sample % 25 == 0 {
+            if sample.is_multiple_of(25) {
                 max_overlap = max_overlap.max(largest_overlap(&grid, &now, &active, r));
                 for &id in &active {
                     let y = now[id as usize].y;
