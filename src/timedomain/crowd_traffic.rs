@@ -53,7 +53,7 @@ pub fn crowd_loads(
             ),
         ));
     }
-    let loads = WalkerLoads::from_trajectories(&run.trajectories, force_amplitude_n, rng);
+    let loads = WalkerLoads::from_trajectories_owned(run.trajectories, force_amplitude_n, rng);
     let window = RecordWindow {
         start_sample: stats.full_from_sample,
         end_sample: stats.full_to_sample,

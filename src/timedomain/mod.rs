@@ -11,6 +11,7 @@
 pub mod crowd_traffic;
 pub mod engine;
 pub mod force;
+pub mod phase;
 pub mod sdof;
 pub mod simulate;
 pub mod trajectory;

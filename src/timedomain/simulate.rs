@@ -36,6 +36,9 @@ pub const MAX_PEDESTRIANS_ON_DECK: usize = 20_000;
 /// Longest spin-up (one crossing at v_m) [s].
 pub const MAX_CROSSING_S: f64 = 3600.0;
 const DURATION_RANGE: Range = Range::closed(60.0, 3600.0, "s");
+/// Mode frequencies the time domain accepts: a 600-s record and 0.024-Hz
+/// Welch bins cannot resolve slower modes; 50 Hz is the 0.01-s step's Nyquist.
+pub const SIMULATED_FREQUENCY_RANGE: Range = Range::closed(0.1, 50.0, "Hz");
 /// Largest seed: every integer up to 2⁵³ is exact in JSON's doubles.
 pub const MAX_SEED: u64 = 1 << 53;
 
@@ -102,6 +105,12 @@ pub fn parse_simulate_value(mut value: serde_json::Value) -> Result<SimulateInpu
             }
         },
     };
+    for (i, mode) in assess.bridge.modes.iter().enumerate() {
+        SIMULATED_FREQUENCY_RANGE.check(
+            &format!("bridge.modes[{i}].frequency_hz"),
+            Some(mode.frequency_hz),
+        )?;
+    }
     let input = SimulateInput {
         assess,
         traffic,
@@ -334,11 +343,14 @@ fn run_planned(
     ws: &mut RunWorkspace,
 ) -> Result<RunResult, InputError> {
     let mut rng = run_rng(input.seed, density_index, run_index);
-    let loads = match input.traffic {
-        TrafficModel::Unrestricted => {
+    // Each model gives the loads of the run and the samples to record.
+    let mut crowd_stats = None;
+    let (loads, window) = match input.traffic {
+        TrafficModel::Unrestricted => (
             plan.traffic
-                .generate(plan.samples, engine.sample_interval_s(), &mut rng)
-        }
+                .generate(plan.samples, engine.sample_interval_s(), &mut rng),
+            plan.window,
+        ),
         TrafficModel::Crowd => {
             let bridge = &input.assess.bridge;
             let (loads, window, own) = crowd_traffic::crowd_loads(
@@ -348,24 +360,20 @@ fn run_planned(
                 input.assess.constants.force_amplitude_n,
                 &mut rng,
             )?;
-            engine.run(&loads, window, &mut ws.engine, &mut ws.recording);
-            let crowd_plan = DensityPlan {
-                window,
-                ..plan.clone()
-            };
-            let mut result = reduce_recording(input, &crowd_plan, density_index, run_index, ws);
-            result.crowd = Some(own);
-            return Ok(result);
+            crowd_stats = Some(own);
+            (loads, window)
         }
     };
-    engine.run(&loads, plan.window, &mut ws.engine, &mut ws.recording);
-    Ok(reduce_recording(input, plan, density_index, run_index, ws))
+    engine.run(&loads, window, &mut ws.engine, &mut ws.recording);
+    let mut result = reduce_recording(input, window, density_index, run_index, ws);
+    result.crowd = crowd_stats;
+    Ok(result)
 }
 
 /// Reduces a run's recording to its statistics and spectra.
 fn reduce_recording(
     input: &SimulateInput,
-    plan: &DensityPlan,
+    window: RecordWindow,
     density_index: usize,
     run_index: usize,
     ws: &mut RunWorkspace,
@@ -393,7 +401,7 @@ fn reduce_recording(
             }
         })
         .collect();
-    let window_samples = plan.window.end_sample - plan.window.start_sample;
+    let window_samples = window.end_sample.saturating_sub(window.start_sample);
     RunResult {
         density_index,
         run_index,
