@@ -27,6 +27,7 @@ test-native:
 bench:
 	$(CARGO) bench --bench assess
 	$(CARGO) bench --bench timedomain
+	$(CARGO) bench --bench crowd
 
 fmt:
 	$(CARGO) fmt --all
