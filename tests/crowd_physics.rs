@@ -21,7 +21,7 @@ fn lone_agent_reaches_its_desired_speed() {
             .collect();
         assert!(!on_deck.is_empty());
         for v in on_deck {
-            // the fluctuation (0.1 m/s² · τ 0.5 s) moves it by a few cm/s at most; never above v0
+            // the fluctuation (0.01 m/s² · τ 0.5 s) moves it by well under 1 cm/s; never above v0
             assert!(v <= v0 + 1e-12, "speed {v} above desired {v0}");
             assert!(v > 0.95 * v0, "speed {v} far below desired {v0}");
         }
