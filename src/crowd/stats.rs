@@ -104,18 +104,43 @@ pub struct RunStats {
     pub step_frequency: StepFrequencyPool,
 }
 
-/// T_full and the pooled statistics of `trajectories` for `scenario`.
-pub fn run_stats(scenario: &CrowdScenario, trajectories: &Trajectories) -> RunStats {
-    let l = scenario.deck_length_m;
-    let samples = trajectories.samples;
-    let mut on_deck = vec![0u32; samples];
+/// Number of pedestrians on the deck [0, L] at every sample.
+pub fn on_deck_counts(deck_length_m: f64, trajectories: &Trajectories) -> Vec<u32> {
+    let mut on_deck = vec![0u32; trajectories.samples];
     for track in &trajectories.tracks {
         for (k, &x) in track.position_m.iter().enumerate() {
-            if (0.0..=l).contains(&x) {
+            if (0.0..=deck_length_m).contains(&x) {
                 on_deck[track.first_sample + k] += 1;
             }
         }
     }
+    on_deck
+}
+
+/// The samples from the first to the last with at least 95 % of the run's
+/// own peak occupancy: the recording window when a crowd never reaches 95 %
+/// of ρBL (its flow saturates below ρ), so the response is still taken over
+/// the fullest part of the run. None for a run that never had anyone on the deck.
+pub fn peak_occupancy_window(
+    deck_length_m: f64,
+    trajectories: &Trajectories,
+) -> Option<(usize, usize)> {
+    let on_deck = on_deck_counts(deck_length_m, trajectories);
+    let peak = *on_deck.iter().max()?;
+    if peak == 0 {
+        return None;
+    }
+    let threshold = FULL_OCCUPANCY_FRACTION * peak as f64;
+    let first = on_deck.iter().position(|&c| c as f64 >= threshold)?;
+    let last = on_deck.iter().rposition(|&c| c as f64 >= threshold)?;
+    (last > first).then_some((first, last))
+}
+
+/// T_full and the pooled statistics of `trajectories` for `scenario`.
+pub fn run_stats(scenario: &CrowdScenario, trajectories: &Trajectories) -> RunStats {
+    let l = scenario.deck_length_m;
+    let samples = trajectories.samples;
+    let on_deck = on_deck_counts(l, trajectories);
     let threshold = FULL_OCCUPANCY_FRACTION * scenario.deck_pedestrians();
     let full = |k: &usize| on_deck[*k] as f64 >= threshold;
     let first = (0..samples).find(full);
@@ -131,9 +156,29 @@ pub fn run_stats(scenario: &CrowdScenario, trajectories: &Trajectories) -> RunSt
     let (Some(first), Some(last)) = (first, last) else {
         return stats;
     };
-    stats.full_from_sample = first;
-    stats.full_to_sample = last;
+    stats = window_stats(scenario, trajectories, &on_deck, first, last);
     stats.full_occupancy_s = (last - first) as f64 * trajectories.sample_interval_s;
+    stats
+}
+
+/// Mean density, speed and pooled step frequencies over samples first..=last
+/// (`full_occupancy_s` left 0: the caller says whether this is T_full).
+pub fn window_stats(
+    scenario: &CrowdScenario,
+    trajectories: &Trajectories,
+    on_deck: &[u32],
+    first: usize,
+    last: usize,
+) -> RunStats {
+    let l = scenario.deck_length_m;
+    let mut stats = RunStats {
+        full_occupancy_s: 0.0,
+        full_from_sample: first,
+        full_to_sample: last,
+        deck_density_mean_ped_m2: 0.0,
+        speed_mean_m_s: 0.0,
+        step_frequency: StepFrequencyPool::default(),
+    };
     let area = scenario.deck_length_m * scenario.deck_width_m;
     let occupied: f64 = on_deck[first..=last].iter().map(|&c| c as f64).sum();
     stats.deck_density_mean_ped_m2 = occupied / ((last - first + 1) as f64 * area);
@@ -212,5 +257,21 @@ mod tests {
         assert!((s.speed_mean_m_s - 1.0).abs() < 1e-12);
         // 5 or 6 on a 10 m² deck: mean density between 0.5 and 0.6
         assert!(s.deck_density_mean_ped_m2 >= 0.5 && s.deck_density_mean_ped_m2 <= 0.6);
+    }
+
+    #[test]
+    fn peak_window_of_a_deck_that_never_fills() {
+        // deck 10 m: three walkers at 1 m/s entering 1 s apart; all three on
+        // the deck from t = 2 s (walker 3 enters) to t = 10 s (walker 1 leaves):
+        // samples 10..=50 at 0.2 s
+        let tracks = (0..3)
+            .map(|p| Track {
+                first_sample: 0,
+                position_m: (0..100).map(|k| k as f64 * 0.2 - p as f64).collect(),
+                speed_m_s: vec![1.0; 100],
+            })
+            .collect();
+        let t = Trajectories { sample_interval_s: 0.2, samples: 100, tracks };
+        assert_eq!(peak_occupancy_window(10.0, &t), Some((10, 50)));
     }
 }

@@ -3,6 +3,7 @@
 //! and the recording window T_full over which the paper takes its
 //! statistics. Not the crowd itself (see [`crate::crowd`]).
 
+use crate::crowd::stats::{on_deck_counts, peak_occupancy_window, window_stats};
 use crate::crowd::{run_stats, simulate as simulate_crowd, CrowdParams, CrowdScenario};
 use crate::error::InputError;
 use crate::timedomain::{RecordWindow, WalkerLoads};
@@ -34,7 +35,8 @@ pub fn check_scenario(
 }
 
 /// Simulates the crowd (seed drawn from `rng`), and returns its loads with
-/// phases from `rng`, the T_full window and the run's statistics.
+/// phases from `rng`, the recording window (T_full, or the run's fullest
+/// stretch if it never reached 95 % of ρBL) and the run's statistics.
 pub fn crowd_loads(
     length_m: f64,
     width_m: f64,
@@ -45,14 +47,22 @@ pub fn crowd_loads(
     let scenario = check_scenario(length_m, width_m, density_ped_m2)?;
     let run = simulate_crowd(&scenario, &CrowdParams::default(), rng.random::<u64>())?;
     let stats = run_stats(&scenario, &run.trajectories);
-    if stats.full_occupancy_s <= 0.0 {
-        return Err(InputError::new(
-            "densities_ped_m2",
-            format!(
-                "{density_ped_m2} ped/m²: the crowd never put 95 % of ρBL on the deck (no full-occupancy window)"
-            ),
-        ));
-    }
+    // T_full; a run whose deck never holds 95 % of ρBL (the crowd's flow
+    // saturates just below ρ, e.g. 2 of 20 runs at B 2.7 m, ρ 1.5) is
+    // recorded over its own fullest stretch instead, and reports
+    // full_occupancy_s = 0 so the shortfall shows.
+    let stats = if stats.full_occupancy_s > 0.0 {
+        stats
+    } else {
+        let (from, to) = peak_occupancy_window(length_m, &run.trajectories).ok_or_else(|| {
+            InputError::new(
+                "densities_ped_m2",
+                format!("{density_ped_m2} ped/m²: the crowd never occupied the deck"),
+            )
+        })?;
+        let on_deck = on_deck_counts(length_m, &run.trajectories);
+        window_stats(&scenario, &run.trajectories, &on_deck, from, to)
+    };
     let loads = WalkerLoads::from_trajectories_owned(run.trajectories, force_amplitude_n, rng);
     let window = RecordWindow {
         start_sample: stats.full_from_sample,
