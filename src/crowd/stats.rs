@@ -271,7 +271,11 @@ mod tests {
                 speed_m_s: vec![1.0; 100],
             })
             .collect();
-        let t = Trajectories { sample_interval_s: 0.2, samples: 100, tracks };
+        let t = Trajectories {
+            sample_interval_s: 0.2,
+            samples: 100,
+            tracks,
+        };
         assert_eq!(peak_occupancy_window(10.0, &t), Some((10, 50)));
     }
 }
