@@ -87,6 +87,7 @@ fixtures: cli
 bench:
 	$(CARGO) bench --bench assess
 	$(CARGO) bench --bench timedomain
+	$(CARGO) bench --bench crowd
 
 ## Browser benchmarks on the served site (not a test); figures recorded in the README
 bench-web: site tools-chromium

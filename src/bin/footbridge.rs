@@ -9,6 +9,9 @@ use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRan
 use std::io::{Read, Write};
 use std::process::ExitCode;
 
+#[path = "footbridge/study.rs"]
+mod study;
+
 const USAGE: &str = "\
 footbridge — vertical footbridge vibration under pedestrian crowds (HiVOSS, GESM, M-GESM)
 
@@ -16,6 +19,8 @@ USAGE:
   footbridge assess FILE.json [--spectra] [--compact]
   footbridge chart  FILE.json [--from HZ] [--to HZ] [--points N] [--compact]
   footbridge simulate FILE.json [--quiet] [--compact]
+  footbridge study --runs N --out DIR [--shard I/N] [--threads N] [--seed S]
+  footbridge merge --out DIR SHARD.json...
   footbridge --help | --version
 
 FILE.json is the assessment input (see README); `-` reads it from stdin.
@@ -26,6 +31,11 @@ FILE.json is the assessment input (see README); `-` reads it from stdin.
   simulate the time-domain Monte Carlo: FILE.json is the assess input plus
            { \"traffic\": { \"model\": \"unrestricted\" }, \"runs\": 20, \"seed\": 1, \"duration_s\": 600 }
            (those defaults); one progress line per run on stderr unless --quiet.
+  study    the paper's crowd study (Section 3): widths 1.5, 2.7, 4.5 m x densities
+           0.3, 0.7, 1.1, 1.5 ped/m2, N runs per cell on every core; writes
+           study.json, table4.csv, summary.md in DIR (with --shard I/N only
+           shard-I-of-N.json, joined later by merge). Progress on stderr.
+  merge    joins shard files into study.json, table4.csv and summary.md in DIR.
 Errors: one JSON line on stderr {\"error\": {\"field\", \"message\"}}, exit status 2.
 ";
 
@@ -108,6 +118,40 @@ impl Args {
     }
 }
 
+/// `merge --out DIR FILE...`: many positional files.
+struct MultiArgs {
+    out: String,
+    files: Vec<String>,
+}
+
+impl MultiArgs {
+    fn parse(raw: &[String]) -> Result<Self, InputError> {
+        let (mut out, mut files) = (None, Vec::new());
+        let mut iter = raw.iter();
+        while let Some(arg) = iter.next() {
+            if arg == "--out" {
+                out = Some(
+                    iter.next()
+                        .ok_or_else(|| InputError::new("--out", "needs a value"))?
+                        .clone(),
+                );
+            } else if arg.starts_with("--") {
+                return Err(InputError::new(
+                    arg.as_str(),
+                    "unknown option (see footbridge --help)",
+                ));
+            } else {
+                files.push(arg.clone());
+            }
+        }
+        let out = out.ok_or_else(|| InputError::new("--out", "give the output directory"))?;
+        if files.is_empty() {
+            return Err(InputError::new("FILE", "give one or more shard files"));
+        }
+        Ok(MultiArgs { out, files })
+    }
+}
+
 fn run(argv: &[String]) -> Result<String, InputError> {
     let (command, rest) = argv.split_first().ok_or_else(|| {
         InputError::new(
@@ -162,11 +206,23 @@ fn run(argv: &[String]) -> Result<String, InputError> {
             })?;
             (to_checked_value(&report)?, args.has("--compact"))
         }
+        "study" => {
+            let args = Args::parse(
+                rest,
+                &["--runs", "--out", "--shard", "--threads", "--seed"],
+                &["--compact"],
+            )?;
+            (study::run_study(&args)?, args.has("--compact"))
+        }
+        "merge" => {
+            let args = MultiArgs::parse(rest)?;
+            (study::merge(&args.out, &args.files)?, false)
+        }
         other => {
             return Err(InputError::new(
                 "command",
                 format!(
-                "unknown command '{other}': use assess, chart or simulate (see footbridge --help)"
+                "unknown command '{other}': use assess, chart, simulate, study or merge (see footbridge --help)"
             ),
             ))
         }

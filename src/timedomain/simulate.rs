@@ -17,6 +17,7 @@ use crate::signal::ensemble;
 use crate::signal::histogram::Histogram;
 use crate::signal::welch::{self, Welch, WELCH_WINDOW_SAMPLES};
 use crate::spectral::{peak, response};
+use crate::timedomain::crowd_traffic::{self, CrowdRunStats};
 use crate::timedomain::engine::{Engine, EngineWorkspace, RecordWindow, Recording};
 use crate::timedomain::trajectory::CROWD_SAMPLE_INTERVAL_S;
 use crate::timedomain::unrestricted::UnrestrictedTraffic;
@@ -291,6 +292,9 @@ pub struct RunResult {
     /// Mean number of pedestrians on the deck over the recording.
     pub pedestrians_on_deck: f64,
     pub modes: Vec<ModeRun>,
+    /// The crowd run's own T_full statistics (crowd traffic only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub crowd: Option<CrowdRunStats>,
 }
 
 /// Reusable buffers for [`run_one`].
@@ -340,6 +344,7 @@ fn run_planned(
 ) -> Result<RunResult, InputError> {
     let mut rng = run_rng(input.seed, density_index, run_index);
     // Each model gives the loads of the run and the samples to record.
+    let mut crowd_stats = None;
     let (loads, window) = match input.traffic {
         TrafficModel::Unrestricted => (
             plan.traffic
@@ -347,23 +352,22 @@ fn run_planned(
             plan.window,
         ),
         TrafficModel::Crowd => {
-            // To wire: trajectories from the crowd model with `rng`, then
-            // WalkerLoads::from_trajectories(&trajectories, αG, &mut rng) and
-            // the full-occupancy window of DESIGN.md reading 11.
-            return Err(InputError::new(
-                "traffic.model",
-                "the crowd model is not available in this build yet: use \"unrestricted\"",
-            ));
+            let bridge = &input.assess.bridge;
+            let (loads, window, own) = crowd_traffic::crowd_loads(
+                bridge.length_m,
+                bridge.width_m,
+                plan.density_ped_m2,
+                input.assess.constants.force_amplitude_n,
+                &mut rng,
+            )?;
+            crowd_stats = Some(own);
+            (loads, window)
         }
     };
     engine.run(&loads, window, &mut ws.engine, &mut ws.recording);
-    Ok(reduce_recording(
-        input,
-        window,
-        density_index,
-        run_index,
-        ws,
-    ))
+    let mut result = reduce_recording(input, window, density_index, run_index, ws);
+    result.crowd = crowd_stats;
+    Ok(result)
 }
 
 /// Reduces a run's recording to its statistics and spectra.
@@ -405,6 +409,7 @@ fn reduce_recording(
             / window_samples.max(1) as f64,
         step_frequency: recording.step_frequency_hz.clone(),
         modes,
+        crowd: None,
     }
 }
 
@@ -480,7 +485,18 @@ pub struct SimulatedDensity {
     pub modal_force_psd: ForcePsdReport,
     pub acceleration_psd: AccelerationPsdReport,
     pub mgesm: SpectralReference,
+    /// Crowd traffic only: run means of the crowd's own T_full statistics.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub crowd: Option<CrowdDensityStats>,
     pub warnings: Vec<String>,
+}
+
+/// The crowd's statistics over T_full, averaged over runs (paper §3.1).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct CrowdDensityStats {
+    pub speed_mean_m_s: f64,
+    pub deck_density_mean_ped_m2: f64,
+    pub full_occupancy_s: f64,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -570,6 +586,17 @@ pub fn aggregate(
             .collect::<Vec<_>>(),
     );
     let bin_hz = 1.0 / (WELCH_WINDOW_SAMPLES as f64 * crate::timedomain::FORCE_STEP_S);
+    let crowd_runs: Vec<CrowdRunStats> = ordered.iter().filter_map(|r| r.crowd).collect();
+    let crowd = (!crowd_runs.is_empty()).then(|| {
+        let mean = |f: fn(&CrowdRunStats) -> f64| {
+            ensemble::mean(&crowd_runs.iter().map(f).collect::<Vec<_>>())
+        };
+        CrowdDensityStats {
+            speed_mean_m_s: mean(|c| c.speed_mean_m_s),
+            deck_density_mean_ped_m2: mean(|c| c.deck_density_mean_ped_m2),
+            full_occupancy_s: mean(|c| c.full_occupancy_s),
+        }
+    });
 
     bridge
         .modes
@@ -649,6 +676,7 @@ pub fn aggregate(
                     sigma_m_s2: mgesm_sigma,
                     a_max_m_s2: g * mgesm_sigma,
                 },
+                crowd,
                 warnings: warnings_of(plan, mode),
             }
         })
@@ -666,6 +694,12 @@ pub fn simulate(
     mut progress: impl FnMut(Progress),
 ) -> Result<SimulateReport, InputError> {
     let plans = input.density_plans();
+    if input.traffic == TrafficModel::Crowd {
+        let bridge = &input.assess.bridge;
+        for plan in &plans {
+            crowd_traffic::check_scenario(bridge.length_m, bridge.width_m, plan.density_ped_m2)?;
+        }
+    }
     let engine = Engine::new(&input.assess.bridge, CROWD_SAMPLE_INTERVAL_S);
     let mut workspace = RunWorkspace::default();
     let total = plans.len() * input.runs;

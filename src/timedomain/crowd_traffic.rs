@@ -1,0 +1,77 @@
+//! The agent-based crowd as a traffic model of `simulate` (paper §3): one
+//! crowd run on the bridge's deck, its loads (Eq 6 from the trajectories),
+//! and the recording window T_full over which the paper takes its
+//! statistics. Not the crowd itself (see [`crate::crowd`]).
+
+use crate::crowd::stats::{on_deck_counts, peak_occupancy_window, window_stats};
+use crate::crowd::{run_stats, simulate as simulate_crowd, CrowdParams, CrowdScenario};
+use crate::error::InputError;
+use crate::timedomain::{RecordWindow, WalkerLoads};
+use rand::Rng;
+use serde::{Deserialize, Serialize};
+
+/// One crowd run's own statistics over T_full.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CrowdRunStats {
+    pub speed_mean_m_s: f64,
+    pub deck_density_mean_ped_m2: f64,
+    pub full_occupancy_s: f64,
+}
+
+/// Checks that the crowd model accepts this deck and density (errors name the field).
+pub fn check_scenario(
+    length_m: f64,
+    width_m: f64,
+    density_ped_m2: f64,
+) -> Result<CrowdScenario, InputError> {
+    let scenario = CrowdScenario::new(length_m, width_m, density_ped_m2)?;
+    if CrowdParams::default().body_radius_m * 2.0 + 0.1 > width_m {
+        return Err(InputError::new(
+            "bridge.width_m",
+            format!("{width_m} m is too narrow for the crowd model"),
+        ));
+    }
+    Ok(scenario)
+}
+
+/// Simulates the crowd (seed drawn from `rng`), and returns its loads with
+/// phases from `rng`, the recording window (T_full, or the run's fullest
+/// stretch if it never reached 95 % of ρBL) and the run's statistics.
+pub fn crowd_loads(
+    length_m: f64,
+    width_m: f64,
+    density_ped_m2: f64,
+    force_amplitude_n: f64,
+    rng: &mut impl Rng,
+) -> Result<(WalkerLoads, RecordWindow, CrowdRunStats), InputError> {
+    let scenario = check_scenario(length_m, width_m, density_ped_m2)?;
+    let run = simulate_crowd(&scenario, &CrowdParams::default(), rng.random::<u64>())?;
+    let stats = run_stats(&scenario, &run.trajectories);
+    // T_full; a run whose deck never holds 95 % of ρBL (the crowd's flow
+    // saturates just below ρ, e.g. 2 of 20 runs at B 2.7 m, ρ 1.5) is
+    // recorded over its own fullest stretch instead, and reports
+    // full_occupancy_s = 0 so the shortfall shows.
+    let stats = if stats.full_occupancy_s > 0.0 {
+        stats
+    } else {
+        let (from, to) = peak_occupancy_window(length_m, &run.trajectories).ok_or_else(|| {
+            InputError::new(
+                "densities_ped_m2",
+                format!("{density_ped_m2} ped/m²: the crowd never occupied the deck"),
+            )
+        })?;
+        let on_deck = on_deck_counts(length_m, &run.trajectories);
+        window_stats(&scenario, &run.trajectories, &on_deck, from, to)
+    };
+    let loads = WalkerLoads::from_trajectories_owned(run.trajectories, force_amplitude_n, rng);
+    let window = RecordWindow {
+        start_sample: stats.full_from_sample,
+        end_sample: stats.full_to_sample,
+    };
+    let own = CrowdRunStats {
+        speed_mean_m_s: stats.speed_mean_m_s,
+        deck_density_mean_ped_m2: stats.deck_density_mean_ped_m2,
+        full_occupancy_s: stats.full_occupancy_s,
+    };
+    Ok((loads, window, own))
+}
