@@ -1,36 +1,9 @@
 //! `footbridge simulate` as a user runs it: the report's fields, progress on
 //! stderr, and errors by field with exit status 2.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
-
-fn footbridge(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_footbridge"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("binary runs");
-    let _ = child.stdin.take().unwrap().write_all(stdin.as_bytes());
-    child.wait_with_output().unwrap()
-}
-
-fn error_of(out: &Output) -> (String, String) {
-    assert_eq!(
-        out.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stderr.clone()).unwrap();
-    assert_eq!(text.trim_end().lines().count(), 1, "one line: {text}");
-    let v: serde_json::Value = serde_json::from_str(text.trim()).expect("stderr is JSON");
-    (
-        v["error"]["field"].as_str().unwrap().to_string(),
-        v["error"]["message"].as_str().unwrap().to_string(),
-    )
-}
+#[path = "common/cli_runner.rs"]
+mod cli_runner;
+use cli_runner::{error_of, footbridge};
 
 fn input(extra: &str) -> String {
     format!(
@@ -44,7 +17,9 @@ fn input(extra: &str) -> String {
 fn prints_every_issue_field_and_progress() {
     let out = footbridge(
         &["simulate", "-"],
-        &input(r#", "traffic": {"model": "unrestricted"}, "runs": 2, "seed": 1, "duration_s": 60"#),
+        Some(&input(
+            r#", "traffic": {"model": "unrestricted"}, "runs": 2, "seed": 1, "duration_s": 60"#,
+        )),
     );
     assert!(
         out.status.success(),
@@ -91,7 +66,7 @@ fn prints_every_issue_field_and_progress() {
 fn quiet_and_defaults() {
     let out = footbridge(
         &["simulate", "-", "--quiet", "--compact"],
-        &input(r#", "runs": 1, "duration_s": 60"#),
+        Some(&input(r#", "runs": 1, "duration_s": 60"#)),
     );
     assert!(out.status.success());
     assert!(out.stderr.is_empty());
@@ -123,13 +98,13 @@ fn errors_name_the_field_and_range() {
         (r#", "unknown_key": 1"#, "unknown_key", "unknown"),
     ];
     for (extra, field, text) in cases {
-        let (f, message) = error_of(&footbridge(&["simulate", "-"], &input(extra)));
+        let (f, message) = error_of(&footbridge(&["simulate", "-"], Some(&input(extra))));
         assert!(f.contains(field), "{extra}: field {f}");
         assert!(message.contains(text), "{extra}: {message}");
     }
     // the assess input's own validation still applies
     let bad = input("").replace("0.005", "0.5");
-    let (f, message) = error_of(&footbridge(&["simulate", "-"], &bad));
+    let (f, message) = error_of(&footbridge(&["simulate", "-"], Some(&bad)));
     assert_eq!(f, "bridge.modes[0].damping_ratio");
     assert!(message.contains("[0.0001, 0.2]"));
 }
@@ -140,7 +115,7 @@ fn crowd_model_feeds_the_time_domain() {
     let text = r#"{"bridge": {"length_m": 20, "width_m": 2.7, "modes": [
         {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005}]},
         "densities_ped_m2": [0.3, 1.5], "traffic": {"model": "crowd"}, "runs": 1}"#;
-    let out = footbridge(&["simulate", "-", "--quiet"], text);
+    let out = footbridge(&["simulate", "-", "--quiet"], Some(text));
     assert!(
         out.status.success(),
         "{}",
@@ -173,7 +148,7 @@ fn crowd_model_rejects_what_it_cannot_simulate() {
     let text = r#"{"bridge": {"length_m": 20, "width_m": 2.7, "modes": [
         {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005}]},
         "densities_ped_m2": [3.0], "traffic": {"model": "crowd"}, "runs": 1}"#;
-    let (f, message) = error_of(&footbridge(&["simulate", "-", "--quiet"], text));
+    let (f, message) = error_of(&footbridge(&["simulate", "-", "--quiet"], Some(text)));
     assert_eq!(f, "densities_ped_m2");
     assert!(message.contains("[0.001, 2.5]"), "{message}");
 }
@@ -184,7 +159,7 @@ fn too_many_pedestrians_is_an_error() {
     let text = r#"{"bridge": {"length_m": 2000, "width_m": 50, "modes": [
         {"frequency_hz": 2.0, "modal_mass_kg": 1e6, "damping_ratio": 0.01}]},
         "densities_ped_m2": [5.0]}"#;
-    let (f, message) = error_of(&footbridge(&["simulate", "-"], text));
+    let (f, message) = error_of(&footbridge(&["simulate", "-"], Some(text)));
     assert_eq!(f, "densities_ped_m2[0]");
     assert!(message.contains("at most 20000"), "{message}");
 }

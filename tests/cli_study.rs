@@ -3,37 +3,34 @@
 
 use footbridge_crowd::crowd::study::{run_job, StudyJob};
 use footbridge_crowd::crowd::CrowdParams;
-use std::process::Command;
-
-fn footbridge(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_footbridge"))
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn error_field(out: &std::process::Output) -> String {
-    assert_eq!(out.status.code(), Some(2));
-    let v: serde_json::Value = serde_json::from_slice(&out.stderr).unwrap();
-    v["error"]["field"].as_str().unwrap().to_string()
-}
+#[path = "common/cli_runner.rs"]
+mod cli_runner;
+use cli_runner::{error_of, footbridge};
 
 #[test]
 fn study_arguments_are_checked_by_name() {
     let dir = std::env::temp_dir().join("footbridge-cli-study-errors");
     let d = dir.to_str().unwrap();
     assert_eq!(
-        error_field(&footbridge(&["study", "--runs", "0", "--out", d])),
+        error_of(&footbridge(&["study", "--runs", "0", "--out", d], None)).0,
         "--runs"
     );
     assert_eq!(
-        error_field(&footbridge(&[
-            "study", "--runs", "1", "--out", d, "--shard", "2/2"
-        ])),
+        error_of(&footbridge(
+            &["study", "--runs", "1", "--out", d, "--shard", "2/2"],
+            None
+        ))
+        .0,
         "--shard"
     );
-    assert_eq!(error_field(&footbridge(&["study", "--runs", "1"])), "--out");
-    assert_eq!(error_field(&footbridge(&["merge", "--out", d])), "FILE");
+    assert_eq!(
+        error_of(&footbridge(&["study", "--runs", "1"], None)).0,
+        "--out"
+    );
+    assert_eq!(
+        error_of(&footbridge(&["merge", "--out", d], None)).0,
+        "FILE"
+    );
 }
 
 #[test]
@@ -50,12 +47,15 @@ fn a_shard_merges_into_the_summary() {
     std::fs::create_dir_all(&dir).unwrap();
     let shard = dir.join("shard-0-of-1.json");
     std::fs::write(&shard, serde_json::to_string(&vec![result]).unwrap()).unwrap();
-    let out = footbridge(&[
-        "merge",
-        "--out",
-        dir.to_str().unwrap(),
-        shard.to_str().unwrap(),
-    ]);
+    let out = footbridge(
+        &[
+            "merge",
+            "--out",
+            dir.to_str().unwrap(),
+            shard.to_str().unwrap(),
+        ],
+        None,
+    );
     assert!(
         out.status.success(),
         "{}",
