@@ -59,6 +59,11 @@ tools-chromium:
 ## Every test: native (unit, integration, CLI, property), wasm in Node and Chromium, end to end
 test: test-native test-wasm test-e2e
 
+# Property tests draw from a fixed seed so every run checks the same cases;
+# `make test-native PROPTEST_RNG_SEED=$$RANDOM` explores new ones.
+PROPTEST_RNG_SEED ?= 20261214
+export PROPTEST_RNG_SEED
+
 test-native:
 	$(CARGO) test --profile ci
 

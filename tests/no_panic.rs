@@ -101,7 +101,7 @@ fn extreme_but_valid_inputs_stay_finite() {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
 
     /// Valid inputs anywhere in their ranges: every number of the report is finite.
     #[test]

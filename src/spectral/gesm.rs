@@ -44,16 +44,20 @@ pub fn force_per_length_psd_scale(
 }
 
 /// Eq 14: admittance χ [m²] of `shape` on a span `length_m` for coherence Eq 12.
-/// Closed form for sine modes, numerical double integral otherwise.
+/// Closed form for sine modes, numerical double integral otherwise. χ is the
+/// variance gain of a force field, so it is held at ≥ 0: for a mode whose
+/// ∫φ vanishes (an even number of half-waves) under near-full coherence the
+/// exact value is 0 and rounding could otherwise leave −1e-15.
 pub fn admittance_m2(shape: &ModeShape, length_m: f64, separation_m: f64, decay_per_m: f64) -> f64 {
-    match shape {
+    let chi = match shape {
         ModeShape::Sine { half_waves } => {
             admittance_sine_closed_form(*half_waves, length_m, separation_m, decay_per_m)
         }
         ModeShape::Sampled { .. } => {
             admittance_numerical(shape, length_m, separation_m, decay_per_m)
         }
-    }
+    };
+    chi.max(0.0)
 }
 
 /// ∫₀ᵁ e^{su} du and ∫₀ᵁ u e^{su} du for complex s ≠ 0.
@@ -185,6 +189,15 @@ mod tests {
                     "k={k} C={c}: {closed} vs {numerical}"
                 );
             }
+        }
+    }
+
+    #[test]
+    fn antisymmetric_mode_under_full_coherence_is_zero_not_negative() {
+        // φ = sin(2πx/L) has ∫φ = 0, so with C → 0 χ = (∫φ)² = 0 exactly
+        for c in [0.0, 1e-18, 3.5e-18] {
+            let chi = admittance_m2(&ModeShape::Sine { half_waves: 2 }, 47.134, EPS, c);
+            assert!((0.0..1e-9).contains(&chi), "{chi}");
         }
     }
 
