@@ -50,32 +50,9 @@ impl WalkerLoads {
         force_amplitude_n: f64,
         rng: &mut impl Rng,
     ) -> Self {
-        let window = trajectories.step_frequency_window_samples();
-        let mut scratch = Vec::new();
-        let walkers = trajectories
-            .tracks
-            .iter()
-            .map(|track| {
-                let mut step_frequency_hz = Vec::new();
-                track.step_frequency_into(window, &mut scratch, &mut step_frequency_hz);
-                WalkerLoad {
-                    first_sample: track.first_sample,
-                    position_m: track.position_m.clone(),
-                    step_frequency_hz,
-                    force_amplitude_n,
-                    initial_phase_cycles: rng.random::<f64>(),
-                }
-            })
-            .collect();
-        WalkerLoads {
-            sample_interval_s: trajectories.sample_interval_s,
-            samples: trajectories.samples,
-            walkers,
-        }
+        Self::from_trajectories_owned(trajectories.clone(), force_amplitude_n, rng)
     }
-}
 
-impl WalkerLoads {
     /// As [`WalkerLoads::from_trajectories`], consuming the trajectories:
     /// positions are moved and each speed buffer is reused for the step
     /// frequencies, so a large crowd is not held twice in memory. Same numbers.
