@@ -104,7 +104,7 @@ fmt:
 lint: tools-wasm
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --all-targets --release -- -D warnings
-	$(CARGO) clippy --all-targets --target $(WASM_TARGET) -- -D warnings
+	$(CARGO) clippy --lib --tests --target $(WASM_TARGET) -- -D warnings
 
 clean:
 	$(CARGO) clean

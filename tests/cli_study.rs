@@ -1,6 +1,9 @@
 //! `footbridge study` and `merge` as a user runs them (errors by field; a
 //! shard merged into the summary).
 
+// native only (processes, files, native-only dev-dependencies): not a wasm32 test
+#![cfg(not(target_arch = "wasm32"))]
+
 use footbridge_crowd::crowd::study::{run_job, StudyJob};
 use footbridge_crowd::crowd::CrowdParams;
 #[path = "common/cli_runner.rs"]

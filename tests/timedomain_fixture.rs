@@ -10,6 +10,9 @@
 //! with the checked-in file, so the two platforms are compared through a
 //! number neither test produced in the same process.
 
+// native only (processes, files, native-only dev-dependencies): not a wasm32 test
+#![cfg(not(target_arch = "wasm32"))]
+
 use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate};
 
 const INPUT: &str = include_str!("fixtures/timedomain_small.input.json");

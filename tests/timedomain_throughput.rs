@@ -5,6 +5,9 @@
 //!
 //!     cargo test --release --test timedomain_throughput -- --ignored --nocapture
 
+// native only (processes, files, native-only dev-dependencies): not a wasm32 test
+#![cfg(not(target_arch = "wasm32"))]
+
 use footbridge_crowd::bridge::{Footbridge, Mode, ModeShape};
 use footbridge_crowd::timedomain::unrestricted::UnrestrictedTraffic;
 use footbridge_crowd::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording};
