@@ -8,10 +8,11 @@
 // native only (processes, files, native-only dev-dependencies): not a wasm32 test
 #![cfg(not(target_arch = "wasm32"))]
 
-use footbridge_crowd::bridge::{Footbridge, Mode, ModeShape};
-use footbridge_crowd::timedomain::unrestricted::UnrestrictedTraffic;
-use footbridge_crowd::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording};
-use rand::SeedableRng;
+use footbridge_crowd::timedomain::{EngineWorkspace, Recording};
+
+#[path = "common/throughput_case.rs"]
+mod throughput_case;
+use throughput_case::{ThroughputCase, CASES};
 
 fn thread_cpu_ns() -> Option<u64> {
     let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
@@ -26,44 +27,16 @@ fn engine_throughput_in_cpu_time() {
         return;
     };
     for modes in [1usize, 4] {
-        let bridge = Footbridge {
-            length_m: 60.0,
-            width_m: 2.7,
-            modes: (0..modes)
-                .map(|k| Mode {
-                    frequency_hz: 2.17 * (k + 1) as f64,
-                    modal_mass_kg: 51_000.0,
-                    damping_ratio: 0.005,
-                    shape: ModeShape::Sine {
-                        half_waves: k as u32 + 1,
-                    },
-                })
-                .collect(),
-        };
-        for (pedestrians, duration_s) in
-            [(50usize, 120.0), (200, 120.0), (800, 120.0), (200, 480.0)]
-        {
-            let (mut traffic, _) = UnrestrictedTraffic::new(60.0, 2.7, 0.7, 280.0);
-            traffic.pedestrians = pedestrians;
-            let samples = (duration_s / 0.2) as usize + 1;
-            let loads =
-                traffic.generate(samples, 0.2, &mut rand_chacha::ChaCha8Rng::seed_from_u64(1));
-            let engine = Engine::new(&bridge, 0.2);
-            let count: u64 = loads
-                .walkers
-                .iter()
-                .map(|w| (w.end_sample() - w.first_sample - 1) as u64 * engine.substeps() as u64)
-                .sum();
-            let window = RecordWindow {
-                start_sample: 0,
-                end_sample: samples - 1,
-            };
+        for (pedestrians, duration_s) in CASES {
+            let case = ThroughputCase::new(modes, pedestrians, duration_s);
+            let (engine, loads, window, count) =
+                (&case.engine, &case.loads, case.window, case.force_samples);
             let (mut ws, mut rec) = (EngineWorkspace::default(), Recording::default());
-            engine.run(&loads, window, &mut ws, &mut rec);
+            engine.run(loads, window, &mut ws, &mut rec);
             let repeats = (200_000_000 / count).max(1);
             let start = thread_cpu_ns().unwrap();
             for _ in 0..repeats {
-                engine.run(&loads, window, &mut ws, &mut rec);
+                engine.run(loads, window, &mut ws, &mut rec);
             }
             let seconds = (thread_cpu_ns().unwrap() - start) as f64 * 1e-9;
             println!(

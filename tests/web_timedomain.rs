@@ -22,6 +22,8 @@ const NATIVE_REPORT: &str = include_str!("fixtures/timedomain_small.report.json"
 
 #[path = "common/json_compare.rs"]
 mod json_compare;
+#[path = "common/throughput_case.rs"]
+mod throughput_case;
 use json_compare::compare;
 
 #[wasm_bindgen_test]
@@ -50,41 +52,17 @@ fn wasm_runs_are_bit_identical() {
 #[wasm_bindgen_test]
 #[ignore]
 fn wasm_engine_throughput() {
-    use footbridge_crowd::bridge::{Footbridge, Mode, ModeShape};
-    use footbridge_crowd::timedomain::unrestricted::UnrestrictedTraffic;
-    use footbridge_crowd::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording};
-    use rand::SeedableRng;
-    let bridge = Footbridge {
-        length_m: 60.0,
-        width_m: 2.7,
-        modes: vec![Mode {
-            frequency_hz: 2.17,
-            modal_mass_kg: 51_000.0,
-            damping_ratio: 0.005,
-            shape: ModeShape::Sine { half_waves: 1 },
-        }],
-    };
-    for (pedestrians, duration_s) in [(50usize, 120.0), (200, 120.0), (800, 120.0), (200, 480.0)] {
-        let (mut traffic, _) = UnrestrictedTraffic::new(60.0, 2.7, 0.7, 280.0);
-        traffic.pedestrians = pedestrians;
-        let samples = (duration_s / 0.2) as usize + 1;
-        let loads = traffic.generate(samples, 0.2, &mut rand_chacha::ChaCha8Rng::seed_from_u64(1));
-        let engine = Engine::new(&bridge, 0.2);
-        let count: u64 = loads
-            .walkers
-            .iter()
-            .map(|w| (w.end_sample() - w.first_sample - 1) as u64 * engine.substeps() as u64)
-            .sum();
-        let window = RecordWindow {
-            start_sample: 0,
-            end_sample: samples - 1,
-        };
+    use footbridge_crowd::timedomain::{EngineWorkspace, Recording};
+    for (pedestrians, duration_s) in throughput_case::CASES {
+        let case = throughput_case::ThroughputCase::new(1, pedestrians, duration_s);
+        let (engine, loads, window, count) =
+            (&case.engine, &case.loads, case.window, case.force_samples);
         let (mut ws, mut rec) = (EngineWorkspace::default(), Recording::default());
-        engine.run(&loads, window, &mut ws, &mut rec); // warm up
+        engine.run(loads, window, &mut ws, &mut rec); // warm up
         let repeats = 5;
         let start = js_sys::Date::now();
         for _ in 0..repeats {
-            engine.run(&loads, window, &mut ws, &mut rec);
+            engine.run(loads, window, &mut ws, &mut rec);
         }
         let seconds = (js_sys::Date::now() - start) / 1000.0;
         console_log!(
