@@ -52,20 +52,14 @@ pub fn force_over_interval(
     if rate == 0.0 {
         for f in out.iter_mut() {
             *f = amplitude_n * zs;
-            let (s, c) = (zs * rc + zc * rs, zc * rc - zs * rs);
-            zs = s;
-            zc = c;
+            (zs, zc) = rotate((zs, zc), (rs, rc));
         }
     } else {
         let (qs, qc) = sin_cos_cycles(rate * step_s * step_s);
         for f in out.iter_mut() {
             *f = amplitude_n * zs;
-            let (s, c) = (zs * rc + zc * rs, zc * rc - zs * rs);
-            zs = s;
-            zc = c;
-            let (s, c) = (rs * qc + rc * qs, rc * qc - rs * qs);
-            rs = s;
-            rc = c;
+            (zs, zc) = rotate((zs, zc), (rs, rc));
+            (rs, rc) = rotate((rs, rc), (qs, qc));
         }
     }
 }
@@ -99,16 +93,16 @@ pub fn force_and_sine_modal_force_over_interval(
         let value = amplitude_n * zs;
         *f = value;
         *o += value * ws;
-        let (s, c) = (zs * rc + zc * rs, zc * rc - zs * rs);
-        zs = s;
-        zc = c;
-        let (s, c) = (rs * qc + rc * qs, rc * qc - rs * qs);
-        rs = s;
-        rc = c;
-        let (s, c) = (ws * vc + wc * vs, wc * vc - ws * vs);
-        ws = s;
-        wc = c;
+        (zs, zc) = rotate((zs, zc), (rs, rc));
+        (rs, rc) = rotate((rs, rc), (qs, qc));
+        (ws, wc) = rotate((ws, wc), (vs, vc));
     }
+}
+
+/// Angle addition: (sin, cos) of a + b from those of a and b.
+#[inline(always)]
+fn rotate((sa, ca): (f64, f64), (sb, cb): (f64, f64)) -> (f64, f64) {
+    (sa * cb + ca * sb, ca * cb - sa * sb)
 }
 
 #[cfg(test)]
