@@ -62,6 +62,11 @@ fn main() {
                 let run = simulate(&sc, &params, seed + 1000 * (w * 4 + d) as u64).unwrap();
                 let cpu = t0.elapsed().as_secs_f64();
                 let st = run_stats(&sc, &run.trajectories);
+                let between = between_agent_variance(
+                    &run.trajectories,
+                    st.full_from_sample,
+                    st.full_to_sample,
+                );
                 if st.full_occupancy_s == 0.0 {
                     let mut on = vec![0u32; run.trajectories.samples];
                     for t in &run.trajectories.tracks {
@@ -86,18 +91,20 @@ fn main() {
                     cpu,
                     run.max_overlap_m,
                     run.completed,
+                    between,
                 ));
             });
         }
     });
     let results = results.into_inner().unwrap();
-    println!("B    rho  | n_m ours  paper   diff   | n_std ours paper  ratio | v ours  dens   Tfull | kag-s/s overlap");
+    println!("B    rho  | n_m ours  paper   diff   | n_std ours paper  ratio | v ours  dens   Tfull | kag-s/s overlap | between-agent share");
     let mut worst_m: f64 = 0.0;
     let mut worst_s: f64 = 0.0;
     for &(w, d) in &cells {
         let mine: Vec<_> = results.iter().filter(|r| r.0 == w && r.1 == d).collect();
         let mut pool = StepFrequencyPool::default();
         let (mut v, mut dens, mut tf, mut ags, mut cpu, mut ov) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0f64);
+        let mut between = 0.0;
         for r in &mine {
             pool.merge(&r.2.step_frequency);
             v += r.2.speed_mean_m_s;
@@ -106,6 +113,7 @@ fn main() {
             ags += r.3;
             cpu += r.4;
             ov = ov.max(r.5);
+            between += r.7;
             if !r.6 {
                 println!("  (run not completed)");
             }
@@ -115,13 +123,53 @@ fn main() {
         worst_m = worst_m.max((pool.mean_hz() - pm).abs());
         worst_s = worst_s.max((pool.std_hz() / ps - 1.0).abs());
         println!(
-            "{:.1}  {:.1}  | {:.4}  {:.4}  {:+.4} | {:.4}  {:.4}  {:.2}  | {:.3}  {:.3}  {:5.0} | {:5.0}  {:.3}",
+            "{:.1}  {:.1}  | {:.4}  {:.4}  {:+.4} | {:.4}  {:.4}  {:.2}  | {:.3}  {:.3}  {:5.0} | {:5.0}  {:.3} | {:.2}",
             TABLE4_WIDTHS[w], TABLE4_DENSITIES[d], pool.mean_hz(), pm, pool.mean_hz() - pm, pool.std_hz(), ps,
-            pool.std_hz() / ps, v / k, dens / k, tf / k, ags / cpu / 1000.0, ov
+            pool.std_hz() / ps, v / k, dens / k, tf / k, ags / cpu / 1000.0, ov,
+            between / k / pool.std_hz().powi(2)
         );
     }
     println!(
         "worst |Δn_m| {worst_m:.4} Hz, worst |std ratio − 1| {worst_s:.2}; wall {:.1} s",
         started.elapsed().as_secs_f64()
     );
+}
+
+/// Variance of the per-pedestrian mean step frequency over samples
+/// first..=last on the deck (weighted by samples) [Hz²]: the part of the
+/// pooled variance that is between walkers rather than within each walk.
+fn between_agent_variance(
+    t: &footbridge_crowd::timedomain::Trajectories,
+    first: usize,
+    last: usize,
+) -> f64 {
+    let window = t.step_frequency_window_samples();
+    let (mut scratch, mut freq) = (Vec::new(), Vec::new());
+    let (mut w, mut s, mut s2) = (0.0, 0.0, 0.0);
+    for tr in &t.tracks {
+        let (from, to) = (tr.first_sample, tr.end_sample());
+        if to <= first || from > last {
+            continue;
+        }
+        tr.step_frequency_into(window, &mut scratch, &mut freq);
+        let (mut c, mut m) = (0.0, 0.0);
+        for k in from.max(first)..to.min(last + 1) {
+            let j = k - from;
+            if (0.0..=60.0).contains(&tr.position_m[j]) {
+                c += 1.0;
+                m += freq[j];
+            }
+        }
+        if c > 0.0 {
+            m /= c;
+            w += c;
+            s += c * m;
+            s2 += c * m * m;
+        }
+    }
+    if w == 0.0 {
+        return 0.0;
+    }
+    let mean = s / w;
+    s2 / w - mean * mean
 }

@@ -1,7 +1,7 @@
 //! Physics of the crowd engine: limits and invariants that hold whatever the
 //! calibration (short decks so the suite stays fast).
 
-use footbridge_crowd::crowd::{run_stats, simulate, CrowdParams, CrowdScenario};
+use footbridge_crowd::crowd::{run_stats, simulate, CrowdParams, CrowdRun, CrowdScenario};
 
 #[test]
 fn lone_agent_reaches_its_desired_speed() {
@@ -98,4 +98,50 @@ fn bad_parameters_are_errors_that_name_the_field() {
     assert_eq!(e.field, "densities_ped_m2");
     let e = CrowdScenario::new(f64::NAN, 2.7, 0.5).unwrap_err();
     assert_eq!(e.field, "bridge.length_m");
+}
+
+/// Mean speed of the samples on the deck stretch [from, to) during T_full [m/s].
+fn stretch_speed(run: &CrowdRun, scenario: &CrowdScenario, from: f64, to: f64) -> f64 {
+    let stats = run_stats(scenario, &run.trajectories);
+    assert!(stats.full_occupancy_s > 0.0);
+    let (mut sum, mut count) = (0.0, 0.0);
+    for track in &run.trajectories.tracks {
+        for (j, (&x, &v)) in track.position_m.iter().zip(&track.speed_m_s).enumerate() {
+            let k = track.first_sample + j;
+            if (stats.full_from_sample..=stats.full_to_sample).contains(&k) && x >= from && x < to {
+                sum += v;
+                count += 1.0;
+            }
+        }
+    }
+    sum / count
+}
+
+#[test]
+fn deck_end_is_not_a_sink() {
+    // A dense, narrow crowd (10 · 1.5 · 1.5 · 30 = 675 pedestrians). Removing
+    // walkers at the deck end (run_out_m 0) empties the forward half of the
+    // density window there (40 m² / 1.5 m / 2 = 13 m), and the last 5 m walk
+    // tens of percent faster than the deck's middle. With the default run-out
+    // the deck end must walk as with a walkway three deck lengths longer (the
+    // few percent both keep is the crowd's own slow spreading along the deck).
+    let scenario = CrowdScenario::new(30.0, 1.5, 1.5).unwrap();
+    let end_over_middle = |run_out_m: f64| {
+        let params = CrowdParams {
+            run_out_m,
+            ..CrowdParams::default()
+        };
+        let run = simulate(&scenario, &params, 5).unwrap();
+        stretch_speed(&run, &scenario, 25.0, 30.0) / stretch_speed(&run, &scenario, 5.0, 20.0)
+    };
+    let default = end_over_middle(CrowdParams::default().run_out_m);
+    let (sink, long) = (end_over_middle(0.0), end_over_middle(90.0));
+    assert!(
+        (default - long).abs() < 0.02,
+        "end/middle speed {default}, with a 90-m run-out {long}"
+    );
+    assert!(
+        sink > long + 0.1,
+        "a sink at the deck end: {sink} vs {long}"
+    );
 }

@@ -32,6 +32,14 @@ fn low_density_cells_match_table4() {
     }
     let summary = summarize(&results);
     assert_eq!(summary.response.len(), 2); // two bridges at ρ 0.3
+    assert_cells_match(&summary);
+    // narrower deck slower at low density (Table 4: 1.6509 < 1.7894 Hz)
+    assert!(summary.cells[0].step_mean_hz < summary.cells[1].step_mean_hz);
+}
+
+/// Each cell's mean within 0.03 Hz and std within 25 % of Table 4, each
+/// widened by three standard errors of the run-to-run spread; every run full.
+fn assert_cells_match(summary: &footbridge_crowd::crowd::study::StudySummary) {
     for c in &summary.cells {
         let allowance = 3.0 * c.step_mean_standard_error_hz;
         assert!(
@@ -52,6 +60,17 @@ fn low_density_cells_match_table4() {
         );
         assert_eq!(c.runs_without_full_occupancy, 0);
     }
-    // narrower deck slower at low density (Table 4: 1.6509 < 1.7894 Hz)
-    assert!(summary.cells[0].step_mean_hz < summary.cells[1].step_mean_hz);
+}
+
+#[test]
+fn dense_narrow_cell_matches_table4() {
+    // B 1.5, ρ 1.5: Table 4 1.4631 Hz, 0.0382 Hz — the narrowest distribution
+    // of the table (a crowd walking as one), which a 20-m² density window and a
+    // deck ending in a sink widened to 1.9× (README "Crowd engine").
+    let params = CrowdParams::default();
+    let results: Vec<_> = cells(0, 3, 2)
+        .iter()
+        .map(|&j| run_job(j, &params).unwrap())
+        .collect();
+    assert_cells_match(&summarize(&results));
 }

@@ -71,6 +71,7 @@ pub fn simulate_with<M: OperationalModel>(
         width_m: scenario.deck_width_m,
     };
     let deck_end = scenario.deck_length_m;
+    let walkway_end = deck_end + params.run_out_m;
     let r = params.body_radius_m;
 
     let mut now: Vec<AgentState> = placement
@@ -89,12 +90,13 @@ pub fn simulate_with<M: OperationalModel>(
     let desired = placement.desired_speed_m_s;
     let mut active: Vec<u32> = (0..n as u32).collect();
     let mut tracks: Vec<Track> = vec![Track::default(); n];
-    let mut recording = vec![false; n];
+    // 0: not yet recorded, 1: recording, 2: past the deck (track closed)
+    let mut recording = vec![0u8; n];
     let mut grid = CellGrid::new(1.0);
     let noise_seed = seed ^ 0xC0FF_EE00_D15E_A5E5;
 
     let max_time =
-        (scenario.start_area_length_m() + deck_end + RECORD_BEFORE_DECK_M) / STUCK_SPEED_M_S;
+        (scenario.start_area_length_m() + walkway_end + RECORD_BEFORE_DECK_M) / STUCK_SPEED_M_S;
     let max_steps = (max_time / dt).ceil() as u64;
     let mut step: u64 = 0;
     let mut sample: usize = 0;
@@ -107,13 +109,16 @@ pub fn simulate_with<M: OperationalModel>(
             for &id in &active {
                 let i = id as usize;
                 let s = now[i];
-                if !recording[i] && s.x >= -RECORD_BEFORE_DECK_M {
-                    recording[i] = true;
+                if recording[i] == 0 && s.x >= -RECORD_BEFORE_DECK_M {
+                    recording[i] = 1;
                     tracks[i].first_sample = sample;
                 }
-                if recording[i] {
+                if recording[i] == 1 {
                     tracks[i].position_m.push(s.x);
                     tracks[i].speed_m_s.push((s.vx * s.vx + s.vy * s.vy).sqrt());
+                    if s.x > deck_end {
+                        recording[i] = 2; // the first sample past the deck ends the track
+                    }
                 }
             }
             if sample.is_multiple_of(25) {
@@ -123,7 +128,7 @@ pub fn simulate_with<M: OperationalModel>(
                     min_clearance = min_clearance.min(y - r).min(corridor.width_m - r - y);
                 }
             }
-            active.retain(|&id| now[id as usize].x <= deck_end);
+            active.retain(|&id| now[id as usize].x <= walkway_end);
             sample += 1;
             if active.is_empty() || step >= max_steps {
                 break;

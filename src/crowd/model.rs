@@ -195,7 +195,14 @@ impl OperationalModel for SocialForce {
                 * (1.0
                     - (-p.weidmann_gamma_ped_m2 * (1.0 / rho - 1.0 / p.jam_density_ped_m2)).exp())
         };
-        let v_des = desired_speed_m_s.min(limit.max(p.min_speed_factor * desired_speed_m_s));
+        // own pace in a crowd: the limit scaled by (v⁰ᵢ/v̄⁰)^β
+        let own_pace = if p.own_pace_exponent > 0.0 {
+            (desired_speed_m_s / p.desired_speed_mean_m_s).powf(p.own_pace_exponent)
+        } else {
+            1.0
+        };
+        let v_des =
+            desired_speed_m_s.min((own_pace * limit).max(p.min_speed_factor * desired_speed_m_s));
         // 2. lane choice
         let expected = |c: usize| (gap[c].max(0.0) / p.time_gap_s).min(v_des);
         let mut best = 0;

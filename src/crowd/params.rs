@@ -36,7 +36,9 @@ pub struct CrowdParams {
     pub lookahead_m: f64,
     /// Area A of the window whose density limits the desired speed [m²]: a band
     /// across the walkway (at most `density_band_max_m` wide) A/width long, so the
-    /// estimate is equally noisy on every width (calibrated).
+    /// estimate is equally noisy on every width (calibrated: 20 m² — 13 m on a
+    /// 1.5-m deck — let the Poisson-like density noise of the crowd drive speed
+    /// changes, B 1.5 ρ 1.5 std 1.9× Table 4's; 40 m² gives 0.93×, 60 m² 1.15×).
     pub density_area_m2: f64,
     /// Time constant of the perceived density [s]. One time step (0.2 s) is an
     /// instantaneous perception; memories of seconds delay the reaction to a
@@ -46,7 +48,9 @@ pub struct CrowdParams {
     /// Widest band of that window [m] (on wider decks the window is local laterally).
     pub density_band_max_m: f64,
     /// β: how much an agent's own pace survives in a crowd, the density limit
-    /// being V(ρ)·(v⁰/v̄⁰)^β (0: one limit for all; 1: proportional) [-] (calibrated).
+    /// being V(ρ)·(v⁰/v̄⁰)^β (0: one limit for all; 1: proportional) [-]
+    /// (calibrated: 0.3 and 0.6 both lowered n_m at ρ ≥ 1.1 by 0.01-0.07 Hz
+    /// and did not widen the wide-deck std at ρ 1.5 as Table 4 has it, so 0).
     pub own_pace_exponent: f64,
     /// Free speed V_f of the density speed limit V(ρ) = V_f {1 − exp[−γ (1/ρ − 1/ρ_jam)]}
     /// (Weidmann 1993, the form of Eq 11); the desired speed is min(v⁰, V(ρ_local))
@@ -86,6 +90,11 @@ pub struct CrowdParams {
     pub wall_repulsion_range_m: f64,
     /// Amplitude (standard deviation) of the fluctuation acceleration F′ of Eq 27 [m/s²].
     pub fluctuation_m_s2: f64,
+    /// Length of walkway simulated beyond the deck end, after which agents
+    /// leave [m]: a deck that ended in a sink would empty the density window
+    /// of the last metres and speed those walkers up (calibrated: at least
+    /// half the density window's length plus the lookahead).
+    pub run_out_m: f64,
     /// Integration time step [s] (semi-implicit in the driving term, stable for
     /// dt < τ; a forward step never exceeds the free gap, so 0.2 s — one step per
     /// trajectory sample — keeps overlaps below 15 % of a diameter; tests).
@@ -103,10 +112,10 @@ impl Default for CrowdParams {
             relaxation_time_s: 0.5,
             time_gap_s: 0.4,
             lookahead_m: 2.0,
-            density_area_m2: 20.0,
+            density_area_m2: 40.0,
             density_band_max_m: 3.0,
             density_memory_s: 0.2,
-            own_pace_exponent: 0.3,
+            own_pace_exponent: 0.0,
             free_speed_limit_m_s: 1.32,
             weidmann_gamma_ped_m2: 1.8,
             jam_density_ped_m2: 5.4,
@@ -122,6 +131,7 @@ impl Default for CrowdParams {
             wall_repulsion_strength_m2_s2: 0.3,
             wall_repulsion_range_m: 0.2,
             fluctuation_m_s2: 0.01,
+            run_out_m: 30.0,
             time_step_s: 0.2,
         }
     }
@@ -226,6 +236,7 @@ impl CrowdParams {
             0.05,
             1.0,
         )?;
+        check("run_out_m", self.run_out_m, 0.0, 100.0)?;
         check("fluctuation_m_s2", self.fluctuation_m_s2, 0.0, 2.0)?;
         // stability of the semi-implicit update and of the following rule
         // needs dt well below τ and T
