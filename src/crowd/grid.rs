@@ -19,6 +19,8 @@ pub struct CellGrid {
     x0: f64,
     nx: usize,
     ny: usize,
+    /// corridor width B [m]
+    width: f64,
     /// start[c]..start[c+1] are cell c's items (after `build`).
     start: Vec<u32>,
     items: Vec<Neighbour>,
@@ -34,6 +36,7 @@ impl CellGrid {
             x0: 0.0,
             nx: 0,
             ny: 0,
+            width: 0.0,
             start: Vec::new(),
             items: Vec::new(),
             buckets: Vec::new(),
@@ -41,12 +44,14 @@ impl CellGrid {
         }
     }
 
+    // truncation of a non-negative number is its floor, without a libm call
+    // (f64::floor is one only with SSE4.1); NaN casts to 0
     fn cell_x(&self, x: f64) -> usize {
-        (((x - self.x0) / self.cell_m).floor().max(0.0) as usize).min(self.nx - 1)
+        (((x - self.x0) / self.cell_m).max(0.0) as usize).min(self.nx - 1)
     }
 
     fn cell_y(&self, y: f64) -> usize {
-        ((y / self.cell_m).floor().max(0.0) as usize).min(self.ny - 1)
+        ((y / self.cell_m).max(0.0) as usize).min(self.ny - 1)
     }
 
     /// Sizes the grid for x in [x_min, x_max], y in [0, width], empty, for
@@ -83,6 +88,7 @@ impl CellGrid {
         self.x0 = x_min;
         self.nx = (((x_max - x_min) / self.cell_m).floor() as usize) + 1;
         self.ny = ((width / self.cell_m).ceil() as usize).max(1);
+        self.width = width;
         let cells = self.nx * self.ny;
         self.start.clear();
         self.start.resize(cells + 1, 0);
@@ -137,6 +143,63 @@ impl CellGrid {
             }
         }
     }
+
+    /// Number of items with x_lo < x < x_hi and y_lo ≤ y < y_hi (after
+    /// `build`; items are inside the corridor, 0 < y < B). Cells wholly inside
+    /// the box are counted from the cell offsets without visiting their items;
+    /// only the cells the box's edges cut are checked item by item, so a large
+    /// density window costs about its perimeter, not its area.
+    pub fn count_in_box(&self, x_lo: f64, x_hi: f64, y_lo: f64, y_hi: f64) -> u32 {
+        if self.nx == 0 || self.incremental {
+            return 0;
+        }
+        let (ix0, ix1) = (self.cell_x(x_lo), self.cell_x(x_hi));
+        let (iy0, iy1) = (self.cell_y(y_lo), self.cell_y(y_hi));
+        let c = self.cell_m;
+        // the edge rows and columns also hold what lies beyond the grid
+        // (clamped), so they are whole only if the box reaches past it
+        let row_inside = |iy: usize| {
+            (if iy == 0 {
+                y_lo <= 0.0
+            } else {
+                iy as f64 * c >= y_lo
+            }) && (if iy + 1 == self.ny {
+                y_hi >= self.width
+            } else {
+                (iy + 1) as f64 * c <= y_hi
+            })
+        };
+        let column_inside = |ix: usize| {
+            let lo = self.x0 + ix as f64 * c;
+            ix > 0 && ix + 1 < self.nx && lo > x_lo && lo + c < x_hi
+        };
+        let rows_inside = (iy0..=iy1).all(row_inside);
+        let check = |c0: usize, c1: usize| {
+            self.items[self.start[c0] as usize..self.start[c1 + 1] as usize]
+                .iter()
+                .filter(|n| n.x > x_lo && n.x < x_hi && n.y >= y_lo && n.y < y_hi)
+                .count() as u32
+        };
+        let mut count = 0u32;
+        for ix in ix0..=ix1 {
+            let (first, last) = (ix * self.ny + iy0, ix * self.ny + iy1);
+            if !column_inside(ix) {
+                count += check(first, last);
+            } else if rows_inside {
+                // the column's cells iy0..=iy1 are one contiguous run of items
+                count += self.start[last + 1] - self.start[first];
+            } else {
+                for (iy, cell) in (iy0..=iy1).zip(first..=last) {
+                    count += if row_inside(iy) {
+                        self.start[cell + 1] - self.start[cell]
+                    } else {
+                        check(cell, cell)
+                    };
+                }
+            }
+        }
+        count
+    }
 }
 
 #[cfg(test)]
@@ -164,6 +227,46 @@ mod tests {
             if inside {
                 assert!(found.contains(&p.id), "missed {}", p.id);
             }
+        }
+    }
+
+    #[test]
+    fn box_count_equals_a_brute_force_count() {
+        // pseudo-random points on a 40 m x 4.5 m strip; boxes of every kind:
+        // inside, across the sides, across whole rows and cell edges
+        let mut state = 12345u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let width = 4.5;
+        let pts: Vec<Neighbour> = (0..900)
+            .map(|k| Neighbour {
+                x: 40.0 * next(),
+                y: width * next(),
+                vx: 0.0,
+                id: k,
+            })
+            .collect();
+        let mut grid = CellGrid::new(1.0);
+        grid.build(width, pts.iter().copied());
+        for _ in 0..2000 {
+            let (cx, cy) = (44.0 * next() - 2.0, width * next());
+            let (hx, band) = (15.0 * next(), 5.0 * next());
+            let (x_lo, x_hi) = (cx - hx, cx + hx);
+            let y_lo = (cy - 0.5 * band).clamp(0.0, (width - band).max(0.0));
+            let y_hi = y_lo + band;
+            let brute = pts
+                .iter()
+                .filter(|n| n.x > x_lo && n.x < x_hi && n.y >= y_lo && n.y < y_hi)
+                .count() as u32;
+            assert_eq!(
+                grid.count_in_box(x_lo, x_hi, y_lo, y_hi),
+                brute,
+                "box x ({x_lo}, {x_hi}) y [{y_lo}, {y_hi})"
+            );
         }
     }
 }

@@ -135,24 +135,21 @@ impl OperationalModel for SocialForce {
             1.0 / p.repulsion_range_m,
             p.repulsion_strength_m2_s2 / p.repulsion_range_m,
         );
-        let mut count = 0u32;
+        // the window holds the agent itself (its band always contains its y)
+        let count = grid
+            .count_in_box(me.x - half_length, me.x + half_length, band_lo, band_hi)
+            .saturating_sub(1);
         let (mut fx, mut fy) = (0.0, 0.0);
         let (mut push_x, mut push_y) = (0.0, 0.0);
-        let behind = half_length.max(cutoff).max(d);
-        let ahead = half_length.max(cutoff).max(p.lookahead_m + d);
-        let reach_y = (me.y - band_lo)
-            .max(band_hi - me.y)
-            .max(cutoff)
-            .max(lateral_reach);
+        let behind = cutoff.max(d);
+        let ahead = cutoff.max(p.lookahead_m + d);
+        let reach_y = cutoff.max(lateral_reach);
         grid.for_each_near(me.x, me.y, behind, ahead, reach_y, |n: &Neighbour| {
             if n.id == id {
                 return;
             }
             let (dx, dy) = (n.x - me.x, n.y - me.y);
             let dist2 = dx * dx + dy * dy;
-            if dx.abs() < half_length && n.y >= band_lo && n.y < band_hi {
-                count += 1;
-            }
             if dist2 < cutoff2 {
                 let dist = dist2.sqrt().max(1e-9);
                 let surface = dist - d;

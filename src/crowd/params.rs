@@ -116,7 +116,7 @@ impl Default for CrowdParams {
             density_band_max_m: 3.0,
             density_memory_s: 0.2,
             own_pace_exponent: 0.0,
-            free_speed_limit_m_s: 1.32,
+            free_speed_limit_m_s: 1.34,
             weidmann_gamma_ped_m2: 1.8,
             jam_density_ped_m2: 5.4,
             min_speed_factor: 0.1,
