@@ -7,6 +7,9 @@
 //! JSON text through `JSON.parse`, about twice as fast as building the
 //! report's objects field by field, and exactly the CLI's documents.
 //!
+//! The time-domain Monte Carlo for browser workers is in [`simulate`]
+//! (`simulate_plan`, `simulate_run`, `SimulationResults`).
+//!
 //! Not here: any physics (that is [`crate::assess`]) or any DOM (that is www/).
 //! An escaped panic would trap; the panic hook installed at start-up puts its
 //! message on the console so the page can show a readable error.
@@ -17,6 +20,8 @@ use crate::{AssessInput, AssessOptions, ChartRange};
 use serde::Deserialize;
 use serde_json::Value;
 use wasm_bindgen::prelude::*;
+
+pub mod simulate;
 
 /// Installs the panic hook; runs when the module is instantiated (again: no effect).
 #[wasm_bindgen(start)]
@@ -98,12 +103,12 @@ fn chart_range(from_hz: f64, to_hz: f64, points: f64) -> Result<ChartRange, Inpu
 /// A JS value → JSON value through serde-wasm-bindgen (NaN and ±∞, which JSON
 /// cannot hold, become null, so validation reports the field as missing a
 /// finite number).
-fn json_value(value: &JsValue) -> Result<Value, String> {
+pub(crate) fn json_value(value: &JsValue) -> Result<Value, String> {
     serde_wasm_bindgen::from_value(value.clone()).map_err(|e| e.to_string())
 }
 
 /// Report or error → a plain JS object, through `JSON.parse` of its JSON text.
-fn to_js(result: Result<String, InputError>) -> JsValue {
+pub(crate) fn to_js(result: Result<String, InputError>) -> JsValue {
     let text = result.or_else(|error| serde_json::to_string(&ErrorEnvelope { error: &error }));
     let text = text.unwrap_or_else(|_| {
         String::from(r#"{"error":{"field":"(report)","message":"could not serialise the report"}}"#)

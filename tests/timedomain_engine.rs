@@ -235,3 +235,25 @@ fn runs_split_any_way_give_the_same_report() {
         }
     }
 }
+
+#[test]
+fn report_of_a_subset_of_runs_is_that_density_of_the_whole_report() {
+    // A cancelled browser simulation reports the runs it finished: here only
+    // density 1's, shuffled; density 0 (no run) is left out.
+    use footbridge_crowd::timedomain::simulate::report_from_runs;
+    let input = parse_simulate_json(SMALL).unwrap();
+    let whole = simulate(&input, |_| {}).unwrap();
+    let runs: Vec<_> = [2, 0, 1]
+        .iter()
+        .map(|&r| run_one(&input, 1, r, &mut RunWorkspace::default()).unwrap())
+        .collect();
+    let partial = report_from_runs(&input, &runs);
+    for (whole_mode, partial_mode) in whole.modes.iter().zip(&partial.modes) {
+        assert_eq!(partial_mode.results.len(), 1);
+        assert_eq!(
+            serde_json::to_string(&whole_mode.results[1]).unwrap(),
+            serde_json::to_string(&partial_mode.results[0]).unwrap()
+        );
+    }
+    assert!(report_from_runs(&input, &[]).modes[0].results.is_empty());
+}

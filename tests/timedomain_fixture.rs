@@ -5,6 +5,9 @@
 //!
 //!     UPDATE_FIXTURES=1 cargo test --release --test timedomain_fixture
 //!
+//! (which also rewrites `crowd_short.run-1-1.json`, one crowd run that
+//! `tests/web_worker.rs` recomputes inside a dedicated Web Worker)
+//!
 //! This test recomputes it natively and compares; `tests/web_timedomain.rs`
 //! computes the same report inside wasm32 (wasm-bindgen-test) and compares it
 //! with the checked-in file, so the two platforms are compared through a
@@ -34,6 +37,29 @@ fn native_report_matches_fixture() {
     let (worst, differing, at) = compare(&report, &fixture, "").expect("same shape");
     // Same code, same platform: the same bits (tolerance only for another CPU's
     // FFT kernels; rustfft picks SIMD paths at run time).
+    assert!(
+        worst < 1e-12,
+        "worst relative difference {worst} at {at}, {differing} numbers differ"
+    );
+}
+
+const CROWD_INPUT: &str = include_str!("fixtures/crowd_short.input.json");
+const CROWD_RUN_PATH: &str = "tests/fixtures/crowd_short.run-1-1.json";
+
+/// The native half of the worker check (`tests/web_worker.rs`): run 1 of
+/// density 1 of the short crowd simulation, as `run_one` computes it natively.
+#[test]
+fn native_crowd_run_matches_fixture() {
+    use footbridge_crowd::timedomain::simulate::{run_one, RunWorkspace};
+    let input = parse_simulate_json(CROWD_INPUT).unwrap();
+    let run = run_one(&input, 1, 1, &mut RunWorkspace::default()).unwrap();
+    let run = serde_json::to_value(run).unwrap();
+    if std::env::var_os("UPDATE_FIXTURES").is_some() {
+        std::fs::write(CROWD_RUN_PATH, serde_json::to_string(&run).unwrap() + "\n").unwrap();
+    }
+    let text = std::fs::read_to_string(CROWD_RUN_PATH).expect("fixture present");
+    let fixture: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let (worst, differing, at) = compare(&run, &fixture, "").expect("same shape");
     assert!(
         worst < 1e-12,
         "worst relative difference {worst} at {at}, {differing} numbers differ"

@@ -8,10 +8,12 @@
 //! [`simulate::run_one`] reduces one run to a [`simulate::RunResult`] →
 //! [`simulate::aggregate`] averages runs into the report.
 
+pub mod calibration;
 pub mod crowd_traffic;
 pub mod engine;
 pub mod force;
 pub mod phase;
+pub mod plan;
 pub mod sdof;
 pub mod simulate;
 pub mod trajectory;

@@ -16,7 +16,9 @@ use crate::input::{parse_assess_value, AssessInput, Range};
 use crate::signal::ensemble;
 use crate::signal::histogram::Histogram;
 use crate::signal::welch::{self, Welch, WELCH_WINDOW_SAMPLES};
+use crate::spectral::GaussianStepPdf;
 use crate::spectral::{peak, response};
+use crate::timedomain::calibration::{calibrated_mgesm, CalibratedMgesm};
 use crate::timedomain::crowd_traffic::{self, CrowdRunStats};
 use crate::timedomain::engine::{Engine, EngineWorkspace, RecordWindow, Recording};
 use crate::timedomain::trajectory::CROWD_SAMPLE_INTERVAL_S;
@@ -427,6 +429,10 @@ pub struct HistogramReport {
     pub bin_width_hz: f64,
     pub bin_centre_hz: Vec<f64>,
     pub density_per_hz: Vec<f64>,
+    /// The Gaussian fit (`mean_hz`, `std_hz`) at the bin centres [1/Hz] (Figure 3).
+    pub gaussian_fit_per_hz: Vec<f64>,
+    /// The M-GESM Gaussian (Table 4) at the bin centres [1/Hz] (Figure 3).
+    pub mgesm_per_hz: Vec<f64>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -485,6 +491,10 @@ pub struct SimulatedDensity {
     pub modal_force_psd: ForcePsdReport,
     pub acceleration_psd: AccelerationPsdReport,
     pub mgesm: SpectralReference,
+    /// The M-GESM with the simulated step frequencies (their Gaussian fit, and
+    /// their histogram) instead of Table 4; absent when no step frequency was recorded.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub calibrated_mgesm: Option<CalibratedMgesm>,
     /// Crowd traffic only: run means of the crowd's own T_full statistics.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub crowd: Option<CrowdDensityStats>,
@@ -560,23 +570,36 @@ pub fn aggregate(
         histogram.merge(&run.step_frequency);
     }
     let fit = histogram.gaussian_fit();
-    let (first, last) = histogram.occupied_range().unwrap_or((0, 0));
-    let occupied = histogram.count > 0;
+    let occupied: Vec<usize> = match histogram.occupied_range() {
+        Some((first, last)) if histogram.count > 0 => (first..=last).collect(),
+        _ => Vec::new(),
+    };
+    let centres: Vec<f64> = occupied.iter().map(|&i| histogram.bin_centre(i)).collect();
+    let gaussian_at_centres = |pdf: GaussianStepPdf| -> Vec<f64> {
+        if pdf.std_hz > 0.0 {
+            centres.iter().map(|&n| pdf.density_per_hz(n)).collect()
+        } else {
+            vec![0.0; centres.len()]
+        }
+    };
+    let (table4_pdf, _) = crate::spectral::mgesm::step_pdf(plan.density_ped_m2, bridge.width_m);
     let step_frequency = StepFrequencyStats {
         mean_hz: fit.map_or(0.0, |f| f.mean),
         std_hz: fit.map_or(0.0, |f| f.std),
         histogram: HistogramReport {
             bin_width_hz: histogram.bin_width,
-            bin_centre_hz: if occupied {
-                (first..=last).map(|i| histogram.bin_centre(i)).collect()
-            } else {
-                Vec::new()
-            },
-            density_per_hz: if occupied {
-                (first..=last).map(|i| histogram.density(i)).collect()
-            } else {
-                Vec::new()
-            },
+            density_per_hz: occupied.iter().map(|&i| histogram.density(i)).collect(),
+            gaussian_fit_per_hz: fit.map_or_else(
+                || vec![0.0; centres.len()],
+                |f| {
+                    gaussian_at_centres(GaussianStepPdf {
+                        mean_hz: f.mean,
+                        std_hz: f.std,
+                    })
+                },
+            ),
+            mgesm_per_hz: gaussian_at_centres(table4_pdf),
+            bin_centre_hz: centres.clone(),
         },
     };
     let pedestrians_on_deck = ensemble::mean(
@@ -676,6 +699,7 @@ pub fn aggregate(
                     sigma_m_s2: mgesm_sigma,
                     a_max_m_s2: g * mgesm_sigma,
                 },
+                calibrated_mgesm: calibrated_mgesm(mode, model.mgesm.scale_n2, g, &histogram),
                 crowd,
                 warnings: warnings_of(plan, mode),
             }
@@ -687,39 +711,54 @@ fn warnings_of(plan: &DensityPlan, _mode: &Mode) -> Vec<String> {
     plan.warnings.clone()
 }
 
-/// Every run of every density, in order, then [`aggregate`]; `progress` hears
-/// after each run.
+/// Checks up front that the traffic model accepts every density (the crowd
+/// model has its own deck and density ranges; errors name the field).
+pub fn check_traffic(input: &SimulateInput) -> Result<(), InputError> {
+    if input.traffic == TrafficModel::Crowd {
+        let bridge = &input.assess.bridge;
+        for plan in &input.density_plans() {
+            crowd_traffic::check_scenario(bridge.length_m, bridge.width_m, plan.density_ped_m2)?;
+        }
+    }
+    Ok(())
+}
+
+/// Every run of every density, in order, then [`report_from_runs`];
+/// `progress` hears after each run.
 pub fn simulate(
     input: &SimulateInput,
     mut progress: impl FnMut(Progress),
 ) -> Result<SimulateReport, InputError> {
+    check_traffic(input)?;
     let plans = input.density_plans();
-    if input.traffic == TrafficModel::Crowd {
-        let bridge = &input.assess.bridge;
-        for plan in &plans {
-            crowd_traffic::check_scenario(bridge.length_m, bridge.width_m, plan.density_ped_m2)?;
-        }
-    }
     let engine = Engine::new(&input.assess.bridge, CROWD_SAMPLE_INTERVAL_S);
     let mut workspace = RunWorkspace::default();
     let total = plans.len() * input.runs;
-    let mut completed = 0;
-    let mut per_density = Vec::with_capacity(plans.len());
+    let mut runs = Vec::with_capacity(total);
     for (d, plan) in plans.iter().enumerate() {
-        let mut runs = Vec::with_capacity(input.runs);
         for r in 0..input.runs {
             runs.push(run_planned(input, &engine, plan, d, r, &mut workspace)?);
-            completed += 1;
             progress(Progress {
                 density_index: d,
                 density_ped_m2: plan.density_ped_m2,
                 run_index: r,
-                completed,
+                completed: runs.len(),
                 total,
             });
         }
-        per_density.push(aggregate(input, d, &runs));
     }
+    Ok(report_from_runs(input, &runs))
+}
+
+/// The report of any collection of finished runs (any order, any subset, as
+/// browser workers hand them back): [`aggregate`] per density, densities
+/// without a finished run left out. With every run it is [`simulate`]'s report.
+pub fn report_from_runs(input: &SimulateInput, runs: &[RunResult]) -> SimulateReport {
+    let plans = input.density_plans();
+    let per_density: Vec<Vec<SimulatedDensity>> = (0..plans.len())
+        .filter(|&d| runs.iter().any(|r| r.density_index == d))
+        .map(|d| aggregate(input, d, runs))
+        .collect();
     let bridge = &input.assess.bridge;
     let modes = bridge
         .modes
@@ -743,14 +782,14 @@ pub fn simulate(
             warnings.push(w.clone());
         }
     }
-    Ok(SimulateReport {
+    SimulateReport {
         traffic: input.traffic,
         runs: input.runs,
         seed: input.seed,
         duration_s: input.duration_s,
-        force_step_s: engine.force_step_s(),
+        force_step_s: Engine::new(bridge, CROWD_SAMPLE_INTERVAL_S).force_step_s(),
         welch_window_samples: WELCH_WINDOW_SAMPLES,
         modes,
         warnings,
-    })
+    }
 }

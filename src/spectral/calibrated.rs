@@ -1,0 +1,195 @@
+//! The calibrated M-GESM: Eq 15 and Eq 19 with the step-frequency pdf taken
+//! from the time-domain simulation instead of Table 4. The paper (§3.3, after
+//! Figure 8) notes that where the simulated pdf is not Gaussian (wide decks,
+//! ρ ≥ 1.1) "a better fitting could be achieved by adopting the numerical
+//! distribution of step frequencies instead of the Gaussian". Two variants:
+//!
+//! * Gaussian: p_N Gaussian with the simulated mean and std (Eq 15 as printed,
+//!   other statistics) — [`gaussian_acceleration_variance_m2_s4`];
+//! * histogram: p_N the simulated histogram itself, piecewise constant over its
+//!   bins — [`histogram_acceleration_variance_m2_s4`].
+//!
+//! The force scale (αG)² Np ½⟨φ²⟩, the FRF and the peak factor are M-GESM's.
+
+use crate::bridge::Mode;
+use crate::numeric::quadrature;
+use crate::spectral::response::{self, acceleration_gain_per_kg2, ModalForceSpectrum};
+use crate::spectral::GaussianStepPdf;
+
+/// Below this standard deviation [Hz] a Gaussian pdf is treated as a delta at
+/// its mean (all pedestrians at one frequency): σ² = scale · gain(n_m).
+pub const DELTA_PDF_STD_HZ: f64 = 1e-9;
+
+/// A step-frequency pdf given by histogram bins [1/Hz]: `density_per_hz[k]`
+/// over [lower_hz + k·bin_width_hz, lower_hz + (k+1)·bin_width_hz).
+#[derive(Debug, Clone, PartialEq)]
+pub struct HistogramStepPdf {
+    pub lower_hz: f64,
+    pub bin_width_hz: f64,
+    pub density_per_hz: Vec<f64>,
+}
+
+impl HistogramStepPdf {
+    /// Edge `k` of the bins [Hz].
+    fn edge_hz(&self, k: usize) -> f64 {
+        self.lower_hz + k as f64 * self.bin_width_hz
+    }
+}
+
+/// Eq 19 with Eq 15 and a Gaussian p_N of mean `pdf.mean_hz`, std
+/// `pdf.std_hz`: σ² [(m/s²)²] for the force scale `scale_n2` [N²]. A pdf
+/// narrower than [`DELTA_PDF_STD_HZ`] is the delta limit scale · gain(n_m).
+pub fn gaussian_acceleration_variance_m2_s4(
+    mode: &Mode,
+    scale_n2: f64,
+    pdf: GaussianStepPdf,
+) -> f64 {
+    if !(pdf.std_hz > DELTA_PDF_STD_HZ) {
+        return scale_n2 * acceleration_gain_per_kg2(mode, pdf.mean_hz);
+    }
+    response::acceleration_variance_m2_s4(
+        mode,
+        &ModalForceSpectrum {
+            scale_n2,
+            step_pdf: pdf,
+        },
+    )
+}
+
+/// Half-widths (in units of ξ n_j) of the extra panel edges around the
+/// resonance, so the peak is resolved inside whichever bin holds it.
+const RESONANCE_LADDER: [f64; 7] = [0.25, 1.0, 4.0, 16.0, 64.0, 256.0, 1024.0];
+
+/// Eq 19 with Eq 15 and the histogram p_N: σ² = scale ∫ gain(n) p_N(n) dn
+/// [(m/s²)²], p_N constant within each bin, the integral over each bin by
+/// composite Gauss–Legendre with panel edges at the bin edges and on a
+/// geometric ladder around the resonance (the gain varies over ξn_j, often
+/// less than a bin width).
+pub fn histogram_acceleration_variance_m2_s4(
+    mode: &Mode,
+    scale_n2: f64,
+    pdf: &HistogramStepPdf,
+) -> f64 {
+    let bins = pdf.density_per_hz.len();
+    if bins == 0 {
+        return 0.0;
+    }
+    let (lo, hi) = (pdf.edge_hz(0).max(0.0), pdf.edge_hz(bins));
+    let mut edges: Vec<f64> = (0..=bins)
+        .map(|k| pdf.edge_hz(k))
+        .filter(|&x| x >= lo)
+        .collect();
+    let half_width = mode.damping_ratio * mode.frequency_hz;
+    edges.push(mode.frequency_hz);
+    for step in RESONANCE_LADDER {
+        edges.push(mode.frequency_hz - step * half_width);
+        edges.push(mode.frequency_hz + step * half_width);
+    }
+    edges.retain(|&x| x >= lo && x <= hi);
+    edges.sort_unstable_by(f64::total_cmp);
+    edges.dedup();
+    let density = |n: f64| {
+        let k = ((n - pdf.lower_hz) / pdf.bin_width_hz).floor();
+        if k >= 0.0 && (k as usize) < bins {
+            pdf.density_per_hz[k as usize]
+        } else {
+            0.0
+        }
+    };
+    scale_n2 * quadrature::composite(&edges, |n| acceleration_gain_per_kg2(mode, n) * density(n))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bridge::ModeShape;
+    use crate::numeric::quadrature::uniform;
+    use std::f64::consts::PI;
+
+    fn de_gasperi() -> Mode {
+        Mode {
+            frequency_hz: 2.17,
+            modal_mass_kg: 51_000.0,
+            damping_ratio: 0.005,
+            shape: ModeShape::Sine { half_waves: 1 },
+        }
+    }
+
+    /// The exact bin averages of a Gaussian: (Φ(b) − Φ(a)) / width, Φ by a fine
+    /// independent quadrature of the Gaussian density.
+    fn gaussian_histogram(
+        pdf: GaussianStepPdf,
+        lower: f64,
+        width: f64,
+        bins: usize,
+    ) -> HistogramStepPdf {
+        HistogramStepPdf {
+            lower_hz: lower,
+            bin_width_hz: width,
+            density_per_hz: (0..bins)
+                .map(|k| {
+                    let a = lower + k as f64 * width;
+                    uniform(a, a + width, 4, |n| pdf.density_per_hz(n)) / width
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn delta_limit_is_the_harmonic_response() {
+        // All pedestrians at 1.8 Hz: σ² = scale·(2π·1.8)⁴|H(2π·1.8)|², computed
+        // here from Eq 17 directly.
+        let mode = de_gasperi();
+        let omega = 2.0 * PI * 1.8;
+        let direct = 1e6 * omega.powi(4) * response::frf_magnitude_squared(&mode, omega);
+        let pdf = GaussianStepPdf {
+            mean_hz: 1.8,
+            std_hz: 0.0,
+        };
+        let got = gaussian_acceleration_variance_m2_s4(&mode, 1e6, pdf);
+        assert!((got / direct - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn flat_histogram_across_the_resonance_is_white_noise() {
+        // p_N = 1/(2 Hz) flat over 1.17-3.17 Hz: σ² ≈ scale p ∫(2πn)⁴|H|² dn =
+        // scale p π n_j/(4ξM²) (ξ ≪ 1; the band holds all but ~1 % of the peak's area).
+        let mode = Mode {
+            damping_ratio: 0.001,
+            ..de_gasperi()
+        };
+        let pdf = HistogramStepPdf {
+            lower_hz: 1.17,
+            bin_width_hz: 0.01,
+            density_per_hz: vec![0.5; 200],
+        };
+        let white = 1e6 * 0.5 * PI * 2.17 / (4.0 * 0.001 * 51_000.0_f64.powi(2));
+        let got = histogram_acceleration_variance_m2_s4(&mode, 1e6, &pdf);
+        assert!((got / white - 1.0).abs() < 0.01, "{got} vs {white}");
+    }
+
+    #[test]
+    fn gaussian_histogram_converges_to_the_gaussian() {
+        // Table 4 at B 2.7 m, ρ 0.3 (1.7894, 0.1042 Hz) on De Gasperi: the
+        // resonance 3.6 std above the mean, where a histogram's steps matter most.
+        let mode = de_gasperi();
+        let pdf = GaussianStepPdf {
+            mean_hz: 1.7894,
+            std_hz: 0.1042,
+        };
+        let exact = gaussian_acceleration_variance_m2_s4(&mode, 952_560.0, pdf);
+        let error = |width: f64| {
+            let bins = (2.0 / width).round() as usize;
+            let h = gaussian_histogram(pdf, 0.8, width, bins);
+            (histogram_acceleration_variance_m2_s4(&mode, 952_560.0, &h) / exact - 1.0).abs()
+        };
+        let (coarse, medium, fine) = (error(0.04), error(0.01), error(0.0025));
+        // piecewise-constant density: error O(width²), so ÷16 per ÷4 of the width
+        assert!(medium < coarse / 8.0, "{coarse} {medium}");
+        assert!(fine < medium / 8.0, "{medium} {fine}");
+        assert!(
+            medium < 5e-3,
+            "0.01-Hz bins (the simulation's) within 0.5 %: {medium}"
+        );
+    }
+}

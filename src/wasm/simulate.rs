@@ -1,0 +1,154 @@
+//! The time-domain Monte Carlo across the browser boundary, built for a pool
+//! of Web Workers: `simulate_plan` validates a request and says what it will
+//! cost, `simulate_run` computes one run (in a worker), and
+//! `SimulationResults` collects finished runs on the main thread and reports
+//! them — the same [`report_from_runs`] the command line's `simulate` ends
+//! with, so any split of the runs gives the CLI's report. Inputs are the
+//! CLI's `simulate` documents; every error is a value `{error: {field, message}}`.
+
+use super::{json_value, to_js};
+use crate::error::InputError;
+use crate::report::to_checked_json;
+use crate::timedomain::plan::plan;
+use crate::timedomain::simulate::{
+    check_traffic, parse_simulate_json, parse_simulate_value, report_from_runs, run_one, RunResult,
+    RunWorkspace, SimulateInput,
+};
+use wasm_bindgen::prelude::*;
+
+fn parse_simulate_input(input: &JsValue) -> Result<SimulateInput, InputError> {
+    if let Some(text) = input.as_string() {
+        return parse_simulate_json(&text);
+    }
+    if input.is_undefined() || input.is_null() {
+        return Err(InputError::new(
+            "(document)",
+            "required: the simulate input { bridge, densities_ped_m2, traffic, runs, seed }",
+        ));
+    }
+    let value = json_value(input)
+        .map_err(|e| InputError::new("(document)", format!("not a JSON document: {e}")))?;
+    parse_simulate_value(value)
+}
+
+/// A whole number in [0, `count`) from JS, or an error naming `field`.
+fn index(field: &str, value: f64, count: usize) -> Result<usize, InputError> {
+    if value.is_finite() && value.fract() == 0.0 && value >= 0.0 && value < count as f64 {
+        Ok(value as usize)
+    } else {
+        Err(InputError::new(
+            field,
+            format!(
+                "{value} is out of range: allowed a whole number 0 to {}",
+                count.saturating_sub(1)
+            ),
+        ))
+    }
+}
+
+/// The validated settings of a `simulate` request and per density the work
+/// of one run (crowd agent-seconds, pedestrian-mode force samples) for a time
+/// estimate; or `{error}` (bad input, or a density the crowd model refuses).
+#[wasm_bindgen]
+pub fn simulate_plan(input: JsValue) -> JsValue {
+    to_js(parse_simulate_input(&input).and_then(|input| to_checked_json(&plan(&input)?)))
+}
+
+/// Run number `run_index` of density number `density_index`: what one
+/// worker computes. Its random stream depends only on (seed, density index,
+/// run index), so the result is the same in whichever worker it runs.
+/// Returns the run (the CLI's internal `RunResult`) or `{error}`.
+#[wasm_bindgen]
+pub fn simulate_run(input: JsValue, density_index: f64, run_index: f64) -> JsValue {
+    let result = parse_simulate_input(&input).and_then(|input| {
+        check_traffic(&input)?;
+        let d = index("density_index", density_index, input.assess.loads.len())?;
+        let r = index("run_index", run_index, input.runs)?;
+        let run = run_one(&input, d, r, &mut RunWorkspace::default())?;
+        to_checked_json(&run)
+    });
+    to_js(result)
+}
+
+/// The finished runs of one simulation, held in wasm memory so that each run
+/// crosses the boundary once and a report costs no re-parsing.
+#[wasm_bindgen]
+pub struct SimulationResults {
+    input: Result<SimulateInput, InputError>,
+    runs: Vec<RunResult>,
+}
+
+#[wasm_bindgen]
+impl SimulationResults {
+    /// Results of the simulation `input` (never throws: a bad input makes
+    /// every later call return its error).
+    #[wasm_bindgen(constructor)]
+    pub fn new(input: JsValue) -> SimulationResults {
+        SimulationResults {
+            input: parse_simulate_input(&input),
+            runs: Vec::new(),
+        }
+    }
+
+    /// Adds a run `simulate_run` returned; `{count}` of runs held, or `{error}`
+    /// (a run of another request: index out of range, mode count, or twice).
+    pub fn add_run(&mut self, run: JsValue) -> JsValue {
+        let result = self.checked_run(&run).map(|run| {
+            self.runs.push(run);
+            format!("{{\"count\":{}}}", self.runs.len())
+        });
+        to_js(result)
+    }
+
+    /// Runs held.
+    #[wasm_bindgen(getter)]
+    pub fn count(&self) -> usize {
+        self.runs.len()
+    }
+
+    /// The `simulate` report of the runs held (densities without a finished
+    /// run left out), or `{error}`.
+    pub fn report(&self) -> JsValue {
+        let result = match &self.input {
+            Ok(input) => to_checked_json(&report_from_runs(input, &self.runs)),
+            Err(error) => Err(error.clone()),
+        };
+        to_js(result)
+    }
+
+    fn checked_run(&self, run: &JsValue) -> Result<RunResult, InputError> {
+        let input = self.input.as_ref().map_err(Clone::clone)?;
+        let run: RunResult = serde_wasm_bindgen::from_value(run.clone())
+            .map_err(|e| InputError::new("run", format!("not a run of simulate_run: {e}")))?;
+        index(
+            "run.density_index",
+            run.density_index as f64,
+            input.assess.loads.len(),
+        )?;
+        index("run.run_index", run.run_index as f64, input.runs)?;
+        if run.modes.len() != input.assess.bridge.modes.len() {
+            return Err(InputError::new(
+                "run.modes",
+                format!(
+                    "{} modes: this simulation has {}",
+                    run.modes.len(),
+                    input.assess.bridge.modes.len()
+                ),
+            ));
+        }
+        if self
+            .runs
+            .iter()
+            .any(|r| (r.density_index, r.run_index) == (run.density_index, run.run_index))
+        {
+            return Err(InputError::new(
+                "run",
+                format!(
+                    "run {} of density {} was already added",
+                    run.run_index, run.density_index
+                ),
+            ));
+        }
+        Ok(run)
+    }
+}

@@ -1,0 +1,88 @@
+//! The calibrated M-GESM (the M-GESM with the simulated step-frequency
+//! statistics or pdf) against numbers from elsewhere: with Table 4's mean and
+//! std it is the plain M-GESM of `assess` (an independent code path: the
+//! assessment's LoadModel); in a simulation of unrestricted traffic (step
+//! frequencies drawn from Table 4) both variants are near the plain M-GESM.
+#![cfg(not(target_arch = "wasm32"))]
+
+mod common;
+
+use footbridge_crowd::assess;
+use footbridge_crowd::spectral::calibrated::gaussian_acceleration_variance_m2_s4;
+use footbridge_crowd::spectral::GaussianStepPdf;
+use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate};
+use footbridge_crowd::AssessOptions;
+
+#[test]
+fn with_table4_statistics_it_is_the_plain_mgesm() {
+    for text in [common::DE_GASPERI, common::IDEAL] {
+        let input = common::input(text);
+        let report = assess(&input, AssessOptions::default());
+        for (mode, reported) in input.bridge.modes.iter().zip(&report.modes) {
+            for result in &reported.results {
+                let m = &result.mgesm;
+                let pdf = GaussianStepPdf {
+                    mean_hz: m.mean_step_hz,
+                    std_hz: m.std_step_hz,
+                };
+                let sigma =
+                    gaussian_acceleration_variance_m2_s4(mode, m.modal_force_variance_n2, pdf)
+                        .sqrt();
+                assert!(
+                    (sigma / m.sigma_m_s2 - 1.0).abs() < 1e-12,
+                    "ρ {}: {sigma} vs {}",
+                    result.density_ped_m2,
+                    m.sigma_m_s2
+                );
+                assert!((sigma * m.peak_factor / m.a_max_m_s2 - 1.0).abs() < 1e-12);
+            }
+        }
+    }
+}
+
+#[test]
+fn simulated_report_carries_both_variants_consistent_with_its_own_statistics() {
+    // Unrestricted traffic draws step frequencies from the Table 4 Gaussian, so
+    // its fitted mean and std are close to Table 4's (sampling: a few hundred
+    // pedestrians) and the Gaussian variant close to the plain M-GESM; the
+    // histogram variant agrees with the Gaussian one within the histogram's
+    // sampling noise (the ideal bridge at 1.65 Hz sits in the bulk of the pdf;
+    // measured: 1.0 % and 0.7 % apart with this seed).
+    let input = parse_simulate_json(
+        r#"{"bridge":{"length_m":60,"width_m":2.7,"modes":[
+              {"frequency_hz":1.65,"modal_mass_kg":151000,"damping_ratio":0.005}]},
+            "densities_ped_m2":[1.1],"runs":4,"seed":5,"duration_s":300}"#,
+    )
+    .unwrap();
+    let report = simulate(&input, |_| {}).unwrap();
+    let result = &report.modes[0].results[0];
+    let calibrated = result
+        .calibrated_mgesm
+        .as_ref()
+        .expect("step frequencies recorded");
+    assert_eq!(
+        calibrated.gaussian.mean_step_hz,
+        result.step_frequency.mean_hz
+    );
+    assert_eq!(
+        calibrated.gaussian.std_step_hz,
+        result.step_frequency.std_hz
+    );
+    assert!((calibrated.gaussian.mean_step_hz - 1.5822).abs() < 0.01);
+    assert!((calibrated.gaussian.std_step_hz / 0.0704 - 1.0).abs() < 0.1);
+    let ratio = calibrated.gaussian.sigma_m_s2 / result.mgesm.sigma_m_s2;
+    assert!(
+        (ratio - 1.0).abs() < 0.25,
+        "Gaussian variant / M-GESM {ratio}"
+    );
+    let ratio = calibrated.histogram.sigma_m_s2 / calibrated.gaussian.sigma_m_s2;
+    assert!(
+        (ratio - 1.0).abs() < 0.25,
+        "histogram / Gaussian variant {ratio}"
+    );
+    // the same peak factor as the M-GESM
+    let g = result.mgesm.a_max_m_s2 / result.mgesm.sigma_m_s2;
+    assert!(
+        (calibrated.histogram.a_max_m_s2 / calibrated.histogram.sigma_m_s2 / g - 1.0).abs() < 1e-12
+    );
+}
