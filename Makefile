@@ -10,7 +10,7 @@ CHROMEDRIVER ?= /usr/bin/chromedriver
 # cargo-installed tools and npm's binaryen (its wasm-opt handles table.fill; Debian's does not)
 export PATH := $(HOME)/.cargo/bin:$(CURDIR)/node_modules/.bin:$(PATH)
 
-.PHONY: all serve site test test-native test-wasm test-wasm-node test-wasm-chrome test-e2e \
+.PHONY: all serve site test test-native test-wasm test-wasm-node test-wasm-chrome test-wasm-worker test-e2e \
 	bench bench-web fixtures cli tools-wasm tools-chromium fmt lint clean
 
 all: cli
@@ -67,7 +67,7 @@ export PROPTEST_RNG_SEED
 test-native:
 	$(CARGO) test --profile ci
 
-test-wasm: test-wasm-node test-wasm-chrome
+test-wasm: test-wasm-node test-wasm-chrome test-wasm-worker
 
 ## The wasm boundary (tests/web.rs) under wasm-bindgen-test in Node
 test-wasm-node: tools-wasm
@@ -76,6 +76,10 @@ test-wasm-node: tools-wasm
 ## The same tests in headless Chromium (WASM_BINDGEN_USE_BROWSER=1; the script checks they ran there)
 test-wasm-chrome: tools-wasm tools-chromium
 	CARGO=$(CARGO) CHROMEDRIVER=$(CHROMEDRIVER) scripts/test-wasm.sh chrome
+
+## One crowd run through the boundary inside a dedicated Web Worker (tests/web_worker.rs), against native
+test-wasm-worker: tools-wasm tools-chromium
+	CARGO=$(CARGO) CHROMEDRIVER=$(CHROMEDRIVER) scripts/test-wasm.sh worker
 
 ## The served page driven like a user (playwright-core, Debian Chromium), against the native CLI
 test-e2e: site cli tools-chromium
