@@ -8,11 +8,13 @@ import { writeForm, readForm, markErrors } from "./form.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts } from "./results.js";
 import { formatNumber } from "./methods.js";
+import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
 
 const DEBOUNCE_MS = 150;
 const DESIGN_CHART = { fromHz: 1, toHz: 5, points: 400 };
 const $ = (id) => document.getElementById(id);
 let shown = null; // { input, report, spectra, chart } of the results on screen
+let valid = false; // whether the calculator's inputs are valid (the Simulate panel needs them)
 
 function showStatus(kind, text) {
   const status = $("status");
@@ -22,7 +24,7 @@ function showStatus(kind, text) {
 }
 
 function showResults(visible) {
-  for (const panel of document.querySelectorAll(".results .panel")) panel.classList.toggle("stale", !visible);
+  for (const panel of document.querySelectorAll(".results .panel:not(#simulate-panel)")) panel.classList.toggle("stale", !visible);
 }
 
 function fillSelect(select, labels, keep) {
@@ -62,9 +64,12 @@ function computePlots(input, generation) {
 
 let updates = 0;
 
+/** The calculator's form with the Simulate panel's settings. */
+const pageState = () => ({ ...readForm(), sim: readSimulationForm() });
+
 function update() {
   updates += 1;
-  const state = readForm();
+  const state = pageState();
   history.replaceState(null, "", queryFromState(state));
   const input = coreInput(state);
   const report = assessInput(input);
@@ -78,6 +83,8 @@ function update() {
     const detail = unplaced.map((e) => `${e.field}: ${e.message}`).join("; ");
     showStatus("invalid", `No results: correct the marked fields.${detail ? " " + detail : ""}`);
     document.body.dataset.state = "invalid";
+    valid = false;
+    refreshSimulation();
     return;
   }
   markErrors([]);
@@ -91,6 +98,8 @@ function update() {
   $("plot-mode-label").hidden = report.modes.length < 2;
   fillSelect($("chart-density"), report.modes[0].results.map((r) => `${r.traffic_class ? r.traffic_class + " · " : ""}${formatNumber(r.density_ped_m2)} ped/m²`), true);
   document.body.dataset.state = "ready";
+  valid = true;
+  refreshSimulation();
   computePlots(input, updates);
 }
 
@@ -104,6 +113,7 @@ function debounced(fn, ms) {
 
 function load(state) {
   writeForm(state);
+  if (state.sim) writeSimulationForm(state.sim);
   update();
 }
 
@@ -138,6 +148,7 @@ function wire() {
   $("chart-density").addEventListener("change", drawPlots);
   window.addEventListener("resize", debounced(drawPlots, 200));
   window.addEventListener("popstate", () => load(stateFromQuery(location.search)));
+  wireSimulation({ state: () => (valid ? pageState() : null), onSettingsChange: later });
 }
 
 async function main() {
@@ -149,7 +160,9 @@ async function main() {
   }
   const coreLoadedMs = performance.now();
   wire();
-  load(stateFromQuery(location.search));
+  const state = stateFromQuery(location.search);
+  load(state);
+  if (state.sim.autorun) startSimulation(); // ?run=1: the link starts its simulation
   // for the browser benchmark: from navigation start to the first result on screen
   window.footbridgeTimings = { coreLoadedMs, firstResultMs: performance.now() };
 }

@@ -1,6 +1,6 @@
 // The footbridge-crowd core, compiled to WebAssembly: loads it once and calls
 // it. Every number on the page comes from here; nothing is computed in JS.
-import init, { assess, chart } from "./pkg/footbridge_crowd.js";
+import init, { assess, chart, simulate_plan, SimulationResults } from "./pkg/footbridge_crowd.js";
 
 let ready = null;
 
@@ -27,4 +27,22 @@ export function assessInput(input, { spectra = false } = {}) {
 /** The design chart: each mode's frequency swept from `fromHz` to `toHz`. */
 export function chartInput(input, fromHz, toHz, points) {
   return guarded(() => chart(input, fromHz, toHz, points));
+}
+
+/** The validated simulation settings and per density the work of one run (for the time estimate). */
+export function simulationPlan(input) {
+  return guarded(() => simulate_plan(input));
+}
+
+/** A store of finished runs on the main thread: add(run) and report(), both returning values or `{error}`. */
+export function simulationResults(input) {
+  const results = new SimulationResults(input);
+  return {
+    add: (run) => guarded(() => results.add_run(run)),
+    report: () => guarded(() => results.report()),
+    get count() {
+      return results.count;
+    },
+    free: () => results.free(),
+  };
 }

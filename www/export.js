@@ -2,7 +2,8 @@
 // precision) and JSON (the input and the core's report as it came).
 import { METHODS } from "./methods.js";
 
-function download(filename, type, text) {
+/** Offers `text` as a file download. */
+export function download(filename, type, text) {
   const url = URL.createObjectURL(new Blob([text], { type }));
   const link = document.createElement("a");
   link.href = url;
@@ -14,6 +15,11 @@ function download(filename, type, text) {
 }
 
 const csvField = (value) => (/[",\n]/.test(String(value)) ? `"${String(value).replaceAll('"', '""')}"` : String(value));
+
+/** Rows of fields → CSV text (quoted where needed, one line per row). */
+export function csvText(rows) {
+  return rows.map((row) => row.map(csvField).join(",")).join("\n") + "\n";
+}
 
 /** The table as CSV text. */
 export function reportCsv(report) {
@@ -29,7 +35,7 @@ export function reportCsv(report) {
       r.warnings.join(" | "),
     ]),
   );
-  return [header, ...rows].map((row) => row.map(csvField).join(",")).join("\n") + "\n";
+  return csvText([header, ...rows]);
 }
 
 export function exportCsv(report) {

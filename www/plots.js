@@ -5,7 +5,7 @@ import uPlot from "./vendor/uPlot.esm.js";
 import { METHODS, COMFORT_BANDS, formatNumber } from "./methods.js";
 
 const DENSITY_COLORS = ["#1f5fa8", "#c0392b", "#1e8449", "#8e44ad", "#e67e22", "#16a085", "#7f8c8d", "#d35400"];
-const densityColor = (i) => DENSITY_COLORS[i % DENSITY_COLORS.length];
+export const densityColor = (i) => DENSITY_COLORS[i % DENSITY_COLORS.length];
 const plots = new Map();
 
 /** uPlot hook: the HiVOSS comfort classes as coloured bands behind the curves. */
@@ -41,7 +41,8 @@ function tick(v) {
 }
 const axisValues = (u, splits) => splits.map(tick);
 
-function draw(id, { xLabel, yLabel, series, data, bands = false, points = false }) {
+/** (Re)draws plot `id` with uPlot; shared with the Simulate panel's plots (simulate/simplots.js). */
+export function draw(id, { xLabel, yLabel, series, data, bands = false, points = false }) {
   const target = document.getElementById(id);
   plots.get(id)?.destroy();
   const width = Math.max(280, target.clientWidth || 460);

@@ -1,10 +1,15 @@
 // The page state: the fields as typed (strings), to and from the URL
-// (?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7 or &tc=TC1,TC3), and
-// the core's input document built from it. Only shape, no physics.
+// (?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7 or &tc=TC1,TC3, and the
+// simulation's &traffic=crowd&runs=10&seed=1&dur=600&run=1), and the core's
+// input documents built from it. Only shape, no physics.
 import { exampleState, DEFAULT_EXAMPLE } from "./examples.js";
 
 export const TRAFFIC_CLASSES = ["TC1", "TC2", "TC3", "TC4", "TC5"];
 const MODE_KEYS = ["f", "M", "xi", "k"];
+
+/** The Simulate panel's defaults (the reduced Monte Carlo of the paper: 10 runs, crowd model). */
+export const SIMULATION_DEFAULTS = { traffic: "crowd", runs: "10", seed: "1", duration: "600" };
+const SIMULATION_KEYS = { traffic: "traffic", runs: "runs", seed: "seed", duration: "dur" };
 
 const list = (text) => (text ?? "").split(",").map((s) => s.trim());
 
@@ -29,16 +34,22 @@ export function stateFromQuery(search) {
     state.crowd = "rho";
     state.rho = list(params.get("rho")).join(", ");
   }
+  state.sim = { ...SIMULATION_DEFAULTS };
+  for (const [key, param] of Object.entries(SIMULATION_KEYS)) if (params.has(param)) state.sim[key] = params.get(param);
+  state.sim.autorun = params.get("run") === "1";
   return state;
 }
 
-/** The URL query of a state (commas kept readable). */
+/** The URL query of a state (commas kept readable); simulation settings only where not the defaults. */
 export function queryFromState(state) {
   const parts = [
     ["L", state.L],
     ["B", state.B],
     ...MODE_KEYS.map((key) => [key, state.modes.map((m) => m[key].trim()).join(",")]),
     state.crowd === "tc" ? ["tc", state.tc.join(",")] : ["rho", list(state.rho).filter(Boolean).join(",")],
+    ...Object.entries(SIMULATION_KEYS)
+      .filter(([key]) => state.sim && state.sim[key].trim() !== SIMULATION_DEFAULTS[key])
+      .map(([key, param]) => [param, state.sim[key].trim()]),
   ];
   return "?" + parts.map(([key, value]) => `${key}=${encodeURIComponent(value).replaceAll("%2C", ",")}`).join("&");
 }
@@ -75,4 +86,12 @@ export function coreInput(state) {
 /** The same bridge at every HiVOSS traffic class (for the verdicts). */
 export function trafficClassInput(input) {
   return { bridge: input.bridge, traffic_classes: [...TRAFFIC_CLASSES] };
+}
+
+/** The core's `simulate` document: the assessment input plus the Simulate panel's settings
+ * (`duration_s` only for unrestricted traffic: the crowd records its own T_full). */
+export function simulationInput(state) {
+  const input = { ...coreInput(state), traffic: { model: state.sim.traffic }, runs: typed(state.sim.runs), seed: typed(state.sim.seed) };
+  if (state.sim.traffic === "unrestricted") input.duration_s = typed(state.sim.duration);
+  return withoutUndefined(input);
 }

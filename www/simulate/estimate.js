@@ -1,0 +1,39 @@
+// The simulation's time estimate: the core's plan gives each run's work
+// (crowd agent-seconds, pedestrian-mode force samples); these throughputs of
+// one worker, measured by `make bench-web` (e2e/bench.mjs) in headless Chromium
+// on the project's 2-core machine, turn it into seconds. Once runs finish, the
+// remaining time comes from the measured pace instead.
+
+/** Crowd agent-seconds one worker simulates per second (wasm, Chromium; README "Browser benchmarks"). */
+export const AGENT_SECONDS_PER_S = 125_000;
+/** Pedestrian-mode force samples (Eq 6-7 and the Eq 3 step) one worker computes per second. */
+export const FORCE_SAMPLES_PER_S = 70_000_000;
+
+/** Seconds one worker needs for one run of `density` (an entry of the plan's `densities`). */
+export function runSeconds(density) {
+  return density.agent_seconds / AGENT_SECONDS_PER_S + density.force_samples / FORCE_SAMPLES_PER_S;
+}
+
+/** Seconds of the whole plan on `workers` workers (the work shared evenly). */
+export function planSeconds(plan, workers) {
+  const perRound = plan.densities.reduce((sum, d) => sum + runSeconds(d), 0);
+  return (perRound * plan.runs) / Math.max(1, Math.min(workers, plan.total_runs));
+}
+
+/**
+ * Seconds left: from the measured pace (elapsed per unit of work done) once a
+ * run has finished, else the estimate less the time spent.
+ */
+export function remainingSeconds({ estimateS, elapsedS, doneWork, totalWork }) {
+  if (doneWork > 0) return Math.max(0, (elapsedS * (totalWork - doneWork)) / doneWork);
+  return Math.max(0, estimateS - elapsedS);
+}
+
+/** m:ss (or h:mm:ss) for a duration in seconds. */
+export function clock(seconds) {
+  const s = Math.round(seconds);
+  const h = Math.floor(s / 3600);
+  const m = Math.floor((s % 3600) / 60);
+  const ss = String(s % 60).padStart(2, "0");
+  return h ? `${h}:${String(m).padStart(2, "0")}:${ss}` : `${m}:${ss}`;
+}

@@ -1,0 +1,267 @@
+// The Simulate panel: settings (traffic model, runs per density, seed, record
+// duration), the time estimate, Start and Cancel, the progress bar, and the
+// results as runs finish (table, plots, export). The bridge, modes and
+// densities are the calculator's; the input is frozen when a simulation
+// starts. Orchestration only: the workers run the core's runs, the core
+// collects and reports them (SimulationResults), the page draws.
+import { assessInput, simulationPlan, simulationResults } from "../core.js";
+import { simulationInput, coreInput, SIMULATION_DEFAULTS } from "../state.js";
+import { formatNumber } from "../methods.js";
+import { runPool, jobsOf, poolSize } from "./pool.js";
+import { planSeconds, runSeconds, remainingSeconds, clock } from "./estimate.js";
+import { renderSimulationTable } from "./simtable.js";
+
+/** The most runs per density the panel offers (the command line allows 10 000). */
+export const MAX_BROWSER_RUNS = 100;
+/** Redraws of table and plots at most this often while runs come in [ms]. */
+const REDRAW_MS = 600;
+/** Densities of the Eq 11 speed curve (Figure 2) [ped/m²]. */
+const SPEED_CURVE_DENSITIES = Array.from({ length: 50 }, (_, i) => Number((0.05 * (i + 1)).toFixed(2)));
+
+const $ = (id) => document.getElementById(id);
+const FIELDS = { traffic: "sim-traffic", runs: "sim-runs", seed: "sim-seed", duration: "sim-duration" };
+let current = null; // the simulation on screen: running, done or cancelled
+let getState = () => null;
+
+/** The panel's settings as typed. */
+export function readSimulationForm() {
+  return Object.fromEntries(Object.entries(FIELDS).map(([key, id]) => [key, $(id).value]));
+}
+
+/** Fills the panel's settings. */
+export function writeSimulationForm(sim = SIMULATION_DEFAULTS) {
+  for (const [key, id] of Object.entries(FIELDS)) $(id).value = sim[key] ?? SIMULATION_DEFAULTS[key];
+  showDurationField();
+}
+
+function showDurationField() {
+  $("sim-duration-field").hidden = $("sim-traffic").value !== "unrestricted";
+}
+
+function markSimulationError(error) {
+  for (const block of document.querySelectorAll("#sim-settings .field")) {
+    block.classList.remove("invalid");
+    block.querySelector(".field-error").textContent = "";
+  }
+  const key = error && { runs: "runs", seed: "seed", duration_s: "duration", "traffic.model": "traffic" }[error.field];
+  const block = key && document.querySelector(`#sim-settings .field[data-field="${key}"]`);
+  if (block) {
+    block.classList.add("invalid");
+    block.querySelector(".field-error").textContent = error.message;
+  }
+  return Boolean(block);
+}
+
+/** The validated plan of a state, or the error that forbids simulating it. */
+function planOf(state) {
+  const runs = Number(state.sim.runs.trim());
+  if (Number.isInteger(runs) && runs > MAX_BROWSER_RUNS) {
+    return { error: { field: "runs", message: `${runs} is out of range: allowed 1 to ${MAX_BROWSER_RUNS} in the browser (the command line allows up to 10 000)` } };
+  }
+  const input = simulationInput(state);
+  const plan = simulationPlan(input);
+  return plan.error ? plan : { input, plan };
+}
+
+function showStatus(kind, text) {
+  const status = $("sim-status");
+  status.hidden = !text;
+  status.className = `status ${kind}`;
+  status.textContent = text ?? "";
+}
+
+/** Re-validates the settings and the estimate (the calculator or the panel changed). */
+export function refreshSimulation() {
+  const state = getState();
+  showDurationField();
+  const running = current?.outcome === "running";
+  if (!state) {
+    $("sim-estimate").textContent = "Correct the calculator's inputs to simulate.";
+    $("sim-start").disabled = true;
+    return;
+  }
+  const planned = planOf(state);
+  if (planned.error) {
+    const placed = markSimulationError(planned.error);
+    $("sim-estimate").textContent = placed ? "" : `Cannot simulate: ${planned.error.field}: ${planned.error.message}`;
+    $("sim-start").disabled = true;
+    return;
+  }
+  markSimulationError(null);
+  const { plan } = planned;
+  const workers = Math.min(poolSize(), plan.total_runs);
+  $("sim-estimate").textContent =
+    `${plan.total_runs} runs (${plan.runs} × ${plan.densities.length} densities, ${plan.traffic} traffic) on ${workers} ` +
+    `worker${workers > 1 ? "s" : ""}: about ${clock(planSeconds(plan, workers))} (estimated from the measured throughput).`;
+  $("sim-start").disabled = running;
+}
+
+function progressText(sim, now = performance.now()) {
+  const elapsedS = ((sim.endedAt ?? now) - sim.startedAt) / 1000;
+  const done = `${sim.done} of ${sim.jobs.length} runs`;
+  if (sim.outcome === "done") return `${done} in ${clock(elapsedS)}`;
+  if (sim.outcome === "cancelled") return `Cancelled: ${done} kept (${clock(elapsedS)})`;
+  if (sim.outcome === "failed") return `Stopped: ${done} kept`;
+  const left = remainingSeconds({ estimateS: sim.estimateS, elapsedS, doneWork: sim.doneWork, totalWork: sim.totalWork });
+  return `${done} · ${clock(elapsedS)} elapsed · about ${clock(left)} left`;
+}
+
+function showProgress(sim) {
+  $("sim-progress").max = sim.jobs.length;
+  $("sim-progress").value = sim.done;
+  $("sim-progress-text").textContent = progressText(sim);
+  document.body.dataset.simRuns = String(sim.done);
+}
+
+/** Table and plots of the runs finished so far (throttled to one redraw per REDRAW_MS). */
+function scheduleRedraw(sim, immediately = false) {
+  if (sim.redrawTimer) {
+    if (!immediately) return;
+    clearTimeout(sim.redrawTimer);
+  }
+  const wait = immediately ? 0 : Math.max(0, REDRAW_MS - (performance.now() - sim.lastDraw));
+  sim.redrawTimer = setTimeout(() => {
+    sim.redrawTimer = null;
+    sim.lastDraw = performance.now();
+    redraw(sim);
+  }, wait);
+}
+
+async function redraw(sim) {
+  if (sim !== current || sim.done === 0) return;
+  const report = sim.results.report();
+  if (report.error) {
+    showStatus("invalid", `${report.error.field}: ${report.error.message}`);
+    return;
+  }
+  sim.report = report;
+  renderSimulationTable($("sim-table"), report);
+  const modeSelect = $("sim-mode");
+  if (modeSelect.options.length !== report.modes.length) {
+    modeSelect.replaceChildren(...report.modes.map((m) => new Option(`${m.index + 1} · ${formatNumber(m.frequency_hz)} Hz`, String(m.index))));
+  }
+  $("sim-mode-label").hidden = report.modes.length < 2;
+  $("sim-plots").hidden = false;
+  await drawPlots(sim);
+  if (sim === current) document.body.dataset.simPlots = String(Number(document.body.dataset.simPlots ?? 0) + 1);
+}
+
+async function drawPlots(sim) {
+  if (!sim.report) return;
+  const { renderSimulationPlots } = await import("./simplots.js");
+  await renderSimulationPlots(sim.report, sim.assessment, sim.speedCurve, Number($("sim-mode").value || 0));
+}
+
+function finish(sim, outcome) {
+  if (sim.outcome !== "running") return;
+  sim.outcome = outcome;
+  sim.endedAt = performance.now();
+  clearInterval(sim.ticker);
+  $("sim-cancel").disabled = true;
+  $("sim-export-csv").disabled = $("sim-export-json").disabled = sim.done === 0;
+  showProgress(sim);
+  scheduleRedraw(sim, true);
+  document.body.dataset.simulation = outcome;
+  refreshSimulation();
+}
+
+function onRun(sim, { run, densityIndex }) {
+  if (sim !== current || sim.outcome !== "running") return;
+  const added = run.error ? run : sim.results.add(run);
+  if (added.error) {
+    showStatus("invalid", `The simulation stopped: ${added.error.field}: ${added.error.message}`);
+    sim.pool.cancel();
+    finish(sim, "failed");
+    return;
+  }
+  sim.done += 1;
+  sim.doneWork += runSeconds(sim.plan.densities[densityIndex]);
+  showProgress(sim);
+  scheduleRedraw(sim);
+}
+
+/** Starts a simulation of the calculator's current inputs with the panel's settings. */
+export function startSimulation() {
+  const state = getState();
+  const planned = state && planOf(state);
+  if (!planned || planned.error) {
+    refreshSimulation();
+    return;
+  }
+  current?.pool?.cancel();
+  current?.results?.free();
+  const { input, plan } = planned;
+  const assessment = assessInput(coreInput(state), { spectra: true });
+  const curve = assessInput({ bridge: input.bridge, densities_ped_m2: SPEED_CURVE_DENSITIES });
+  const failed = [assessment, curve].find((r) => r.error);
+  if (failed) {
+    showStatus("invalid", `${failed.error.field}: ${failed.error.message}`);
+    return;
+  }
+  const sim = {
+    input,
+    plan,
+    assessment,
+    speedCurve: {
+      density_ped_m2: curve.modes[0].results.map((r) => r.density_ped_m2),
+      speed_m_s: curve.modes[0].results.map((r) => r.mean_speed_m_s),
+    },
+    jobs: jobsOf(plan, runSeconds),
+    results: simulationResults(input),
+    done: 0,
+    doneWork: 0,
+    totalWork: plan.densities.reduce((sum, d) => sum + runSeconds(d), 0) * plan.runs,
+    estimateS: planSeconds(plan, poolSize()),
+    startedAt: performance.now(),
+    lastDraw: 0,
+    outcome: "running",
+  };
+  current = sim;
+  showStatus("ok", "");
+  $("sim-table").replaceChildren();
+  $("sim-plots").hidden = true;
+  $("sim-progress-block").hidden = false;
+  $("sim-start").disabled = true;
+  $("sim-cancel").disabled = false;
+  $("sim-export-csv").disabled = $("sim-export-json").disabled = true;
+  $("sim-inputs").textContent = `Simulating L ${formatNumber(input.bridge.length_m)} m, B ${formatNumber(input.bridge.width_m)} m, ` +
+    `${input.bridge.modes.length} mode${input.bridge.modes.length > 1 ? "s" : ""}, ρ ${plan.densities.map((d) => formatNumber(d.density_ped_m2)).join(", ")} ped/m², ` +
+    `${plan.traffic} traffic, seed ${plan.seed} (the inputs at the start; edits apply to the next simulation).`;
+  document.body.dataset.simulation = "running";
+  document.body.dataset.simRuns = "0";
+  sim.pool = runPool(input, sim.jobs, { onRun: (message) => onRun(sim, message) });
+  sim.ticker = setInterval(() => showProgress(sim), 1000);
+  showProgress(sim);
+  sim.pool.finished.then((outcome) => finish(sim, outcome === "done" ? "done" : outcome));
+}
+
+/** Stops every worker at once; the finished runs stay on screen. */
+export function cancelSimulation() {
+  if (current?.outcome !== "running") return;
+  current.pool.cancel();
+  finish(current, "cancelled");
+}
+
+const exportModule = () => import("./simexport.js");
+
+/** Wires the panel; `state()` is the calculator's state with the panel's settings, or null if invalid. */
+export function wireSimulation({ state, onSettingsChange }) {
+  getState = state;
+  const settings = $("sim-settings");
+  settings.addEventListener("input", () => onSettingsChange());
+  settings.addEventListener("change", () => onSettingsChange());
+  settings.addEventListener("submit", (e) => {
+    e.preventDefault();
+    startSimulation();
+  });
+  $("sim-start").addEventListener("click", startSimulation);
+  $("sim-cancel").addEventListener("click", cancelSimulation);
+  $("sim-mode").addEventListener("change", () => current && drawPlots(current));
+  let resized;
+  window.addEventListener("resize", () => {
+    clearTimeout(resized);
+    resized = setTimeout(() => current && drawPlots(current), 250);
+  });
+  $("sim-export-csv").addEventListener("click", async () => current?.report && (await exportModule()).exportSimulationCsv(current.report));
+  $("sim-export-json").addEventListener("click", async () => current?.report && (await exportModule()).exportSimulationJson(current.input, current.report));
+}

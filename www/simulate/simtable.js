@@ -1,0 +1,66 @@
+// The simulated results table: per mode and density the runs, the simulated
+// step-frequency statistics beside Table 4's, the simulated peaks and σ, and
+// the M-GESM beside the calibrated M-GESM (simulated fit, simulated pdf).
+import { formatNumber } from "../methods.js";
+
+/** The table's columns: header, tooltip, value of a simulated density result. */
+export const SIMULATION_COLUMNS = [
+  { key: "runs", head: "runs", value: (r) => r.runs },
+  { key: "step_mean", head: "n_m sim [Hz]", title: "mean step frequency, simulated (Gaussian fit)", value: (r) => r.step_frequency.mean_hz },
+  { key: "step_mean_table4", head: "n_m Table 4", value: (r) => r.mgesm.mean_step_hz },
+  { key: "step_std", head: "n_std sim [Hz]", value: (r) => r.step_frequency.std_hz },
+  { key: "step_std_table4", head: "n_std Table 4", value: (r) => r.mgesm.std_step_hz },
+  { key: "a_max_mean", head: "a_max mean [m/s²]", title: "mean over runs of each run's max |acceleration|", value: (r) => r.acceleration.a_max_mean_m_s2 },
+  { key: "a_max_p95", head: "a_max 95 %", title: "95th percentile over runs", value: (r) => r.acceleration.a_max_p95_m_s2 },
+  { key: "sigma_rms", head: "σ sim [m/s²]", title: "ensemble σ (√ mean variance) ± its standard error", value: (r) => r.acceleration.sigma_rms_m_s2,
+    detail: (r) => `± ${formatNumber(r.acceleration.sigma_rms_standard_error_m_s2)}` },
+  { key: "mgesm", head: "M-GESM a_max", title: "Table 4 Gaussian (Eq 15, 19-21)", value: (r) => r.mgesm.a_max_m_s2 },
+  { key: "calibrated_gaussian", head: "calibrated (fit)", title: "M-GESM with the simulated mean and std", value: (r) => r.calibrated_mgesm?.gaussian.a_max_m_s2 },
+  { key: "calibrated_histogram", head: "calibrated (pdf)", title: "M-GESM with the simulated step-frequency pdf itself", value: (r) => r.calibrated_mgesm?.histogram.a_max_m_s2 },
+  { key: "crowd_speed", head: "crowd v [m/s]", title: "crowd: mean speed over T_full", value: (r) => r.crowd?.speed_mean_m_s, crowd: true },
+  { key: "crowd_density", head: "deck ρ", title: "crowd: mean deck density over T_full [ped/m²]", value: (r) => r.crowd?.deck_density_mean_ped_m2, crowd: true },
+  { key: "full_occupancy", head: "T_full [s]", title: "crowd: mean full-occupancy time", value: (r) => r.crowd?.full_occupancy_s, crowd: true },
+];
+
+const el = (tag, className, text) => {
+  const node = document.createElement(tag);
+  if (className) node.className = className;
+  if (text !== undefined) node.textContent = text;
+  return node;
+};
+
+/** Renders the simulate `report` (the core's) as a table into `container`. */
+export function renderSimulationTable(container, report) {
+  const columns = SIMULATION_COLUMNS.filter((c) => !c.crowd || report.traffic === "crowd");
+  const table = el("table", "results-table sim-table");
+  const head = table.createTHead().insertRow();
+  for (const text of ["Mode", "ρ [ped/m²]"]) head.append(el("th", "", text));
+  for (const c of columns) {
+    const th = el("th", "", c.head);
+    if (c.title) th.title = c.title;
+    head.append(th);
+  }
+  const body = table.createTBody();
+  for (const mode of report.modes) {
+    mode.results.forEach((result, i) => {
+      const row = body.insertRow();
+      row.dataset.mode = mode.index;
+      row.dataset.density = result.density_ped_m2;
+      row.insertCell().textContent = i === 0 ? `${mode.index + 1} · ${formatNumber(mode.frequency_hz)} Hz` : "";
+      row.insertCell().textContent = formatNumber(result.density_ped_m2);
+      for (const c of columns) {
+        const cell = row.insertCell();
+        cell.className = "num";
+        cell.dataset.column = c.key;
+        const value = c.value(result);
+        cell.dataset.value = value ?? "";
+        cell.append(el("span", "value", value === undefined ? "–" : formatNumber(value)));
+        if (c.detail) cell.append(el("span", "muted", ` ${c.detail(result)}`));
+      }
+    });
+  }
+  const notes = report.warnings.map((w) => el("li", "", `⚠ ${w}`));
+  const list = el("ul", "warnings");
+  list.append(...notes);
+  container.replaceChildren(table, ...(notes.length ? [list] : []));
+}
