@@ -1,0 +1,192 @@
+// The Simulate panel driven like a user in headless Chromium: a short crowd
+// simulation (2 runs × 2 densities on a 30 m deck, the input of
+// tests/fixtures/crowd_short.input.json) runs in a pool of workers, the
+// progress advances run by run and the plots appear, no main-thread task
+// longer than 50 ms happens while the workers run (PerformanceObserver
+// longtask), and the exported report equals the native CLI's `simulate` of
+// the same input and seed. Then a `run=1` link auto-starts a longer one, it
+// is cancelled: the workers are gone, the finished runs stay, the page works.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { execFileSync } from "node:child_process";
+import { mkdirSync, readFileSync } from "node:fs";
+import { join } from "node:path";
+import { ROOT, serveSite, startBrowser, watchPage } from "./serve.mjs";
+
+const CLI = join(ROOT, "target/release/footbridge");
+const ARTIFACTS = join(ROOT, "e2e/artifacts");
+const INPUT_FILE = join(ROOT, "tests/fixtures/crowd_short.input.json");
+// the same document as the fixture file, as calculator and panel settings
+const SHORT_URL = "?L=30&B=2&f=1.8&M=20000&xi=0.01&k=1&rho=0.4,0.8&traffic=crowd&runs=2&seed=3";
+const LONG_TASK_MS = 50;
+/** wasm's libm vs glibc in the crowd's exp/powf (see tests/web_worker.rs): relative to each number or spectrum */
+const CLI_TOLERANCE = 1e-9;
+
+let site;
+let browser;
+let page;
+let problems;
+
+/** Records long tasks and every progress value the page shows, from before its scripts run. */
+function instrument() {
+  window.__longTasks = [];
+  window.__progress = [];
+  window.__longTaskSupported = PerformanceObserver.supportedEntryTypes.includes("longtask");
+  new PerformanceObserver((list) => {
+    for (const entry of list.getEntries()) window.__longTasks.push({ start: entry.startTime, duration: entry.duration });
+  }).observe({ type: "longtask", buffered: true });
+  document.addEventListener("DOMContentLoaded", () => {
+    new MutationObserver(() => {
+      const { simRuns, simulation } = document.body.dataset;
+      const last = window.__progress.at(-1);
+      if (simRuns !== undefined && (last?.runs !== simRuns || last?.state !== simulation)) {
+        window.__progress.push({ runs: simRuns, state: simulation, at: performance.now() });
+      }
+    }).observe(document.body, { attributes: true, attributeFilter: ["data-sim-runs", "data-simulation"] });
+  });
+}
+
+/** Worst difference of two JSON trees of the same shape, relative to each number (or its array's largest). */
+function worstDifference(a, b, path = "") {
+  if (typeof a === "number" && typeof b === "number") {
+    return { worst: a === b ? 0 : Math.abs(a - b) / Math.max(Math.abs(b), 1e-300), at: path };
+  }
+  assert.equal(typeof a, typeof b, `${path}: same type`);
+  if (Array.isArray(a)) {
+    assert.equal(a.length, b.length, `${path}: same length`);
+    if (a.length && typeof a[0] === "number") {
+      const scale = Math.max(...b.map(Math.abs), 1e-300);
+      const worst = Math.max(...a.map((x, i) => Math.abs(x - b[i]) / scale));
+      return { worst, at: path };
+    }
+    return a.map((x, i) => worstDifference(x, b[i], `${path}[${i}]`)).reduce((p, q) => (q.worst > p.worst ? q : p), { worst: 0, at: path });
+  }
+  if (a && typeof a === "object") {
+    assert.deepEqual(Object.keys(a), Object.keys(b), `${path}: same keys`);
+    return Object.keys(a).map((k) => worstDifference(a[k], b[k], `${path}.${k}`)).reduce((p, q) => (q.worst > p.worst ? q : p), { worst: 0, at: path });
+  }
+  assert.equal(a, b, path);
+  return { worst: 0, at: path };
+}
+
+before(async () => {
+  site = await serveSite();
+  browser = await startBrowser();
+  page = await browser.context.newPage();
+  problems = watchPage(page);
+  await page.addInitScript(instrument);
+  mkdirSync(ARTIFACTS, { recursive: true });
+});
+
+after(async () => {
+  await browser?.close();
+  site?.stop();
+});
+
+test("a short crowd simulation runs in workers, shows progress and plots, never blocks the page, and equals the CLI", async (t) => {
+  await page.goto(site.url + SHORT_URL);
+  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  assert.equal(await page.inputValue("#sim-traffic"), "crowd");
+  assert.equal(await page.inputValue("#sim-runs"), "2");
+  assert.match(await page.textContent("#sim-estimate"), /^4 runs \(2 × 2 densities, crowd traffic\) on \d+ workers?: about \d+:\d\d/);
+  assert.ok(await page.evaluate(() => window.__longTaskSupported), "Chromium reports long tasks");
+
+  const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+  const startedAt = await page.evaluate(() => performance.now());
+  await page.click("#sim-start");
+  await page.waitForFunction(() => document.body.dataset.simulation === "running");
+  assert.equal(page.workers().length, Math.min(Math.max(1, cores), 4), "one worker per logical processor (no more than the 4 jobs)");
+  await page.waitForFunction(() => document.body.dataset.simulation === "done", null, { timeout: 120_000 });
+  await page.waitForFunction(() => Number(document.body.dataset.simPlots) >= 1 && !document.querySelector("#sim-plots").hidden);
+  const endedAt = await page.evaluate(() => performance.now());
+
+  // progress advanced run by run: 1, 2, 3 while running, then 4 and done
+  const progress = await page.evaluate(() => window.__progress);
+  const runningCounts = progress.filter((p) => p.state === "running").map((p) => Number(p.runs));
+  assert.deepEqual(runningCounts.filter((n) => n > 0), [1, 2, 3, 4].slice(0, runningCounts.filter((n) => n > 0).length));
+  assert.ok(runningCounts.some((n) => n > 0 && n < 4), `saw an intermediate count: ${JSON.stringify(progress)}`);
+  assert.equal(progress.at(-1).state, "done");
+  assert.equal(await page.getAttribute("#sim-progress", "value"), "4");
+  assert.match(await page.textContent("#sim-progress-text"), /^4 of 4 runs in \d+:\d\d$/);
+
+  // plots: five uPlot charts, the table one row per density
+  assert.equal(await page.locator("#sim-plots .uplot").count(), 5);
+  assert.equal(await page.locator("#sim-table tbody tr").count(), 2);
+
+  // the main thread stayed free while the workers ran
+  const longTasks = (await page.evaluate(() => window.__longTasks)).filter((t) => t.start >= startedAt && t.start <= endedAt);
+  assert.deepEqual(longTasks.filter((task) => task.duration > LONG_TASK_MS), [], "no main-thread task over 50 ms");
+  t.diagnostic(`progress ${progress.map((p) => `${p.runs}:${p.state}`).join(" ")}; long tasks while running: ${longTasks.map((task) => task.duration.toFixed(0)).join(", ") || "none"}`);
+
+  // the exported report is the native CLI's for the same input and seed
+  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#sim-export-json")]);
+  assert.equal(download.suggestedFilename(), "footbridge-simulation.json");
+  const path = join(ARTIFACTS, "footbridge-simulation.json");
+  await download.saveAs(path);
+  const exported = JSON.parse(readFileSync(path, "utf8"));
+  assert.deepEqual(exported.input, JSON.parse(readFileSync(INPUT_FILE, "utf8")), "the page simulated the fixture's input");
+  const native = JSON.parse(execFileSync(CLI, ["simulate", INPUT_FILE, "--quiet"]));
+  const { worst, at } = worstDifference(exported.report, native);
+  assert.ok(worst < CLI_TOLERANCE, `page vs CLI: worst relative difference ${worst} at ${at}`);
+  t.diagnostic(`page vs CLI: worst relative difference ${worst.toExponential(2)} at ${at}`);
+  // and the table shows those numbers
+  const shown = Number(await page.getAttribute('#sim-table tr[data-density="0.8"] td[data-column="a_max_mean"]', "data-value"));
+  assert.equal(shown, exported.report.modes[0].results[1].acceleration.a_max_mean_m_s2);
+
+  const [csv] = await Promise.all([page.waitForEvent("download"), page.click("#sim-export-csv")]);
+  const csvPath = join(ARTIFACTS, "footbridge-simulation.csv");
+  await csv.saveAs(csvPath);
+  const [header, ...rows] = readFileSync(csvPath, "utf8").trim().split("\n");
+  assert.equal(rows.length, 2);
+  const column = header.split(",").indexOf("calibrated_histogram");
+  assert.equal(Number(rows[0].split(",")[column]), native.modes[0].results[0].calibrated_mgesm.histogram.a_max_m_s2);
+  await page.screenshot({ path: join(ARTIFACTS, "simulate.png"), fullPage: true });
+});
+
+test("a run=1 link starts by itself; Cancel stops every worker, keeps the finished runs, and the page stays usable", async () => {
+  await page.goto(site.url + SHORT_URL.replace("runs=2", "runs=20") + "&run=1");
+  await page.waitForFunction(() => document.body.dataset.simulation === "running");
+  assert.doesNotMatch(page.url(), /run=1/, "the auto-start is not kept in the address bar");
+  assert.match(page.url(), /runs=20/);
+  await page.waitForFunction(() => Number(document.body.dataset.simRuns) >= 1);
+  assert.ok(page.workers().length >= 1);
+  await page.click("#sim-cancel");
+  await page.waitForFunction(() => document.body.dataset.simulation === "cancelled");
+  const kept = Number(await page.evaluate(() => document.body.dataset.simRuns));
+  assert.ok(kept >= 1 && kept < 40, `${kept} runs kept`);
+  assert.match(await page.textContent("#sim-progress-text"), new RegExp(`^Cancelled: ${kept} of 40 runs kept`));
+  await page.waitForFunction(() => document.querySelectorAll("#sim-table tbody tr").length > 0);
+  const runsShown = await page.$$eval('#sim-table td[data-column="runs"]', (cells) => cells.reduce((n, c) => n + Number(c.dataset.value), 0));
+  assert.equal(runsShown, kept, "the table reports exactly the finished runs");
+  for (let i = 0; i < 50 && page.workers().length > 0; i += 1) await page.waitForTimeout(100);
+  assert.equal(page.workers().length, 0, "every worker terminated");
+  const afterCancel = Number(await page.evaluate(() => document.body.dataset.simRuns));
+  await page.waitForTimeout(300);
+  assert.equal(Number(await page.evaluate(() => document.body.dataset.simRuns)), afterCancel, "no run arrives after Cancel");
+
+  // the page still works: the calculator recomputes, a new simulation can start
+  await page.fill("#f0", "2.0");
+  await page.waitForFunction(() => new URL(location.href).searchParams.get("f") === "2.0" && document.body.dataset.state === "ready");
+  assert.equal(await page.isDisabled("#sim-start"), false);
+  await page.fill("#sim-runs", "500");
+  await page.waitForFunction(() => document.querySelector('#sim-settings .field[data-field="runs"]').classList.contains("invalid"));
+  assert.match(await page.textContent('#sim-settings .field[data-field="runs"] .field-error'), /allowed 1 to 100 in the browser/);
+  assert.equal(await page.isDisabled("#sim-start"), true);
+  await page.fill("#sim-runs", "1");
+  await page.waitForFunction(() => !document.querySelector("#sim-start").disabled);
+  await page.click("#sim-start");
+  await page.waitForFunction(() => document.body.dataset.simulation === "done", null, { timeout: 120_000 });
+  assert.match(await page.textContent("#sim-progress-text"), /^2 of 2 runs in/);
+});
+
+test("the crowd model's range is an error naming the field before anything runs", async () => {
+  await page.goto(site.url + SHORT_URL.replace("B=2", "B=12"));
+  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  assert.match(await page.textContent("#sim-estimate"), /bridge\.width_m: 12 is out of range for the crowd model: allowed \[1, 10\]/);
+  assert.equal(await page.isDisabled("#sim-start"), true);
+});
+
+test("no console error and no request leaving 127.0.0.1", () => {
+  assert.deepEqual(problems.consoleErrors, []);
+  assert.deepEqual(problems.offHostRequests, []);
+});
