@@ -25,12 +25,14 @@ serve: site
 	@echo "footbridge calculator: http://127.0.0.1:$(PORT)/   (Ctrl-C stops it; site/ is a static folder)"
 	@cd site && exec python3 -m http.server $(PORT) --bind 127.0.0.1
 
-## The self-contained static site: www/ + pkg/ (the wasm core) + vendored uPlot
-site: pkg/footbridge_crowd_bg.wasm node_modules/.package-lock.json
+## The self-contained static site: www/ + pkg/ (the full wasm core, for the simulation workers)
+## + pkg-page/ (the lean core of the page's main thread) + vendored uPlot
+site: pkg/footbridge_crowd_bg.wasm pkg-page/footbridge_crowd_bg.wasm node_modules/.package-lock.json
 	rm -rf site
-	mkdir -p site/pkg site/vendor
+	mkdir -p site/pkg site/pkg-page site/vendor
 	cp -r www/. site/
 	cp pkg/footbridge_crowd.js pkg/footbridge_crowd_bg.wasm site/pkg/
+	cp pkg-page/footbridge_crowd.js pkg-page/footbridge_crowd_bg.wasm site/pkg-page/
 	cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css node_modules/uplot/LICENSE site/vendor/
 	@echo "site/ assembled: $$(du -sh site | cut -f1)"
 
@@ -38,6 +40,11 @@ site: pkg/footbridge_crowd_bg.wasm node_modules/.package-lock.json
 pkg/footbridge_crowd_bg.wasm: $(shell find src -name '*.rs') Cargo.toml Cargo.lock pkg-config/package.json pkg-config/README.md | tools-wasm node_modules/.package-lock.json
 	wasm-pack build --target web --release
 	node scripts/apply-pkg-config.mjs pkg
+
+# the page's main thread: the same core without `simulate_run` (feature simulate-run), so without
+# the crowd and time-domain engines; built after pkg/ (they share cargo's output file)
+pkg-page/footbridge_crowd_bg.wasm: pkg/footbridge_crowd_bg.wasm
+	wasm-pack build --target web --release --no-pack --out-dir pkg-page -- --no-default-features
 
 ## npm packages, exactly as package-lock.json pins them
 node_modules/.package-lock.json: package.json package-lock.json
@@ -98,9 +105,11 @@ bench:
 	$(CARGO) bench --bench timedomain
 	$(CARGO) bench --bench crowd
 
-## Browser benchmarks on the served site (not a test); figures recorded in the README
+## Browser benchmarks on the served site (not a test): the calculator, then the Simulate panel's
+## reduced Monte Carlo (~2 min); figures recorded in the README
 bench-web: site tools-chromium
 	node e2e/bench.mjs
+	node e2e/bench-simulate.mjs
 
 fmt:
 	$(CARGO) fmt --all
@@ -112,4 +121,4 @@ lint: tools-wasm
 
 clean:
 	$(CARGO) clean
-	rm -rf pkg site
+	rm -rf pkg pkg-page site

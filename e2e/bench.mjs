@@ -61,13 +61,17 @@ try {
   });
   await context.close();
 
-  const wasm = readFileSync(join(ROOT, "site/pkg/footbridge_crowd_bg.wasm"));
+  // the page's module (pkg-page/); the workers' full one (pkg/) loads only when a simulation starts
+  const wasm = readFileSync(join(ROOT, "site/pkg-page/footbridge_crowd_bg.wasm"));
   const gzipKB = gzipSync(wasm, { level: 9 }).length / 1024;
+  const workerWasm = readFileSync(join(ROOT, "site/pkg/footbridge_crowd_bg.wasm"));
+  const workerGzipKB = gzipSync(workerWasm, { level: 9 }).length / 1024;
   const rows = [
     ["one `assess`, De Gasperi (1 mode, 4 densities), JS object in and out", "< 0.2 ms", calls.assess.median, calls.assess.best, "ms"],
     ["400-point design chart (1 mode, 4 densities)", "< 50 ms", calls.chart.median, calls.chart.best, "ms"],
     ["`assess` with spectra (psds and pdfs, 4 densities)", "", calls.spectra.median, calls.spectra.best, "ms"],
-    ["wasm, gzipped (raw " + (wasm.length / 1024).toFixed(0) + " KB)", "< 250 KB", gzipKB, gzipKB, "KB"],
+    ["page wasm (pkg-page/), gzipped (raw " + (wasm.length / 1024).toFixed(0) + " KB)", "< 250 KB", gzipKB, gzipKB, "KB"],
+    ["simulation workers' wasm (pkg/), gzipped (raw " + (workerWasm.length / 1024).toFixed(0) + " KB)", "", workerGzipKB, workerGzipKB, "KB"],
     [`first result after page load (navigation start → table, empty cache, ${PAGE_LOADS} loads)`, "< 500 ms", median(firstResults), Math.min(...firstResults), "ms"],
   ];
   const fmt = (x) => (x < 1 ? x.toFixed(3) : x < 10 ? x.toFixed(2) : x.toFixed(1));

@@ -1,6 +1,8 @@
 // The footbridge-crowd core, compiled to WebAssembly: loads it once and calls
 // it. Every number on the page comes from here; nothing is computed in JS.
-import init, { assess, chart, simulate_plan, SimulationResults } from "./pkg/footbridge_crowd.js";
+// The page's lean build (pkg-page/: no simulate_run, so no crowd or time-domain engine);
+// the simulation workers load the full one (pkg/, see simulate/worker.js).
+import init, { assess, chart, simulate_plan, SimulationResults } from "./pkg-page/footbridge_crowd.js";
 
 let ready = null;
 

@@ -2,7 +2,7 @@
 // coloured, warnings beside the numbers), the verdicts and the warning list.
 import { METHODS, COMFORT_NAMES, formatNumber, methodsWarned } from "./methods.js";
 
-const el = (tag, className, text) => {
+export const el = (tag, className, text) => {
   const node = document.createElement(tag);
   if (className) node.className = className;
   if (text !== undefined) node.textContent = text;
@@ -20,6 +20,19 @@ function densityLabel(result) {
   return result.traffic_class ? `${result.traffic_class} · ${rho}` : rho;
 }
 
+/** One body row per mode and density of `report` (tagged with data-mode, data-density);
+ * `fill(row, mode, result, first)` adds its cells. Shared with the simulated table. */
+export function modeRows(body, report, fill) {
+  for (const mode of report.modes) {
+    mode.results.forEach((result, i) => {
+      const row = body.insertRow();
+      row.dataset.mode = mode.index;
+      row.dataset.density = result.density_ped_m2;
+      fill(row, mode, result, i === 0);
+    });
+  }
+}
+
 /** Renders the report's table; `notes` numbers the distinct warnings. */
 export function renderTable(container, report) {
   const notes = report.warnings;
@@ -29,42 +42,36 @@ export function renderTable(container, report) {
   for (const text of headers) head.append(el("th", "", text));
   head.children[3].title = "HiVOSS SDOF with the reduction coefficient ψ";
   head.children[4].title = "HiVOSS SDOF without ψ, the paper's printed Eq 23 (its Figures 9 and 11)";
-  const body = table.createTBody();
-  for (const mode of report.modes) {
-    mode.results.forEach((result, i) => {
-      const row = body.insertRow();
-      row.dataset.mode = mode.index;
-      row.dataset.density = result.density_ped_m2;
-      const modeCell = row.insertCell();
-      if (i === 0) {
-        modeCell.append(el("strong", "", `${mode.index + 1}`), el("span", "mode-info", ` ${formatNumber(mode.frequency_hz)} Hz`));
+  modeRows(table.createTBody(), report, (row, mode, result, first) => {
+    const modeCell = row.insertCell();
+    if (first) {
+      modeCell.append(el("strong", "", `${mode.index + 1}`), el("span", "mode-info", ` ${formatNumber(mode.frequency_hz)} Hz`));
+    }
+    row.insertCell().textContent = densityLabel(result);
+    row.insertCell().textContent = formatNumber(result.pedestrians);
+    const warned = new Map();
+    for (const warning of result.warnings) {
+      for (const key of methodsWarned(warning)) {
+        warned.set(key, [...(warned.get(key) ?? []), notes.indexOf(warning) + 1]);
       }
-      row.insertCell().textContent = densityLabel(result);
-      row.insertCell().textContent = formatNumber(result.pedestrians);
-      const warned = new Map();
-      for (const warning of result.warnings) {
-        for (const key of methodsWarned(warning)) {
-          warned.set(key, [...(warned.get(key) ?? []), notes.indexOf(warning) + 1]);
-        }
+    }
+    for (const method of METHODS) {
+      const cell = row.insertCell();
+      cell.className = "num";
+      cell.dataset.method = method.key;
+      const value = method.value(result);
+      cell.dataset.value = value;
+      cell.append(el("span", "value", formatNumber(value)));
+      const cl = method.comfort?.(result);
+      if (cl) cell.append(comfortBadge(cl));
+      const marks = warned.get(method.key);
+      if (marks) {
+        const mark = el("sup", "warn-mark", `⚠${marks.join(",")}`);
+        mark.title = marks.map((n) => notes[n - 1]).join("\n");
+        cell.append(mark);
       }
-      for (const method of METHODS) {
-        const cell = row.insertCell();
-        cell.className = "num";
-        cell.dataset.method = method.key;
-        const value = method.value(result);
-        cell.dataset.value = value;
-        cell.append(el("span", "value", formatNumber(value)));
-        const cl = method.comfort?.(result);
-        if (cl) cell.append(comfortBadge(cl));
-        const marks = warned.get(method.key);
-        if (marks) {
-          const mark = el("sup", "warn-mark", `⚠${marks.join(",")}`);
-          mark.title = marks.map((n) => notes[n - 1]).join("\n");
-          cell.append(mark);
-        }
-      }
-    });
-  }
+    }
+  });
   container.replaceChildren(table);
 }
 

@@ -102,18 +102,9 @@ pub fn histogram_acceleration_variance_m2_s4(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bridge::ModeShape;
     use crate::numeric::quadrature::uniform;
+    use crate::spectral::response::tests::de_gasperi;
     use std::f64::consts::PI;
-
-    fn de_gasperi() -> Mode {
-        Mode {
-            frequency_hz: 2.17,
-            modal_mass_kg: 51_000.0,
-            damping_ratio: 0.005,
-            shape: ModeShape::Sine { half_waves: 1 },
-        }
-    }
 
     /// The exact bin averages of a Gaussian: (Φ(b) − Φ(a)) / width, Φ by a fine
     /// independent quadrature of the Gaussian density.

@@ -126,12 +126,13 @@ pub fn plot_grid_hz(mode: &Mode, lowest_hz: f64, highest_hz: f64) -> Vec<f64> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::bridge::ModeShape;
     use std::f64::consts::PI;
 
-    fn de_gasperi() -> Mode {
+    /// De Gasperi's first mode (paper Section 4.1), shared by the spectral tests.
+    pub(crate) fn de_gasperi() -> Mode {
         Mode {
             frequency_hz: 2.17,
             modal_mass_kg: 51_000.0,

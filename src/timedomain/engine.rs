@@ -103,13 +103,25 @@ pub struct EngineWorkspace {
     previous_force: Vec<f64>,
 }
 
+/// Force steps per trajectory sample: the whole number nearest to
+/// interval / 0.01 s, at least one.
+pub fn force_substeps(sample_interval_s: f64) -> usize {
+    ((sample_interval_s / FORCE_STEP_S).round() as usize).max(1)
+}
+
+/// The force step [s] of an engine for trajectories sampled every
+/// `sample_interval_s` (what [`Engine::force_step_s`] returns, without building one).
+pub fn force_step_s(sample_interval_s: f64) -> f64 {
+    sample_interval_s / force_substeps(sample_interval_s) as f64
+}
+
 impl Engine {
     /// The engine for every mode of `bridge` with trajectories sampled every
     /// `sample_interval_s` (> 0): the force step is the interval divided by
     /// the whole number of substeps nearest to interval / 0.01 s (0.01 s
     /// exactly for the 0.2-s crowd sampling).
     pub fn new(bridge: &Footbridge, sample_interval_s: f64) -> Self {
-        let substeps = ((sample_interval_s / FORCE_STEP_S).round() as usize).max(1);
+        let substeps = force_substeps(sample_interval_s);
         let force_step_s = sample_interval_s / substeps as f64;
         let modes = bridge
             .modes

@@ -787,7 +787,7 @@ pub fn report_from_runs(input: &SimulateInput, runs: &[RunResult]) -> SimulateRe
         runs: input.runs,
         seed: input.seed,
         duration_s: input.duration_s,
-        force_step_s: Engine::new(bridge, CROWD_SAMPLE_INTERVAL_S).force_step_s(),
+        force_step_s: crate::timedomain::engine::force_step_s(CROWD_SAMPLE_INTERVAL_S),
         welch_window_samples: WELCH_WINDOW_SAMPLES,
         modes,
         warnings,

@@ -58,6 +58,8 @@ pub fn simulate_plan(input: JsValue) -> JsValue {
 /// worker computes. Its random stream depends only on (seed, density index,
 /// run index), so the result is the same in whichever worker it runs.
 /// Returns the run (the CLI's internal `RunResult`) or `{error}`.
+/// (Feature `simulate-run`, on by default; the page's lean module leaves it out.)
+#[cfg(feature = "simulate-run")]
 #[wasm_bindgen]
 pub fn simulate_run(input: JsValue, density_index: f64, run_index: f64) -> JsValue {
     let result = parse_simulate_input(&input).and_then(|input| {

@@ -2,6 +2,7 @@
 // step-frequency statistics beside Table 4's, the simulated peaks and σ, and
 // the M-GESM beside the calibrated M-GESM (simulated fit, simulated pdf).
 import { formatNumber } from "../methods.js";
+import { el, modeRows } from "../results.js";
 
 /** The table's columns: header, tooltip, value of a simulated density result. */
 export const SIMULATION_COLUMNS = [
@@ -22,13 +23,6 @@ export const SIMULATION_COLUMNS = [
   { key: "full_occupancy", head: "T_full [s]", title: "crowd: mean full-occupancy time", value: (r) => r.crowd?.full_occupancy_s, crowd: true },
 ];
 
-const el = (tag, className, text) => {
-  const node = document.createElement(tag);
-  if (className) node.className = className;
-  if (text !== undefined) node.textContent = text;
-  return node;
-};
-
 /** Renders the simulate `report` (the core's) as a table into `container`. */
 export function renderSimulationTable(container, report) {
   const columns = SIMULATION_COLUMNS.filter((c) => !c.crowd || report.traffic === "crowd");
@@ -40,25 +34,19 @@ export function renderSimulationTable(container, report) {
     if (c.title) th.title = c.title;
     head.append(th);
   }
-  const body = table.createTBody();
-  for (const mode of report.modes) {
-    mode.results.forEach((result, i) => {
-      const row = body.insertRow();
-      row.dataset.mode = mode.index;
-      row.dataset.density = result.density_ped_m2;
-      row.insertCell().textContent = i === 0 ? `${mode.index + 1} · ${formatNumber(mode.frequency_hz)} Hz` : "";
-      row.insertCell().textContent = formatNumber(result.density_ped_m2);
-      for (const c of columns) {
-        const cell = row.insertCell();
-        cell.className = "num";
-        cell.dataset.column = c.key;
-        const value = c.value(result);
-        cell.dataset.value = value ?? "";
-        cell.append(el("span", "value", value === undefined ? "–" : formatNumber(value)));
-        if (c.detail) cell.append(el("span", "muted", ` ${c.detail(result)}`));
-      }
-    });
-  }
+  modeRows(table.createTBody(), report, (row, mode, result, first) => {
+    row.insertCell().textContent = first ? `${mode.index + 1} · ${formatNumber(mode.frequency_hz)} Hz` : "";
+    row.insertCell().textContent = formatNumber(result.density_ped_m2);
+    for (const c of columns) {
+      const cell = row.insertCell();
+      cell.className = "num";
+      cell.dataset.column = c.key;
+      const value = c.value(result);
+      cell.dataset.value = value ?? "";
+      cell.append(el("span", "value", value === undefined ? "–" : formatNumber(value)));
+      if (c.detail) cell.append(el("span", "muted", ` ${c.detail(result)}`));
+    }
+  });
   const notes = report.warnings.map((w) => el("li", "", `⚠ ${w}`));
   const list = el("ul", "warnings");
   list.append(...notes);
