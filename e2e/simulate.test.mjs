@@ -85,7 +85,8 @@ after(async () => {
 
 test("a short crowd simulation runs in workers, shows progress and plots, never blocks the page, and equals the CLI", async (t) => {
   await page.goto(site.url + SHORT_URL);
-  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  // the calculator's own plots (spectra, 400-point design chart) are drawn before the simulation starts
+  await page.waitForFunction(() => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) >= 1);
   assert.equal(await page.inputValue("#sim-traffic"), "crowd");
   assert.equal(await page.inputValue("#sim-runs"), "2");
   assert.match(await page.textContent("#sim-estimate"), /^4 runs \(2 × 2 densities, crowd traffic\) on \d+ workers?: about \d+:\d\d/);

@@ -4,10 +4,11 @@
 // on the project's 2-core machine, turn it into seconds. Once runs finish, the
 // remaining time comes from the measured pace instead.
 
-/** Crowd agent-seconds one worker simulates per second (wasm, Chromium; README "Browser benchmarks"). */
-export const AGENT_SECONDS_PER_S = 125_000;
-/** Pedestrian-mode force samples (Eq 6-7 and the Eq 3 step) one worker computes per second. */
-export const FORCE_SAMPLES_PER_S = 70_000_000;
+/** Crowd agent-seconds one worker simulates per second (wasm in Chromium, two workers on the
+ * shared 2-core machine; README "Benchmarks", browser simulation). */
+export const AGENT_SECONDS_PER_S = 71_000;
+/** Pedestrian-mode force samples (Eq 6-7 and the Eq 3 step, with traffic and Welch) one worker computes per second. */
+export const FORCE_SAMPLES_PER_S = 27_000_000;
 
 /** Seconds one worker needs for one run of `density` (an entry of the plan's `densities`). */
 export function runSeconds(density) {

@@ -162,11 +162,16 @@ function finish(sim, outcome) {
   showProgress(sim);
   scheduleRedraw(sim, true);
   document.body.dataset.simulation = outcome;
+  // for the browser benchmark (e2e/bench-simulate.mjs): wall time, estimate, each run's time in its worker
+  window.footbridgeSimulation = {
+    outcome, elapsedMs: sim.endedAt - sim.startedAt, estimateS: sim.estimateS, workers: sim.pool.workers, plan: sim.plan, runs: sim.runLog,
+  };
   refreshSimulation();
 }
 
-function onRun(sim, { run, densityIndex }) {
+function onRun(sim, { run, densityIndex, runIndex, ms }) {
   if (sim !== current || sim.outcome !== "running") return;
+  sim.runLog.push({ densityIndex, runIndex, ms });
   const added = run.error ? run : sim.results.add(run);
   if (added.error) {
     showStatus("invalid", `The simulation stopped: ${added.error.field}: ${added.error.message}`);
@@ -214,6 +219,7 @@ export function startSimulation() {
     estimateS: planSeconds(plan, poolSize()),
     startedAt: performance.now(),
     lastDraw: 0,
+    runLog: [],
     outcome: "running",
   };
   current = sim;
