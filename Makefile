@@ -118,6 +118,7 @@ lint: tools-wasm
 	$(CARGO) fmt --all -- --check
 	$(CARGO) clippy --all-targets --release -- -D warnings
 	$(CARGO) clippy --lib --tests --target $(WASM_TARGET) -- -D warnings
+	$(CARGO) clippy --lib --target $(WASM_TARGET) --no-default-features -- -D warnings
 
 clean:
 	$(CARGO) clean

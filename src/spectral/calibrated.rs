@@ -44,7 +44,7 @@ pub fn gaussian_acceleration_variance_m2_s4(
     scale_n2: f64,
     pdf: GaussianStepPdf,
 ) -> f64 {
-    if !(pdf.std_hz > DELTA_PDF_STD_HZ) {
+    if pdf.std_hz.is_nan() || pdf.std_hz <= DELTA_PDF_STD_HZ {
         return scale_n2 * acceleration_gain_per_kg2(mode, pdf.mean_hz);
     }
     response::acceleration_variance_m2_s4(

@@ -10,9 +10,10 @@ use super::{json_value, to_js};
 use crate::error::InputError;
 use crate::report::to_checked_json;
 use crate::timedomain::plan::plan;
+#[cfg(feature = "simulate-run")]
+use crate::timedomain::simulate::{check_traffic, run_one, RunWorkspace};
 use crate::timedomain::simulate::{
-    check_traffic, parse_simulate_json, parse_simulate_value, report_from_runs, run_one, RunResult,
-    RunWorkspace, SimulateInput,
+    parse_simulate_json, parse_simulate_value, report_from_runs, RunResult, SimulateInput,
 };
 use wasm_bindgen::prelude::*;
 
