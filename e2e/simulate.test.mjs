@@ -171,7 +171,7 @@ test("a run=1 link starts by itself; Cancel stops every worker, keeps the finish
   assert.equal(await page.isDisabled("#sim-start"), false);
   await page.fill("#sim-runs", "500");
   await page.waitForFunction(() => document.querySelector('#sim-settings .field[data-field="runs"]').classList.contains("invalid"));
-  assert.match(await page.textContent('#sim-settings .field[data-field="runs"] .field-error'), /allowed 1 to 100 in the browser/);
+  assert.match(await page.textContent('#sim-settings .field[data-field="runs"] .field-error'), /500 is out of range: allowed a whole number 1 to 100 in the browser/);
   assert.equal(await page.isDisabled("#sim-start"), true);
   await page.fill("#sim-runs", "1");
   await page.waitForFunction(() => !document.querySelector("#sim-start").disabled);

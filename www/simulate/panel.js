@@ -54,9 +54,11 @@ function markSimulationError(error) {
 
 /** The validated plan of a state, or the error that forbids simulating it. */
 function planOf(state) {
-  const runs = Number(state.sim.runs.trim());
-  if (Number.isInteger(runs) && runs > MAX_BROWSER_RUNS) {
-    return { error: { field: "runs", message: `${runs} is out of range: allowed 1 to ${MAX_BROWSER_RUNS} in the browser (the command line allows up to 10 000)` } };
+  const text = state.sim.runs.trim();
+  const runs = Number(text);
+  if (text === "" || !Number.isInteger(runs) || runs < 1 || runs > MAX_BROWSER_RUNS) {
+    const what = text === "" ? "required" : `${text} is out of range`;
+    return { error: { field: "runs", message: `${what}: allowed a whole number 1 to ${MAX_BROWSER_RUNS} in the browser (the command line allows up to 10 000)` } };
   }
   const input = simulationInput(state);
   const plan = simulationPlan(input);
