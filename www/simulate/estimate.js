@@ -1,14 +1,16 @@
 // The simulation's time estimate: the core's plan gives each run's work
 // (crowd agent-seconds, pedestrian-mode force samples); these throughputs of
-// one worker, measured by `make bench-web` (e2e/bench.mjs) in headless Chromium
-// on the project's 2-core machine, turn it into seconds. Once runs finish, the
+// one worker with a core to itself, measured by `make bench-web`
+// (e2e/bench-simulate.mjs: work over Chromium's CPU time) on the project's
+// 2-core machine, turn it into seconds. On a machine busy with other work the
+// workers get less than a core and take longer; once runs finish, the
 // remaining time comes from the measured pace instead.
 
-/** Crowd agent-seconds one worker simulates per second (wasm in Chromium, two workers on the
- * shared 2-core machine; README "Benchmarks", browser simulation). */
-export const AGENT_SECONDS_PER_S = 71_000;
-/** Pedestrian-mode force samples (Eq 6-7 and the Eq 3 step, with traffic and Welch) one worker computes per second. */
-export const FORCE_SAMPLES_PER_S = 27_000_000;
+/** Crowd agent-seconds one worker simulates per second with a core to itself (wasm in Chromium,
+ * per CPU-second; README "Benchmarks", browser simulation). */
+export const AGENT_SECONDS_PER_S = 145_000;
+/** Pedestrian-mode force samples (Eq 6-7 and the Eq 3 step, with traffic and Welch) per CPU-second. */
+export const FORCE_SAMPLES_PER_S = 33_000_000;
 
 /** Seconds one worker needs for one run of `density` (an entry of the plan's `densities`). */
 export function runSeconds(density) {
