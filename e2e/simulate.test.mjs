@@ -93,11 +93,19 @@ test("a short crowd simulation runs in workers, shows progress and plots, never 
   assert.ok(await page.evaluate(() => window.__longTaskSupported), "Chromium reports long tasks");
 
   const cores = await page.evaluate(() => navigator.hardwareConcurrency);
+  const workers = { started: 0, closed: 0 };
+  const countWorker = (worker) => {
+    workers.started += 1;
+    worker.on("close", () => (workers.closed += 1));
+  };
+  page.on("worker", countWorker);
   const startedAt = await page.evaluate(() => performance.now());
   await page.click("#sim-start");
-  await page.waitForFunction(() => document.body.dataset.simulation === "running");
-  assert.equal(page.workers().length, Math.min(Math.max(1, cores), 4), "one worker per logical processor (no more than the 4 jobs)");
   await page.waitForFunction(() => document.body.dataset.simulation === "done", null, { timeout: 120_000 });
+  for (let i = 0; i < 50 && workers.closed < workers.started; i += 1) await page.waitForTimeout(100);
+  page.off("worker", countWorker);
+  assert.equal(workers.started, Math.min(Math.max(1, cores), 4), "one worker per logical processor (no more than the 4 jobs)");
+  assert.equal(workers.closed, workers.started, "the pool ends its workers when the runs are done");
   await page.waitForFunction(() => Number(document.body.dataset.simPlots) >= 1 && !document.querySelector("#sim-plots").hidden);
   const endedAt = await page.evaluate(() => performance.now());
 
@@ -150,7 +158,8 @@ test("a run=1 link starts by itself; Cancel stops every worker, keeps the finish
   assert.doesNotMatch(page.url(), /run=1/, "the auto-start is not kept in the address bar");
   assert.match(page.url(), /runs=20/);
   await page.waitForFunction(() => Number(document.body.dataset.simRuns) >= 1);
-  assert.ok(page.workers().length >= 1);
+  for (let i = 0; i < 50 && page.workers().length === 0; i += 1) await page.waitForTimeout(100);
+  assert.ok(page.workers().length >= 1, "workers running before Cancel");
   await page.click("#sim-cancel");
   await page.waitForFunction(() => document.body.dataset.simulation === "cancelled");
   const kept = Number(await page.evaluate(() => document.body.dataset.simRuns));
