@@ -10,7 +10,7 @@ use crate::crowd::scenario::START_AREA_FACTOR;
 use crate::crowd::CrowdScenario;
 use crate::error::InputError;
 use crate::pedestrian;
-use crate::timedomain::simulate::{check_traffic, SimulateInput, TrafficModel};
+use crate::timedomain::simulate::{check_traffic, distinct_warnings, SimulateInput, TrafficModel};
 use crate::timedomain::FORCE_STEP_S;
 use serde::Serialize;
 
@@ -96,12 +96,7 @@ pub fn plan(input: &SimulateInput) -> Result<SimulationPlan, InputError> {
             }
         })
         .collect::<Result<Vec<_>, InputError>>()?;
-    let mut warnings: Vec<String> = Vec::new();
-    for w in plans.iter().flat_map(|p| p.warnings.iter()) {
-        if !warnings.contains(w) {
-            warnings.push(w.clone());
-        }
-    }
+    let warnings = distinct_warnings(&plans);
     Ok(SimulationPlan {
         traffic: input.traffic,
         runs: input.runs,

@@ -256,6 +256,17 @@ impl SimulateInput {
     }
 }
 
+/// Every distinct warning of the density plans, once, in order.
+pub fn distinct_warnings(plans: &[DensityPlan]) -> Vec<String> {
+    let mut warnings: Vec<String> = Vec::new();
+    for w in plans.iter().flat_map(|p| p.warnings.iter()) {
+        if !warnings.contains(w) {
+            warnings.push(w.clone());
+        }
+    }
+    warnings
+}
+
 /// The random stream of one run: ChaCha8 keyed by (seed, density index),
 /// stream = run index. Independent of every other run, on every platform.
 pub fn run_rng(seed: u64, density_index: usize, run_index: usize) -> ChaCha8Rng {
@@ -776,12 +787,7 @@ pub fn report_from_runs(input: &SimulateInput, runs: &[RunResult]) -> SimulateRe
                 .collect(),
         })
         .collect();
-    let mut warnings: Vec<String> = Vec::new();
-    for w in plans.iter().flat_map(|p| p.warnings.iter()) {
-        if !warnings.contains(w) {
-            warnings.push(w.clone());
-        }
-    }
+    let warnings = distinct_warnings(&plans);
     SimulateReport {
         traffic: input.traffic,
         runs: input.runs,
