@@ -36,16 +36,26 @@ function drawStepPdf(mode, assessment) {
   draw("sim-plot-pdf", { xLabel: "n [Hz]", yLabel: "p_N [1/Hz]", series, data: joined(tables) });
 }
 
-/** Simulated Welch psd (solid) beside the spectral models of `methods` from the assessment's spectra. */
+/** The points of (x, y) with x in [from, to]. */
+function within([x, y], from, to) {
+  const keep = x.map((v, i) => i).filter((i) => x[i] >= from && x[i] <= to);
+  return [keep.map((i) => x[i]), keep.map((i) => y[i])];
+}
+
+/** Simulated Welch psd (solid) beside the spectral models of `methods` from the assessment's
+ * spectra, over the band of the spectral grid (the loads' pdfs and the resonance; the Welch psd
+ * reaches 5 Hz but holds nothing beyond the first harmonic). */
 function drawPsd(id, mode, modeIndex, assessment, simulated, spectral, methods, yLabel) {
   const spectra = assessment.modes[modeIndex].spectra;
+  const [from, to] = [spectra.frequency_hz[0], spectra.frequency_hz.at(-1)];
   const series = [];
   const tables = [];
   for (const r of mode.results) {
     const d = spectralIndex(assessment, r.density_ped_m2);
     const color = densityColor(d);
     series.push({ label: `simulated ${rhoLabel(r.density_ped_m2)}`, stroke: color, width: 1.5 });
-    tables.push([r[simulated].frequency_hz, r[simulated][simulated === "modal_force_psd" ? "psd_n2_per_hz" : "psd_m2_s4_per_hz"]]);
+    const psd = r[simulated][simulated === "modal_force_psd" ? "psd_n2_per_hz" : "psd_m2_s4_per_hz"];
+    tables.push(within([r[simulated].frequency_hz, psd], from, to));
     for (const [method, dash, name] of methods) {
       series.push({ label: `${name} ${rhoLabel(r.density_ped_m2)}`, stroke: color, dash });
       tables.push([spectra.frequency_hz, spectra.densities[d][method][spectral]]);
