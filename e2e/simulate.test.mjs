@@ -89,7 +89,7 @@ test("a short crowd simulation runs in workers, shows progress and plots, never 
   await page.waitForFunction(() => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) >= 1);
   assert.equal(await page.inputValue("#sim-traffic"), "crowd");
   assert.equal(await page.inputValue("#sim-runs"), "2");
-  assert.match(await page.textContent("#sim-estimate"), /^4 runs \(2 × 2 densities, crowd traffic\) on \d+ workers?: about \d+:\d\d/);
+  assert.match(await page.textContent("#sim-estimate"), /^4 runs \(2 × 2 densities, crowd traffic\) on \d+ workers?: (about \d+:\d\d|under a second) \(estimated/);
   assert.ok(await page.evaluate(() => window.__longTaskSupported), "Chromium reports long tasks");
 
   const cores = await page.evaluate(() => navigator.hardwareConcurrency);

@@ -94,9 +94,11 @@ export function refreshSimulation() {
   const workers = Math.min(poolSize(), plan.total_runs);
   $("sim-estimate").textContent =
     `${plan.total_runs} runs (${plan.runs} × ${plan.densities.length} densities, ${plan.traffic} traffic) on ${workers} ` +
-    `worker${workers > 1 ? "s" : ""}: about ${clock(planSeconds(plan, workers))} (estimated from the measured throughput).`;
+    `worker${workers > 1 ? "s" : ""}: ${estimateText(planSeconds(plan, workers))} (estimated from the measured throughput).`;
   $("sim-start").disabled = running;
 }
+
+const estimateText = (seconds) => (seconds < 1 ? "under a second" : `about ${clock(seconds)}`);
 
 function progressText(sim, now = performance.now()) {
   const elapsedS = ((sim.endedAt ?? now) - sim.startedAt) / 1000;
