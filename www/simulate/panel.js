@@ -191,13 +191,13 @@ function onRun(sim, { run, densityIndex, runIndex, ms }) {
 
 /** Starts a simulation of the calculator's current inputs with the panel's settings. */
 export function startSimulation() {
+  if (current?.outcome === "running") return; // one at a time (Enter in a setting submits too)
   const state = getState();
   const planned = state && planOf(state);
   if (!planned || planned.error) {
     refreshSimulation();
     return;
   }
-  current?.pool?.cancel();
   current?.results?.free();
   const { input, plan } = planned;
   const assessment = assessInput(coreInput(state), { spectra: true });
