@@ -9,6 +9,7 @@
 
 use super::grid::{CellGrid, Neighbour};
 use super::params::CrowdParams;
+use crate::numeric::portable_exp;
 
 /// One agent's kinematic state [m, m/s].
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -156,7 +157,7 @@ impl OperationalModel for SocialForce {
                 let (ex, ey) = (-dx / dist, -dy / dist); // from the neighbour towards me
                 let cos_view = dx / dist; // walking direction is +x
                 let weight = p.rear_weight + (1.0 - p.rear_weight) * 0.5 * (1.0 + cos_view);
-                let magnitude = strength * (-dist * inv_sigma).exp() * weight;
+                let magnitude = strength * portable_exp::exp(-dist * inv_sigma) * weight;
                 fx += magnitude * ex;
                 fy += magnitude * ey;
                 if surface < 0.0 {
@@ -190,7 +191,9 @@ impl OperationalModel for SocialForce {
         } else {
             p.free_speed_limit_m_s
                 * (1.0
-                    - (-p.weidmann_gamma_ped_m2 * (1.0 / rho - 1.0 / p.jam_density_ped_m2)).exp())
+                    - portable_exp::exp(
+                        -p.weidmann_gamma_ped_m2 * (1.0 / rho - 1.0 / p.jam_density_ped_m2),
+                    ))
         };
         // own pace in a crowd: the limit scaled by (v⁰ᵢ/v̄⁰)^β
         let own_pace = if p.own_pace_exponent > 0.0 {
@@ -220,8 +223,8 @@ impl OperationalModel for SocialForce {
         let u_pref = expected(0).min((v_des * v_des - w_pref * w_pref).max(0.0).sqrt());
         // 4. walls
         let wall = p.wall_repulsion_strength_m2_s2 / p.wall_repulsion_range_m;
-        fy += wall * (-me.y / p.wall_repulsion_range_m).exp();
-        fy -= wall * (-(b - me.y) / p.wall_repulsion_range_m).exp();
+        fy += wall * portable_exp::exp(-me.y / p.wall_repulsion_range_m);
+        fy -= wall * portable_exp::exp(-(b - me.y) / p.wall_repulsion_range_m);
         fx += p.fluctuation_m_s2 * noise[0];
         fy += p.fluctuation_m_s2 * noise[1];
         let tau = p.relaxation_time_s;

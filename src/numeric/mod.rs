@@ -2,4 +2,5 @@
 //! piecewise-linear interpolation. Not a general numerics library.
 
 pub mod interpolate;
+pub mod portable_exp;
 pub mod quadrature;
