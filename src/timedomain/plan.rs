@@ -7,7 +7,7 @@
 //! 1.5 of the measured run times, refined from the first finished runs.
 
 use crate::crowd::scenario::START_AREA_FACTOR;
-use crate::crowd::CrowdScenario;
+use crate::crowd::{CrowdParams, CrowdScenario};
 use crate::error::InputError;
 use crate::pedestrian;
 use crate::timedomain::simulate::{check_traffic, distinct_warnings, SimulateInput, TrafficModel};
@@ -42,10 +42,11 @@ pub struct SimulationPlan {
 }
 
 /// Crowd agent-seconds of one run: the 10ρBL agents start uniformly over the
-/// 10 L starting area, so on average each walks 5L + L to the deck end, at
-/// about v_m of Eq 11 [agent·s].
+/// 10 L starting area, so on average each walks 5L + L to the deck end and the
+/// run-out beyond it, at about v_m of Eq 11 [agent·s].
 pub fn crowd_agent_seconds(scenario: &CrowdScenario) -> f64 {
-    let path_m = (0.5 * START_AREA_FACTOR + 1.0) * scenario.deck_length_m;
+    let path_m =
+        (0.5 * START_AREA_FACTOR + 1.0) * scenario.deck_length_m + CrowdParams::default().run_out_m;
     scenario.pedestrians() as f64 * path_m / pedestrian::mean_speed_m_s(scenario.density_ped_m2)
 }
 
@@ -116,7 +117,7 @@ mod tests {
     #[test]
     fn de_gasperi_crowd_by_hand() {
         // ρ 0.3, B 2.7, L 60: 10·0.3·2.7·60 = 486 agents; Eq 11 v_m(0.3) = 1.336738 m/s;
-        // 486 · 360 m / 1.336738 = 130 884 agent-s; recorded 540 / 1.336738 = 403.97 s;
+        // 486 · (360 + 30) m / 1.336738 = 141 793 agent-s; recorded 540 / 1.336738 = 403.97 s;
         // force samples 48.6 · 1 · 403.97 / 0.01 = 1 963 300.
         let input = parse_simulate_json(
             r#"{"bridge":{"length_m":60,"width_m":2.7,"modes":[{"frequency_hz":2.17,"modal_mass_kg":51000,"damping_ratio":0.005}]},
@@ -128,7 +129,7 @@ mod tests {
         let d = &plan.densities[0];
         assert_eq!(d.crowd_agents, 486);
         assert!(
-            (d.agent_seconds / 130_884.0 - 1.0).abs() < 1e-4,
+            (d.agent_seconds / 141_793.0 - 1.0).abs() < 1e-4,
             "{}",
             d.agent_seconds
         );
