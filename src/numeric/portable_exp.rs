@@ -5,8 +5,9 @@
 //! below r¹³/13! ≈ 1.7e-16 relative) and 2ᵏ from the exponent bits.
 
 /// ln 2 split so that k · LN2_HI is exact for |k| < 2¹¹.
-const LN2_HI: f64 = 6.931_471_803_691_238_164_9e-1;
-const LN2_LO: f64 = 1.908_214_929_270_587_700_0e-10;
+/// (fdlibm's split: 6.93147180369123816490e-01 and 1.90821492927058770002e-10)
+const LN2_HI: f64 = f64::from_bits(0x3fe6_2e42_fee0_0000);
+const LN2_LO: f64 = f64::from_bits(0x3dea_39ef_3579_3c76);
 
 /// 1/n! for n = 0..=12.
 const INV_FACTORIAL: [f64; 13] = [
