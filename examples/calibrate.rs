@@ -4,10 +4,12 @@
 //! cargo run --release --example calibrate -- [--runs N] [--threads N]
 //!     [--cells all|lo|B:RHO,...] [--set name=value ...]
 
+use footbridge_crowd::crowd::stats::for_each_deck_sample;
 use footbridge_crowd::crowd::{run_stats, simulate, CrowdParams, CrowdScenario, StepFrequencyPool};
 use footbridge_crowd::spectral::mgesm::{
     TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS,
 };
+use footbridge_crowd::timedomain::Trajectories;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -63,6 +65,7 @@ fn main() {
                 let cpu = t0.elapsed().as_secs_f64();
                 let st = run_stats(&sc, &run.trajectories);
                 let between = between_agent_variance(
+                    &sc,
                     &run.trajectories,
                     st.full_from_sample,
                     st.full_to_sample,
@@ -138,34 +141,19 @@ fn main() {
 /// Variance of the per-pedestrian mean step frequency over samples
 /// first..=last on the deck (weighted by samples) [Hz²]: the part of the
 /// pooled variance that is between walkers rather than within each walk.
-fn between_agent_variance(
-    t: &footbridge_crowd::timedomain::Trajectories,
-    first: usize,
-    last: usize,
-) -> f64 {
-    let window = t.step_frequency_window_samples();
-    let (mut scratch, mut freq) = (Vec::new(), Vec::new());
+fn between_agent_variance(sc: &CrowdScenario, t: &Trajectories, first: usize, last: usize) -> f64 {
+    // per track: samples and sum of step frequencies
+    let mut per_track = vec![(0.0, 0.0); t.tracks.len()];
+    for_each_deck_sample(sc, t, first, last, |i, n_hz, _| {
+        per_track[i].0 += 1.0;
+        per_track[i].1 += n_hz;
+    });
     let (mut w, mut s, mut s2) = (0.0, 0.0, 0.0);
-    for tr in &t.tracks {
-        let (from, to) = (tr.first_sample, tr.end_sample());
-        if to <= first || from > last {
-            continue;
-        }
-        tr.step_frequency_into(window, &mut scratch, &mut freq);
-        let (mut c, mut m) = (0.0, 0.0);
-        for k in from.max(first)..to.min(last + 1) {
-            let j = k - from;
-            if (0.0..=60.0).contains(&tr.position_m[j]) {
-                c += 1.0;
-                m += freq[j];
-            }
-        }
-        if c > 0.0 {
-            m /= c;
-            w += c;
-            s += c * m;
-            s2 += c * m * m;
-        }
+    for &(c, sum) in per_track.iter().filter(|(c, _)| *c > 0.0) {
+        let m = sum / c;
+        w += c;
+        s += c * m;
+        s2 += c * m * m;
     }
     if w == 0.0 {
         return 0.0;

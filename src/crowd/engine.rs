@@ -19,6 +19,15 @@ pub const RECORD_BEFORE_DECK_M: f64 = 12.0;
 /// Slowest mean progress assumed before a run is cut off as stuck [m/s].
 pub const STUCK_SPEED_M_S: f64 = 0.05;
 
+/// Where an agent's track is: not started (more than 12 m before the deck),
+/// being recorded, or closed (past the deck, walking the run-out).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum TrackState {
+    NotYet,
+    Recording,
+    Closed,
+}
+
 /// One simulated crowd: every pedestrian's trajectory, and how the run ended.
 #[derive(Debug, Clone)]
 pub struct CrowdRun {
@@ -90,8 +99,7 @@ pub fn simulate_with<M: OperationalModel>(
     let desired = placement.desired_speed_m_s;
     let mut active: Vec<u32> = (0..n as u32).collect();
     let mut tracks: Vec<Track> = vec![Track::default(); n];
-    // 0: not yet recorded, 1: recording, 2: past the deck (track closed)
-    let mut recording = vec![0u8; n];
+    let mut recording = vec![TrackState::NotYet; n];
     let mut grid = CellGrid::new(1.0);
     let noise_seed = seed ^ 0xC0FF_EE00_D15E_A5E5;
 
@@ -109,15 +117,16 @@ pub fn simulate_with<M: OperationalModel>(
             for &id in &active {
                 let i = id as usize;
                 let s = now[i];
-                if recording[i] == 0 && s.x >= -RECORD_BEFORE_DECK_M {
-                    recording[i] = 1;
+                if recording[i] == TrackState::NotYet && s.x >= -RECORD_BEFORE_DECK_M {
+                    recording[i] = TrackState::Recording;
                     tracks[i].first_sample = sample;
                 }
-                if recording[i] == 1 {
+                if recording[i] == TrackState::Recording {
                     tracks[i].position_m.push(s.x);
                     tracks[i].speed_m_s.push((s.vx * s.vx + s.vy * s.vy).sqrt());
                     if s.x > deck_end {
-                        recording[i] = 2; // the first sample past the deck ends the track
+                        // the first sample past the deck ends the track
+                        recording[i] = TrackState::Closed;
                     }
                 }
             }

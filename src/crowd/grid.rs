@@ -150,6 +150,7 @@ impl CellGrid {
     /// only the cells the box's edges cut are checked item by item, so a large
     /// density window costs about its perimeter, not its area.
     pub fn count_in_box(&self, x_lo: f64, x_hi: f64, y_lo: f64, y_hi: f64) -> u32 {
+        debug_assert!(!self.incremental, "count_in_box needs a built grid");
         if self.nx == 0 || self.incremental {
             return 0;
         }

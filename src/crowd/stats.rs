@@ -161,6 +161,34 @@ pub fn run_stats(scenario: &CrowdScenario, trajectories: &Trajectories) -> RunSt
     stats
 }
 
+/// Calls `f(track index, step frequency [Hz], speed [m/s])` for every
+/// sample first..=last of a pedestrian on the deck, the step frequency being
+/// Eq 10 of the 5-s moving average of speed (paper §3.2).
+pub fn for_each_deck_sample(
+    scenario: &CrowdScenario,
+    trajectories: &Trajectories,
+    first: usize,
+    last: usize,
+    mut f: impl FnMut(usize, f64, f64),
+) {
+    let l = scenario.deck_length_m;
+    let window = trajectories.step_frequency_window_samples();
+    let (mut scratch, mut frequency) = (Vec::new(), Vec::new());
+    for (index, track) in trajectories.tracks.iter().enumerate() {
+        let (from, to) = (track.first_sample, track.end_sample());
+        if to <= first || from > last {
+            continue;
+        }
+        track.step_frequency_into(window, &mut scratch, &mut frequency);
+        for k in from.max(first)..to.min(last + 1) {
+            let j = k - from;
+            if (0.0..=l).contains(&track.position_m[j]) {
+                f(index, frequency[j], track.speed_m_s[j]);
+            }
+        }
+    }
+}
+
 /// Mean density, speed and pooled step frequencies over samples first..=last
 /// (`full_occupancy_s` left 0: the caller says whether this is T_full).
 pub fn window_stats(
@@ -170,7 +198,6 @@ pub fn window_stats(
     first: usize,
     last: usize,
 ) -> RunStats {
-    let l = scenario.deck_length_m;
     let mut stats = RunStats {
         full_occupancy_s: 0.0,
         full_from_sample: first,
@@ -182,25 +209,13 @@ pub fn window_stats(
     let area = scenario.deck_length_m * scenario.deck_width_m;
     let occupied: f64 = on_deck[first..=last].iter().map(|&c| c as f64).sum();
     stats.deck_density_mean_ped_m2 = occupied / ((last - first + 1) as f64 * area);
-    let window = trajectories.step_frequency_window_samples();
-    let (mut scratch, mut frequency) = (Vec::new(), Vec::new());
     let mut speed_sum = 0.0;
     let mut speed_count = 0u64;
-    for track in &trajectories.tracks {
-        let (from, to) = (track.first_sample, track.end_sample());
-        if to <= first || from > last {
-            continue;
-        }
-        track.step_frequency_into(window, &mut scratch, &mut frequency);
-        for k in from.max(first)..to.min(last + 1) {
-            let j = k - from;
-            if (0.0..=l).contains(&track.position_m[j]) {
-                stats.step_frequency.add(frequency[j]);
-                speed_sum += track.speed_m_s[j];
-                speed_count += 1;
-            }
-        }
-    }
+    for_each_deck_sample(scenario, trajectories, first, last, |_, n_hz, speed_m_s| {
+        stats.step_frequency.add(n_hz);
+        speed_sum += speed_m_s;
+        speed_count += 1;
+    });
     stats.speed_mean_m_s = if speed_count > 0 {
         speed_sum / speed_count as f64
     } else {
