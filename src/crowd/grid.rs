@@ -145,58 +145,51 @@ impl CellGrid {
     }
 
     /// Number of items with x_lo < x < x_hi and y_lo ≤ y < y_hi (after
-    /// `build`; items are inside the corridor, 0 < y < B). Cells wholly inside
-    /// the box are counted from the cell offsets without visiting their items;
-    /// only the cells the box's edges cut are checked item by item, so a large
-    /// density window costs about its perimeter, not its area.
+    /// `build`; items are inside the corridor, 0 < y < B). Only the cells the
+    /// box's edges cut are checked item by item; the cells between are counted
+    /// from the cell offsets, so a large density window costs about its
+    /// perimeter, not its area. Exact without comparing coordinates to cell
+    /// edges: the cell index is non-decreasing in the coordinate, so an item in
+    /// a column strictly between those of x_lo and x_hi has x_lo < x < x_hi
+    /// (likewise rows).
     pub fn count_in_box(&self, x_lo: f64, x_hi: f64, y_lo: f64, y_hi: f64) -> u32 {
         debug_assert!(!self.incremental, "count_in_box needs a built grid");
         if self.nx == 0 || self.incremental {
             return 0;
         }
+        let ny = self.ny;
         let (ix0, ix1) = (self.cell_x(x_lo), self.cell_x(x_hi));
         let (iy0, iy1) = (self.cell_y(y_lo), self.cell_y(y_hi));
-        let c = self.cell_m;
-        // the edge rows and columns also hold what lies beyond the grid
-        // (clamped), so they are whole only if the box reaches past it
-        let row_inside = |iy: usize| {
-            (if iy == 0 {
-                y_lo <= 0.0
-            } else {
-                iy as f64 * c >= y_lo
-            }) && (if iy + 1 == self.ny {
-                y_hi >= self.width
-            } else {
-                (iy + 1) as f64 * c <= y_hi
-            })
-        };
-        let column_inside = |ix: usize| {
-            let lo = self.x0 + ix as f64 * c;
-            ix > 0 && ix + 1 < self.nx && lo > x_lo && lo + c < x_hi
-        };
-        let rows_inside = (iy0..=iy1).all(row_inside);
-        let check = |c0: usize, c1: usize| {
-            self.items[self.start[c0] as usize..self.start[c1 + 1] as usize]
+        // items of cells first..=last (x-major: consecutive cells of a column,
+        // or whole consecutive columns) from the offsets, or item by item
+        let whole = |first: usize, last: usize| self.start[last + 1] - self.start[first];
+        let check = |first: usize, last: usize| {
+            self.items[self.start[first] as usize..self.start[last + 1] as usize]
                 .iter()
                 .filter(|n| n.x > x_lo && n.x < x_hi && n.y >= y_lo && n.y < y_hi)
                 .count() as u32
         };
-        let mut count = 0u32;
-        for ix in ix0..=ix1 {
-            let (first, last) = (ix * self.ny + iy0, ix * self.ny + iy1);
-            if !column_inside(ix) {
-                count += check(first, last);
-            } else if rows_inside {
-                // the column's cells iy0..=iy1 are one contiguous run of items
-                count += self.start[last + 1] - self.start[first];
-            } else {
-                for (iy, cell) in (iy0..=iy1).zip(first..=last) {
-                    count += if row_inside(iy) {
-                        self.start[cell + 1] - self.start[cell]
-                    } else {
-                        check(cell, cell)
-                    };
-                }
+        // the edge columns, item by item
+        let mut count = check(ix0 * ny + iy0, ix0 * ny + iy1);
+        if ix1 > ix0 {
+            count += check(ix1 * ny + iy0, ix1 * ny + iy1);
+        }
+        if ix1 <= ix0 + 1 {
+            return count;
+        }
+        let (inner0, inner1) = (ix0 + 1, ix1 - 1);
+        if y_lo <= 0.0 && y_hi >= self.width {
+            // a band across the walkway: the inner columns are one run of cells
+            return count + whole(inner0 * ny, inner1 * ny + ny - 1);
+        }
+        for ix in inner0..=inner1 {
+            let (first, last) = (ix * ny + iy0, ix * ny + iy1);
+            count += check(first, first);
+            if last > first {
+                count += check(last, last);
+            }
+            if last > first + 1 {
+                count += whole(first + 1, last - 1);
             }
         }
         count
