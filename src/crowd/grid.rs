@@ -144,6 +144,37 @@ impl CellGrid {
         }
     }
 
+    /// The items of the cells touching the box [x − behind, x + ahead] ×
+    /// [y − lateral, y + lateral], one slice per column (after `build`): the
+    /// same items as [`Self::for_each_near`], for a hot loop that keeps its
+    /// accumulators in locals rather than in a closure's captures.
+    #[inline]
+    pub fn near_slices(
+        &self,
+        x: f64,
+        y: f64,
+        behind: f64,
+        ahead: f64,
+        lateral: f64,
+    ) -> impl Iterator<Item = &[Neighbour]> + '_ {
+        debug_assert!(!self.incremental, "near_slices needs a built grid");
+        let built = self.nx > 0 && !self.incremental;
+        let (ix0, ix1) = if built {
+            (self.cell_x(x - behind), self.cell_x(x + ahead))
+        } else {
+            (1, 0) // nothing
+        };
+        let (iy0, iy1) = if built {
+            (self.cell_y(y - lateral), self.cell_y(y + lateral))
+        } else {
+            (0, 0)
+        };
+        (ix0..=ix1).map(move |ix| {
+            let (c0, c1) = (ix * self.ny + iy0, ix * self.ny + iy1);
+            &self.items[self.start[c0] as usize..self.start[c1 + 1] as usize]
+        })
+    }
+
     /// Number of items with x_lo < x < x_hi and y_lo ≤ y < y_hi (after
     /// `build`; items are inside the corridor, 0 < y < B). Only the cells the
     /// box's edges cut are checked item by item; the cells between are counted

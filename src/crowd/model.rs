@@ -7,7 +7,7 @@
 //! MassMotion used Fruin 1971), and a lane choice that lets fast
 //! walkers overtake where the width allows.
 
-use super::grid::{CellGrid, Neighbour};
+use super::grid::CellGrid;
 use super::params::CrowdParams;
 use crate::numeric::portable_exp;
 
@@ -109,20 +109,21 @@ impl OperationalModel for SocialForce {
         let dt = p.time_step_s;
         let k = p.lane_candidates.min(MAX_LANE_CANDIDATES);
         let lanes = 2 * k + 1;
-        // lane offsets: index 0 is the current lane, then +δ, −δ, +2δ, −2δ, …
+        // candidate lanes y + jδ, j = −k..=k, stored at slot j + k
         let mut lane_y = [0.0f64; 2 * MAX_LANE_CANDIDATES + 1];
         let mut lane_ok = [false; 2 * MAX_LANE_CANDIDATES + 1];
         let mut gap = [p.lookahead_m; 2 * MAX_LANE_CANDIDATES + 1];
-        for (c, (ly, ok)) in lane_y
+        for (slot, (ly, ok)) in lane_y
             .iter_mut()
             .zip(lane_ok.iter_mut())
             .enumerate()
             .take(lanes)
         {
-            let step = c.div_ceil(2) as f64 * p.lane_step_m;
-            *ly = if c % 2 == 1 { me.y + step } else { me.y - step };
-            *ok = c == 0 || (*ly >= r && *ly <= b - r);
+            *ly = me.y + (slot as f64 - k as f64) * p.lane_step_m;
+            *ok = slot == k || (*ly >= r && *ly <= b - r);
         }
+        let lanes_per_m = 1.0 / p.lane_step_m;
+        let lane_span = d * lanes_per_m;
         let lateral_reach = k as f64 * p.lane_step_m + d;
         // density window: a band of width min(B, band_max) around the agent
         // (inside the walls), long enough that its area is density_area_m2
@@ -145,38 +146,51 @@ impl OperationalModel for SocialForce {
         let behind = cutoff.max(d);
         let ahead = cutoff.max(p.lookahead_m + d);
         let reach_y = cutoff.max(lateral_reach);
-        grid.for_each_near(me.x, me.y, behind, ahead, reach_y, |n: &Neighbour| {
-            if n.id == id {
-                return;
-            }
-            let (dx, dy) = (n.x - me.x, n.y - me.y);
-            let dist2 = dx * dx + dy * dy;
-            if dist2 < cutoff2 {
-                let dist = dist2.sqrt().max(1e-9);
-                let surface = dist - d;
-                let (ex, ey) = (-dx / dist, -dy / dist); // from the neighbour towards me
-                let cos_view = dx / dist; // walking direction is +x
-                let weight = p.rear_weight + (1.0 - p.rear_weight) * 0.5 * (1.0 + cos_view);
-                let magnitude = strength * portable_exp::exp(-dist * inv_sigma) * weight;
-                fx += magnitude * ex;
-                fy += magnitude * ey;
-                if surface < 0.0 {
-                    push_x += 0.5 * -surface * ex;
-                    push_y += 0.5 * -surface * ey;
+        let (rear_weight, lookahead) = (p.rear_weight, p.lookahead_m);
+        for column in grid.near_slices(me.x, me.y, behind, ahead, reach_y) {
+            for n in column {
+                if n.id == id {
+                    continue;
                 }
-            }
-            if dx > -d && dx < p.lookahead_m + d {
-                // the current lane is blocked by those ahead; another lane also
-                // by anyone alongside in it (no sidestep into a neighbour)
-                let free = dx - d;
-                let from = if dx > 0.0 { 0 } else { 1 };
-                for c in from..lanes {
-                    if (n.y - lane_y[c]).abs() < d && free < gap[c] {
-                        gap[c] = free;
+                let (dx, dy) = (n.x - me.x, n.y - me.y);
+                let dist2 = dx * dx + dy * dy;
+                if dist2 < cutoff2 {
+                    let dist = dist2.sqrt();
+                    let inv_dist = if dist > 1e-9 { 1.0 / dist } else { 1e9 };
+                    let surface = dist - d;
+                    // unit vector from the neighbour towards me; walking direction is +x
+                    let (ex, ey) = (-dx * inv_dist, -dy * inv_dist);
+                    let cos_view = dx * inv_dist;
+                    let weight = rear_weight + (1.0 - rear_weight) * 0.5 * (1.0 + cos_view);
+                    let magnitude = strength * portable_exp::exp(-dist * inv_sigma) * weight;
+                    fx += magnitude * ex;
+                    fy += magnitude * ey;
+                    if surface < 0.0 {
+                        push_x += 0.5 * -surface * ex;
+                        push_y += 0.5 * -surface * ey;
+                    }
+                }
+                if dx > -d && dx < lookahead + d {
+                    // the current lane is blocked by those ahead; another lane also
+                    // by anyone alongside in it (no sidestep into a neighbour).
+                    // Lane j can be blocked only if |dy − jδ| < d: slots from
+                    // ⌊dy/δ − d/δ⌋ + k to ⌈dy/δ + d/δ⌉ + k (truncation of a
+                    // non-negative number is its floor; a negative one saturates to 0)
+                    let free = dx - d;
+                    let centre = dy * lanes_per_m + k as f64;
+                    let first = (centre - lane_span) as usize;
+                    let last = ((centre + lane_span) as usize + 1).min(lanes - 1);
+                    for slot in first..=last {
+                        if (slot != k || dx > 0.0)
+                            && (n.y - lane_y[slot]).abs() < d
+                            && free < gap[slot]
+                        {
+                            gap[slot] = free;
+                        }
                     }
                 }
             }
-        });
+        }
         // 1. density-limited desired speed (Fruin)
         let instant = count as f64 / p.density_area_m2;
         let rho = if me.density_ped_m2 < 0.0 {
@@ -203,24 +217,30 @@ impl OperationalModel for SocialForce {
         };
         let v_des =
             desired_speed_m_s.min((own_pace * limit).max(p.min_speed_factor * desired_speed_m_s));
-        // 2. lane choice
-        let expected = |c: usize| (gap[c].max(0.0) / p.time_gap_s).min(v_des);
-        let mut best = 0;
-        let mut best_utility = expected(0);
+        // 2. lane choice: the current lane, then +δ, −δ, +2δ, −2δ, … (the
+        // first of equally good lanes wins)
+        let expected = |slot: usize| (gap[slot].max(0.0) / p.time_gap_s).min(v_des);
+        let mut best = k;
+        let mut best_utility = expected(k);
         for c in 1..lanes {
-            if !lane_ok[c] {
+            let slot = if c % 2 == 1 {
+                k + c.div_ceil(2)
+            } else {
+                k - c / 2
+            };
+            if !lane_ok[slot] {
                 continue;
             }
-            let u = expected(c) - p.lane_change_cost_per_s * (lane_y[c] - me.y).abs();
+            let u = expected(slot) - p.lane_change_cost_per_s * (lane_y[slot] - me.y).abs();
             if u > best_utility {
-                best = c;
+                best = slot;
                 best_utility = u;
             }
         }
         // 3. preferred velocity
         let w_max = p.max_lateral_speed_fraction * v_des;
         let w_pref = (p.lateral_gain_per_s * (lane_y[best] - me.y)).clamp(-w_max, w_max);
-        let u_pref = expected(0).min((v_des * v_des - w_pref * w_pref).max(0.0).sqrt());
+        let u_pref = expected(k).min((v_des * v_des - w_pref * w_pref).max(0.0).sqrt());
         // 4. walls
         let wall = p.wall_repulsion_strength_m2_s2 / p.wall_repulsion_range_m;
         fy += wall * portable_exp::exp(-me.y / p.wall_repulsion_range_m);
@@ -241,7 +261,7 @@ impl OperationalModel for SocialForce {
             vx *= s;
             vy *= s;
         }
-        vx = vx.min(gap[0].max(0.0) / dt);
+        vx = vx.min(gap[k].max(0.0) / dt);
         let x = me.x + dt * vx + push_x.max(-0.5 * r).min(0.5 * r);
         let mut y = me.y + dt * vy + push_y.clamp(-0.5 * r, 0.5 * r);
         if y < r {
