@@ -45,13 +45,13 @@ impl CellGrid {
     }
 
     // truncation of a non-negative number is its floor, without a libm call
-    // (f64::floor is one only with SSE4.1); NaN casts to 0
+    // (f64::floor is one only with SSE4.1); a negative number or NaN casts to 0
     fn cell_x(&self, x: f64) -> usize {
-        (((x - self.x0) / self.cell_m).max(0.0) as usize).min(self.nx - 1)
+        (((x - self.x0) / self.cell_m) as usize).min(self.nx - 1)
     }
 
     fn cell_y(&self, y: f64) -> usize {
-        ((y / self.cell_m).max(0.0) as usize).min(self.ny - 1)
+        ((y / self.cell_m) as usize).min(self.ny - 1)
     }
 
     /// Sizes the grid for x in [x_min, x_max], y in [0, width], empty, for

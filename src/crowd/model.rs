@@ -10,6 +10,7 @@
 use super::grid::CellGrid;
 use super::params::CrowdParams;
 use crate::numeric::portable_exp;
+use crate::numeric::select::{clamped, larger, smaller};
 
 /// One agent's kinematic state [m, m/s].
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -127,8 +128,8 @@ impl OperationalModel for SocialForce {
         let lateral_reach = k as f64 * p.lane_step_m + d;
         // density window: a band of width min(B, band_max) around the agent
         // (inside the walls), long enough that its area is density_area_m2
-        let band = p.density_band_max_m.min(b);
-        let band_lo = (me.y - 0.5 * band).clamp(0.0, b - band);
+        let band = smaller(p.density_band_max_m, b);
+        let band_lo = clamped(me.y - 0.5 * band, 0.0, b - band);
         let band_hi = band_lo + band;
         let half_length = 0.5 * p.density_area_m2 / band;
         let cutoff = d + 3.0 * p.repulsion_range_m;
@@ -143,9 +144,9 @@ impl OperationalModel for SocialForce {
             .saturating_sub(1);
         let (mut fx, mut fy) = (0.0, 0.0);
         let (mut push_x, mut push_y) = (0.0, 0.0);
-        let behind = cutoff.max(d);
-        let ahead = cutoff.max(p.lookahead_m + d);
-        let reach_y = cutoff.max(lateral_reach);
+        let behind = larger(cutoff, d);
+        let ahead = larger(cutoff, p.lookahead_m + d);
+        let reach_y = larger(cutoff, lateral_reach);
         let (rear_weight, lookahead) = (p.rear_weight, p.lookahead_m);
         for column in grid.near_slices(me.x, me.y, behind, ahead, reach_y) {
             for n in column {
@@ -196,7 +197,8 @@ impl OperationalModel for SocialForce {
         let rho = if me.density_ped_m2 < 0.0 {
             instant
         } else {
-            me.density_ped_m2 + (dt / p.density_memory_s).min(1.0) * (instant - me.density_ped_m2)
+            me.density_ped_m2
+                + smaller(dt / p.density_memory_s, 1.0) * (instant - me.density_ped_m2)
         };
         let limit = if count == 0 && rho < 1.0 / p.density_area_m2 {
             desired_speed_m_s // alone: free walking
@@ -215,11 +217,13 @@ impl OperationalModel for SocialForce {
         } else {
             1.0
         };
-        let v_des =
-            desired_speed_m_s.min((own_pace * limit).max(p.min_speed_factor * desired_speed_m_s));
+        let v_des = smaller(
+            desired_speed_m_s,
+            larger(own_pace * limit, p.min_speed_factor * desired_speed_m_s),
+        );
         // 2. lane choice: the current lane, then +δ, −δ, +2δ, −2δ, … (the
         // first of equally good lanes wins)
-        let expected = |slot: usize| (gap[slot].max(0.0) / p.time_gap_s).min(v_des);
+        let expected = |slot: usize| smaller(larger(gap[slot], 0.0) / p.time_gap_s, v_des);
         let mut best = k;
         let mut best_utility = expected(k);
         for c in 1..lanes {
@@ -239,8 +243,11 @@ impl OperationalModel for SocialForce {
         }
         // 3. preferred velocity
         let w_max = p.max_lateral_speed_fraction * v_des;
-        let w_pref = (p.lateral_gain_per_s * (lane_y[best] - me.y)).clamp(-w_max, w_max);
-        let u_pref = expected(k).min((v_des * v_des - w_pref * w_pref).max(0.0).sqrt());
+        let w_pref = clamped(p.lateral_gain_per_s * (lane_y[best] - me.y), -w_max, w_max);
+        let u_pref = smaller(
+            expected(k),
+            larger(v_des * v_des - w_pref * w_pref, 0.0).sqrt(),
+        );
         // 4. walls
         let wall = p.wall_repulsion_strength_m2_s2 / p.wall_repulsion_range_m;
         fy += wall * portable_exp::exp(-me.y / p.wall_repulsion_range_m);
@@ -252,24 +259,24 @@ impl OperationalModel for SocialForce {
         let mut vx = (me.vx + dt * (u_pref / tau + fx)) / denom;
         let mut vy = (me.vy + dt * (w_pref / tau + fy)) / denom;
         // 5. limits
-        vx = vx.max(0.0);
+        vx = larger(vx, 0.0);
         let w_cap = p.max_lateral_speed_fraction * desired_speed_m_s;
-        vy = vy.clamp(-w_cap, w_cap);
+        vy = clamped(vy, -w_cap, w_cap);
         let speed = (vx * vx + vy * vy).sqrt();
         if speed > desired_speed_m_s {
             let s = desired_speed_m_s / speed;
             vx *= s;
             vy *= s;
         }
-        vx = vx.min(gap[k].max(0.0) / dt);
-        let x = me.x + dt * vx + push_x.max(-0.5 * r).min(0.5 * r);
-        let mut y = me.y + dt * vy + push_y.clamp(-0.5 * r, 0.5 * r);
+        vx = smaller(vx, larger(gap[k], 0.0) / dt);
+        let x = me.x + dt * vx + clamped(push_x, -0.5 * r, 0.5 * r);
+        let mut y = me.y + dt * vy + clamped(push_y, -0.5 * r, 0.5 * r);
         if y < r {
             y = r;
-            vy = vy.max(0.0);
+            vy = larger(vy, 0.0);
         } else if y > b - r {
             y = b - r;
-            vy = vy.min(0.0);
+            vy = smaller(vy, 0.0);
         }
         AgentState {
             x,
