@@ -4,7 +4,9 @@
 //! deck end. Buffers are allocated once per run and reused every step.
 
 use super::grid::{CellGrid, Neighbour};
-use super::model::{fluctuation, AgentState, Corridor, OperationalModel, SocialForce};
+use super::model::{
+    fluctuation, AgentState, Corridor, Intent, OperationalModel, PairSums, SocialForce,
+};
 use super::params::CrowdParams;
 use super::scenario::{place, CrowdScenario};
 use crate::error::InputError;
@@ -96,6 +98,8 @@ pub fn simulate_with<M: OperationalModel>(
         })
         .collect();
     let mut next = now.clone();
+    let mut intents = vec![Intent::default(); n];
+    let mut sums = vec![PairSums::default(); n];
     let desired = placement.desired_speed_m_s;
     let mut active: Vec<u32> = (0..n as u32).collect();
     let mut tracks: Vec<Track> = vec![Track::default(); n];
@@ -156,12 +160,19 @@ pub fn simulate_with<M: OperationalModel>(
             }),
         );
         for &id in &active {
+            sums[id as usize] = PairSums::default();
+        }
+        for &id in &active {
             let i = id as usize;
-            next[i] = model.next_state(
-                id,
+            intents[i] = model.perceive(id, now[i], desired[i], &grid, corridor, &mut sums);
+        }
+        for &id in &active {
+            let i = id as usize;
+            next[i] = model.advance(
                 now[i],
                 desired[i],
-                &grid,
+                intents[i],
+                sums[i],
                 corridor,
                 fluctuation(noise_seed, id, step),
             );

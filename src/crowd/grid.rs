@@ -16,6 +16,8 @@ pub struct Neighbour {
 /// Cell grid of square cells of side `cell_m`.
 pub struct CellGrid {
     cell_m: f64,
+    /// 1 / cell_m [1/m]
+    per_cell_m: f64,
     x0: f64,
     nx: usize,
     ny: usize,
@@ -33,6 +35,7 @@ impl CellGrid {
     pub fn new(cell_m: f64) -> Self {
         CellGrid {
             cell_m,
+            per_cell_m: 1.0 / cell_m,
             x0: 0.0,
             nx: 0,
             ny: 0,
@@ -46,12 +49,13 @@ impl CellGrid {
 
     // truncation of a non-negative number is its floor, without a libm call
     // (f64::floor is one only with SSE4.1); a negative number or NaN casts to 0
+    // (to u32: one conversion instruction, where to u64 takes several)
     fn cell_x(&self, x: f64) -> usize {
-        (((x - self.x0) / self.cell_m) as usize).min(self.nx - 1)
+        (((x - self.x0) * self.per_cell_m) as u32 as usize).min(self.nx - 1)
     }
 
     fn cell_y(&self, y: f64) -> usize {
-        ((y / self.cell_m) as usize).min(self.ny - 1)
+        ((y * self.per_cell_m) as u32 as usize).min(self.ny - 1)
     }
 
     /// Sizes the grid for x in [x_min, x_max], y in [0, width], empty, for

@@ -30,17 +30,56 @@ pub struct Corridor {
     pub width_m: f64,
 }
 
-/// Moves one agent one step. Implementations read `current` and `grid`
-/// (built from the same generation) and never anything written this step.
+/// One step's pair interactions as seen by one agent: the sums of the
+/// repulsion accelerations and of the contact pushes [m/s², m].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct PairSums {
+    pub fx: f64,
+    pub fy: f64,
+    pub push_x: f64,
+    pub push_y: f64,
+}
+
+/// What an agent decides from its surroundings before it moves: its
+/// preferred velocity [m/s], the free gap in its lane [m] and the density it
+/// perceives [ped/m²].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Intent {
+    pub u_pref_m_s: f64,
+    pub w_pref_m_s: f64,
+    pub gap_ahead_m: f64,
+    pub density_ped_m2: f64,
+}
+
+/// Moves the agents one step in two passes, both reading only the frozen
+/// current generation (and `grid`, built from it), so the update order does
+/// not change the physics:
+/// 1. [`Self::perceive`] for every agent: its [`Intent`], and the pair
+///    interactions it is the rear partner of, added to both partners' sums
+///    (each pair is evaluated once);
+/// 2. [`Self::advance`] for every agent: its next state from its intent and
+///    its completed sums.
 pub trait OperationalModel: Sync {
-    /// Next state of agent `id` (state `me`, desired speed `desired_speed_m_s`),
-    /// `noise` two independent zero-mean, unit-variance numbers for this agent and step.
-    fn next_state(
+    /// Intent of agent `id` (state `me`, desired speed `desired_speed_m_s`);
+    /// adds its pairs' terms to `sums[id]` and `sums[partner]`.
+    fn perceive(
         &self,
         id: u32,
         me: AgentState,
         desired_speed_m_s: f64,
         grid: &CellGrid,
+        corridor: Corridor,
+        sums: &mut [PairSums],
+    ) -> Intent;
+
+    /// Next state of an agent from its intent and pair sums; `noise` two
+    /// independent zero-mean, unit-variance numbers for this agent and step.
+    fn advance(
+        &self,
+        me: AgentState,
+        desired_speed_m_s: f64,
+        intent: Intent,
+        sums: PairSums,
         corridor: Corridor,
         noise: [f64; 2],
     ) -> AgentState;
@@ -60,6 +99,12 @@ pub fn fluctuation(seed: u64, id: u32, step: u64) -> [f64; 2] {
     let unit = |bits: u64| (bits >> 11) as f64 / (1u64 << 53) as f64; // [0, 1)
     let s3 = 3f64.sqrt();
     [s3 * (2.0 * unit(h) - 1.0), s3 * (2.0 * unit(mix(h)) - 1.0)]
+}
+
+/// ⌊x⌋ for |x| < 2¹⁰ without a libm call (truncation of a positive number).
+#[inline(always)]
+fn floor_small(x: f64) -> i32 {
+    (x + 1024.0) as i32 - 1024
 }
 
 /// Most candidate lanes on each side (bounds the stack array of lane gaps).
@@ -94,15 +139,15 @@ pub struct SocialForce {
 
 impl OperationalModel for SocialForce {
     #[inline]
-    fn next_state(
+    fn perceive(
         &self,
         id: u32,
         me: AgentState,
         desired_speed_m_s: f64,
         grid: &CellGrid,
         corridor: Corridor,
-        noise: [f64; 2],
-    ) -> AgentState {
+        sums: &mut [PairSums],
+    ) -> Intent {
         let p = &self.params;
         let r = p.body_radius_m;
         let d = 2.0 * r;
@@ -142,56 +187,68 @@ impl OperationalModel for SocialForce {
         let count = grid
             .count_in_box(me.x - half_length, me.x + half_length, band_lo, band_hi)
             .saturating_sub(1);
-        let (mut fx, mut fy) = (0.0, 0.0);
-        let (mut push_x, mut push_y) = (0.0, 0.0);
-        let behind = larger(cutoff, d);
+        let mut mine = PairSums::default();
+        // lanes look from d behind to the lookahead; pairs from the rear
+        // partner, so to `cutoff` ahead
         let ahead = larger(cutoff, p.lookahead_m + d);
         let reach_y = larger(cutoff, lateral_reach);
         let (rear_weight, lookahead) = (p.rear_weight, p.lookahead_m);
-        for column in grid.near_slices(me.x, me.y, behind, ahead, reach_y) {
+        for column in grid.near_slices(me.x, me.y, d, ahead, reach_y) {
             for n in column {
                 if n.id == id {
                     continue;
                 }
                 let (dx, dy) = (n.x - me.x, n.y - me.y);
                 let dist2 = dx * dx + dy * dy;
-                if dist2 < cutoff2 {
+                // the pair once, by its rear partner (the smaller id if abreast;
+                // the partner sees exactly −dx)
+                if dist2 < cutoff2 && (dx > 0.0 || (dx == 0.0 && n.id > id)) {
                     let dist = dist2.sqrt();
                     let inv_dist = if dist > 1e-9 { 1.0 / dist } else { 1e9 };
-                    let surface = dist - d;
-                    // unit vector from the neighbour towards me; walking direction is +x
+                    // unit vector from the neighbour towards me; walking direction is +x,
+                    // so the neighbour is ahead of me (cos_view > 0) and I am behind it
                     let (ex, ey) = (-dx * inv_dist, -dy * inv_dist);
                     let cos_view = dx * inv_dist;
-                    let weight = rear_weight + (1.0 - rear_weight) * 0.5 * (1.0 + cos_view);
-                    let magnitude = strength * portable_exp::exp(-dist * inv_sigma) * weight;
-                    fx += magnitude * ex;
-                    fy += magnitude * ey;
+                    let base = strength * portable_exp::exp(-dist * inv_sigma);
+                    let half_front = (1.0 - rear_weight) * 0.5;
+                    let on_me = base * (rear_weight + half_front * (1.0 + cos_view));
+                    let on_it = base * (rear_weight + half_front * (1.0 - cos_view));
+                    let other = &mut sums[n.id as usize];
+                    mine.fx += on_me * ex;
+                    mine.fy += on_me * ey;
+                    other.fx -= on_it * ex;
+                    other.fy -= on_it * ey;
+                    let surface = dist - d;
                     if surface < 0.0 {
-                        push_x += 0.5 * -surface * ex;
-                        push_y += 0.5 * -surface * ey;
+                        let half = 0.5 * -surface;
+                        mine.push_x += half * ex;
+                        mine.push_y += half * ey;
+                        other.push_x -= half * ex;
+                        other.push_y -= half * ey;
                     }
                 }
                 if dx > -d && dx < lookahead + d {
                     // the current lane is blocked by those ahead; another lane also
-                    // by anyone alongside in it (no sidestep into a neighbour).
-                    // Lane j can be blocked only if |dy − jδ| < d: slots from
-                    // ⌊dy/δ − d/δ⌋ + k to ⌈dy/δ + d/δ⌉ + k (truncation of a
-                    // non-negative number is its floor; a negative one saturates to 0)
+                    // by anyone alongside in it (no sidestep into a neighbour):
+                    // lane j where |dy − jδ| < d, the slots strictly between
+                    // dy/δ − d/δ + k and dy/δ + d/δ + k
                     let free = dx - d;
                     let centre = dy * lanes_per_m + k as f64;
-                    let first = (centre - lane_span) as usize;
-                    let last = ((centre + lane_span) as usize + 1).min(lanes - 1);
-                    for slot in first..=last {
-                        if (slot != k || dx > 0.0)
-                            && (n.y - lane_y[slot]).abs() < d
-                            && free < gap[slot]
-                        {
+                    let first = (floor_small(centre - lane_span) + 1).clamp(0, lanes as i32);
+                    let end = (-floor_small(-(centre + lane_span))).clamp(0, lanes as i32);
+                    for slot in first as usize..end as usize {
+                        if (slot != k || dx > 0.0) && free < gap[slot] {
                             gap[slot] = free;
                         }
                     }
                 }
             }
         }
+        let own = &mut sums[id as usize];
+        own.fx += mine.fx;
+        own.fy += mine.fy;
+        own.push_x += mine.push_x;
+        own.push_y += mine.push_y;
         // 1. density-limited desired speed (Fruin)
         let instant = count as f64 / p.density_area_m2;
         let rho = if me.density_ped_m2 < 0.0 {
@@ -248,16 +305,39 @@ impl OperationalModel for SocialForce {
             expected(k),
             larger(v_des * v_des - w_pref * w_pref, 0.0).sqrt(),
         );
-        // 4. walls
+        Intent {
+            u_pref_m_s: u_pref,
+            w_pref_m_s: w_pref,
+            gap_ahead_m: gap[k],
+            density_ped_m2: rho,
+        }
+    }
+
+    #[inline]
+    fn advance(
+        &self,
+        me: AgentState,
+        desired_speed_m_s: f64,
+        intent: Intent,
+        sums: PairSums,
+        corridor: Corridor,
+        noise: [f64; 2],
+    ) -> AgentState {
+        let p = &self.params;
+        let r = p.body_radius_m;
+        let b = corridor.width_m;
+        let dt = p.time_step_s;
+        // 4. walls, fluctuation, Eq 27 semi-implicit in the driving term
         let wall = p.wall_repulsion_strength_m2_s2 / p.wall_repulsion_range_m;
+        let mut fy = sums.fy;
         fy += wall * portable_exp::exp(-me.y / p.wall_repulsion_range_m);
         fy -= wall * portable_exp::exp(-(b - me.y) / p.wall_repulsion_range_m);
-        fx += p.fluctuation_m_s2 * noise[0];
+        let fx = sums.fx + p.fluctuation_m_s2 * noise[0];
         fy += p.fluctuation_m_s2 * noise[1];
         let tau = p.relaxation_time_s;
         let denom = 1.0 + dt / tau;
-        let mut vx = (me.vx + dt * (u_pref / tau + fx)) / denom;
-        let mut vy = (me.vy + dt * (w_pref / tau + fy)) / denom;
+        let mut vx = (me.vx + dt * (intent.u_pref_m_s / tau + fx)) / denom;
+        let mut vy = (me.vy + dt * (intent.w_pref_m_s / tau + fy)) / denom;
         // 5. limits
         vx = larger(vx, 0.0);
         let w_cap = p.max_lateral_speed_fraction * desired_speed_m_s;
@@ -268,9 +348,9 @@ impl OperationalModel for SocialForce {
             vx *= s;
             vy *= s;
         }
-        vx = smaller(vx, larger(gap[k], 0.0) / dt);
-        let x = me.x + dt * vx + clamped(push_x, -0.5 * r, 0.5 * r);
-        let mut y = me.y + dt * vy + clamped(push_y, -0.5 * r, 0.5 * r);
+        vx = smaller(vx, larger(intent.gap_ahead_m, 0.0) / dt);
+        let x = me.x + dt * vx + clamped(sums.push_x, -0.5 * r, 0.5 * r);
+        let mut y = me.y + dt * vy + clamped(sums.push_y, -0.5 * r, 0.5 * r);
         if y < r {
             y = r;
             vy = larger(vy, 0.0);
@@ -283,7 +363,7 @@ impl OperationalModel for SocialForce {
             y,
             vx,
             vy,
-            density_ped_m2: rho,
+            density_ped_m2: intent.density_ped_m2,
         }
     }
 }
