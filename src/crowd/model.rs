@@ -236,9 +236,10 @@ impl OperationalModel for SocialForce {
                     let centre = dy * lanes_per_m + k as f64;
                     let first = (floor_small(centre - lane_span) + 1).clamp(0, lanes as i32);
                     let end = (-floor_small(-(centre + lane_span))).clamp(0, lanes as i32);
-                    for slot in first as usize..end as usize {
-                        if (slot != k || dx > 0.0) && free < gap[slot] {
-                            gap[slot] = free;
+                    let (first, end) = (first as usize, end.max(first) as usize);
+                    for (slot, g) in (first..end).zip(&mut gap[first..end]) {
+                        if (slot != k || dx > 0.0) && free < *g {
+                            *g = free;
                         }
                     }
                 }
