@@ -36,15 +36,22 @@ site: pkg/footbridge_crowd_bg.wasm pkg-page/footbridge_crowd_bg.wasm node_module
 	cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css node_modules/uplot/LICENSE site/vendor/
 	@echo "site/ assembled: $$(du -sh site | cut -f1)"
 
+# wasm-opt after wasm-pack: -O1 for the workers' core (the crowd engine runs 16 % slower in V8
+# after -O2, -O3, -O4 or -Oz, measured), -O3 for the page's (smallest, no crowd engine)
+WASM_OPT_FEATURES := --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+	--enable-mutable-globals --enable-reference-types --enable-multivalue
+
 # wasm-pack's build; cargo decides what is stale, so this runs whenever a source is newer
 pkg/footbridge_crowd_bg.wasm: $(shell find src -name '*.rs') Cargo.toml Cargo.lock pkg-config/package.json pkg-config/README.md | tools-wasm node_modules/.package-lock.json
 	wasm-pack build --target web --release
+	wasm-opt -O1 $(WASM_OPT_FEATURES) $@ -o $@
 	node scripts/apply-pkg-config.mjs pkg
 
 # the page's main thread: the same core without `simulate_run` (feature simulate-run), so without
 # the crowd and time-domain engines; built after pkg/ (they share cargo's output file)
 pkg-page/footbridge_crowd_bg.wasm: pkg/footbridge_crowd_bg.wasm
 	wasm-pack build --target web --release --no-pack --out-dir pkg-page -- --no-default-features
+	wasm-opt -O3 $(WASM_OPT_FEATURES) $@ -o $@
 
 ## npm packages, exactly as package-lock.json pins them
 node_modules/.package-lock.json: package.json package-lock.json

@@ -105,6 +105,7 @@ pub fn simulate_with<M: OperationalModel>(
     let mut tracks: Vec<Track> = vec![Track::default(); n];
     let mut recording = vec![TrackState::NotYet; n];
     let mut grid = CellGrid::new(1.0);
+    let mut packed: Vec<Neighbour> = Vec::with_capacity(n);
     let noise_seed = seed ^ 0xC0FF_EE00_D15E_A5E5;
 
     let max_time =
@@ -147,23 +148,23 @@ pub fn simulate_with<M: OperationalModel>(
                 break;
             }
         }
-        grid.build(
-            corridor.width_m,
-            active.iter().map(|&id| {
-                let s = now[id as usize];
-                Neighbour {
-                    x: s.x,
-                    y: s.y,
-                    vx: s.vx,
-                    id,
-                }
-            }),
-        );
+        packed.clear();
+        packed.extend(active.iter().map(|&id| {
+            let s = now[id as usize];
+            Neighbour {
+                x: s.x,
+                y: s.y,
+                vx: s.vx,
+                id,
+            }
+        }));
+        grid.build(corridor.width_m, &packed);
         for &id in &active {
             sums[id as usize] = PairSums::default();
         }
-        for &id in &active {
-            let i = id as usize;
+        // in cell order, so that consecutive agents share their neighbours in cache
+        for item in grid.items() {
+            let (id, i) = (item.id, item.id as usize);
             intents[i] = model.perceive(id, now[i], desired[i], &grid, corridor, &mut sums);
         }
         for &id in &active {

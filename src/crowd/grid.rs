@@ -4,6 +4,8 @@
 //! are one contiguous slice. Not a general spatial index: the corridor is a
 //! strip [x0, x1] × [0, B].
 
+use crate::numeric::select::{larger, smaller};
+
 /// What a neighbour query sees of an agent: a packed copy, contiguous per cell.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Neighbour {
@@ -26,6 +28,8 @@ pub struct CellGrid {
     /// start[c]..start[c+1] are cell c's items (after `build`).
     start: Vec<u32>,
     items: Vec<Neighbour>,
+    /// cell of each item of the last `build`, in input order (scratch)
+    cell_of: Vec<u32>,
     /// per-cell lists for incremental insertion (placement only)
     buckets: Vec<Vec<Neighbour>>,
     incremental: bool,
@@ -42,6 +46,7 @@ impl CellGrid {
             width: 0.0,
             start: Vec::new(),
             items: Vec::new(),
+            cell_of: Vec::new(),
             buckets: Vec::new(),
             incremental: false,
         }
@@ -76,16 +81,14 @@ impl CellGrid {
     }
 
     /// Rebuilds from `agents` (counting sort into cells). `width` is B.
-    pub fn build(&mut self, width: f64, agents: impl Iterator<Item = Neighbour> + Clone) {
+    pub fn build(&mut self, width: f64, agents: &[Neighbour]) {
         self.incremental = false;
         let (mut x_min, mut x_max) = (f64::INFINITY, f64::NEG_INFINITY);
-        let mut n = 0;
-        for a in agents.clone() {
-            x_min = x_min.min(a.x);
-            x_max = x_max.max(a.x);
-            n += 1;
+        for a in agents {
+            x_min = smaller(x_min, a.x);
+            x_max = larger(x_max, a.x);
         }
-        if n == 0 {
+        if agents.is_empty() {
             x_min = 0.0;
             x_max = 1.0;
         }
@@ -96,26 +99,32 @@ impl CellGrid {
         let cells = self.nx * self.ny;
         self.start.clear();
         self.start.resize(cells + 1, 0);
-        for a in agents.clone() {
+        self.cell_of.clear();
+        for a in agents {
             let c = self.cell_x(a.x) * self.ny + self.cell_y(a.y);
+            self.cell_of.push(c as u32);
             self.start[c + 1] += 1;
         }
         for c in 0..cells {
             self.start[c + 1] += self.start[c];
         }
         self.items.clear();
-        self.items.resize(n, Neighbour::default());
+        self.items.resize(agents.len(), Neighbour::default());
         // fill using start[c] as a cursor, then shift back
-        for a in agents {
-            let c = self.cell_x(a.x) * self.ny + self.cell_y(a.y);
-            let slot = self.start[c] as usize;
-            self.items[slot] = a;
-            self.start[c] += 1;
+        for (a, &c) in agents.iter().zip(&self.cell_of) {
+            let slot = &mut self.start[c as usize];
+            self.items[*slot as usize] = *a;
+            *slot += 1;
         }
         for c in (1..=cells).rev() {
             self.start[c] = self.start[c - 1];
         }
         self.start[0] = 0;
+    }
+
+    /// Every item, cell by cell (after `build`): neighbours follow one another.
+    pub fn items(&self) -> &[Neighbour] {
+        &self.items
     }
 
     /// Calls `f` for every item in the cells touching the box
@@ -247,7 +256,7 @@ mod tests {
             })
             .collect();
         let mut grid = CellGrid::new(1.0);
-        grid.build(2.7, pts.iter().copied());
+        grid.build(2.7, &pts);
         let (x, y) = (7.0, 1.2);
         let mut found = Vec::new();
         grid.for_each_near(x, y, 1.0, 2.0, 0.8, |p| found.push(p.id));
@@ -280,7 +289,7 @@ mod tests {
             })
             .collect();
         let mut grid = CellGrid::new(1.0);
-        grid.build(width, pts.iter().copied());
+        grid.build(width, &pts);
         for _ in 0..2000 {
             let (cx, cy) = (44.0 * next() - 2.0, width * next());
             let (hx, band) = (15.0 * next(), 5.0 * next());
