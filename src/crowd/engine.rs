@@ -1,6 +1,7 @@
-//! The step loop: grid rebuild from the frozen current generation, every
-//! active agent's next state from the operational model into the other
-//! buffer, swap; every 0.2 s a trajectory sample; agents leave once past the
+//! The step loop: grid rebuild from the frozen current generation, the
+//! operational model's two passes (every agent perceives, adding its pairs'
+//! terms to both partners' sums; every agent advances into the other
+//! buffer), swap; every 0.2 s a trajectory sample; agents leave once past the
 //! deck end. Buffers are allocated once per run and reused every step.
 
 use super::grid::{CellGrid, Neighbour};

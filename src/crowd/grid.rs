@@ -142,17 +142,17 @@ impl CellGrid {
         if self.nx == 0 {
             return;
         }
+        if !self.incremental {
+            for column in self.near_slices(x, y, behind, ahead, lateral) {
+                column.iter().for_each(&mut f);
+            }
+            return;
+        }
         let (ix0, ix1) = (self.cell_x(x - behind), self.cell_x(x + ahead));
         let (iy0, iy1) = (self.cell_y(y - lateral), self.cell_y(y + lateral));
         for ix in ix0..=ix1 {
-            let (c0, c1) = (ix * self.ny + iy0, ix * self.ny + iy1);
-            if self.incremental {
-                for bucket in &self.buckets[c0..=c1] {
-                    bucket.iter().for_each(&mut f);
-                }
-            } else {
-                let (s, e) = (self.start[c0] as usize, self.start[c1 + 1] as usize);
-                self.items[s..e].iter().for_each(&mut f);
+            for bucket in &self.buckets[ix * self.ny + iy0..=ix * self.ny + iy1] {
+                bucket.iter().for_each(&mut f);
             }
         }
     }

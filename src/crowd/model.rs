@@ -1,6 +1,6 @@
-//! The operational model: how one agent moves in one time step, read only
-//! from the frozen current generation (so the update order does not matter
-//! and a seed gives one result). One small trait, one implementation: a
+//! The operational model: how the agents move in one time step, read only
+//! from the frozen current generation (so the update order does not change
+//! the physics and a seed gives one result). One small trait, one implementation: a
 //! social-force crowd after Helbing & Molnár (1995) with the two additions the
 //! paper's MassMotion has (§3.1, Table 3): a desired speed limited by the
 //! density around the agent (a fundamental diagram: Weidmann 1993, the form of Eq 11;
@@ -115,7 +115,7 @@ pub const MAX_LANE_CANDIDATES: usize = 8;
 /// For agent i with desired speed v⁰ᵢ:
 /// 1. local density ρᵢ = (neighbours in a window of area A: a band of width
 ///    min(B, b_max) across the walkway, A/width long, centred on the agent) / A;
-///    desired speed vᵢ = v⁰ᵢ when alone in it, else min(v⁰ᵢ, V(ρᵢ)·(v⁰ᵢ/v̄⁰)^β), at least
+///    desired speed vᵢ = v⁰ᵢ when alone in it or ρᵢ < ρ_free, else min(v⁰ᵢ, V(ρᵢ)·(v⁰ᵢ/v̄⁰)^β), at least
 ///    f_min·v⁰ᵢ (ρᵢ relaxed in time over `density_memory_s`: perception of a crowd, not
 ///    of every step's count), with the speed limit V(ρ) = V_f {1 − exp[−γ(1/ρ − 1/ρ_jam)]}
 ///    (Weidmann 1993, the form of Eq 11): a dense neighbourhood caps everyone's
@@ -133,6 +133,9 @@ pub const MAX_LANE_CANDIDATES: usize = 8;
 /// 5. limits: |v'| ≤ v⁰ᵢ, no walking backwards, a forward step never longer
 ///    than the free gap s₀ (so no one walks into the agent ahead), contact
 ///    overlaps removed by half each (Jacobi projection), walls impenetrable.
+///
+/// Steps 1-3 and the pair terms of 4 are [`OperationalModel::perceive`]; the
+/// walls, the fluctuation, the integration and 5 are [`OperationalModel::advance`].
 pub struct SocialForce {
     pub params: CrowdParams,
 }
@@ -258,17 +261,18 @@ impl OperationalModel for SocialForce {
             me.density_ped_m2
                 + smaller(dt / p.density_memory_s, 1.0) * (instant - me.density_ped_m2)
         };
-        let limit = if count == 0 && rho < 1.0 / p.density_area_m2 {
-            desired_speed_m_s // alone: free walking
-        } else if rho <= 1.0 / p.jam_density_ped_m2 {
-            p.free_speed_limit_m_s
-        } else {
-            p.free_speed_limit_m_s
-                * (1.0
-                    - portable_exp::exp(
-                        -p.weidmann_gamma_ped_m2 * (1.0 / rho - 1.0 / p.jam_density_ped_m2),
-                    ))
-        };
+        let limit =
+            if (count == 0 && rho < 1.0 / p.density_area_m2) || rho < p.free_flow_density_ped_m2 {
+                desired_speed_m_s // alone, or a crowd thin enough to walk freely
+            } else if rho <= 1.0 / p.jam_density_ped_m2 {
+                p.free_speed_limit_m_s
+            } else {
+                p.free_speed_limit_m_s
+                    * (1.0
+                        - portable_exp::exp(
+                            -p.weidmann_gamma_ped_m2 * (1.0 / rho - 1.0 / p.jam_density_ped_m2),
+                        ))
+            };
         // own pace in a crowd: the limit scaled by (v⁰ᵢ/v̄⁰)^β
         let own_pace = if p.own_pace_exponent > 0.0 {
             (desired_speed_m_s / p.desired_speed_mean_m_s).powf(p.own_pace_exponent)
@@ -372,6 +376,71 @@ impl OperationalModel for SocialForce {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::crowd::grid::Neighbour;
+
+    /// Each pair's repulsion reaches both partners exactly once, with the
+    /// Helbing–Molnár magnitude (V⁰/σ) e^{−r/σ} times the view weight:
+    /// abreast (dx = 0) the weight is c + (1 − c)/2 for both; one behind the
+    /// other, 1 for the one behind (cos = 1) and c for the one ahead.
+    #[test]
+    fn pair_repulsion_once_on_both_partners() {
+        let params = CrowdParams::default();
+        let model = SocialForce { params };
+        let corridor = Corridor { width_m: 2.7 };
+        let strength = params.repulsion_strength_m2_s2 / params.repulsion_range_m;
+        let c = params.rear_weight;
+        for (a, b, weights) in [
+            (
+                (10.0, 1.0),
+                (10.0, 1.5),
+                (c + 0.5 * (1.0 - c), c + 0.5 * (1.0 - c)),
+            ),
+            ((10.0, 1.35), (10.5, 1.35), (1.0, c)),
+        ] {
+            let agents = [
+                Neighbour {
+                    x: a.0,
+                    y: a.1,
+                    vx: 0.0,
+                    id: 0,
+                },
+                Neighbour {
+                    x: b.0,
+                    y: b.1,
+                    vx: 0.0,
+                    id: 1,
+                },
+            ];
+            let mut grid = CellGrid::new(1.0);
+            grid.build(corridor.width_m, &agents);
+            let mut sums = [PairSums::default(); 2];
+            for n in &agents {
+                let me = AgentState {
+                    x: n.x,
+                    y: n.y,
+                    ..AgentState::default()
+                };
+                model.perceive(n.id, me, 1.35, &grid, corridor, &mut sums);
+            }
+            let dist = ((b.0 - a.0) * (b.0 - a.0) + (b.1 - a.1) * (b.1 - a.1)).sqrt();
+            let base = strength * (-dist / params.repulsion_range_m).exp();
+            let on_a = (sums[0].fx.powi(2) + sums[0].fy.powi(2)).sqrt();
+            let on_b = (sums[1].fx.powi(2) + sums[1].fy.powi(2)).sqrt();
+            assert!(
+                (on_a - base * weights.0).abs() < 1e-12,
+                "{on_a} vs {}",
+                base * weights.0
+            );
+            assert!(
+                (on_b - base * weights.1).abs() < 1e-12,
+                "{on_b} vs {}",
+                base * weights.1
+            );
+            // pushed apart along the line of centres: a away from b
+            let along = (sums[0].fx * (a.0 - b.0) + sums[0].fy * (a.1 - b.1)) / dist;
+            assert!((along - on_a).abs() < 1e-12);
+        }
+    }
 
     #[test]
     fn fluctuation_is_unit_variance_and_reproducible() {

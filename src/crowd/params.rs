@@ -61,6 +61,16 @@ pub struct CrowdParams {
     pub weidmann_gamma_ped_m2: f64,
     /// Jam density ρ_jam of that law [ped/m²] (Weidmann 1993 and Eq 11: 5.4).
     pub jam_density_ped_m2: f64,
+    /// Free-flow density [ped/m²]: below it the perceived crowd does not limit
+    /// the desired speed (Fruin 1971, walkway level of service A: 3.25 m² or
+    /// more per pedestrian, ρ ≤ 0.31, "sufficient area to select walking speed
+    /// freely"); 0 applies the speed limit V(ρ) at every density (calibrated:
+    /// Fruin's 0.31. With 0 nobody in a crowd walked faster than V_f = 1.34 m/s,
+    /// which cut the step frequencies' upper tail: De Gasperi's 2.17-Hz mode
+    /// then responded less at ρ 0.3 than at 0.7, against the paper; with 0.31,
+    /// 100 runs: a_max 0.340, 0.223, 0.166, 0.117 m/s² at ρ 0.3-1.5, falling;
+    /// Table 4 moved only at ρ 0.3, within its tolerances).
+    pub free_flow_density_ped_m2: f64,
     /// Floor of the limited desired speed as a fraction of v⁰, so a momentary
     /// local crush does not stop an agent [-].
     pub min_speed_factor: f64,
@@ -119,6 +129,7 @@ impl Default for CrowdParams {
             free_speed_limit_m_s: 1.34,
             weidmann_gamma_ped_m2: 1.8,
             jam_density_ped_m2: 5.4,
+            free_flow_density_ped_m2: 0.31,
             min_speed_factor: 0.1,
             lane_step_m: 0.25,
             lane_candidates: 3,
@@ -200,6 +211,12 @@ impl CrowdParams {
             10.0,
         )?;
         check("jam_density_ped_m2", self.jam_density_ped_m2, 2.0, 10.0)?;
+        check(
+            "free_flow_density_ped_m2",
+            self.free_flow_density_ped_m2,
+            0.0,
+            1.0,
+        )?;
         check("min_speed_factor", self.min_speed_factor, 0.0, 1.0)?;
         check("lane_step_m", self.lane_step_m, 0.05, 1.0)?;
         check("lane_candidates", self.lane_candidates as f64, 0.0, 8.0)?;
