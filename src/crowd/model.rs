@@ -196,6 +196,8 @@ impl OperationalModel for SocialForce {
         let ahead = larger(cutoff, p.lookahead_m + d);
         let reach_y = larger(cutoff, lateral_reach);
         let (rear_weight, lookahead) = (p.rear_weight, p.lookahead_m);
+        // view weight c + (1 − c)(1 + cos)/2: c behind, 1 straight ahead
+        let half_front = (1.0 - rear_weight) * 0.5;
         for column in grid.near_slices(me.x, me.y, d, ahead, reach_y) {
             for n in column {
                 if n.id == id {
@@ -213,7 +215,6 @@ impl OperationalModel for SocialForce {
                     let (ex, ey) = (-dx * inv_dist, -dy * inv_dist);
                     let cos_view = dx * inv_dist;
                     let base = strength * portable_exp::exp(-dist * inv_sigma);
-                    let half_front = (1.0 - rear_weight) * 0.5;
                     let on_me = base * (rear_weight + half_front * (1.0 + cos_view));
                     let on_it = base * (rear_weight + half_front * (1.0 - cos_view));
                     let other = &mut sums[n.id as usize];
