@@ -42,10 +42,21 @@ fn prints_every_issue_field_and_progress() {
         "/modal_force_variance_n2",
         "/acceleration/sigma_mean_m_s2",
         "/acceleration/a_max_mean_m_s2",
+        "/acceleration/a_max_standard_error_m_s2",
         "/acceleration/a_max_p95_m_s2",
     ] {
         assert!(r.pointer(path).unwrap().as_f64().unwrap() > 0.0, "{path}");
     }
+    // two runs a < b: mean (a + b)/2, standard error (sample std / √2) = (b − a)/2,
+    // 95th percentile (linear between order statistics) a + 0.95 (b − a),
+    // so p95 = mean + 0.9 · standard error
+    let acc = &r["acceleration"];
+    let (mean, se, p95) = (
+        acc["a_max_mean_m_s2"].as_f64().unwrap(),
+        acc["a_max_standard_error_m_s2"].as_f64().unwrap(),
+        acc["a_max_p95_m_s2"].as_f64().unwrap(),
+    );
+    assert!((p95 - (mean + 0.9 * se)).abs() < 1e-12, "{p95} {mean} {se}");
     for (psd, values) in [
         ("modal_force_psd", "psd_n2_per_hz"),
         ("acceleration_psd", "psd_m2_s4_per_hz"),
@@ -77,6 +88,10 @@ fn quiet_and_defaults() {
     assert_eq!(v["traffic"], "unrestricted");
     assert_eq!(v["seed"], 1);
     assert_eq!(v["force_step_s"], 0.01);
+    // one run: no spread to estimate
+    for r in v["modes"][0]["results"].as_array().unwrap() {
+        assert_eq!(r["acceleration"]["a_max_standard_error_m_s2"], 0.0);
+    }
 }
 
 #[test]

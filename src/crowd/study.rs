@@ -12,6 +12,7 @@ use crate::assess::{assess, AssessOptions};
 use crate::error::InputError;
 use crate::input::{parse_assess_json, AssessInput};
 use crate::pedestrian::{mean_speed_m_s, step_frequency_hz};
+use crate::signal::ensemble;
 use crate::spectral::mgesm::{TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS};
 use crate::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording, WalkerLoads};
 use rand::SeedableRng;
@@ -294,13 +295,7 @@ pub fn summarize_response(results: &[JobResult]) -> Vec<ResponseSummary> {
             if peaks.is_empty() {
                 continue;
             }
-            let k = peaks.len() as f64;
-            let mean = peaks.iter().sum::<f64>() / k;
-            let se = if peaks.len() > 1 {
-                (peaks.iter().map(|p| (p - mean).powi(2)).sum::<f64>() / (k - 1.0) / k).sqrt()
-            } else {
-                0.0
-            };
+            let (mean, se) = (ensemble::mean(&peaks), ensemble::standard_error(&peaks));
             out.push(ResponseSummary {
                 bridge: STUDY_BRIDGES[b].0.to_string(),
                 density_ped_m2,

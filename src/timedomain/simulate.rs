@@ -456,6 +456,9 @@ pub struct AccelerationStats {
     pub sigma_rms_standard_error_m_s2: f64,
     /// Mean over runs of max |p̈| [m/s²].
     pub a_max_mean_m_s2: f64,
+    /// Standard error of `a_max_mean_m_s2`: the runs' sample std / √runs
+    /// (0 for one run) [m/s²].
+    pub a_max_standard_error_m_s2: f64,
     /// 95th percentile over runs of max |p̈| [m/s²].
     pub a_max_p95_m_s2: f64,
     /// Mean over runs of a_max / σ.
@@ -691,6 +694,7 @@ pub fn aggregate(
                         0.0
                     },
                     a_max_mean_m_s2: ensemble::mean(&a_max),
+                    a_max_standard_error_m_s2: ensemble::standard_error(&a_max),
                     a_max_p95_m_s2: ensemble::percentile(&a_max, 95.0),
                     peak_factor_mean: ensemble::mean(&peak_factors),
                 },
