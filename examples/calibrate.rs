@@ -67,6 +67,7 @@ fn main() {
                 let between = between_agent_variance(
                     &sc,
                     &run.trajectories,
+                    &run.desired_speed_m_s,
                     st.full_from_sample,
                     st.full_to_sample,
                 );
@@ -86,6 +87,12 @@ fn main() {
                         *on.iter().max().unwrap() as f64 / (60.0 * sc.deck_width_m)
                     );
                 }
+                let time_var = time_variance(
+                    &sc,
+                    &run.trajectories,
+                    st.full_from_sample,
+                    st.full_to_sample,
+                );
                 results.lock().unwrap().push((
                     w,
                     d,
@@ -95,6 +102,7 @@ fn main() {
                     run.max_overlap_m,
                     run.completed,
                     between,
+                    time_var,
                 ));
             });
         }
@@ -108,6 +116,8 @@ fn main() {
         let mut pool = StepFrequencyPool::default();
         let (mut v, mut dens, mut tf, mut ags, mut cpu, mut ov) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0f64);
         let mut between = 0.0;
+        let mut explained = 0.0;
+        let mut time_share = 0.0;
         for r in &mine {
             pool.merge(&r.2.step_frequency);
             v += r.2.speed_mean_m_s;
@@ -116,7 +126,9 @@ fn main() {
             ags += r.3;
             cpu += r.4;
             ov = ov.max(r.5);
-            between += r.7;
+            between += r.7 .0;
+            explained += r.7 .1;
+            time_share += r.8;
             if !r.6 {
                 println!("  (run not completed)");
             }
@@ -131,6 +143,11 @@ fn main() {
             pool.std_hz() / ps, v / k, dens / k, tf / k, ags / cpu / 1000.0, ov,
             between / k / pool.std_hz().powi(2)
         );
+        println!(
+            "      share of the between-walker variance explained by v0: {:.2}; share of the variance in the deck mean over time: {:.2}",
+            explained / between,
+            time_share / k / pool.std_hz().powi(2)
+        );
     }
     println!(
         "worst |Δn_m| {worst_m:.4} Hz, worst |std ratio − 1| {worst_s:.2}; wall {:.1} s",
@@ -138,26 +155,67 @@ fn main() {
     );
 }
 
-/// Variance of the per-pedestrian mean step frequency over samples
-/// first..=last on the deck (weighted by samples) [Hz²]: the part of the
-/// pooled variance that is between walkers rather than within each walk.
-fn between_agent_variance(sc: &CrowdScenario, t: &Trajectories, first: usize, last: usize) -> f64 {
+/// Variance of the walkers' mean step frequencies over samples first..=last
+/// on the deck, weighted by samples [Hz²] (the part of the pooled variance
+/// that is between walkers rather than within each walk), and the part of it
+/// a weighted linear regression on the walker's desired speed explains [Hz²].
+fn between_agent_variance(
+    sc: &CrowdScenario,
+    t: &Trajectories,
+    v0: &[f64],
+    first: usize,
+    last: usize,
+) -> (f64, f64) {
     // per track: samples and sum of step frequencies
     let mut per_track = vec![(0.0, 0.0); t.tracks.len()];
-    for_each_deck_sample(sc, t, first, last, |i, n_hz, _| {
+    for_each_deck_sample(sc, t, first, last, |i, _, n_hz, _| {
         per_track[i].0 += 1.0;
         per_track[i].1 += n_hz;
     });
-    let (mut w, mut s, mut s2) = (0.0, 0.0, 0.0);
-    for &(c, sum) in per_track.iter().filter(|(c, _)| *c > 0.0) {
-        let m = sum / c;
-        w += c;
-        s += c * m;
-        s2 += c * m * m;
-    }
+    let walkers = || per_track.iter().zip(v0).filter(|((c, _), _)| *c > 0.0);
+    let var = weighted_variance(walkers().map(|(&(c, sum), _)| (c, sum / c)));
+    let var_v0 = weighted_variance(walkers().map(|(&(c, _), &v)| (c, v)));
+    let (w, mean, mean_v0) = walkers().fold((0.0, 0.0, 0.0), |(w, m, mv), (&(c, sum), &v)| {
+        (w + c, m + sum, mv + c * v)
+    });
+    let cov = walkers()
+        .map(|(&(c, sum), &v)| c * (sum / c - mean / w) * (v - mean_v0 / w))
+        .sum::<f64>()
+        / w;
+    (
+        var,
+        if var_v0 > 0.0 {
+            cov * cov / var_v0
+        } else {
+            0.0
+        },
+    )
+}
+
+/// Variance over samples first..=last of the deck's mean step frequency,
+/// weighted by the walkers on the deck [Hz²]: the part of the pooled variance
+/// that is the crowd's state changing during T_full.
+fn time_variance(sc: &CrowdScenario, t: &Trajectories, first: usize, last: usize) -> f64 {
+    let mut per_sample = vec![(0.0, 0.0); (last + 1).saturating_sub(first)];
+    for_each_deck_sample(sc, t, first, last, |_, k, n_hz, _| {
+        per_sample[k - first].0 += 1.0;
+        per_sample[k - first].1 += n_hz;
+    });
+    weighted_variance(
+        per_sample
+            .iter()
+            .filter(|(c, _)| *c > 0.0)
+            .map(|&(c, sum)| (c, sum / c)),
+    )
+}
+
+/// Σw(x − x̄)²/Σw of (weight, value) pairs; 0 when there are none.
+fn weighted_variance(items: impl Iterator<Item = (f64, f64)> + Clone) -> f64 {
+    let (w, s) = items
+        .clone()
+        .fold((0.0, 0.0), |(w, s), (c, x)| (w + c, s + c * x));
     if w == 0.0 {
         return 0.0;
     }
-    let mean = s / w;
-    s2 / w - mean * mean
+    items.map(|(c, x)| c * (x - s / w).powi(2)).sum::<f64>() / w
 }

@@ -161,7 +161,7 @@ pub fn run_stats(scenario: &CrowdScenario, trajectories: &Trajectories) -> RunSt
     stats
 }
 
-/// Calls `f(track index, step frequency [Hz], speed [m/s])` for every
+/// Calls `f(track index, sample index, step frequency [Hz], speed [m/s])` for every
 /// sample first..=last of a pedestrian on the deck, the step frequency being
 /// Eq 10 of the 5-s moving average of speed (paper §3.2).
 pub fn for_each_deck_sample(
@@ -169,7 +169,7 @@ pub fn for_each_deck_sample(
     trajectories: &Trajectories,
     first: usize,
     last: usize,
-    mut f: impl FnMut(usize, f64, f64),
+    mut f: impl FnMut(usize, usize, f64, f64),
 ) {
     let l = scenario.deck_length_m;
     let window = trajectories.step_frequency_window_samples();
@@ -183,7 +183,7 @@ pub fn for_each_deck_sample(
         for k in from.max(first)..to.min(last + 1) {
             let j = k - from;
             if (0.0..=l).contains(&track.position_m[j]) {
-                f(index, frequency[j], track.speed_m_s[j]);
+                f(index, k, frequency[j], track.speed_m_s[j]);
             }
         }
     }
@@ -211,11 +211,17 @@ pub fn window_stats(
     stats.deck_density_mean_ped_m2 = occupied / ((last - first + 1) as f64 * area);
     let mut speed_sum = 0.0;
     let mut speed_count = 0u64;
-    for_each_deck_sample(scenario, trajectories, first, last, |_, n_hz, speed_m_s| {
-        stats.step_frequency.add(n_hz);
-        speed_sum += speed_m_s;
-        speed_count += 1;
-    });
+    for_each_deck_sample(
+        scenario,
+        trajectories,
+        first,
+        last,
+        |_, _, n_hz, speed_m_s| {
+            stats.step_frequency.add(n_hz);
+            speed_sum += speed_m_s;
+            speed_count += 1;
+        },
+    );
     stats.speed_mean_m_s = if speed_count > 0 {
         speed_sum / speed_count as f64
     } else {
