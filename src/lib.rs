@@ -15,6 +15,7 @@ pub mod error;
 pub mod guidelines;
 pub mod input;
 pub mod numeric;
+pub mod parallel;
 pub mod pedestrian;
 pub mod report;
 pub mod signal;

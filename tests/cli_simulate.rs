@@ -76,6 +76,36 @@ fn prints_every_issue_field_and_progress() {
     }
 }
 
+/// Each run draws its own stream and the runs are aggregated in order, so
+/// the report does not depend on the number of threads.
+#[test]
+fn threads_give_the_same_report() {
+    let text = input(r#", "runs": 3, "duration_s": 60"#);
+    let report = |threads: &str| {
+        let out = footbridge(
+            &[
+                "simulate",
+                "-",
+                "--quiet",
+                "--compact",
+                "--threads",
+                threads,
+            ],
+            Some(&text),
+        );
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        out.stdout
+    };
+    assert_eq!(report("1"), report("3"));
+    let out = footbridge(&["simulate", "-", "--threads", "0"], Some(&text));
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--threads"));
+}
+
 #[test]
 fn quiet_and_defaults() {
     let out = footbridge(

@@ -4,7 +4,7 @@
 
 use footbridge_crowd::error::{ErrorEnvelope, InputError};
 use footbridge_crowd::report::to_checked_value;
-use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate};
+use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate_threaded};
 use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
 use std::io::{Read, Write};
 use std::process::ExitCode;
@@ -18,7 +18,7 @@ footbridge — vertical footbridge vibration under pedestrian crowds (HiVOSS, GE
 USAGE:
   footbridge assess FILE.json [--spectra] [--compact]
   footbridge chart  FILE.json [--from HZ] [--to HZ] [--points N] [--compact]
-  footbridge simulate FILE.json [--quiet] [--compact]
+  footbridge simulate FILE.json [--threads N] [--quiet] [--compact]
   footbridge study --runs N --out DIR [--shard I/N] [--threads N] [--seed S]
   footbridge merge --out DIR SHARD.json...
   footbridge --help | --version
@@ -30,7 +30,8 @@ FILE.json is the assessment input (see README); `-` reads it from stdin.
            and reports a_max of every method at every density.
   simulate the time-domain Monte Carlo: FILE.json is the assess input plus
            { \"traffic\": { \"model\": \"unrestricted\" }, \"runs\": 20, \"seed\": 1, \"duration_s\": 600 }
-           (those defaults); one progress line per run on stderr unless --quiet.
+           (those defaults); runs on every core (--threads N: N threads, the same
+           report); one progress line per run on stderr unless --quiet.
   study    the paper's crowd study (Section 3): widths 1.5, 2.7, 4.5 m x densities
            0.3, 0.7, 1.1, 1.5 ped/m2, N runs per cell on every core; writes
            study.json, table4.csv, summary.md in DIR (with --shard I/N only
@@ -193,10 +194,11 @@ fn run(argv: &[String]) -> Result<String, InputError> {
             )
         }
         "simulate" => {
-            let args = Args::parse(rest, &[], &["--quiet", "--compact"])?;
+            let args = Args::parse(rest, &["--threads"], &["--quiet", "--compact"])?;
             let input = parse_simulate_json(&args.input_text()?)?;
+            let threads = study::whole(&args, "--threads", study::cores(), 1.0, 256.0)? as usize;
             let quiet = args.has("--quiet");
-            let report = simulate(&input, |p| {
+            let report = simulate_threaded(&input, threads, &|p| {
                 if !quiet {
                     eprintln!(
                         "{{\"progress\":{{\"completed\":{},\"total\":{},\"density_ped_m2\":{},\"run\":{}}}}}",

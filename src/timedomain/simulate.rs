@@ -765,6 +765,39 @@ pub fn simulate(
     Ok(report_from_runs(input, &runs))
 }
 
+/// [`simulate`] with the runs spread over `threads` threads (native only: the
+/// browser runs one worker per core instead). Each run draws its own stream
+/// and the runs are aggregated in [`simulate`]'s order, so the report is the
+/// same bit for bit; `progress` hears after each run, in completion order.
+pub fn simulate_threaded(
+    input: &SimulateInput,
+    threads: usize,
+    progress: &(dyn Fn(Progress) + Sync),
+) -> Result<SimulateReport, InputError> {
+    check_traffic(input)?;
+    let plans = input.density_plans();
+    let engine = Engine::new(&input.assess.bridge, CROWD_SAMPLE_INTERVAL_S);
+    let jobs: Vec<(usize, usize)> = (0..plans.len())
+        .flat_map(|d| (0..input.runs).map(move |r| (d, r)))
+        .collect();
+    let runs = crate::parallel::map_in_order(
+        &jobs,
+        threads,
+        RunWorkspace::default,
+        |&(d, r), workspace| run_planned(input, &engine, &plans[d], d, r, workspace),
+        |completed, run| {
+            progress(Progress {
+                density_index: run.density_index,
+                density_ped_m2: plans[run.density_index].density_ped_m2,
+                run_index: run.run_index,
+                completed,
+                total: jobs.len(),
+            })
+        },
+    )?;
+    Ok(report_from_runs(input, &runs))
+}
+
 /// The report of any collection of finished runs (any order, any subset, as
 /// browser workers hand them back): [`aggregate`] per density, densities
 /// without a finished run left out. With every run it is [`simulate`]'s report.

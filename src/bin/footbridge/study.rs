@@ -12,7 +12,8 @@ use serde_json::{json, Value};
 use std::path::Path;
 use std::time::Instant;
 
-fn whole(args: &Args, name: &str, default: f64, lo: f64, hi: f64) -> Result<u64, InputError> {
+/// A whole-number option `name` in [lo, hi] (default `default`), or an error naming it.
+pub fn whole(args: &Args, name: &str, default: f64, lo: f64, hi: f64) -> Result<u64, InputError> {
     let v = args.number(name, default)?;
     if v.fract() != 0.0 || v < lo || v > hi {
         return Err(InputError::new(
@@ -55,12 +56,16 @@ fn write_summary(dir: &Path, results: &[JobResult], elapsed_s: f64) -> Result<Va
     }))
 }
 
+/// The cores of this machine: the default number of threads.
+pub fn cores() -> f64 {
+    std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1) as f64
+}
+
 pub fn run_study(args: &Args) -> Result<Value, InputError> {
     let runs = whole(args, "--runs", 100.0, 1.0, 10_000.0)? as usize;
-    let cores = std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1) as f64;
-    let threads = whole(args, "--threads", cores, 1.0, 256.0)? as usize;
+    let threads = whole(args, "--threads", cores(), 1.0, 256.0)? as usize;
     let seed = whole(args, "--seed", 1.0, 0.0, 1e15)?;
     let out = args
         .value("--out")

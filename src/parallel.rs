@@ -1,0 +1,96 @@
+//! Independent jobs on several threads (native only: on wasm32 the same call
+//! runs them one after another in the calling thread; the browser runs one
+//! worker per core instead). Results come back in job order whatever the
+//! scheduling, so output is deterministic.
+
+use crate::error::InputError;
+
+/// `work(job, workspace)` for every job on `threads` threads, each thread
+/// with its own `workspace()`; `done(finished so far, result)` hears each
+/// success as it finishes. After a failure no new job starts, and the first
+/// failure in job order is returned.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn map_in_order<J: Sync, R: Send, W>(
+    jobs: &[J],
+    threads: usize,
+    workspace: impl Fn() -> W + Sync,
+    work: impl Fn(&J, &mut W) -> Result<R, InputError> + Sync,
+    done: impl Fn(usize, &R) + Sync,
+) -> Result<Vec<R>, InputError> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    use std::sync::Mutex;
+    let (next, finished) = (AtomicUsize::new(0), AtomicUsize::new(0));
+    let slots: Mutex<Vec<Option<Result<R, InputError>>>> =
+        Mutex::new((0..jobs.len()).map(|_| None).collect());
+    std::thread::scope(|scope| {
+        for _ in 0..threads.clamp(1, jobs.len().max(1)) {
+            scope.spawn(|| {
+                let mut own = workspace();
+                loop {
+                    let k = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(job) = jobs.get(k) else { break };
+                    let result = work(job, &mut own);
+                    if let Ok(r) = &result {
+                        done(finished.fetch_add(1, Ordering::Relaxed) + 1, r);
+                    } else {
+                        next.store(jobs.len(), Ordering::Relaxed);
+                    }
+                    if let Ok(mut s) = slots.lock() {
+                        s[k] = Some(result);
+                    }
+                }
+            });
+        }
+    });
+    slots
+        .into_inner()
+        .map_err(|_| InputError::new("(internal)", "a worker thread failed"))?
+        .into_iter()
+        .flatten()
+        .collect()
+}
+
+/// One after another in the calling thread on wasm32.
+#[cfg(target_arch = "wasm32")]
+pub fn map_in_order<J: Sync, R: Send, W>(
+    jobs: &[J],
+    _threads: usize,
+    workspace: impl Fn() -> W + Sync,
+    work: impl Fn(&J, &mut W) -> Result<R, InputError> + Sync,
+    done: impl Fn(usize, &R) + Sync,
+) -> Result<Vec<R>, InputError> {
+    let mut own = workspace();
+    let mut out = Vec::with_capacity(jobs.len());
+    for job in jobs {
+        let r = work(job, &mut own)?;
+        done(out.len() + 1, &r);
+        out.push(r);
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn results_in_job_order_and_first_failure_in_order() {
+        let jobs: Vec<u64> = (0..50).collect();
+        let squares = map_in_order(&jobs, 4, || (), |&j, _| Ok(j * j), |_, _| {}).unwrap();
+        assert_eq!(squares, jobs.iter().map(|j| j * j).collect::<Vec<_>>());
+        let failing = map_in_order(
+            &jobs,
+            3,
+            || (),
+            |&j, _| {
+                if j == 7 || j == 30 {
+                    Err(InputError::new(format!("job {j}"), "fails"))
+                } else {
+                    Ok(j)
+                }
+            },
+            |_, _| {},
+        );
+        assert_eq!(failing.unwrap_err().field, "job 7");
+    }
+}
