@@ -1,19 +1,19 @@
 //! Agent-based crowd on the paper's scenario (Section 3.1): who walks where,
 //! every 0.2 s, for the time-domain engine and for the crowd statistics of
-//! Section 3.2 (Table 4, Figure 2). Pure core: no threads, no I/O; a seed
-//! gives one result on every target.
+//! Section 3.2 (Table 4, Figure 2). Pure core: no I/O, threads only for the
+//! study's jobs (natively); a seed gives one result on every target.
 //!
 //! - [`params`]: every parameter with its value and source, validated by name;
 //! - [`scenario`]: deck, starting area, initial placement and desired speeds;
 //! - [`grid`]: cell-grid neighbour search;
 //! - [`model`]: the operational-model trait and the social-force crowd;
 //! - [`engine`]: the double-buffered step loop and trajectory recording;
-//! - [`stats`]: T_full, mean density and speed, pooled step frequencies.
+//! - [`stats`]: T_full, mean density and speed, pooled step frequencies;
+//! - [`study`]: the paper's study, its jobs on threads through [`crate::parallel`].
 
 pub mod engine;
 pub mod grid;
 pub mod model;
-pub mod parallel;
 pub mod params;
 pub mod scenario;
 pub mod stats;

@@ -11,6 +11,7 @@ use super::stats::{run_stats, RunStats, StepFrequencyPool};
 use crate::assess::{assess, AssessOptions};
 use crate::error::InputError;
 use crate::input::{parse_assess_json, AssessInput};
+use crate::parallel::map_in_order;
 use crate::pedestrian::{mean_speed_m_s, step_frequency_hz};
 use crate::signal::ensemble;
 use crate::spectral::mgesm::{TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS};
@@ -94,6 +95,24 @@ pub struct JobResult {
     /// study bridge (first mode) from this run's trajectories [m/s²] (Eq 3, 6, 7).
     #[serde(default)]
     pub a_max_m_s2: Vec<f64>,
+}
+
+/// Runs `jobs` on `threads` threads (native; one after another on wasm32),
+/// results in job order, calling `progress(done, total, result)` as each
+/// finishes; stops at the first error.
+pub fn run_jobs(
+    jobs: &[StudyJob],
+    params: &CrowdParams,
+    threads: usize,
+    progress: &(dyn Fn(usize, usize, &JobResult) + Sync),
+) -> Result<Vec<JobResult>, InputError> {
+    map_in_order(
+        jobs,
+        threads,
+        || (),
+        |&job, _| run_job(job, params),
+        |done, r| progress(done, jobs.len(), r),
+    )
 }
 
 /// Runs one job of the study.

@@ -738,37 +738,20 @@ pub fn check_traffic(input: &SimulateInput) -> Result<(), InputError> {
     Ok(())
 }
 
-/// Every run of every density, in order, then [`report_from_runs`];
-/// `progress` hears after each run.
+/// Every run of every density on the calling thread, then
+/// [`report_from_runs`]; `progress` hears after each run, in order.
 pub fn simulate(
     input: &SimulateInput,
-    mut progress: impl FnMut(Progress),
+    progress: impl Fn(Progress) + Sync,
 ) -> Result<SimulateReport, InputError> {
-    check_traffic(input)?;
-    let plans = input.density_plans();
-    let engine = Engine::new(&input.assess.bridge, CROWD_SAMPLE_INTERVAL_S);
-    let mut workspace = RunWorkspace::default();
-    let total = plans.len() * input.runs;
-    let mut runs = Vec::with_capacity(total);
-    for (d, plan) in plans.iter().enumerate() {
-        for r in 0..input.runs {
-            runs.push(run_planned(input, &engine, plan, d, r, &mut workspace)?);
-            progress(Progress {
-                density_index: d,
-                density_ped_m2: plan.density_ped_m2,
-                run_index: r,
-                completed: runs.len(),
-                total,
-            });
-        }
-    }
-    Ok(report_from_runs(input, &runs))
+    simulate_threaded(input, 1, &progress)
 }
 
-/// [`simulate`] with the runs spread over `threads` threads (native only: the
-/// browser runs one worker per core instead). Each run draws its own stream
-/// and the runs are aggregated in [`simulate`]'s order, so the report is the
-/// same bit for bit; `progress` hears after each run, in completion order.
+/// Every run of every density spread over `threads` threads (native only:
+/// the browser runs one worker per core instead), then [`report_from_runs`].
+/// Each run draws its own stream and the runs are aggregated in input order,
+/// so the report is the same bit for bit whatever `threads`; `progress`
+/// hears after each run, in completion order.
 pub fn simulate_threaded(
     input: &SimulateInput,
     threads: usize,

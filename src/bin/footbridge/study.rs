@@ -2,9 +2,8 @@
 //! is in `footbridge_crowd::crowd::{study, parallel}`.
 
 use super::Args;
-use footbridge_crowd::crowd::parallel::run_jobs;
 use footbridge_crowd::crowd::study::{
-    markdown, shard, study_jobs, summarize, table4_csv, JobResult,
+    markdown, run_jobs, shard, study_jobs, summarize, table4_csv, JobResult,
 };
 use footbridge_crowd::crowd::CrowdParams;
 use footbridge_crowd::error::InputError;
