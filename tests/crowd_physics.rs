@@ -3,27 +3,60 @@
 
 use footbridge_crowd::crowd::{run_stats, simulate, CrowdParams, CrowdRun, CrowdScenario};
 
+/// On-deck speeds of the lone pedestrian of a 10-m deck B wide, and its v⁰.
+fn lone_walker(width_m: f64, params: &CrowdParams, seed: u64) -> (Vec<f64>, f64) {
+    // 10ρBL = 10 · ρ · B · 10 = 1 pedestrian, up to 100 m before the deck
+    let scenario = CrowdScenario::new(10.0, width_m, 0.01 / width_m).unwrap();
+    let run = simulate(&scenario, params, seed).unwrap();
+    assert!(run.completed);
+    assert_eq!(run.trajectories.tracks.len(), 1);
+    let track = &run.trajectories.tracks[0];
+    let on_deck: Vec<f64> = track
+        .position_m
+        .iter()
+        .zip(&track.speed_m_s)
+        .filter(|(x, _)| (0.0..=10.0).contains(*x))
+        .map(|(_, v)| *v)
+        .collect();
+    assert!(!on_deck.is_empty());
+    (on_deck, run.desired_speed_m_s[0])
+}
+
 #[test]
 fn lone_agent_reaches_its_desired_speed() {
-    // 10ρBL = 10 · 0.01 · 1 · 10 = 1 pedestrian, up to 100 m before a 10 m deck
-    let scenario = CrowdScenario::new(10.0, 1.0, 0.01).unwrap();
+    // with the wall slowdown off, on a 1-m walkway
+    let params = CrowdParams {
+        wall_slowdown: 0.0,
+        ..CrowdParams::default()
+    };
     for seed in 0..5 {
-        let run = simulate(&scenario, &CrowdParams::default(), seed).unwrap();
-        assert!(run.completed);
-        let track = &run.trajectories.tracks[0];
-        let v0 = run.desired_speed_m_s[0];
-        let on_deck: Vec<f64> = track
-            .position_m
-            .iter()
-            .zip(&track.speed_m_s)
-            .filter(|(x, _)| (0.0..=10.0).contains(*x))
-            .map(|(_, v)| *v)
-            .collect();
-        assert!(!on_deck.is_empty());
-        for v in on_deck {
+        let (speeds, v0) = lone_walker(1.0, &params, seed);
+        for v in speeds {
             // the fluctuation (0.01 m/s² · τ 0.5 s) moves it by well under 1 cm/s; never above v0
             assert!(v <= v0 + 1e-12, "speed {v} above desired {v0}");
             assert!(v > 0.95 * v0, "speed {v} far below desired {v0}");
+        }
+    }
+}
+
+#[test]
+fn lone_agent_between_close_walls_walks_at_the_wall_slowed_speed() {
+    // the wall forces centre it on a 1-m walkway: clearance c = 0.5 − r to
+    // each wall, desired speed v⁰ (1 − 2κ e^{−c/ℓ}); with the defaults
+    // (κ 0.15, ℓ 0.5 m, r 0.18 m): 1 − 0.3 e^{−0.64} = 1 − 0.3 · 0.5273 = 0.8418
+    let params = CrowdParams::default();
+    let clearance = 0.5 - params.body_radius_m;
+    let factor =
+        1.0 - 2.0 * params.wall_slowdown * (-clearance / params.wall_slowdown_range_m).exp();
+    assert!((factor - 0.8418).abs() < 1e-3);
+    for seed in 0..5 {
+        let (speeds, v0) = lone_walker(1.0, &params, seed);
+        for v in speeds {
+            assert!(
+                (v / (factor * v0) - 1.0).abs() < 0.01,
+                "speed {v} against {} (v⁰ {v0})",
+                factor * v0
+            );
         }
     }
 }

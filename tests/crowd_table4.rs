@@ -2,8 +2,8 @@
 //! full scenario (L 60 m, 600 m starting area): the pooled mean step frequency
 //! within 0.03 Hz of the paper's plus three standard errors of the run-to-run
 //! spread, the std within 25 % plus the same allowance; and the width effect at
-//! low density (narrow decks slower). The study reproduces all 12 cells
-//! (README, `footbridge study`).
+//! low density (narrow decks slower). The study's Markdown summary shows all
+//! 12 cells (README, `footbridge study`).
 
 use footbridge_crowd::crowd::study::{run_job, summarize, StudyJob};
 use footbridge_crowd::crowd::CrowdParams;
@@ -73,4 +73,28 @@ fn dense_narrow_cell_matches_table4() {
         .map(|&j| run_job(j, &params).unwrap())
         .collect();
     assert_cells_match(&summarize(&results));
+}
+
+#[test]
+fn narrow_deck_at_mid_density_walks_at_one_pace() {
+    // B 1.5, ρ 0.7: Table 4 1.5920 Hz, 0.0697 Hz. Without the pressure from
+    // behind the deck split into platoons behind its slowest walkers and
+    // walkers in the gaps between them: std 1.59× Table 4's over 100 runs.
+    let params = CrowdParams::default();
+    let results: Vec<_> = cells(0, 1, 3)
+        .iter()
+        .map(|&j| run_job(j, &params).unwrap())
+        .collect();
+    assert_cells_match(&summarize(&results));
+    // and with the pressure off, the platoons are back: the std is out
+    let no_pressure = CrowdParams {
+        pressure_yield: 0.0,
+        ..params
+    };
+    let results: Vec<_> = cells(0, 1, 3)
+        .iter()
+        .map(|&j| run_job(j, &no_pressure).unwrap())
+        .collect();
+    let cell = &summarize(&results).cells[0];
+    assert!(cell.step_std_hz / cell.paper_step_std_hz > 1.25);
 }

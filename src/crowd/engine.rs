@@ -96,6 +96,7 @@ pub fn simulate_with<M: OperationalModel>(
             vx: 0.0,
             vy: 0.0,
             density_ped_m2: -1.0,
+            wish_m_s: 0.0,
         })
         .collect();
     let mut next = now.clone();
@@ -157,6 +158,7 @@ pub fn simulate_with<M: OperationalModel>(
                 y: s.y,
                 vx: s.vx,
                 id,
+                wish_m_s: s.wish_m_s as f32,
             }
         }));
         grid.build(corridor.width_m, &packed);

@@ -13,6 +13,9 @@ pub struct Neighbour {
     pub y: f64,
     pub vx: f64,
     pub id: u32,
+    /// The pace the agent pressed the walker ahead with in its last step
+    /// [m/s] (0 when it was not stuck): what that walker feels as pressure.
+    pub wish_m_s: f32,
 }
 
 /// Cell grid of square cells of side `cell_m`.
@@ -77,7 +80,13 @@ impl CellGrid {
     /// Adds one item (placement only; the step loop uses [`Self::build`]).
     pub fn insert_unsorted(&mut self, x: f64, y: f64, vx: f64, id: u32) {
         let c = self.cell_x(x) * self.ny + self.cell_y(y);
-        self.buckets[c].push(Neighbour { x, y, vx, id });
+        self.buckets[c].push(Neighbour {
+            x,
+            y,
+            vx,
+            id,
+            wish_m_s: 0.0,
+        });
     }
 
     /// Rebuilds from `agents` (counting sort into cells). `width` is B.
@@ -171,18 +180,53 @@ impl CellGrid {
         lateral: f64,
     ) -> impl Iterator<Item = &[Neighbour]> + '_ {
         debug_assert!(!self.incremental, "near_slices needs a built grid");
-        let built = self.nx > 0 && !self.incremental;
-        let (ix0, ix1) = if built {
-            (self.cell_x(x - behind), self.cell_x(x + ahead))
+        let columns = if self.is_built() {
+            self.cell_x(x - behind)..self.cell_x(x + ahead) + 1
         } else {
-            (1, 0) // nothing
+            0..0
         };
-        let (iy0, iy1) = if built {
-            (self.cell_y(y - lateral), self.cell_y(y + lateral))
+        self.column_slices(columns, y, lateral)
+    }
+
+    /// The columns the box [x − far_behind, x] × [y − lateral, y + lateral]
+    /// touches before the first column of [`Self::near_slices`] with
+    /// `near_behind` (none when both start in the same column): a longer
+    /// reach behind for a few agents without widening the main loop's box.
+    #[inline]
+    pub fn slices_further_behind(
+        &self,
+        x: f64,
+        y: f64,
+        far_behind: f64,
+        near_behind: f64,
+        lateral: f64,
+    ) -> impl Iterator<Item = &[Neighbour]> + '_ {
+        let columns = if self.is_built() {
+            self.cell_x(x - far_behind)..self.cell_x(x - near_behind)
         } else {
+            0..0
+        };
+        self.column_slices(columns, y, lateral)
+    }
+
+    fn is_built(&self) -> bool {
+        self.nx > 0 && !self.incremental
+    }
+
+    /// One slice per column of `columns`, the cells of rows y ± lateral.
+    #[inline]
+    fn column_slices(
+        &self,
+        columns: std::ops::Range<usize>,
+        y: f64,
+        lateral: f64,
+    ) -> impl Iterator<Item = &[Neighbour]> + '_ {
+        let (iy0, iy1) = if columns.is_empty() {
             (0, 0)
+        } else {
+            (self.cell_y(y - lateral), self.cell_y(y + lateral))
         };
-        (ix0..=ix1).map(move |ix| {
+        columns.map(move |ix| {
             let (c0, c1) = (ix * self.ny + iy0, ix * self.ny + iy1);
             &self.items[self.start[c0] as usize..self.start[c1 + 1] as usize]
         })
@@ -253,6 +297,7 @@ mod tests {
                 y: (k / 40) as f64 * 0.5 + 0.1,
                 vx: 0.0,
                 id: k,
+                wish_m_s: 0.0,
             })
             .collect();
         let mut grid = CellGrid::new(1.0);
@@ -286,6 +331,7 @@ mod tests {
                 y: width * next(),
                 vx: 0.0,
                 id: k,
+                wish_m_s: 0.0,
             })
             .collect();
         let mut grid = CellGrid::new(1.0);

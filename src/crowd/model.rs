@@ -22,6 +22,9 @@ pub struct AgentState {
     /// The density the agent perceives [ped/m²]: the window count relaxed with
     /// time constant `density_memory_s`; negative before the first step.
     pub density_ped_m2: f64,
+    /// The pace the agent pressed the walker ahead with in its last step
+    /// [m/s]: its desired pace while stuck behind that walker, else 0.
+    pub wish_m_s: f64,
 }
 
 /// The walkway: a strip of width B between two walls at y = 0 and y = B.
@@ -49,6 +52,11 @@ pub struct Intent {
     pub w_pref_m_s: f64,
     pub gap_ahead_m: f64,
     pub density_ped_m2: f64,
+    /// The pace the agent wants [m/s]: density-limited, raised by pressure
+    /// from behind; its speed never exceeds it or v⁰, whichever is larger.
+    pub pace_m_s: f64,
+    /// The pace it presses the walker ahead with [m/s] (0 when not stuck).
+    pub wish_m_s: f64,
 }
 
 /// Moves the agents one step in two passes, both reading only the frozen
@@ -107,12 +115,31 @@ fn floor_small(x: f64) -> i32 {
     (x + 1024.0) as i32 - 1024
 }
 
+/// Factor on the desired speed of a walker whose disc is `clear_left_m` and
+/// `clear_right_m` from the two walls: 1 − κ (e^{−c₁/ℓ} + e^{−c₂/ℓ}) [-]
+/// (paper §3.2: slower walking in a narrow corridor than in the wide spaces of
+/// the fundamental diagrams; κ and ℓ calibrated against Table 4).
+#[inline]
+pub fn wall_factor(kappa: f64, range_m: f64, clear_left_m: f64, clear_right_m: f64) -> f64 {
+    if kappa == 0.0 {
+        return 1.0;
+    }
+    1.0 - kappa
+        * (portable_exp::exp(-clear_left_m / range_m) + portable_exp::exp(-clear_right_m / range_m))
+}
+
+/// How far below its pace a walker's lane must hold it before it presses the
+/// walker ahead [m/s] (a margin, so a walker only just closing up does not).
+pub const STUCK_MARGIN_M_S: f64 = 0.05;
+
 /// Most candidate lanes on each side (bounds the stack array of lane gaps).
 pub const MAX_LANE_CANDIDATES: usize = 8;
 
 /// The social-force crowd of this project (parameters in [`CrowdParams`]).
 ///
 /// For agent i with desired speed v⁰ᵢ:
+/// 0. walls: v⁰ᵢ × [`wall_factor`] of its disc's clearances to the two walls
+///    (slower in a narrow corridor; this slowed v⁰ᵢ is meant below);
 /// 1. local density ρᵢ = (neighbours in a window of area A: a band of width
 ///    min(B, b_max) across the walkway, A/width long, centred on the agent) / A;
 ///    desired speed vᵢ = v⁰ᵢ when alone in it or ρᵢ < ρ_free, else min(v⁰ᵢ, V(ρᵢ)·(v⁰ᵢ/v̄⁰)^β), at least
@@ -120,17 +147,22 @@ pub const MAX_LANE_CANDIDATES: usize = 8;
 ///    of every step's count), with the speed limit V(ρ) = V_f {1 − exp[−γ(1/ρ − 1/ρ_jam)]}
 ///    (Weidmann 1993, the form of Eq 11): a dense neighbourhood caps everyone's
 ///    speed, so speeds equalise as the crowd thickens (paper §3.2, Table 4 std);
+///    pressure from behind: the strongest wish w of a follower stuck in its
+///    path within `pressure_gap_m` behind raises vᵢ to vᵢ + λ(w − vᵢ), at most
+///    max(vᵢ, V(ρᵢ)) (the wish is last step's, from the frozen generation);
 /// 2. lane choice: for lateral offsets 0, ±δ, …, ±Kδ the free gap s_c to the
 ///    nearest agent ahead whose disc overlaps that lane; expected speed
 ///    min(vᵢ, s_c/T) minus `lane_change_cost_per_s`·|offset|; the best lane is
-///    the lateral target (overtaking);
+///    the lateral target (overtaking); an agent whose best lane is its own and
+///    holds it more than [`STUCK_MARGIN_M_S`] below vᵢ is stuck and presses
+///    the walker ahead with wish vᵢ;
 /// 3. preferred velocity: lateral g·(y_c − y) (at most a fraction of vᵢ),
 ///    forward min(vᵢ, s₀/T) with s₀ the gap in the current lane;
 /// 4. Eq 27: dv/dt = (v_pref − v)/τ + Σ agent repulsion (V⁰/σ) e^{−r_ij/σ} (r_ij the
 ///    centre distance, weight c behind) + wall repulsion (U⁰/R) e^{−y/R} from each wall (y the
 ///    centre's distance to it, as in Helbing & Molnár 1995) + fluctuation, integrated
 ///    semi-implicitly in the driving term: v' = (v + dt(v_pref/τ + F))/(1 + dt/τ);
-/// 5. limits: |v'| ≤ v⁰ᵢ, no walking backwards, a forward step never longer
+/// 5. limits: |v'| ≤ max(v⁰ᵢ, vᵢ) (v⁰ᵢ unslowed), no walking backwards, a forward step never longer
 ///    than the free gap s₀ (so no one walks into the agent ahead), contact
 ///    overlaps removed by half each (Jacobi projection), walls impenetrable.
 ///
@@ -194,10 +226,27 @@ impl OperationalModel for SocialForce {
         // lanes look from d behind to the lookahead; pairs from the rear
         // partner, so to `cutoff` ahead
         let ahead = larger(cutoff, p.lookahead_m + d);
+        let press_reach = -(d + p.pressure_gap_m);
+        // the strongest wish of a close follower in my path (pressure from behind)
+        let mut pressed = 0.0f64;
+        // a follower in my path within the pressure gap presses with its wish
+        let press = |wish: f32, dx: f64, dy: f64| {
+            if dx < 0.0 && dx > press_reach && dy.abs() < d {
+                wish as f64
+            } else {
+                0.0
+            }
+        };
         let reach_y = larger(cutoff, lateral_reach);
         let (rear_weight, lookahead) = (p.rear_weight, p.lookahead_m);
         // view weight c + (1 − c)(1 + cos)/2: c behind, 1 straight ahead
         let half_front = (1.0 - rear_weight) * 0.5;
+        // followers further behind than the main box reaches
+        for column in grid.slices_further_behind(me.x, me.y, -press_reach, d, d) {
+            for n in column {
+                pressed = larger(pressed, press(n.wish_m_s, n.x - me.x, n.y - me.y));
+            }
+        }
         for column in grid.near_slices(me.x, me.y, d, ahead, reach_y) {
             for n in column {
                 if n.id == id {
@@ -231,6 +280,7 @@ impl OperationalModel for SocialForce {
                         other.push_y -= half * ey;
                     }
                 }
+                pressed = larger(pressed, press(n.wish_m_s, dx, dy));
                 if dx > -d && dx < lookahead + d {
                     // the current lane is blocked by those ahead; another lane also
                     // by anyone alongside in it (no sidestep into a neighbour):
@@ -254,6 +304,14 @@ impl OperationalModel for SocialForce {
         own.fy += mine.fy;
         own.push_x += mine.push_x;
         own.push_y += mine.push_y;
+        // 0. walls close by slow a walker down
+        let desired_speed_m_s = desired_speed_m_s
+            * wall_factor(
+                p.wall_slowdown,
+                p.wall_slowdown_range_m,
+                me.y - r,
+                b - me.y - r,
+            );
         // 1. density-limited desired speed (Fruin)
         let instant = count as f64 / p.density_area_m2;
         let rho = if me.density_ped_m2 < 0.0 {
@@ -280,10 +338,19 @@ impl OperationalModel for SocialForce {
         } else {
             1.0
         };
-        let v_des = smaller(
+        let own_v_des = smaller(
             desired_speed_m_s,
             larger(own_pace * limit, p.min_speed_factor * desired_speed_m_s),
         );
+        // pressure from behind: a close follower stuck in my path who wants to
+        // go faster pulls my pace a fraction λ of the way to its wish, never
+        // past what the density allows (in free flow, never past my own pace)
+        let v_des = if pressed > own_v_des && p.pressure_yield > 0.0 {
+            let pulled = own_v_des + p.pressure_yield * (pressed - own_v_des);
+            larger(own_v_des, smaller(pulled, larger(limit, own_v_des)))
+        } else {
+            own_v_des
+        };
         // 2. lane choice: the current lane, then +δ, −δ, +2δ, −2δ, … (the
         // first of equally good lanes wins)
         let expected = |slot: usize| smaller(larger(gap[slot], 0.0) / p.time_gap_s, v_des);
@@ -311,11 +378,16 @@ impl OperationalModel for SocialForce {
             expected(k),
             larger(v_des * v_des - w_pref * w_pref, 0.0).sqrt(),
         );
+        // stuck: held below its pace in its lane, with no better lane to take
+        let stuck = best == k && expected(k) < v_des - STUCK_MARGIN_M_S;
+        let wish = if stuck { v_des } else { 0.0 };
         Intent {
             u_pref_m_s: u_pref,
             w_pref_m_s: w_pref,
             gap_ahead_m: gap[k],
             density_ped_m2: rho,
+            pace_m_s: v_des,
+            wish_m_s: wish,
         }
     }
 
@@ -349,8 +421,9 @@ impl OperationalModel for SocialForce {
         let w_cap = p.max_lateral_speed_fraction * desired_speed_m_s;
         vy = clamped(vy, -w_cap, w_cap);
         let speed = (vx * vx + vy * vy).sqrt();
-        if speed > desired_speed_m_s {
-            let s = desired_speed_m_s / speed;
+        let cap = larger(desired_speed_m_s, intent.pace_m_s);
+        if speed > cap {
+            let s = cap / speed;
             vx *= s;
             vy *= s;
         }
@@ -370,6 +443,7 @@ impl OperationalModel for SocialForce {
             vx,
             vy,
             density_ped_m2: intent.density_ped_m2,
+            wish_m_s: intent.wish_m_s,
         }
     }
 }
@@ -404,12 +478,14 @@ mod tests {
                     y: a.1,
                     vx: 0.0,
                     id: 0,
+                    wish_m_s: 0.0,
                 },
                 Neighbour {
                     x: b.0,
                     y: b.1,
                     vx: 0.0,
                     id: 1,
+                    wish_m_s: 0.0,
                 },
             ];
             let mut grid = CellGrid::new(1.0);
@@ -441,6 +517,78 @@ mod tests {
             let along = (sums[0].fx * (a.0 - b.0) + sums[0].fy * (a.1 - b.1)) / dist;
             assert!((along - on_a).abs() < 1e-12);
         }
+    }
+
+    /// Pace of a leader of v⁰ 0.8 m/s with one follower behind it in its
+    /// path, the follower's free gap `gap_m` and its pressing wish `wish_m_s`.
+    fn leader_pace(params: CrowdParams, gap_m: f64, wish_m_s: f32) -> f64 {
+        let model = SocialForce { params };
+        let corridor = Corridor { width_m: 1.5 };
+        let d = 2.0 * params.body_radius_m;
+        let (leader_x, y) = (20.0, 0.75);
+        let agents = [
+            Neighbour {
+                x: leader_x,
+                y,
+                vx: 0.8,
+                id: 0,
+                wish_m_s: 0.0,
+            },
+            Neighbour {
+                x: leader_x - d - gap_m,
+                y,
+                vx: 0.8,
+                id: 1,
+                wish_m_s,
+            },
+        ];
+        let mut grid = CellGrid::new(1.0);
+        grid.build(corridor.width_m, &agents);
+        let mut sums = [PairSums::default(); 2];
+        let me = AgentState {
+            x: leader_x,
+            y,
+            vx: 0.8,
+            density_ped_m2: -1.0,
+            ..AgentState::default()
+        };
+        model
+            .perceive(0, me, 0.8, &grid, corridor, &mut sums)
+            .pace_m_s
+    }
+
+    #[test]
+    fn a_stuck_follower_presses_the_leader_a_fraction_of_the_way() {
+        // one neighbour in a 2-m² window: ρ 0.5 ped/m², counted as a crowd
+        // (free-flow density 0), V(0.5) = 1.34 (1 − e^{−1.8 (2 − 1/5.4)}) =
+        // 1.34 (1 − 0.0381) = 1.289 m/s, above both paces; no wall slowdown
+        let crowd = CrowdParams {
+            density_area_m2: 2.0,
+            free_flow_density_ped_m2: 0.0,
+            wall_slowdown: 0.0,
+            ..CrowdParams::default()
+        };
+        let lambda = crowd.pressure_yield;
+        // wish 1.2 from 0.3 m behind: 0.8 + λ (1.2 − 0.8)
+        let pressed = leader_pace(crowd, 0.3, 1.2);
+        assert!((pressed - (0.8 + lambda * 0.4)).abs() < 1e-6, "{pressed}");
+        assert!(pressed > 0.8);
+        // a follower wanting more than V(ρ) pulls the pace no further than V(ρ):
+        // 0.8 + λ (2.0 − 0.8) with λ 1 would be 2.0; V(0.5) = 1.289
+        let full = CrowdParams {
+            pressure_yield: 1.0,
+            ..crowd
+        };
+        assert!((leader_pace(full, 0.3, 2.0) - 1.289).abs() < 1e-3);
+        // no pressure from a follower further back than the pressure gap,
+        // from one that is not stuck (wish 0), or in free flow
+        assert!((leader_pace(crowd, crowd.pressure_gap_m + 0.1, 1.2) - 0.8).abs() < 1e-12);
+        assert!((leader_pace(crowd, 0.3, 0.0) - 0.8).abs() < 1e-12);
+        let free = CrowdParams {
+            wall_slowdown: 0.0,
+            ..CrowdParams::default()
+        };
+        assert!((leader_pace(free, 0.3, 1.2) - 0.8).abs() < 1e-12);
     }
 
     #[test]

@@ -74,6 +74,29 @@ pub struct CrowdParams {
     /// Floor of the limited desired speed as a fraction of v⁰, so a momentary
     /// local crush does not stop an agent [-].
     pub min_speed_factor: f64,
+    /// λ, pressure from behind: how far a walker yields to a close follower
+    /// stuck in its path (no better lane) who wants to go faster, its pace
+    /// pulled that fraction of the way to the follower's, never past the
+    /// density limit V(ρ) (so never in free flow) [-] (0: no pressure;
+    /// calibrated: the leader keeping up with the crowd behind it, which
+    /// makes a platoon and the walkers ahead settle on one pace. 0.3 brings
+    /// the narrow deck's std from ×1.6-1.7 to ×1.0-1.3 of Table 4's; 1 locks
+    /// every deck onto V(ρ), std ×0.4-0.75 and n_m up to +0.16 Hz).
+    pub pressure_yield: f64,
+    /// How close behind a follower must be to press: its free gap to the
+    /// walker [m] (about T·v at a crowd's pace, so a follower held by its
+    /// time gap; calibrated).
+    pub pressure_gap_m: f64,
+    /// κ of the wall slowdown: the desired speed × (1 − κ Σ_walls e^{−c/ℓ}),
+    /// c the disc's clearance to each wall [-] (paper §3.2: slower walking in
+    /// a narrow corridor than in the wide spaces where the fundamental
+    /// diagrams were measured; calibrated: with the pressure from behind alone
+    /// the 1.5-m deck walked 0.05-0.07 Hz fast at ρ 0.3-1.1. At 0.15 (ℓ 0.5 m)
+    /// a walker in the middle of a 1.5-m deck wants 0.90 v⁰, of a 2.7-m deck
+    /// 0.97 v⁰, of a 4.5-m deck 0.995 v⁰; 0 turns it off).
+    pub wall_slowdown: f64,
+    /// ℓ of the wall slowdown: how far from a wall it reaches [m] (calibrated).
+    pub wall_slowdown_range_m: f64,
     /// Spacing of the candidate lateral lanes an agent compares when it looks
     /// for a freer path (overtaking) [m] (about a half body width).
     pub lane_step_m: f64,
@@ -131,6 +154,10 @@ impl Default for CrowdParams {
             jam_density_ped_m2: 5.4,
             free_flow_density_ped_m2: 0.31,
             min_speed_factor: 0.1,
+            pressure_yield: 0.3,
+            pressure_gap_m: 0.5,
+            wall_slowdown: 0.15,
+            wall_slowdown_range_m: 0.5,
             lane_step_m: 0.25,
             lane_candidates: 3,
             lane_change_cost_per_s: 2.5,
@@ -218,6 +245,16 @@ impl CrowdParams {
             1.0,
         )?;
         check("min_speed_factor", self.min_speed_factor, 0.0, 1.0)?;
+        check("pressure_yield", self.pressure_yield, 0.0, 1.0)?;
+        check("pressure_gap_m", self.pressure_gap_m, 0.0, 2.0)?;
+        // κ ≤ 0.4 keeps the factor above 0.2 even against both walls
+        check("wall_slowdown", self.wall_slowdown, 0.0, 0.4)?;
+        check(
+            "wall_slowdown_range_m",
+            self.wall_slowdown_range_m,
+            0.05,
+            2.0,
+        )?;
         check("lane_step_m", self.lane_step_m, 0.05, 1.0)?;
         check("lane_candidates", self.lane_candidates as f64, 0.0, 8.0)?;
         check(
