@@ -19,6 +19,20 @@ fn cells(width_index: usize, density_index: usize, runs: usize) -> Vec<StudyJob>
         .collect()
 }
 
+/// The study summary of `runs` runs of one cell with `params`.
+fn cell_summary(
+    width_index: usize,
+    density_index: usize,
+    runs: usize,
+    params: &CrowdParams,
+) -> footbridge_crowd::crowd::study::StudySummary {
+    let results: Vec<_> = cells(width_index, density_index, runs)
+        .iter()
+        .map(|&j| run_job(j, params).unwrap())
+        .collect();
+    summarize(&results)
+}
+
 #[test]
 fn low_density_cells_match_table4() {
     let params = CrowdParams::default();
@@ -67,12 +81,7 @@ fn dense_narrow_cell_matches_table4() {
     // B 1.5, ρ 1.5: Table 4 1.4631 Hz, 0.0382 Hz — the narrowest distribution
     // of the table (a crowd walking as one), which a 20-m² density window and a
     // deck ending in a sink widened to 1.9× (README "Crowd engine").
-    let params = CrowdParams::default();
-    let results: Vec<_> = cells(0, 3, 2)
-        .iter()
-        .map(|&j| run_job(j, &params).unwrap())
-        .collect();
-    assert_cells_match(&summarize(&results));
+    assert_cells_match(&cell_summary(0, 3, 2, &CrowdParams::default()));
 }
 
 #[test]
@@ -81,20 +90,13 @@ fn narrow_deck_at_mid_density_walks_at_one_pace() {
     // behind the deck split into platoons behind its slowest walkers and
     // walkers in the gaps between them: std 1.59× Table 4's over 100 runs.
     let params = CrowdParams::default();
-    let results: Vec<_> = cells(0, 1, 3)
-        .iter()
-        .map(|&j| run_job(j, &params).unwrap())
-        .collect();
-    assert_cells_match(&summarize(&results));
+    assert_cells_match(&cell_summary(0, 1, 3, &params));
     // and with the pressure off, the platoons are back: the std is out
     let no_pressure = CrowdParams {
         pressure_yield: 0.0,
         ..params
     };
-    let results: Vec<_> = cells(0, 1, 3)
-        .iter()
-        .map(|&j| run_job(j, &no_pressure).unwrap())
-        .collect();
-    let cell = &summarize(&results).cells[0];
+    let summary = cell_summary(0, 1, 3, &no_pressure);
+    let cell = &summary.cells[0];
     assert!(cell.step_std_hz / cell.paper_step_std_hz > 1.25);
 }
