@@ -68,7 +68,7 @@ pub struct CrowdParams {
     /// Fruin's 0.31. With 0 nobody in a crowd walked faster than V_f = 1.34 m/s,
     /// which cut the step frequencies' upper tail: De Gasperi's 2.17-Hz mode
     /// then responded less at ρ 0.3 than at 0.7, against the paper; with 0.31,
-    /// 100 runs: a_max 0.340, 0.223, 0.166, 0.117 m/s² at ρ 0.3-1.5, falling;
+    /// 100 runs before the pressure from behind: a_max 0.340, 0.223, 0.166, 0.117 m/s² at ρ 0.3-1.5, falling;
     /// Table 4 moved only at ρ 0.3, within its tolerances).
     pub free_flow_density_ped_m2: f64,
     /// Floor of the limited desired speed as a fraction of v⁰, so a momentary
