@@ -8,7 +8,7 @@ use crate::error::InputError;
 /// `work(job, workspace)` for every job on `threads` threads, each thread
 /// with its own `workspace()`; `done(finished so far, result)` hears each
 /// success as it finishes. After a failure no new job starts, and the first
-/// failure in job order is returned.
+/// failure in job order among the jobs that ran is returned.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn map_in_order<J: Sync, R: Send, W>(
     jobs: &[J],

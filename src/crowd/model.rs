@@ -345,9 +345,9 @@ impl OperationalModel for SocialForce {
         // pressure from behind: a close follower stuck in my path who wants to
         // go faster pulls my pace a fraction λ of the way to its wish, never
         // past what the density allows (in free flow, never past my own pace)
-        let v_des = if pressed > own_v_des && p.pressure_yield > 0.0 {
+        let v_des = if pressed > own_v_des {
             let pulled = own_v_des + p.pressure_yield * (pressed - own_v_des);
-            larger(own_v_des, smaller(pulled, larger(limit, own_v_des)))
+            smaller(pulled, larger(limit, own_v_des))
         } else {
             own_v_des
         };
