@@ -156,7 +156,6 @@ pub fn simulate_with<M: OperationalModel>(
             Neighbour {
                 x: s.x,
                 y: s.y,
-                vx: s.vx,
                 id,
                 wish_m_s: s.wish_m_s as f32,
             }

@@ -11,7 +11,6 @@ use crate::numeric::select::{larger, smaller};
 pub struct Neighbour {
     pub x: f64,
     pub y: f64,
-    pub vx: f64,
     pub id: u32,
     /// The pace the agent pressed the walker ahead with in its last step
     /// [m/s] (0 when it was not stuck): what that walker feels as pressure.
@@ -78,12 +77,11 @@ impl CellGrid {
     }
 
     /// Adds one item (placement only; the step loop uses [`Self::build`]).
-    pub fn insert_unsorted(&mut self, x: f64, y: f64, vx: f64, id: u32) {
+    pub fn insert_unsorted(&mut self, x: f64, y: f64, id: u32) {
         let c = self.cell_x(x) * self.ny + self.cell_y(y);
         self.buckets[c].push(Neighbour {
             x,
             y,
-            vx,
             id,
             wish_m_s: 0.0,
         });
@@ -295,7 +293,6 @@ mod tests {
             .map(|k| Neighbour {
                 x: (k % 40) as f64 * 0.37,
                 y: (k / 40) as f64 * 0.5 + 0.1,
-                vx: 0.0,
                 id: k,
                 wish_m_s: 0.0,
             })
@@ -329,7 +326,6 @@ mod tests {
             .map(|k| Neighbour {
                 x: 40.0 * next(),
                 y: width * next(),
-                vx: 0.0,
                 id: k,
                 wish_m_s: 0.0,
             })

@@ -476,14 +476,12 @@ mod tests {
                 Neighbour {
                     x: a.0,
                     y: a.1,
-                    vx: 0.0,
                     id: 0,
                     wish_m_s: 0.0,
                 },
                 Neighbour {
                     x: b.0,
                     y: b.1,
-                    vx: 0.0,
                     id: 1,
                     wish_m_s: 0.0,
                 },
@@ -530,14 +528,12 @@ mod tests {
             Neighbour {
                 x: leader_x,
                 y,
-                vx: 0.8,
                 id: 0,
                 wish_m_s: 0.0,
             },
             Neighbour {
                 x: leader_x - d - gap_m,
                 y,
-                vx: 0.8,
                 id: 1,
                 wish_m_s,
             },

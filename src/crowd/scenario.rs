@@ -134,7 +134,7 @@ pub fn place(
             }
         });
         if free {
-            grid.insert_unsorted(x, y, 0.0, x_m.len() as u32);
+            grid.insert_unsorted(x, y, x_m.len() as u32);
             x_m.push(x);
             y_m.push(y);
         }
