@@ -19,6 +19,10 @@ use rand_chacha::ChaCha8Rng;
 /// desired speed (2.05 m/s) 5 s of walking is 10.25 m, so the 5-s moving
 /// average of speed is warm when the pedestrian steps on the deck.
 pub const RECORD_BEFORE_DECK_M: f64 = 12.0;
+/// Side of the neighbour grid's cells [m]: measured fastest for the paper's
+/// B 2.7 m at ρ 1.5 among 0.5-1.35 m (0.7 m: +12 % on 1 m there, equal at
+/// B 1.5 and 4.5; README "Benchmarks").
+pub const GRID_CELL_M: f64 = 0.7;
 /// Slowest mean progress assumed before a run is cut off as stuck [m/s].
 pub const STUCK_SPEED_M_S: f64 = 0.05;
 
@@ -55,11 +59,15 @@ pub fn simulate(
     seed: u64,
 ) -> Result<CrowdRun, InputError> {
     params.validate()?;
-    simulate_with(scenario, params, &SocialForce { params: *params }, seed)
+    let corridor = Corridor {
+        width_m: scenario.deck_width_m,
+    };
+    simulate_with(scenario, params, &SocialForce::new(*params, corridor), seed)
 }
 
-/// Simulates one run with any operational model (`params` gives the time
-/// step, body radius and desired-speed distribution).
+/// Simulates one run with any operational model built for the scenario's
+/// walkway (`params` gives the time step, body radius and desired-speed
+/// distribution).
 pub fn simulate_with<M: OperationalModel>(
     scenario: &CrowdScenario,
     params: &CrowdParams,
@@ -106,7 +114,7 @@ pub fn simulate_with<M: OperationalModel>(
     let mut active: Vec<u32> = (0..n as u32).collect();
     let mut tracks: Vec<Track> = vec![Track::default(); n];
     let mut recording = vec![TrackState::NotYet; n];
-    let mut grid = CellGrid::new(1.0);
+    let mut grid = CellGrid::new(GRID_CELL_M);
     let mut packed: Vec<Neighbour> = Vec::with_capacity(n);
     let noise_seed = seed ^ 0xC0FF_EE00_D15E_A5E5;
 
@@ -167,7 +175,7 @@ pub fn simulate_with<M: OperationalModel>(
         // in cell order, so that consecutive agents share their neighbours in cache
         for item in grid.items() {
             let (id, i) = (item.id, item.id as usize);
-            intents[i] = model.perceive(id, now[i], desired[i], &grid, corridor, &mut sums);
+            intents[i] = model.perceive(id, now[i], desired[i], &grid, &mut sums);
         }
         for &id in &active {
             let i = id as usize;
@@ -176,7 +184,6 @@ pub fn simulate_with<M: OperationalModel>(
                 desired[i],
                 intents[i],
                 sums[i],
-                corridor,
                 fluctuation(noise_seed, id, step),
             );
         }

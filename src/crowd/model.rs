@@ -76,7 +76,6 @@ pub trait OperationalModel: Sync {
         me: AgentState,
         desired_speed_m_s: f64,
         grid: &CellGrid,
-        corridor: Corridor,
         sums: &mut [PairSums],
     ) -> Intent;
 
@@ -88,7 +87,6 @@ pub trait OperationalModel: Sync {
         desired_speed_m_s: f64,
         intent: Intent,
         sums: PairSums,
-        corridor: Corridor,
         noise: [f64; 2],
     ) -> AgentState;
 }
@@ -115,17 +113,49 @@ fn floor_small(x: f64) -> i32 {
     (x + 1024.0) as i32 - 1024
 }
 
-/// Factor on the desired speed of a walker whose disc is `clear_left_m` and
-/// `clear_right_m` from the two walls: 1 − κ (e^{−c₁/ℓ} + e^{−c₂/ℓ}) [-]
-/// (paper §3.2: slower walking in a narrow corridor than in the wide spaces of
-/// the fundamental diagrams; κ and ℓ calibrated against Table 4).
-#[inline]
-pub fn wall_factor(kappa: f64, range_m: f64, clear_left_m: f64, clear_right_m: f64) -> f64 {
-    if kappa == 0.0 {
-        return 1.0;
+/// The decays e^{−a/ℓ} and e^{−(S−a)/ℓ} from the two walls of a point a
+/// from one of them, S the span between the two reference lines [-]: one
+/// exponential per call, as the second is e^{−S/ℓ} / e^{−a/ℓ}; taken from
+/// the nearer wall, whose decay is at least e^{−S/2ℓ}, and 0 for the far wall
+/// where that underflows.
+#[derive(Debug, Clone, Copy)]
+pub struct TwoWallDecay {
+    per_range_m: f64,
+    span_m: f64,
+    across: f64,
+}
+
+impl TwoWallDecay {
+    pub fn new(range_m: f64, span_m: f64) -> Self {
+        TwoWallDecay {
+            per_range_m: 1.0 / range_m,
+            span_m,
+            across: portable_exp::exp(-span_m / range_m),
+        }
     }
-    1.0 - kappa
-        * (portable_exp::exp(-clear_left_m / range_m) + portable_exp::exp(-clear_right_m / range_m))
+
+    /// (e^{−a/ℓ}, e^{−(S−a)/ℓ}) for 0 ≤ a ≤ S.
+    #[inline]
+    pub fn at(&self, a_m: f64) -> (f64, f64) {
+        let other_m = self.span_m - a_m;
+        let near = portable_exp::exp(-smaller(a_m, other_m) * self.per_range_m);
+        let far = if near > 0.0 { self.across / near } else { 0.0 };
+        if a_m <= other_m {
+            (near, far)
+        } else {
+            (far, near)
+        }
+    }
+}
+
+/// Factor on the desired speed of a walker whose disc has the wall decays
+/// e^{−c₁/ℓ}, e^{−c₂/ℓ} (c the clearances to the two walls):
+/// 1 − κ (e^{−c₁/ℓ} + e^{−c₂/ℓ}) [-] (paper §3.2: slower walking in a narrow
+/// corridor than in the wide spaces of the fundamental diagrams; κ and ℓ
+/// calibrated against Table 4).
+#[inline]
+pub fn wall_factor(kappa: f64, decays: (f64, f64)) -> f64 {
+    1.0 - kappa * (decays.0 + decays.1)
 }
 
 /// How far below its pace a walker's lane must hold it before it presses the
@@ -170,6 +200,27 @@ pub const MAX_LANE_CANDIDATES: usize = 8;
 /// walls, the fluctuation, the integration and 5 are [`OperationalModel::advance`].
 pub struct SocialForce {
     pub params: CrowdParams,
+    corridor: Corridor,
+    /// the wall repulsion's decays, from the walls (span B)
+    repulsion_decay: TwoWallDecay,
+    /// the wall slowdown's decays, from the disc's edge (span B − 2r)
+    slowdown_decay: TwoWallDecay,
+}
+
+impl SocialForce {
+    /// The model for one walkway (`params` validated).
+    pub fn new(params: CrowdParams, corridor: Corridor) -> Self {
+        let b = corridor.width_m;
+        SocialForce {
+            params,
+            corridor,
+            repulsion_decay: TwoWallDecay::new(params.wall_repulsion_range_m, b),
+            slowdown_decay: TwoWallDecay::new(
+                params.wall_slowdown_range_m,
+                b - 2.0 * params.body_radius_m,
+            ),
+        }
+    }
 }
 
 impl OperationalModel for SocialForce {
@@ -180,13 +231,12 @@ impl OperationalModel for SocialForce {
         me: AgentState,
         desired_speed_m_s: f64,
         grid: &CellGrid,
-        corridor: Corridor,
         sums: &mut [PairSums],
     ) -> Intent {
         let p = &self.params;
         let r = p.body_radius_m;
         let d = 2.0 * r;
-        let b = corridor.width_m;
+        let b = self.corridor.width_m;
         let dt = p.time_step_s;
         let k = p.lane_candidates.min(MAX_LANE_CANDIDATES);
         let lanes = 2 * k + 1;
@@ -305,13 +355,11 @@ impl OperationalModel for SocialForce {
         own.push_x += mine.push_x;
         own.push_y += mine.push_y;
         // 0. walls close by slow a walker down
-        let desired_speed_m_s = desired_speed_m_s
-            * wall_factor(
-                p.wall_slowdown,
-                p.wall_slowdown_range_m,
-                me.y - r,
-                b - me.y - r,
-            );
+        let desired_speed_m_s = if p.wall_slowdown > 0.0 {
+            desired_speed_m_s * wall_factor(p.wall_slowdown, self.slowdown_decay.at(me.y - r))
+        } else {
+            desired_speed_m_s
+        };
         // 1. density-limited desired speed (Fruin)
         let instant = count as f64 / p.density_area_m2;
         let rho = if me.density_ped_m2 < 0.0 {
@@ -398,18 +446,16 @@ impl OperationalModel for SocialForce {
         desired_speed_m_s: f64,
         intent: Intent,
         sums: PairSums,
-        corridor: Corridor,
         noise: [f64; 2],
     ) -> AgentState {
         let p = &self.params;
         let r = p.body_radius_m;
-        let b = corridor.width_m;
+        let b = self.corridor.width_m;
         let dt = p.time_step_s;
         // 4. walls, fluctuation, Eq 27 semi-implicit in the driving term
         let wall = p.wall_repulsion_strength_m2_s2 / p.wall_repulsion_range_m;
-        let mut fy = sums.fy;
-        fy += wall * portable_exp::exp(-me.y / p.wall_repulsion_range_m);
-        fy -= wall * portable_exp::exp(-(b - me.y) / p.wall_repulsion_range_m);
+        let (from_left, from_right) = self.repulsion_decay.at(me.y);
+        let mut fy = sums.fy + wall * (from_left - from_right);
         let fx = sums.fx + p.fluctuation_m_s2 * noise[0];
         fy += p.fluctuation_m_s2 * noise[1];
         let tau = p.relaxation_time_s;
@@ -453,6 +499,31 @@ mod tests {
     use super::*;
     use crate::crowd::grid::Neighbour;
 
+    /// The two wall decays from one exponential agree with two direct ones
+    /// (libm) across the walkway, and the far wall's is 0, not NaN, where
+    /// e^{−S/ℓ} underflows (a 100-m span at ℓ 0.05 m: e^{−2000}).
+    #[test]
+    fn two_wall_decays_match_two_exponentials() {
+        for (range_m, span_m) in [(0.2, 2.7), (0.5, 1.14), (0.5, 4.14), (0.05, 1.5)] {
+            let decay = TwoWallDecay::new(range_m, span_m);
+            for i in 0..=100 {
+                let a = span_m * i as f64 / 100.0;
+                let (left, right) = decay.at(a);
+                let (want_left, want_right) =
+                    ((-a / range_m).exp(), (-(span_m - a) / range_m).exp());
+                assert!((left - want_left).abs() <= 1e-14 * want_left, "{a}: {left}");
+                assert!((right - want_right).abs() <= 1e-14 * want_right, "{a}: {right}");
+            }
+        }
+        let wide = TwoWallDecay::new(0.05, 100.0);
+        let (left, right) = wide.at(0.1);
+        assert!((left - (-2.0f64).exp()).abs() < 1e-15 && right == 0.0);
+        assert_eq!(wide.at(50.0), (0.0, 0.0));
+        // 100 − 99.9 = 0.1 to within 1.5e-14
+        let (left, right) = wide.at(99.9);
+        assert!(left == 0.0 && (right - (-2.0f64).exp()).abs() < 1e-13);
+    }
+
     /// Each pair's repulsion reaches both partners exactly once, with the
     /// Helbing–Molnár magnitude (V⁰/σ) e^{−r/σ} times the view weight:
     /// abreast (dx = 0) the weight is c + (1 − c)/2 for both; one behind the
@@ -460,8 +531,8 @@ mod tests {
     #[test]
     fn pair_repulsion_once_on_both_partners() {
         let params = CrowdParams::default();
-        let model = SocialForce { params };
         let corridor = Corridor { width_m: 2.7 };
+        let model = SocialForce::new(params, corridor);
         let strength = params.repulsion_strength_m2_s2 / params.repulsion_range_m;
         let c = params.rear_weight;
         for (a, b, weights) in [
@@ -495,7 +566,7 @@ mod tests {
                     y: n.y,
                     ..AgentState::default()
                 };
-                model.perceive(n.id, me, 1.35, &grid, corridor, &mut sums);
+                model.perceive(n.id, me, 1.35, &grid, &mut sums);
             }
             let dist = ((b.0 - a.0) * (b.0 - a.0) + (b.1 - a.1) * (b.1 - a.1)).sqrt();
             let base = strength * (-dist / params.repulsion_range_m).exp();
@@ -520,8 +591,8 @@ mod tests {
     /// Pace of a leader of v⁰ 0.8 m/s with one follower behind it in its
     /// path, the follower's free gap `gap_m` and its pressing wish `wish_m_s`.
     fn leader_pace(params: CrowdParams, gap_m: f64, wish_m_s: f32) -> f64 {
-        let model = SocialForce { params };
         let corridor = Corridor { width_m: 1.5 };
+        let model = SocialForce::new(params, corridor);
         let d = 2.0 * params.body_radius_m;
         let (leader_x, y) = (20.0, 0.75);
         let agents = [
@@ -549,7 +620,7 @@ mod tests {
             ..AgentState::default()
         };
         model
-            .perceive(0, me, 0.8, &grid, corridor, &mut sums)
+            .perceive(0, me, 0.8, &grid, &mut sums)
             .pace_m_s
     }
 
