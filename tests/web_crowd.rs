@@ -1,6 +1,7 @@
 //! Crowd engine speed inside wasm32, for the README's "wasm ≥ 0.6× native"
 //! figure: the same scenario and runs as `cargo bench --bench crowd`
-//! (B 2.7 m, ρ 0.3 and 1.5, default parameters, seeds 0-2). Not a timed
+//! (B 2.7 m, ρ 0.3 and 1.5, default parameters, seeds 0-2), after one
+//! untimed warm-up run. Not a timed
 //! test: ignored by default, it prints and never asserts. Run with
 //!
 //!     CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
@@ -14,6 +15,10 @@ use wasm_bindgen_test::*;
 #[ignore]
 fn wasm_crowd_throughput() {
     let params = CrowdParams::default();
+    // one untimed run first: V8 starts wasm in its baseline compiler and
+    // tiers the hot code up while it runs (a page's worker runs many runs)
+    let warm_up = CrowdScenario::new(60.0, 2.7, 0.3).expect("valid scenario");
+    simulate(&warm_up, &params, 99).expect("run");
     for rho in [0.3, 1.5] {
         let scenario = CrowdScenario::new(60.0, 2.7, rho).expect("valid scenario");
         let (mut agent_s, start) = (0.0, js_sys::Date::now());

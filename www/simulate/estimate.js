@@ -8,9 +8,9 @@
 
 /** Crowd agent-seconds one worker simulates per second with a core to itself (wasm in Chromium,
  * per CPU-second; README "Benchmarks", browser simulation). */
-export const AGENT_SECONDS_PER_S = 209_000;
+export const AGENT_SECONDS_PER_S = 224_000;
 /** Pedestrian-mode force samples (Eq 6-7 and the Eq 3 step, with traffic and Welch) per CPU-second. */
-export const FORCE_SAMPLES_PER_S = 31_000_000;
+export const FORCE_SAMPLES_PER_S = 30_000_000;
 
 /** Seconds one worker needs for one run of `density` (an entry of the plan's `densities`). */
 export function runSeconds(density) {
