@@ -512,7 +512,10 @@ mod tests {
                 let (want_left, want_right) =
                     ((-a / range_m).exp(), (-(span_m - a) / range_m).exp());
                 assert!((left - want_left).abs() <= 1e-14 * want_left, "{a}: {left}");
-                assert!((right - want_right).abs() <= 1e-14 * want_right, "{a}: {right}");
+                assert!(
+                    (right - want_right).abs() <= 1e-14 * want_right,
+                    "{a}: {right}"
+                );
             }
         }
         let wide = TwoWallDecay::new(0.05, 100.0);
@@ -619,9 +622,7 @@ mod tests {
             density_ped_m2: -1.0,
             ..AgentState::default()
         };
-        model
-            .perceive(0, me, 0.8, &grid, &mut sums)
-            .pace_m_s
+        model.perceive(0, me, 0.8, &grid, &mut sums).pace_m_s
     }
 
     #[test]
