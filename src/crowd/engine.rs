@@ -5,9 +5,7 @@
 //! deck end. Buffers are allocated once per run and reused every step.
 
 use super::grid::{CellGrid, Neighbour};
-use super::model::{
-    fluctuation, AgentState, Corridor, Intent, OperationalModel, PairSums, SocialForce,
-};
+use super::model::{fluctuation, AgentState, Intent, OperationalModel, PairSums, SocialForce};
 use super::params::CrowdParams;
 use super::scenario::{place, CrowdScenario};
 use crate::error::InputError;
@@ -59,10 +57,8 @@ pub fn simulate(
     seed: u64,
 ) -> Result<CrowdRun, InputError> {
     params.validate()?;
-    let corridor = Corridor {
-        width_m: scenario.deck_width_m,
-    };
-    simulate_with(scenario, params, &SocialForce::new(*params, corridor), seed)
+    let model = SocialForce::new(*params, scenario.corridor());
+    simulate_with(scenario, params, &model, seed)
 }
 
 /// Simulates one run with any operational model built for the scenario's
@@ -87,9 +83,7 @@ pub fn simulate_with<M: OperationalModel>(
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let placement = place(scenario, params, &mut rng)?;
     let n = placement.x_m.len();
-    let corridor = Corridor {
-        width_m: scenario.deck_width_m,
-    };
+    let corridor = scenario.corridor();
     let deck_end = scenario.deck_length_m;
     let walkway_end = deck_end + params.run_out_m;
     let r = params.body_radius_m;

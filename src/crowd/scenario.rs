@@ -4,6 +4,7 @@
 //! towards +x. Not the motion (see [`super::model`]).
 
 use super::grid::CellGrid;
+use super::model::Corridor;
 use super::params::CrowdParams;
 use crate::error::InputError;
 use rand::Rng;
@@ -75,6 +76,13 @@ impl CrowdScenario {
     /// Np = ρ B L, the mean number on the deck (paper §3.1).
     pub fn deck_pedestrians(&self) -> f64 {
         self.density_ped_m2 * self.deck_width_m * self.deck_length_m
+    }
+
+    /// The walkway between the walls: starting area, deck and run-out are all B wide.
+    pub fn corridor(&self) -> Corridor {
+        Corridor {
+            width_m: self.deck_width_m,
+        }
     }
 
     /// Length of the starting area [m].
