@@ -368,20 +368,22 @@ impl OperationalModel for SocialForce {
             me.density_ped_m2
                 + smaller(dt / p.density_memory_s, 1.0) * (instant - me.density_ped_m2)
         };
-        let limit =
-            if (count == 0 && rho < 1.0 / p.density_area_m2) || rho < p.free_flow_density_ped_m2 {
-                desired_speed_m_s // alone, or a crowd thin enough to walk freely
-            } else if rho <= 1.0 / p.jam_density_ped_m2 {
-                p.free_speed_limit_m_s
-            } else {
-                p.free_speed_limit_m_s
-                    * (1.0
-                        - portable_exp::exp(
-                            -p.weidmann_gamma_ped_m2 * (1.0 / rho - 1.0 / p.jam_density_ped_m2),
-                        ))
-            };
-        // own pace in a crowd: the limit scaled by (v⁰ᵢ/v̄⁰)^β
-        let own_pace = if p.own_pace_exponent > 0.0 {
+        let free_flow =
+            (count == 0 && rho < 1.0 / p.density_area_m2) || rho < p.free_flow_density_ped_m2;
+        let limit = if free_flow {
+            desired_speed_m_s // alone, or a crowd thin enough to walk freely
+        } else if rho <= 1.0 / p.jam_density_ped_m2 {
+            p.free_speed_limit_m_s
+        } else {
+            p.free_speed_limit_m_s
+                * (1.0
+                    - portable_exp::exp(
+                        -p.weidmann_gamma_ped_m2 * (1.0 / rho - 1.0 / p.jam_density_ped_m2),
+                    ))
+        };
+        // own pace in a crowd: the limit scaled by (v⁰ᵢ/v̄⁰)^β (in free flow
+        // the limit is v⁰ᵢ itself, which no factor may lower)
+        let own_pace = if p.own_pace_exponent > 0.0 && !free_flow {
             (desired_speed_m_s / p.desired_speed_mean_m_s).powf(p.own_pace_exponent)
         } else {
             1.0
@@ -594,6 +596,11 @@ mod tests {
     /// Pace of a leader of v⁰ 0.8 m/s with one follower behind it in its
     /// path, the follower's free gap `gap_m` and its pressing wish `wish_m_s`.
     fn leader_pace(params: CrowdParams, gap_m: f64, wish_m_s: f32) -> f64 {
+        pace_with_follower(params, 0.8, gap_m, wish_m_s)
+    }
+
+    /// The same for a walker of v⁰ `desired_m_s`.
+    fn pace_with_follower(params: CrowdParams, desired_m_s: f64, gap_m: f64, wish_m_s: f32) -> f64 {
         let corridor = Corridor { width_m: 1.5 };
         let model = SocialForce::new(params, corridor);
         let d = 2.0 * params.body_radius_m;
@@ -618,11 +625,37 @@ mod tests {
         let me = AgentState {
             x: leader_x,
             y,
-            vx: 0.8,
+            vx: desired_m_s,
             density_ped_m2: -1.0,
             ..AgentState::default()
         };
-        model.perceive(0, me, 0.8, &grid, &mut sums).pace_m_s
+        model
+            .perceive(0, me, desired_m_s, &grid, &mut sums)
+            .pace_m_s
+    }
+
+    /// β 1: in a crowd the limit is V(ρ)·v⁰/v̄⁰, so a walker of v⁰ 0.8 m/s
+    /// in the 2-m² window below (ρ 0.5, V 1.2889 m/s) wants 1.2889 · 0.8 /
+    /// 1.35 = 0.7638 m/s and one of 1.8 m/s min(1.8, 1.2889 · 1.8 / 1.35 =
+    /// 1.7185); in free flow (the default 40-m² window: ρ 0.025 < ρ_free)
+    /// the limit is v⁰ itself and the slow walker keeps its 0.8.
+    #[test]
+    fn own_pace_scales_the_crowd_limit_but_never_free_flow() {
+        let crowd = CrowdParams {
+            density_area_m2: 2.0,
+            free_flow_density_ped_m2: 0.0,
+            wall_slowdown: 0.0,
+            own_pace_exponent: 1.0,
+            ..CrowdParams::default()
+        };
+        assert!((pace_with_follower(crowd, 0.8, 0.3, 0.0) - 0.7638).abs() < 1e-4);
+        assert!((pace_with_follower(crowd, 1.8, 0.3, 0.0) - 1.7185).abs() < 1e-4);
+        let free = CrowdParams {
+            wall_slowdown: 0.0,
+            own_pace_exponent: 1.0,
+            ..CrowdParams::default()
+        };
+        assert_eq!(pace_with_follower(free, 0.8, 0.3, 0.0), 0.8);
     }
 
     #[test]
