@@ -43,12 +43,12 @@ fn lone_agent_reaches_its_desired_speed() {
 fn lone_agent_between_close_walls_walks_at_the_wall_slowed_speed() {
     // the wall forces centre it on a 1-m walkway: clearance c = 0.5 − r to
     // each wall, desired speed v⁰ (1 − 2κ e^{−c/ℓ}); with the defaults
-    // (κ 0.15, ℓ 0.5 m, r 0.18 m): 1 − 0.3 e^{−0.64} = 1 − 0.3 · 0.5273 = 0.8418
+    // (κ 0.25, ℓ 0.5 m, r 0.18 m): 1 − 0.5 e^{−0.64} = 1 − 0.5 · 0.5273 = 0.7364
     let params = CrowdParams::default();
     let clearance = 0.5 - params.body_radius_m;
     let factor =
         1.0 - 2.0 * params.wall_slowdown * (-clearance / params.wall_slowdown_range_m).exp();
-    assert!((factor - 0.8418).abs() < 1e-3);
+    assert!((factor - 0.7364).abs() < 1e-3);
     for seed in 0..5 {
         let (speeds, v0) = lone_walker(1.0, &params, seed);
         for v in speeds {

@@ -80,7 +80,8 @@ pub struct CrowdParams {
     /// density limit V(ρ) (so never in free flow) [-] (0: no pressure;
     /// calibrated: the leader keeping up with the crowd behind it, which
     /// makes a platoon and the walkers ahead settle on one pace. 0.3 brings
-    /// the narrow deck's std from ×1.6-1.7 to ×1.0-1.3 of Table 4's; 1 locks
+    /// the narrow deck's std from ×1.6-1.7 to ×1.0-1.3 of Table 4's, 0.45
+    /// with κ 0.25 to ×0.8-1.2 and B 2.7/ρ 1.5 from ×1.3 to ×1.1; 1 locks
     /// every deck onto V(ρ), std ×0.4-0.75 and n_m up to +0.16 Hz).
     pub pressure_yield: f64,
     /// How close behind a follower must be to press: its free gap to the
@@ -91,9 +92,10 @@ pub struct CrowdParams {
     /// c the disc's clearance to each wall [-] (paper §3.2: slower walking in
     /// a narrow corridor than in the wide spaces where the fundamental
     /// diagrams were measured; calibrated: with the pressure from behind alone
-    /// the 1.5-m deck walked 0.05-0.07 Hz fast at ρ 0.3-1.1. At 0.15 (ℓ 0.5 m)
-    /// a walker in the middle of a 1.5-m deck wants 0.90 v⁰, of a 2.7-m deck
-    /// 0.97 v⁰, of a 4.5-m deck 0.995 v⁰; 0 turns it off).
+    /// the 1.5-m deck walked 0.05-0.07 Hz fast at ρ 0.3-1.1, and with λ 0.45
+    /// it takes 0.25. At 0.25 (ℓ 0.5 m) a walker in the middle of a 1.5-m deck
+    /// wants 0.84 v⁰, of a 2.7-m deck 0.95 v⁰, of a 4.5-m deck 0.99 v⁰; 0
+    /// turns it off).
     pub wall_slowdown: f64,
     /// ℓ of the wall slowdown: how far from a wall it reaches [m] (calibrated).
     pub wall_slowdown_range_m: f64,
@@ -154,9 +156,9 @@ impl Default for CrowdParams {
             jam_density_ped_m2: 5.4,
             free_flow_density_ped_m2: 0.31,
             min_speed_factor: 0.1,
-            pressure_yield: 0.3,
+            pressure_yield: 0.45,
             pressure_gap_m: 0.5,
-            wall_slowdown: 0.15,
+            wall_slowdown: 0.25,
             wall_slowdown_range_m: 0.5,
             lane_step_m: 0.25,
             lane_candidates: 3,

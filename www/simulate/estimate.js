@@ -8,7 +8,7 @@
 
 /** Crowd agent-seconds one worker simulates per second with a core to itself (wasm in Chromium,
  * per CPU-second; README "Benchmarks", browser simulation). */
-export const AGENT_SECONDS_PER_S = 224_000;
+export const AGENT_SECONDS_PER_S = 230_000;
 /** Pedestrian-mode force samples (Eq 6-7 and the Eq 3 step, with traffic and Welch) per CPU-second. */
 export const FORCE_SAMPLES_PER_S = 30_000_000;
 
