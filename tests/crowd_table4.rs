@@ -100,3 +100,24 @@ fn narrow_deck_at_mid_density_walks_at_one_pace() {
     let cell = &summary.cells[0];
     assert!(cell.step_std_hz / cell.paper_step_std_hz > 1.25);
 }
+
+#[test]
+fn wide_dense_cell_keeps_its_spread_with_its_own_paces() {
+    // B 4.5, ρ 1.1: Table 4 1.5789 Hz, 0.0966 Hz, one of the bimodal
+    // distributions of Figure 3: on a wide walkway the slow walkers keep some
+    // of their own pace and the fast ones overtake them. With one limit for
+    // all (the walkway-width terms off, as on the narrower decks) the crowd
+    // walked as one: std ×0.50 of Table 4's over 100 runs (README).
+    let params = CrowdParams::default();
+    assert_cells_match(&cell_summary(2, 2, 2, &params));
+    let one_limit = CrowdParams {
+        own_pace_share: 0.0,
+        pressure_yield_wide: params.pressure_yield,
+        pressure_yield_growth_m2: 0.0,
+        pressure_pull_cap_wide: 1.0,
+        ..params
+    };
+    let summary = cell_summary(2, 2, 2, &one_limit);
+    let cell = &summary.cells[0];
+    assert!(cell.step_std_hz / cell.paper_step_std_hz < 0.75);
+}

@@ -205,13 +205,39 @@ pub struct SocialForce {
     repulsion_decay: TwoWallDecay,
     /// the wall slowdown's decays, from the disc's edge (span B − 2r)
     slowdown_decay: TwoWallDecay,
+    /// β_B, the share of one's own pace that survives in a crowd here [-]
+    own_pace_share: f64,
+    /// λ_B, the pressure yield here below the growth onset [-]
+    pressure_yield: f64,
+    /// w(B) times the growth of λ_B with the perceived density [m²/ped]
+    pressure_yield_growth_m2: f64,
+    /// how far past V(ρ) pressure may pull a walker here, × V(ρ) [-]
+    pull_cap_factor: f64,
+}
+
+/// w(B), how wide a walkway counts as for the walkway-width terms: 0 up to
+/// `narrow_m`, 1 from `wide_m`, linear between [-].
+pub fn walkway_wideness(width_m: f64, narrow_m: f64, wide_m: f64) -> f64 {
+    if width_m >= wide_m {
+        1.0
+    } else if width_m <= narrow_m {
+        0.0
+    } else {
+        (width_m - narrow_m) / (wide_m - narrow_m)
+    }
 }
 
 impl SocialForce {
     /// The model for one walkway (`params` validated).
     pub fn new(params: CrowdParams, corridor: Corridor) -> Self {
         let b = corridor.width_m;
+        let w = walkway_wideness(b, params.narrow_walkway_m, params.wide_walkway_m);
         SocialForce {
+            own_pace_share: w * params.own_pace_share,
+            pressure_yield: params.pressure_yield
+                + w * (params.pressure_yield_wide - params.pressure_yield),
+            pressure_yield_growth_m2: w * params.pressure_yield_growth_m2,
+            pull_cap_factor: 1.0 + w * (params.pressure_pull_cap_wide - 1.0),
             params,
             corridor,
             repulsion_decay: TwoWallDecay::new(params.wall_repulsion_range_m, b),
@@ -381,23 +407,38 @@ impl OperationalModel for SocialForce {
                         -p.weidmann_gamma_ped_m2 * (1.0 / rho - 1.0 / p.jam_density_ped_m2),
                     ))
         };
-        // own pace in a crowd: the limit scaled by (v⁰ᵢ/v̄⁰)^β (in free flow
-        // the limit is v⁰ᵢ itself, which no factor may lower)
-        let own_pace = if p.own_pace_exponent > 0.0 && !free_flow {
-            (desired_speed_m_s / p.desired_speed_mean_m_s).powf(p.own_pace_exponent)
+        // own pace in a crowd: the limit scaled by 1 + β_B (v⁰ᵢ/v_ref − 1),
+        // at most the ceiling (in free flow the limit is v⁰ᵢ itself, which no
+        // factor may change); pressure may pull past V(ρ) on a wide walkway
+        let own_pace = if self.own_pace_share > 0.0 && !free_flow {
+            smaller(
+                1.0 + self.own_pace_share * (desired_speed_m_s / p.own_pace_reference_m_s - 1.0),
+                p.own_pace_ceiling,
+            )
         } else {
             1.0
+        };
+        let pull_cap = if free_flow {
+            limit
+        } else {
+            self.pull_cap_factor * limit
         };
         let own_v_des = smaller(
             desired_speed_m_s,
             larger(own_pace * limit, p.min_speed_factor * desired_speed_m_s),
         );
         // pressure from behind: a close follower stuck in my path who wants to
-        // go faster pulls my pace a fraction λ of the way to its wish, never
-        // past what the density allows (in free flow, never past my own pace)
+        // go faster pulls my pace a fraction λ_B(ρ) of the way to its wish,
+        // never past the pull cap (in free flow, never past my own pace)
         let v_des = if pressed > own_v_des {
-            let pulled = own_v_des + p.pressure_yield * (pressed - own_v_des);
-            smaller(pulled, larger(limit, own_v_des))
+            let yield_here = smaller(
+                self.pressure_yield
+                    + self.pressure_yield_growth_m2
+                        * larger(rho - p.pressure_growth_onset_ped_m2, 0.0),
+                1.0,
+            );
+            let pulled = own_v_des + yield_here * (pressed - own_v_des);
+            smaller(pulled, larger(pull_cap, own_v_des))
         } else {
             own_v_des
         };
@@ -596,12 +637,18 @@ mod tests {
     /// Pace of a leader of v⁰ 0.8 m/s with one follower behind it in its
     /// path, the follower's free gap `gap_m` and its pressing wish `wish_m_s`.
     fn leader_pace(params: CrowdParams, gap_m: f64, wish_m_s: f32) -> f64 {
-        pace_with_follower(params, 0.8, gap_m, wish_m_s)
+        pace_with_follower(params, 1.5, 0.8, gap_m, wish_m_s)
     }
 
-    /// The same for a walker of v⁰ `desired_m_s`.
-    fn pace_with_follower(params: CrowdParams, desired_m_s: f64, gap_m: f64, wish_m_s: f32) -> f64 {
-        let corridor = Corridor { width_m: 1.5 };
+    /// The same for a walker of v⁰ `desired_m_s` on a walkway `width_m` wide.
+    fn pace_with_follower(
+        params: CrowdParams,
+        width_m: f64,
+        desired_m_s: f64,
+        gap_m: f64,
+        wish_m_s: f32,
+    ) -> f64 {
+        let corridor = Corridor { width_m };
         let model = SocialForce::new(params, corridor);
         let d = 2.0 * params.body_radius_m;
         let (leader_x, y) = (20.0, 0.75);
@@ -634,28 +681,77 @@ mod tests {
             .pace_m_s
     }
 
-    /// β 1: in a crowd the limit is V(ρ)·v⁰/v̄⁰, so a walker of v⁰ 0.8 m/s
-    /// in the 2-m² window below (ρ 0.5, V 1.2889 m/s) wants 1.2889 · 0.8 /
-    /// 1.35 = 0.7638 m/s and one of 1.8 m/s min(1.8, 1.2889 · 1.8 / 1.35 =
-    /// 1.7185); in free flow (the default 40-m² window: ρ 0.025 < ρ_free)
-    /// the limit is v⁰ itself and the slow walker keeps its 0.8.
-    #[test]
-    fn own_pace_scales_the_crowd_limit_but_never_free_flow() {
-        let crowd = CrowdParams {
-            density_area_m2: 2.0,
+    /// A crowd of one neighbour 0.56 m behind in a 4-m² window (ρ 0.25,
+    /// counted as a crowd), V_f 1 m/s so the limit binds: V(0.25) =
+    /// 1 − e^{−1.8 (4 − 1/5.4)} = 1 − e^{−6.8667} = 0.998958 m/s; no wall
+    /// slowdown.
+    fn wide_test_crowd() -> CrowdParams {
+        CrowdParams {
+            density_area_m2: 4.0,
             free_flow_density_ped_m2: 0.0,
             wall_slowdown: 0.0,
-            own_pace_exponent: 1.0,
+            free_speed_limit_m_s: 1.0,
             ..CrowdParams::default()
-        };
-        assert!((pace_with_follower(crowd, 0.8, 0.3, 0.0) - 0.7638).abs() < 1e-4);
-        assert!((pace_with_follower(crowd, 1.8, 0.3, 0.0) - 1.7185).abs() < 1e-4);
+        }
+    }
+
+    #[test]
+    fn walkway_wideness_ramps_from_the_narrow_to_the_wide_width() {
+        assert_eq!(walkway_wideness(1.5, 2.7, 4.5), 0.0);
+        assert_eq!(walkway_wideness(2.7, 2.7, 4.5), 0.0);
+        assert!((walkway_wideness(3.6, 2.7, 4.5) - 0.5).abs() < 1e-12);
+        assert_eq!(walkway_wideness(4.5, 2.7, 4.5), 1.0);
+        assert_eq!(walkway_wideness(9.0, 2.7, 4.5), 1.0);
+        // a step at one width when both coincide
+        assert_eq!(walkway_wideness(3.0, 3.0, 3.0), 1.0);
+        assert_eq!(walkway_wideness(2.9, 3.0, 3.0), 0.0);
+    }
+
+    /// β 1, v_ref 1.32, ceiling 1.2 on B 4.5 (w 1): a walker of v⁰ 0.8 m/s
+    /// wants V·(1 + (0.8/1.32 − 1)) = 0.998958 · 0.606061 = 0.605429 m/s and
+    /// one of 1.8 m/s V·min(1.363636, 1.2) = 1.198750; on B 3.6 (w 0.5, β_B
+    /// 0.5) one of 0.9 m/s 0.998958 · (1 − 0.5 · (1 − 0.9/1.32)) = 0.840033;
+    /// on B 2.7 (w 0) one limit for all, the fast one min(1.8, 0.998958); in
+    /// free flow (the default 40-m² window: ρ 0.025 < ρ_free) the limit is v⁰
+    /// itself.
+    #[test]
+    fn own_pace_survives_in_a_crowd_on_a_wide_walkway_only() {
+        let crowd = wide_test_crowd();
+        assert!((pace_with_follower(crowd, 4.5, 0.8, 0.2, 0.0) - 0.605429).abs() < 1e-6);
+        assert!((pace_with_follower(crowd, 4.5, 1.8, 0.2, 0.0) - 1.198750).abs() < 1e-6);
+        assert!((pace_with_follower(crowd, 3.6, 0.9, 0.2, 0.0) - 0.840033).abs() < 1e-6);
+        assert!((pace_with_follower(crowd, 2.7, 1.8, 0.2, 0.0) - 0.998958).abs() < 1e-6);
         let free = CrowdParams {
             wall_slowdown: 0.0,
-            own_pace_exponent: 1.0,
             ..CrowdParams::default()
         };
-        assert_eq!(pace_with_follower(free, 0.8, 0.3, 0.0), 0.8);
+        assert_eq!(pace_with_follower(free, 4.5, 0.8, 0.2, 0.0), 0.8);
+    }
+
+    /// Own pace off (β 0), v⁰ 0.8 m/s under its limit 0.998958: on B 4.5 a
+    /// follower wishing 1 m/s pulls it to 0.8 + λ_wide 0.6 · 0.2 = 0.92, with
+    /// the growth from ρ 0 to 0.8 + min(1, 0.6 + 1 · 0.25) · 0.2 = 0.97; one
+    /// wishing 2 m/s no further than the pull cap 1.5 · 0.998958 = 1.498437
+    /// (0.8 + 0.6 · 1.2 = 1.52 would be past it). On B 3.6: λ_B 0.45 + 0.5 ·
+    /// 0.15 = 0.525, 0.8 + 0.525 · 0.2 = 0.905, cap 1.25 · 0.998958 =
+    /// 1.248698. On B 2.7 the narrow λ 0.45: 0.89, cap V itself.
+    #[test]
+    fn pressure_yields_more_and_pulls_further_on_a_wide_walkway() {
+        let crowd = CrowdParams {
+            own_pace_share: 0.0,
+            ..wide_test_crowd()
+        };
+        assert!((pace_with_follower(crowd, 4.5, 0.8, 0.2, 1.0) - 0.92).abs() < 1e-6);
+        let growing = CrowdParams {
+            pressure_growth_onset_ped_m2: 0.0,
+            ..crowd
+        };
+        assert!((pace_with_follower(growing, 4.5, 0.8, 0.2, 1.0) - 0.97).abs() < 1e-6);
+        assert!((pace_with_follower(crowd, 4.5, 0.8, 0.2, 2.0) - 1.498437).abs() < 1e-6);
+        assert!((pace_with_follower(crowd, 3.6, 0.8, 0.2, 1.0) - 0.905).abs() < 1e-6);
+        assert!((pace_with_follower(crowd, 3.6, 0.8, 0.2, 2.0) - 1.248698).abs() < 1e-6);
+        assert!((pace_with_follower(crowd, 2.7, 0.8, 0.2, 1.0) - 0.89).abs() < 1e-6);
+        assert!((pace_with_follower(crowd, 2.7, 0.8, 0.2, 2.0) - 0.998958).abs() < 1e-6);
     }
 
     #[test]

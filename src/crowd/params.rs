@@ -47,11 +47,30 @@ pub struct CrowdParams {
     pub density_memory_s: f64,
     /// Widest band of that window [m] (on wider decks the window is local laterally).
     pub density_band_max_m: f64,
-    /// β: how much an agent's own pace survives in a crowd, the density limit
-    /// being V(ρ)·(v⁰/v̄⁰)^β (0: one limit for all; 1: proportional) [-]
-    /// (calibrated: 0.3 and 0.6 both lowered n_m at ρ ≥ 1.1 by 0.01-0.07 Hz
-    /// and did not widen the wide-deck std at ρ 1.5 as Table 4 has it, so 0).
-    pub own_pace_exponent: f64,
+    /// β: how much of an agent's own pace survives in a crowd on a wide
+    /// walkway, its density limit being V(ρ)·min[1 + β_B (v⁰/v_ref − 1),
+    /// `own_pace_ceiling`] with β_B = β·w(B) (see `narrow_walkway_m`) [-]
+    /// (calibrated, wide walkway only: on B 4.5, one limit for all gave the
+    /// crowd half Table 4's spread at ρ 1.1-1.5, ×0.50 and ×0.66 in 100 runs;
+    /// on every width, 0.3 and 0.6 lowered n_m at ρ ≥ 1.1 by 0.01-0.07 Hz, and
+    /// the narrow decks' spreads were right without it; 0 turns it off).
+    pub own_pace_share: f64,
+    /// v_ref, the desired speed whose own-pace factor is 1 [m/s] (calibrated:
+    /// 1.32, a little below v̄⁰ 1.35, so a dense wide crowd is not faster on
+    /// average than the limit V(ρ) makes it).
+    pub own_pace_reference_m_s: f64,
+    /// Highest own-pace factor [-] (calibrated: 1.2, so the fastest walkers of
+    /// a dense wide crowd keep at most 20 % over V(ρ)).
+    pub own_pace_ceiling: f64,
+    /// Width up to which no own pace survives in a crowd and the walkway-width
+    /// terms are off [m]; w(B) = (B − this)/(`wide_walkway_m` − this), clamped
+    /// to [0, 1] (calibrated: 2.7, the Table 4 widths 1.5 and 2.7 were within
+    /// without the wide terms).
+    pub narrow_walkway_m: f64,
+    /// Width from which the walkway-width terms are whole, w(B) = 1 [m]
+    /// (calibrated: 4.5, the widest Table 4 width; linear between untested
+    /// against the paper, which has no width between 2.7 and 4.5).
+    pub wide_walkway_m: f64,
     /// Free speed V_f of the density speed limit V(ρ) = V_f {1 − exp[−γ (1/ρ − 1/ρ_jam)]}
     /// (Weidmann 1993, the form of Eq 11); the desired speed is min(v⁰, V(ρ_local))
     /// [m/s] (Eq 11: 1.34; calibrated against Table 4).
@@ -84,6 +103,21 @@ pub struct CrowdParams {
     /// with κ 0.25 to ×0.8-1.2 and B 2.7/ρ 1.5 from ×1.3 to ×1.1; 1 locks
     /// every deck onto V(ρ), std ×0.4-0.75 and n_m up to +0.16 Hz).
     pub pressure_yield: f64,
+    /// λ on a wide walkway [-]: λ_B = λ + w(B)(this − λ) (calibrated: 0.6;
+    /// with the own pace, a wide crowd walking its own paces needs to be
+    /// pulled harder behind slow walkers than a narrow one).
+    pub pressure_yield_wide: f64,
+    /// Growth of λ_B with the perceived density on a wide walkway [m²/ped]:
+    /// λ_B(ρ) = min[1, λ_B + w(B)·this·max(ρ − `pressure_growth_onset_ped_m2`, 0)]
+    /// (calibrated: 1; without it B 4.5's n_m at ρ 1.5 sat 0.075-0.093 Hz
+    /// below ρ 0.7's offset from Table 4 in every setting screened).
+    pub pressure_yield_growth_m2: f64,
+    /// Density above which λ_B grows [ped/m²] (calibrated: 0.8).
+    pub pressure_growth_onset_ped_m2: f64,
+    /// How far past V(ρ) the pressure may pull a walker on a wide walkway, as
+    /// a factor of V(ρ): 1 + w(B)(this − 1) [-] (calibrated: 1.5; 1 keeps it
+    /// at V(ρ) as on the narrow decks).
+    pub pressure_pull_cap_wide: f64,
     /// How close behind a follower must be to press: its free gap to the
     /// walker [m] (about T·v at a crowd's pace, so a follower held by its
     /// time gap; calibrated).
@@ -150,13 +184,21 @@ impl Default for CrowdParams {
             density_area_m2: 40.0,
             density_band_max_m: 3.0,
             density_memory_s: 0.2,
-            own_pace_exponent: 0.0,
+            own_pace_share: 1.0,
+            own_pace_reference_m_s: 1.32,
+            own_pace_ceiling: 1.2,
+            narrow_walkway_m: 2.7,
+            wide_walkway_m: 4.5,
             free_speed_limit_m_s: 1.34,
             weidmann_gamma_ped_m2: 1.8,
             jam_density_ped_m2: 5.4,
             free_flow_density_ped_m2: 0.31,
             min_speed_factor: 0.1,
             pressure_yield: 0.45,
+            pressure_yield_wide: 0.6,
+            pressure_yield_growth_m2: 1.0,
+            pressure_growth_onset_ped_m2: 0.8,
+            pressure_pull_cap_wide: 1.5,
             pressure_gap_m: 0.5,
             wall_slowdown: 0.25,
             wall_slowdown_range_m: 0.5,
@@ -232,7 +274,21 @@ impl CrowdParams {
         check("density_area_m2", self.density_area_m2, 2.0, 60.0)?;
         check("density_memory_s", self.density_memory_s, 0.2, 60.0)?;
         check("density_band_max_m", self.density_band_max_m, 0.5, 10.0)?;
-        check("own_pace_exponent", self.own_pace_exponent, 0.0, 1.0)?;
+        check("own_pace_share", self.own_pace_share, 0.0, 1.0)?;
+        check(
+            "own_pace_reference_m_s",
+            self.own_pace_reference_m_s,
+            0.5,
+            2.5,
+        )?;
+        check("own_pace_ceiling", self.own_pace_ceiling, 1.0, 3.0)?;
+        check("narrow_walkway_m", self.narrow_walkway_m, 0.5, 20.0)?;
+        check(
+            "wide_walkway_m",
+            self.wide_walkway_m,
+            self.narrow_walkway_m,
+            20.0,
+        )?;
         check(
             "weidmann_gamma_ped_m2",
             self.weidmann_gamma_ped_m2,
@@ -248,6 +304,25 @@ impl CrowdParams {
         )?;
         check("min_speed_factor", self.min_speed_factor, 0.0, 1.0)?;
         check("pressure_yield", self.pressure_yield, 0.0, 1.0)?;
+        check("pressure_yield_wide", self.pressure_yield_wide, 0.0, 1.0)?;
+        check(
+            "pressure_yield_growth_m2",
+            self.pressure_yield_growth_m2,
+            0.0,
+            10.0,
+        )?;
+        check(
+            "pressure_growth_onset_ped_m2",
+            self.pressure_growth_onset_ped_m2,
+            0.0,
+            5.4,
+        )?;
+        check(
+            "pressure_pull_cap_wide",
+            self.pressure_pull_cap_wide,
+            1.0,
+            3.0,
+        )?;
         check("pressure_gap_m", self.pressure_gap_m, 0.0, 2.0)?;
         // κ ≤ 0.4 keeps the factor above 0.2 even against both walls
         check("wall_slowdown", self.wall_slowdown, 0.0, 0.4)?;
