@@ -2,12 +2,15 @@
 //! and prints our Table 4 beside the paper's.
 //!
 //! cargo run --release --example calibrate -- [--runs N] [--threads N]
-//!     [--cells all|lo|B:RHO,...] [--set name=value ...]
+//!     [--cells all|lo|B:RHO,...] [--width B] [--set name=value ...]
+//!
+//! `--width B` runs the cells' densities on a walkway B wide instead of their
+//! Table 4 width, beside M-GESM's interpolation of Table 4 at B.
 
 use footbridge_crowd::crowd::stats::for_each_deck_sample;
 use footbridge_crowd::crowd::{run_stats, simulate, CrowdParams, CrowdScenario, StepFrequencyPool};
 use footbridge_crowd::spectral::mgesm::{
-    TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS,
+    step_pdf, TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS,
 };
 use footbridge_crowd::timedomain::Trajectories;
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -17,6 +20,7 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut runs = 2usize;
     let mut threads = 2usize;
+    let mut width: Option<f64> = None;
     let mut cells: Vec<(usize, usize)> = (0..3).flat_map(|w| (0..4).map(move |d| (w, d))).collect();
     let mut params = serde_json::to_value(CrowdParams::default()).unwrap();
     let mut i = 0;
@@ -24,6 +28,7 @@ fn main() {
         match args[i].as_str() {
             "--runs" => runs = args[i + 1].parse().unwrap(),
             "--threads" => threads = args[i + 1].parse().unwrap(),
+            "--width" => width = Some(args[i + 1].parse().unwrap()),
             "--cells" => {
                 if args[i + 1] != "all" {
                     cells = args[i + 1]
@@ -44,6 +49,7 @@ fn main() {
         i += 2;
     }
     let params: CrowdParams = serde_json::from_value(params).unwrap();
+    let width_of = |w: usize| width.unwrap_or(TABLE4_WIDTHS[w]);
     params.validate().unwrap();
     let jobs: Vec<(usize, usize, u64)> = cells
         .iter()
@@ -59,7 +65,7 @@ fn main() {
                 let Some(&(w, d, seed)) = jobs.get(j) else {
                     break;
                 };
-                let sc = CrowdScenario::new(60.0, TABLE4_WIDTHS[w], TABLE4_DENSITIES[d]).unwrap();
+                let sc = CrowdScenario::new(60.0, width_of(w), TABLE4_DENSITIES[d]).unwrap();
                 let t0 = std::time::Instant::now();
                 let run = simulate(&sc, &params, seed + 1000 * (w * 4 + d) as u64).unwrap();
                 let cpu = t0.elapsed().as_secs_f64();
@@ -134,12 +140,18 @@ fn main() {
             }
         }
         let k = mine.len() as f64;
-        let (pm, ps) = (TABLE4_MEAN_HZ[w][d], TABLE4_STD_HZ[w][d]);
+        let (pm, ps) = match width {
+            Some(b) => {
+                let pdf = step_pdf(TABLE4_DENSITIES[d], b).0;
+                (pdf.mean_hz, pdf.std_hz)
+            }
+            None => (TABLE4_MEAN_HZ[w][d], TABLE4_STD_HZ[w][d]),
+        };
         worst_m = worst_m.max((pool.mean_hz() - pm).abs());
         worst_s = worst_s.max((pool.std_hz() / ps - 1.0).abs());
         println!(
             "{:.1}  {:.1}  | {:.4}  {:.4}  {:+.4} | {:.4}  {:.4}  {:.2}  | {:.3}  {:.3}  {:5.0} | {:5.0}  {:.3} | {:.2}",
-            TABLE4_WIDTHS[w], TABLE4_DENSITIES[d], pool.mean_hz(), pm, pool.mean_hz() - pm, pool.std_hz(), ps,
+            width_of(w), TABLE4_DENSITIES[d], pool.mean_hz(), pm, pool.mean_hz() - pm, pool.std_hz(), ps,
             pool.std_hz() / ps, v / k, dens / k, tf / k, ags / cpu / 1000.0, ov,
             between / k / pool.std_hz().powi(2)
         );
