@@ -68,8 +68,10 @@ pub struct CrowdParams {
     /// without the wide terms).
     pub narrow_walkway_m: f64,
     /// Width from which the walkway-width terms are whole, w(B) = 1 [m]
-    /// (calibrated: 4.5, the widest Table 4 width; linear between untested
-    /// against the paper, which has no width between 2.7 and 4.5).
+    /// (calibrated: 4.5, the widest Table 4 width; the paper has no width
+    /// between 2.7 and 4.5, so the ramp there is an interpolation, measured
+    /// against the interpolated Table 4 in the README, "Between the paper's
+    /// widths").
     pub wide_walkway_m: f64,
     /// Free speed V_f of the density speed limit V(ρ) = V_f {1 − exp[−γ (1/ρ − 1/ρ_jam)]}
     /// (Weidmann 1993, the form of Eq 11); the desired speed is min(v⁰, V(ρ_local))
@@ -96,7 +98,8 @@ pub struct CrowdParams {
     /// λ, pressure from behind: how far a walker yields to a close follower
     /// stuck in its path (no better lane) who wants to go faster, its pace
     /// pulled that fraction of the way to the follower's, never past the
-    /// density limit V(ρ) (so never in free flow) [-] (0: no pressure;
+    /// density limit V(ρ) (on a wide walkway `pressure_pull_cap_wide` times
+    /// it) and never in free flow [-] (0: no pressure;
     /// calibrated: the leader keeping up with the crowd behind it, which
     /// makes a platoon and the walkers ahead settle on one pace. 0.3 brings
     /// the narrow deck's std from ×1.6-1.7 to ×1.0-1.3 of Table 4's, 0.45
