@@ -110,11 +110,10 @@ fn wide_dense_cell_keeps_its_spread_with_its_own_paces() {
     // walked as one: std ×0.50 of Table 4's over 100 runs (README).
     let params = CrowdParams::default();
     assert_cells_match(&cell_summary(2, 2, 2, &params));
+    // every walkway up to 10 m counted as narrow: w(4.5) = 0
     let one_limit = CrowdParams {
-        own_pace_share: 0.0,
-        pressure_yield_wide: params.pressure_yield,
-        pressure_yield_growth_m2: 0.0,
-        pressure_pull_cap_wide: 1.0,
+        narrow_walkway_m: 10.0,
+        wide_walkway_m: 10.0,
         ..params
     };
     let summary = cell_summary(2, 2, 2, &one_limit);

@@ -172,14 +172,17 @@ pub const MAX_LANE_CANDIDATES: usize = 8;
 ///    (slower in a narrow corridor; this slowed v⁰ᵢ is meant below);
 /// 1. local density ρᵢ = (neighbours in a window of area A: a band of width
 ///    min(B, b_max) across the walkway, A/width long, centred on the agent) / A;
-///    desired speed vᵢ = v⁰ᵢ when alone in it or ρᵢ < ρ_free, else min(v⁰ᵢ, V(ρᵢ)·(v⁰ᵢ/v̄⁰)^β), at least
+///    desired speed vᵢ = v⁰ᵢ when alone in it or ρᵢ < ρ_free, else min(v⁰ᵢ, V(ρᵢ)·fᵢ), at least
 ///    f_min·v⁰ᵢ (ρᵢ relaxed in time over `density_memory_s`: perception of a crowd, not
 ///    of every step's count), with the speed limit V(ρ) = V_f {1 − exp[−γ(1/ρ − 1/ρ_jam)]}
 ///    (Weidmann 1993, the form of Eq 11): a dense neighbourhood caps everyone's
 ///    speed, so speeds equalise as the crowd thickens (paper §3.2, Table 4 std);
+///    fᵢ is 1 on a narrow walkway and `own_pace_factor` on a
+///    wider one (some own pace survives where others can pass);
 ///    pressure from behind: the strongest wish w of a follower stuck in its
-///    path within `pressure_gap_m` behind raises vᵢ to vᵢ + λ(w − vᵢ), at most
-///    max(vᵢ, V(ρᵢ)) (the wish is last step's, from the frozen generation);
+///    path within `pressure_gap_m` behind raises vᵢ to vᵢ + λ_B(ρᵢ)(w − vᵢ)
+///    (`pressure_yield_at`), at most max(vᵢ, c_B·V(ρᵢ)), c_B 1
+///    on a narrow walkway (the wish is last step's, from the frozen generation);
 /// 2. lane choice: for lateral offsets 0, ±δ, …, ±Kδ the free gap s_c to the
 ///    nearest agent ahead whose disc overlaps that lane; expected speed
 ///    min(vᵢ, s_c/T) minus `lane_change_cost_per_s`·|offset|; the best lane is
@@ -246,6 +249,29 @@ impl SocialForce {
                 b - 2.0 * params.body_radius_m,
             ),
         }
+    }
+
+    /// fᵢ = min[1 + β_B (v⁰ᵢ/v_ref − 1), ceiling], the share of a walker's
+    /// own pace that survives in a crowd on this walkway, as a factor of the
+    /// density limit V(ρ) [-] (`desired_speed_m_s` v⁰ᵢ, wall-slowed, [m/s]).
+    fn own_pace_factor(&self, desired_speed_m_s: f64) -> f64 {
+        let p = &self.params;
+        smaller(
+            1.0 + self.own_pace_share * (desired_speed_m_s / p.own_pace_reference_m_s - 1.0),
+            p.own_pace_ceiling,
+        )
+    }
+
+    /// λ_B(ρ) = min[1, λ_B + w(B)·g·max(ρ − ρ_onset, 0)], how far a pressed
+    /// walker yields on this walkway at perceived density `rho` [ped/m²] [-]
+    /// (λ itself on a narrow walkway).
+    fn pressure_yield_at(&self, rho: f64) -> f64 {
+        smaller(
+            self.pressure_yield
+                + self.pressure_yield_growth_m2
+                    * larger(rho - self.params.pressure_growth_onset_ped_m2, 0.0),
+            1.0,
+        )
     }
 }
 
@@ -411,10 +437,7 @@ impl OperationalModel for SocialForce {
         // at most the ceiling (in free flow the limit is v⁰ᵢ itself, which no
         // factor may change); pressure may pull past V(ρ) on a wide walkway
         let own_pace = if self.own_pace_share > 0.0 && !free_flow {
-            smaller(
-                1.0 + self.own_pace_share * (desired_speed_m_s / p.own_pace_reference_m_s - 1.0),
-                p.own_pace_ceiling,
-            )
+            self.own_pace_factor(desired_speed_m_s)
         } else {
             1.0
         };
@@ -431,13 +454,7 @@ impl OperationalModel for SocialForce {
         // go faster pulls my pace a fraction λ_B(ρ) of the way to its wish,
         // never past the pull cap (in free flow, never past my own pace)
         let v_des = if pressed > own_v_des {
-            let yield_here = smaller(
-                self.pressure_yield
-                    + self.pressure_yield_growth_m2
-                        * larger(rho - p.pressure_growth_onset_ped_m2, 0.0),
-                1.0,
-            );
-            let pulled = own_v_des + yield_here * (pressed - own_v_des);
+            let pulled = own_v_des + self.pressure_yield_at(rho) * (pressed - own_v_des);
             smaller(pulled, larger(pull_cap, own_v_des))
         } else {
             own_v_des
