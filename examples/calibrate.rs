@@ -12,7 +12,7 @@ use footbridge_crowd::crowd::{run_stats, simulate, CrowdParams, CrowdScenario, S
 use footbridge_crowd::spectral::mgesm::{
     step_pdf, TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS,
 };
-use footbridge_crowd::timedomain::Trajectories;
+use footbridge_crowd::trajectory::Trajectories;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 

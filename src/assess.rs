@@ -3,7 +3,7 @@
 //! chart that sweeps each mode's natural frequency.
 
 use crate::bridge::{Footbridge, Mode};
-use crate::error::InputError;
+use crate::error::Error;
 use crate::guidelines::classes::ComfortClass;
 use crate::guidelines::{hivoss_rs, hivoss_sdof};
 use crate::input::{AssessInput, Constants, LoadCase, FREQUENCY_RANGE};
@@ -300,17 +300,17 @@ pub const MAX_CHART_POINTS: usize = 5000;
 
 impl ChartRange {
     /// Checks the sweep: 0 < from < to ≤ 50 Hz, 2 to 5000 points.
-    pub fn new(from_hz: f64, to_hz: f64, points: usize) -> Result<Self, InputError> {
+    pub fn new(from_hz: f64, to_hz: f64, points: usize) -> Result<Self, Error> {
         let from_hz = FREQUENCY_RANGE.check("from", Some(from_hz))?;
         let to_hz = FREQUENCY_RANGE.check("to", Some(to_hz))?;
         if to_hz <= from_hz {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "to",
                 format!("{to_hz} Hz must be above from = {from_hz} Hz"),
             ));
         }
         if !(2..=MAX_CHART_POINTS).contains(&points) {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "points",
                 format!("{points} is out of range: allowed 2 to {MAX_CHART_POINTS}"),
             ));
@@ -387,14 +387,4 @@ pub fn chart(input: &AssessInput, range: ChartRange) -> ChartReport {
         modes,
         warnings: distinct(warnings.iter()),
     }
-}
-
-fn distinct<'a>(items: impl Iterator<Item = &'a String>) -> Vec<String> {
-    let mut out: Vec<String> = Vec::new();
-    for item in items {
-        if !out.contains(item) {
-            out.push(item.clone());
-        }
-    }
-    out
 }

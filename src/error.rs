@@ -1,35 +1,250 @@
-//! Input errors as values: the field path that is wrong and what is allowed.
-//! Both boundaries (CLI, wasm) print these; nothing panics on bad input.
+//! Errors as values, and the one range checker that phrases them.
+//!
+//! Every failure the core or a boundary reports is an [`Error`]: its
+//! [`ErrorKind`] says whose it is (the user's input or command line, the file
+//! system, or a defect of this program), `field` names what is wrong as a JSON
+//! path (`bridge.modes[0].damping_ratio`) or an option (`--runs`), and
+//! `message` says what is allowed. Both boundaries (CLI, wasm) print the same
+//! envelope, `{"error": {"kind", "field", "message"}}`; nothing panics on bad
+//! input. This floor imports nothing of the crate.
 
 use serde::Serialize;
 use std::fmt;
 
-/// A rejected input: `field` is a JSON path such as `bridge.modes[0].damping_ratio`.
+/// Whose failure an [`Error`] is, which sets how a boundary reports it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ErrorKind {
+    /// A document or value outside what the methods accept (CLI exit 2).
+    Input,
+    /// A command line the CLI does not understand (exit 2).
+    Usage,
+    /// A file that cannot be read or written (exit 2).
+    Io,
+    /// A defect of this program: a non-finite result for a valid input, a
+    /// failed worker thread (CLI exit 70; the message asks for a report).
+    Internal,
+}
+
+/// A failure with its kind, the field it concerns and what is allowed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct InputError {
+pub struct Error {
+    pub kind: ErrorKind,
     pub field: String,
     pub message: String,
 }
 
-impl InputError {
-    pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
-        InputError {
+impl Error {
+    fn new(kind: ErrorKind, field: impl Into<String>, message: impl Into<String>) -> Self {
+        Error {
+            kind,
             field: field.into(),
             message: message.into(),
         }
     }
+
+    /// A rejected input value or document.
+    pub fn input(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::new(ErrorKind::Input, field, message)
+    }
+
+    /// A command line the CLI does not understand.
+    pub fn usage(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::new(ErrorKind::Usage, field, message)
+    }
+
+    /// A file that cannot be read or written.
+    pub fn io(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Error::new(ErrorKind::Io, field, message)
+    }
+
+    /// A defect: the message gets the request to report it.
+    pub fn internal(field: impl Into<String>, message: impl Into<String>) -> Self {
+        let message = format!(
+            "{}; this is a defect of footbridge-crowd: please report it with the input",
+            message.into()
+        );
+        Error::new(ErrorKind::Internal, field, message)
+    }
+
+    /// The same error with `prefix` put before its field (`--` for CLI options).
+    pub fn with_field_prefix(mut self, prefix: &str) -> Self {
+        self.field = format!("{prefix}{}", self.field);
+        self
+    }
 }
 
-impl fmt::Display for InputError {
+impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}: {}", self.field, self.message)
     }
 }
 
-impl std::error::Error for InputError {}
+impl std::error::Error for Error {}
 
-/// The error envelope both boundaries emit: `{"error": {"field": ..., "message": ...}}`.
+/// The error envelope both boundaries emit: `{"error": {"kind", "field", "message"}}`.
 #[derive(Debug, Serialize)]
 pub struct ErrorEnvelope<'a> {
-    pub error: &'a InputError,
+    pub error: &'a Error,
+}
+
+/// An allowed interval for a number, with its unit, that phrases its own message.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    pub min: f64,
+    pub min_inclusive: bool,
+    pub max: f64,
+    pub max_inclusive: bool,
+    pub unit: &'static str,
+}
+
+impl Range {
+    /// (min, max]
+    pub const fn open_closed(min: f64, max: f64, unit: &'static str) -> Self {
+        Range {
+            min,
+            min_inclusive: false,
+            max,
+            max_inclusive: true,
+            unit,
+        }
+    }
+
+    /// (min, max)
+    pub const fn open(min: f64, max: f64, unit: &'static str) -> Self {
+        Range {
+            min,
+            min_inclusive: false,
+            max,
+            max_inclusive: false,
+            unit,
+        }
+    }
+
+    /// [min, max]
+    pub const fn closed(min: f64, max: f64, unit: &'static str) -> Self {
+        Range {
+            min,
+            min_inclusive: true,
+            max,
+            max_inclusive: true,
+            unit,
+        }
+    }
+
+    /// Whether `v` lies in the interval (false for NaN).
+    pub fn contains(&self, v: f64) -> bool {
+        let above = if self.min_inclusive {
+            v >= self.min
+        } else {
+            v > self.min
+        };
+        let below = if self.max_inclusive {
+            v <= self.max
+        } else {
+            v < self.max
+        };
+        above && below
+    }
+
+    /// The interval as a reader writes it: `[0.0001, 0.2]`, `(0, 50] Hz`.
+    pub fn describe(&self) -> String {
+        let unit = if self.unit.is_empty() {
+            String::new()
+        } else {
+            format!(" {}", self.unit)
+        };
+        format!(
+            "{}{}, {}{}{}",
+            if self.min_inclusive { "[" } else { "(" },
+            self.min,
+            self.max,
+            if self.max_inclusive { "]" } else { ")" },
+            unit
+        )
+    }
+
+    /// `value` if present, finite and in range; otherwise an input error naming `field`.
+    pub fn check(&self, field: &str, value: Option<f64>) -> Result<f64, Error> {
+        match value {
+            None => Err(Error::input(
+                field,
+                format!("required: a number in {}", self.describe()),
+            )),
+            Some(v) if !v.is_finite() => Err(Error::input(
+                field,
+                format!("must be a finite number in {}", self.describe()),
+            )),
+            Some(v) if !self.contains(v) => Err(Error::input(
+                field,
+                format!("{v} is out of range: allowed {}", self.describe()),
+            )),
+            Some(v) => Ok(v),
+        }
+    }
+
+    /// `value` if it is a whole number in range; otherwise an input error naming `field`.
+    pub fn check_whole(&self, field: &str, value: Option<f64>) -> Result<u64, Error> {
+        let whole = || format!("must be a whole number in {}", self.describe());
+        match value {
+            Some(v) if v.is_finite() && v.fract() == 0.0 && v >= 0.0 && self.contains(v) => {
+                Ok(v as u64)
+            }
+            Some(v) if v.is_finite() => Err(Error::input(
+                field,
+                format!("{v} is out of range: {}", whole()),
+            )),
+            _ => Err(Error::input(field, whole())),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn range_edges_follow_their_brackets() {
+        let half_open = Range::open_closed(0.0, 1.0, "m");
+        assert!(!half_open.contains(0.0) && half_open.contains(1.0));
+        assert!(!half_open.contains(f64::NAN));
+        assert_eq!(half_open.describe(), "(0, 1] m");
+        assert_eq!(Range::closed(1e-4, 0.2, "").describe(), "[0.0001, 0.2]");
+    }
+
+    #[test]
+    fn check_names_the_field_and_the_range() {
+        let range = Range::closed(1.0, 5.0, "Hz");
+        assert_eq!(range.check("f", Some(2.0)), Ok(2.0));
+        let error = range.check("bridge.f", Some(7.0)).unwrap_err();
+        assert_eq!(error.kind, ErrorKind::Input);
+        assert_eq!(error.field, "bridge.f");
+        assert_eq!(error.message, "7 is out of range: allowed [1, 5] Hz");
+        assert!(range
+            .check("f", None)
+            .unwrap_err()
+            .message
+            .starts_with("required"));
+        assert!(range.check("f", Some(f64::INFINITY)).is_err());
+    }
+
+    #[test]
+    fn whole_numbers_refuse_fractions_and_edges() {
+        let runs = Range::closed(1.0, 10.0, "");
+        assert_eq!(runs.check_whole("runs", Some(10.0)), Ok(10));
+        assert!(runs.check_whole("runs", Some(2.5)).is_err());
+        assert!(runs.check_whole("runs", Some(0.0)).is_err());
+        assert!(runs.check_whole("runs", None).is_err());
+        let index = Range::closed(0.0, 3.0, "");
+        assert_eq!(index.check_whole("i", Some(0.0)), Ok(0));
+    }
+
+    #[test]
+    fn internal_errors_ask_for_a_report() {
+        let error = Error::internal("(report)", "non-finite a_max");
+        assert_eq!(error.kind, ErrorKind::Internal);
+        assert!(error.message.contains("please report it"));
+        let json = serde_json::to_string(&ErrorEnvelope { error: &error }).unwrap();
+        assert!(json.starts_with(r#"{"error":{"kind":"internal","field":"(report)""#));
+    }
 }

@@ -1,9 +1,9 @@
-//! The assessment input: JSON → validated domain values, or an [`InputError`]
+//! The assessment input: JSON → validated domain values, or an [`Error`]
 //! naming the field and the allowed range. Every number is checked for
 //! presence, finiteness and range here, so the physics never sees bad data.
 
 use crate::bridge::{Footbridge, Mode, ModeShape};
-use crate::error::InputError;
+use crate::error::{Error, Range};
 use crate::guidelines::classes::TrafficClass;
 use crate::pedestrian::JAM_DENSITY_PED_M2;
 use serde::Deserialize;
@@ -87,97 +87,6 @@ struct RawShape {
     samples: Option<Vec<Option<f64>>>,
 }
 
-/// An allowed interval for a number, with its unit, that phrases its own message.
-#[derive(Debug, Clone, Copy)]
-pub struct Range {
-    pub min: f64,
-    pub min_inclusive: bool,
-    pub max: f64,
-    pub max_inclusive: bool,
-    pub unit: &'static str,
-}
-
-impl Range {
-    pub const fn open_closed(min: f64, max: f64, unit: &'static str) -> Self {
-        Range {
-            min,
-            min_inclusive: false,
-            max,
-            max_inclusive: true,
-            unit,
-        }
-    }
-
-    pub const fn open(min: f64, max: f64, unit: &'static str) -> Self {
-        Range {
-            min,
-            min_inclusive: false,
-            max,
-            max_inclusive: false,
-            unit,
-        }
-    }
-
-    pub const fn closed(min: f64, max: f64, unit: &'static str) -> Self {
-        Range {
-            min,
-            min_inclusive: true,
-            max,
-            max_inclusive: true,
-            unit,
-        }
-    }
-
-    fn contains(&self, v: f64) -> bool {
-        let above = if self.min_inclusive {
-            v >= self.min
-        } else {
-            v > self.min
-        };
-        let below = if self.max_inclusive {
-            v <= self.max
-        } else {
-            v < self.max
-        };
-        above && below
-    }
-
-    fn describe(&self) -> String {
-        let unit = if self.unit.is_empty() {
-            String::new()
-        } else {
-            format!(" {}", self.unit)
-        };
-        format!(
-            "{}{}, {}{}{}",
-            if self.min_inclusive { "[" } else { "(" },
-            self.min,
-            self.max,
-            if self.max_inclusive { "]" } else { ")" },
-            unit
-        )
-    }
-
-    /// `value` if present, finite and in range; otherwise an error naming `field`.
-    pub fn check(&self, field: &str, value: Option<f64>) -> Result<f64, InputError> {
-        match value {
-            None => Err(InputError::new(
-                field,
-                format!("required: a number in {}", self.describe()),
-            )),
-            Some(v) if !v.is_finite() => Err(InputError::new(
-                field,
-                format!("must be a finite number in {}", self.describe()),
-            )),
-            Some(v) if !self.contains(v) => Err(InputError::new(
-                field,
-                format!("{v} is out of range: allowed {}", self.describe()),
-            )),
-            Some(v) => Ok(v),
-        }
-    }
-}
-
 // Lower bounds beyond "positive" keep every result finite: a footbridge
 // shorter than 1 m, lighter than 1 kg or damped less than 0.01 % is not one.
 pub const LENGTH_RANGE: Range = Range::closed(1.0, 2000.0, "m");
@@ -191,21 +100,21 @@ const SEPARATION_RANGE: Range = Range::open_closed(0.0, 100.0, "m");
 const CROSSINGS_RANGE: Range = Range::open_closed(0.0, 1000.0, "");
 
 /// Parses and validates an assessment request from JSON text.
-pub fn parse_assess_json(text: &str) -> Result<AssessInput, InputError> {
+pub fn parse_assess_json(text: &str) -> Result<AssessInput, Error> {
     let mut de = serde_json::Deserializer::from_str(text);
     let raw: RawInput = serde_path_to_error::deserialize(&mut de).map_err(path_error)?;
     de.end()
-        .map_err(|e| InputError::new("(document)", format!("invalid JSON: {e}")))?;
+        .map_err(|e| Error::input("(document)", format!("invalid JSON: {e}")))?;
     validate(raw)
 }
 
 /// Parses and validates an assessment request from an already parsed JSON value.
-pub fn parse_assess_value(value: serde_json::Value) -> Result<AssessInput, InputError> {
+pub fn parse_assess_value(value: serde_json::Value) -> Result<AssessInput, Error> {
     let raw: RawInput = serde_path_to_error::deserialize(value).map_err(path_error)?;
     validate(raw)
 }
 
-fn path_error(e: serde_path_to_error::Error<serde_json::Error>) -> InputError {
+fn path_error(e: serde_path_to_error::Error<serde_json::Error>) -> Error {
     use serde_json::error::Category;
     let path = e.path().to_string();
     let known_place = !(path.is_empty() || path == "." || path.contains('?'));
@@ -217,14 +126,14 @@ fn path_error(e: serde_path_to_error::Error<serde_json::Error>) -> InputError {
             } else {
                 "(document)".to_string()
             };
-            InputError::new(field, format!("invalid JSON: {}", e.inner()))
+            Error::input(field, format!("invalid JSON: {}", e.inner()))
         }
-        Category::Data if known_place => InputError::new(path, e.inner().to_string()),
-        Category::Data => InputError::new("(document)", e.inner().to_string()),
+        Category::Data if known_place => Error::input(path, e.inner().to_string()),
+        Category::Data => Error::input("(document)", e.inner().to_string()),
     }
 }
 
-fn validate(raw: RawInput) -> Result<AssessInput, InputError> {
+fn validate(raw: RawInput) -> Result<AssessInput, Error> {
     let bridge = validate_bridge(raw.bridge)?;
     let constants = Constants {
         force_amplitude_n: match raw.force_amplitude_n {
@@ -252,17 +161,16 @@ fn validate(raw: RawInput) -> Result<AssessInput, InputError> {
     })
 }
 
-fn validate_bridge(raw: Option<RawBridge>) -> Result<Footbridge, InputError> {
-    let raw = raw.ok_or_else(|| {
-        InputError::new("bridge", "required: { length_m, width_m, modes: [...] }")
-    })?;
+fn validate_bridge(raw: Option<RawBridge>) -> Result<Footbridge, Error> {
+    let raw =
+        raw.ok_or_else(|| Error::input("bridge", "required: { length_m, width_m, modes: [...] }"))?;
     let length_m = LENGTH_RANGE.check("bridge.length_m", raw.length_m)?;
     let width_m = WIDTH_RANGE.check("bridge.width_m", raw.width_m)?;
     let raw_modes = raw.modes.ok_or_else(|| {
-        InputError::new("bridge.modes", "required: a list of 1 to 20 vertical modes")
+        Error::input("bridge.modes", "required: a list of 1 to 20 vertical modes")
     })?;
     if raw_modes.is_empty() || raw_modes.len() > MAX_MODES {
-        return Err(InputError::new(
+        return Err(Error::input(
             "bridge.modes",
             format!("{} modes given: allowed 1 to {MAX_MODES}", raw_modes.len()),
         ));
@@ -279,7 +187,7 @@ fn validate_bridge(raw: Option<RawBridge>) -> Result<Footbridge, InputError> {
     })
 }
 
-fn validate_mode(at: &str, raw: RawMode) -> Result<Mode, InputError> {
+fn validate_mode(at: &str, raw: RawMode) -> Result<Mode, Error> {
     Ok(Mode {
         frequency_hz: FREQUENCY_RANGE.check(&format!("{at}.frequency_hz"), raw.frequency_hz)?,
         modal_mass_kg: MASS_RANGE.check(&format!("{at}.modal_mass_kg"), raw.modal_mass_kg)?,
@@ -288,7 +196,7 @@ fn validate_mode(at: &str, raw: RawMode) -> Result<Mode, InputError> {
     })
 }
 
-fn validate_shape(at: &str, raw: Option<RawShape>) -> Result<ModeShape, InputError> {
+fn validate_shape(at: &str, raw: Option<RawShape>) -> Result<ModeShape, Error> {
     let Some(raw) = raw else {
         return Ok(ModeShape::Sine { half_waves: 1 });
     };
@@ -297,7 +205,7 @@ fn validate_shape(at: &str, raw: Option<RawShape>) -> Result<ModeShape, InputErr
             if (1..=20).contains(&k) {
                 Ok(ModeShape::Sine { half_waves: k })
             } else {
-                Err(InputError::new(
+                Err(Error::input(
                     format!("{at}.sine_half_waves"),
                     format!("{k} is out of range: allowed integers 1 to 20"),
                 ))
@@ -306,7 +214,7 @@ fn validate_shape(at: &str, raw: Option<RawShape>) -> Result<ModeShape, InputErr
         (None, Some(samples)) => {
             let field = format!("{at}.samples");
             if samples.len() < 3 || samples.len() > MAX_SHAPE_SAMPLES {
-                return Err(InputError::new(
+                return Err(Error::input(
                     field,
                     format!(
                         "{} values given: allowed 3 to {MAX_SHAPE_SAMPLES} (stations from x = 0 to x = L)",
@@ -321,14 +229,14 @@ fn validate_shape(at: &str, raw: Option<RawShape>) -> Result<ModeShape, InputErr
                 .map(|(i, v)| any_number.check(&format!("{field}[{i}]"), v))
                 .collect::<Result<Vec<_>, _>>()?;
             if values.iter().all(|v| *v == 0.0) {
-                return Err(InputError::new(
+                return Err(Error::input(
                     field,
                     "all values are zero: the mode shape needs a non-zero value",
                 ));
             }
             Ok(ModeShape::sampled_normalised(&values))
         }
-        _ => Err(InputError::new(
+        _ => Err(Error::input(
             at,
             "give exactly one of { \"sine_half_waves\": k } or { \"samples\": [...] }",
         )),
@@ -339,10 +247,10 @@ fn validate_loads(
     densities: Option<Vec<Option<f64>>>,
     classes: Option<Vec<TrafficClass>>,
     deck_area_m2: f64,
-) -> Result<Vec<LoadCase>, InputError> {
+) -> Result<Vec<LoadCase>, Error> {
     let loads: Vec<LoadCase> = match (densities, classes) {
         (Some(_), Some(_)) => {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "traffic_classes",
                 "give densities_ped_m2 or traffic_classes, not both",
             ))
@@ -387,9 +295,9 @@ fn validate_loads(
     Ok(loads)
 }
 
-fn check_count(field: &str, len: usize) -> Result<(), InputError> {
+fn check_count(field: &str, len: usize) -> Result<(), Error> {
     if len == 0 || len > MAX_DENSITIES {
-        return Err(InputError::new(
+        return Err(Error::input(
             field,
             format!("{len} entries given: allowed 1 to {MAX_DENSITIES}"),
         ));

@@ -19,11 +19,14 @@ pub mod parallel;
 pub mod pedestrian;
 pub mod report;
 pub mod signal;
+pub mod simulate;
 pub mod spectral;
+pub mod study;
 pub mod timedomain;
+pub mod trajectory;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
 pub use assess::{assess, chart, AssessOptions, ChartRange};
-pub use error::InputError;
+pub use error::Error;
 pub use input::{parse_assess_json, parse_assess_value, AssessInput};

@@ -3,7 +3,7 @@
 //! worker per core instead). Results come back in job order whatever the
 //! scheduling, so output is deterministic.
 
-use crate::error::InputError;
+use crate::error::Error;
 
 /// `work(job, workspace)` for every job on `threads` threads, each thread
 /// with its own `workspace()`; `done(finished so far, result)` hears each
@@ -14,13 +14,13 @@ pub fn map_in_order<J: Sync, R: Send, W>(
     jobs: &[J],
     threads: usize,
     workspace: impl Fn() -> W + Sync,
-    work: impl Fn(&J, &mut W) -> Result<R, InputError> + Sync,
+    work: impl Fn(&J, &mut W) -> Result<R, Error> + Sync,
     done: impl Fn(usize, &R) + Sync,
-) -> Result<Vec<R>, InputError> {
+) -> Result<Vec<R>, Error> {
     use std::sync::atomic::{AtomicUsize, Ordering};
     use std::sync::Mutex;
     let (next, finished) = (AtomicUsize::new(0), AtomicUsize::new(0));
-    let slots: Mutex<Vec<Option<Result<R, InputError>>>> =
+    let slots: Mutex<Vec<Option<Result<R, Error>>>> =
         Mutex::new((0..jobs.len()).map(|_| None).collect());
     std::thread::scope(|scope| {
         for _ in 0..threads.clamp(1, jobs.len().max(1)) {
@@ -44,7 +44,7 @@ pub fn map_in_order<J: Sync, R: Send, W>(
     });
     slots
         .into_inner()
-        .map_err(|_| InputError::new("(internal)", "a worker thread failed"))?
+        .map_err(|_| Error::internal("(thread)", "a worker thread failed"))?
         .into_iter()
         .flatten()
         .collect()
@@ -56,9 +56,9 @@ pub fn map_in_order<J: Sync, R: Send, W>(
     jobs: &[J],
     _threads: usize,
     workspace: impl Fn() -> W + Sync,
-    work: impl Fn(&J, &mut W) -> Result<R, InputError> + Sync,
+    work: impl Fn(&J, &mut W) -> Result<R, Error> + Sync,
     done: impl Fn(usize, &R) + Sync,
-) -> Result<Vec<R>, InputError> {
+) -> Result<Vec<R>, Error> {
     let mut own = workspace();
     let mut out = Vec::with_capacity(jobs.len());
     for job in jobs {
@@ -84,7 +84,7 @@ mod tests {
             || (),
             |&j, _| {
                 if j == 7 || j == 30 {
-                    Err(InputError::new(format!("job {j}"), "fails"))
+                    Err(Error::input(format!("job {j}"), "fails"))
                 } else {
                     Ok(j)
                 }

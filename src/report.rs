@@ -1,7 +1,7 @@
 //! The assessment report: what `assess` and `chart` return, serialised with
 //! the field names the CLI, the page and the tests share.
 
-use crate::error::InputError;
+use crate::error::Error;
 use crate::guidelines::classes::{ComfortClass, TrafficClass};
 use serde::Serialize;
 
@@ -138,16 +138,27 @@ pub struct ChartDensity {
     pub mgesm_m_s2: Vec<f64>,
 }
 
+/// Every distinct item (a warning), once, in first-seen order.
+pub fn distinct<'a>(items: impl Iterator<Item = &'a String>) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for item in items {
+        if !out.contains(item) {
+            out.push(item.clone());
+        }
+    }
+    out
+}
+
 /// Serialises `report` to a JSON value and refuses any non-finite number
 /// (serde_json writes NaN and ±∞ as null; no field of ours is ever null), so
 /// neither boundary can hand a user NaN or infinity.
-pub fn to_checked_value(report: &impl Serialize) -> Result<serde_json::Value, InputError> {
+pub fn to_checked_value(report: &impl Serialize) -> Result<serde_json::Value, Error> {
     let value = serde_json::to_value(report)
-        .map_err(|e| InputError::new("(report)", format!("could not serialise: {e}")))?;
+        .map_err(|e| Error::internal("(report)", format!("could not serialise: {e}")))?;
     match find_null(&value, &mut String::new()) {
-        Some(path) => Err(InputError::new(
+        Some(path) => Err(Error::internal(
             path,
-            "the computation produced a non-finite number for this input; please report it",
+            "the computation produced a non-finite number for this input",
         )),
         None => Ok(value),
     }
@@ -157,9 +168,9 @@ pub fn to_checked_value(report: &impl Serialize) -> Result<serde_json::Value, In
 /// non-finite numbers as [`to_checked_value`], without building the
 /// intermediate value (the browser boundary's fast path): the text is scanned
 /// for a `null` outside strings, and only then is the field looked up.
-pub fn to_checked_json(report: &impl Serialize) -> Result<String, InputError> {
+pub fn to_checked_json(report: &impl Serialize) -> Result<String, Error> {
     let text = serde_json::to_string(report)
-        .map_err(|e| InputError::new("(report)", format!("could not serialise: {e}")))?;
+        .map_err(|e| Error::internal("(report)", format!("could not serialise: {e}")))?;
     if has_null_literal(&text) {
         // names the field (and, should the scan be wrong, returns the value's text)
         return to_checked_value(report).map(|value| value.to_string());

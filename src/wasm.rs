@@ -14,7 +14,7 @@
 //! An escaped panic would trap; the panic hook installed at start-up puts its
 //! message on the console so the page can show a readable error.
 
-use crate::error::{ErrorEnvelope, InputError};
+use crate::error::{Error, ErrorEnvelope};
 use crate::report::to_checked_json;
 use crate::{AssessInput, AssessOptions, ChartRange};
 use serde::Deserialize;
@@ -66,33 +66,33 @@ pub fn chart(input: JsValue, from_hz: f64, to_hz: f64, points: f64) -> JsValue {
     to_js(result)
 }
 
-fn parse_flags(options: Option<JsValue>) -> Result<AssessFlags, InputError> {
+fn parse_flags(options: Option<JsValue>) -> Result<AssessFlags, Error> {
     let Some(options) = options.filter(|o| !o.is_undefined() && !o.is_null()) else {
         return Ok(AssessFlags::default());
     };
     json_value(&options)
         .and_then(|value| serde_json::from_value(value).map_err(|e| e.to_string()))
-        .map_err(|e| InputError::new("options", format!("{e}; allowed: {{ spectra: boolean }}")))
+        .map_err(|e| Error::input("options", format!("{e}; allowed: {{ spectra: boolean }}")))
 }
 
-fn parse_input(input: JsValue) -> Result<AssessInput, InputError> {
+fn parse_input(input: JsValue) -> Result<AssessInput, Error> {
     if let Some(text) = input.as_string() {
         return crate::parse_assess_json(&text);
     }
     if input.is_undefined() || input.is_null() {
-        return Err(InputError::new(
+        return Err(Error::input(
             "(document)",
             "required: the input object { bridge, densities_ped_m2 | traffic_classes }",
         ));
     }
     let value = json_value(&input)
-        .map_err(|e| InputError::new("(document)", format!("not a JSON document: {e}")))?;
+        .map_err(|e| Error::input("(document)", format!("not a JSON document: {e}")))?;
     crate::parse_assess_value(value)
 }
 
-fn chart_range(from_hz: f64, to_hz: f64, points: f64) -> Result<ChartRange, InputError> {
+fn chart_range(from_hz: f64, to_hz: f64, points: f64) -> Result<ChartRange, Error> {
     if !(points.is_finite() && points.fract() == 0.0 && points >= 0.0) {
-        return Err(InputError::new(
+        return Err(Error::input(
             "points",
             format!("{points} is not a whole number"),
         ));
@@ -108,7 +108,7 @@ pub(crate) fn json_value(value: &JsValue) -> Result<Value, String> {
 }
 
 /// Report or error → a plain JS object, through `JSON.parse` of its JSON text.
-pub(crate) fn to_js(result: Result<String, InputError>) -> JsValue {
+pub(crate) fn to_js(result: Result<String, Error>) -> JsValue {
     let text = result.or_else(|error| serde_json::to_string(&ErrorEnvelope { error: &error }));
     let text = text.unwrap_or_else(|_| {
         String::from(r#"{"error":{"field":"(report)","message":"could not serialise the report"}}"#)

@@ -8,9 +8,9 @@
 mod common;
 
 use footbridge_crowd::assess;
+use footbridge_crowd::simulate::{parse_simulate_json, simulate};
 use footbridge_crowd::spectral::calibrated::gaussian_acceleration_variance_m2_s4;
 use footbridge_crowd::spectral::GaussianStepPdf;
-use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate};
 use footbridge_crowd::AssessOptions;
 
 #[test]

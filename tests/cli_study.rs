@@ -4,8 +4,8 @@
 // native only (processes, files, native-only dev-dependencies): not a wasm32 test
 #![cfg(not(target_arch = "wasm32"))]
 
-use footbridge_crowd::crowd::study::{run_job, StudyJob};
 use footbridge_crowd::crowd::CrowdParams;
+use footbridge_crowd::study::{run_job, StudyJob};
 #[path = "common/cli_runner.rs"]
 mod cli_runner;
 use cli_runner::{error_of, footbridge};

@@ -5,8 +5,8 @@
 //! low density (narrow decks slower). The study's Markdown summary shows all
 //! 12 cells (README, `footbridge study`).
 
-use footbridge_crowd::crowd::study::{run_job, summarize, StudyJob};
 use footbridge_crowd::crowd::CrowdParams;
+use footbridge_crowd::study::{run_job, summarize, StudyJob};
 
 fn cells(width_index: usize, density_index: usize, runs: usize) -> Vec<StudyJob> {
     (0..runs)
@@ -25,7 +25,7 @@ fn cell_summary(
     density_index: usize,
     runs: usize,
     params: &CrowdParams,
-) -> footbridge_crowd::crowd::study::StudySummary {
+) -> footbridge_crowd::study::StudySummary {
     let results: Vec<_> = cells(width_index, density_index, runs)
         .iter()
         .map(|&j| run_job(j, params).unwrap())
@@ -53,7 +53,7 @@ fn low_density_cells_match_table4() {
 
 /// Each cell's mean within 0.03 Hz and std within 25 % of Table 4, each
 /// widened by three standard errors of the run-to-run spread; every run full.
-fn assert_cells_match(summary: &footbridge_crowd::crowd::study::StudySummary) {
+fn assert_cells_match(summary: &footbridge_crowd::study::StudySummary) {
     for c in &summary.cells {
         let allowance = 3.0 * c.step_mean_standard_error_hz;
         assert!(

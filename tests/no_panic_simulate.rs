@@ -6,7 +6,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use footbridge_crowd::report::to_checked_value;
-use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate};
+use footbridge_crowd::simulate::{parse_simulate_json, simulate};
 use proptest::prelude::*;
 use serde_json::{json, Value};
 

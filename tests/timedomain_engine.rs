@@ -3,12 +3,11 @@
 //! trajectories from any model, determinism and run independence.
 
 use footbridge_crowd::bridge::{Footbridge, Mode, ModeShape};
-use footbridge_crowd::timedomain::simulate::{
-    aggregate, parse_simulate_json, run_one, simulate, RunWorkspace,
-};
+use footbridge_crowd::simulate::{aggregate, parse_simulate_json, run_one, simulate, RunWorkspace};
 use footbridge_crowd::timedomain::{
-    Engine, EngineWorkspace, RecordWindow, Recording, Track, Trajectories, WalkerLoad, WalkerLoads,
+    Engine, EngineWorkspace, RecordWindow, Recording, WalkerLoad, WalkerLoads,
 };
+use footbridge_crowd::trajectory::{Track, Trajectories};
 use rand::SeedableRng;
 use std::f64::consts::PI;
 
@@ -224,8 +223,7 @@ fn runs_split_any_way_give_the_same_report() {
             .collect();
         // through JSON, as a worker would hand them back
         let text = serde_json::to_string(&runs).unwrap();
-        let back: Vec<footbridge_crowd::timedomain::simulate::RunResult> =
-            serde_json::from_str(&text).unwrap();
+        let back: Vec<footbridge_crowd::simulate::RunResult> = serde_json::from_str(&text).unwrap();
         let split = aggregate(&input, d, &back);
         for (m, mode) in whole.modes.iter().enumerate() {
             assert_eq!(
@@ -240,7 +238,7 @@ fn runs_split_any_way_give_the_same_report() {
 fn report_of_a_subset_of_runs_is_that_density_of_the_whole_report() {
     // A cancelled browser simulation reports the runs it finished: here only
     // density 1's, shuffled; density 0 (no run) is left out.
-    use footbridge_crowd::timedomain::simulate::report_from_runs;
+    use footbridge_crowd::simulate::report_from_runs;
     let input = parse_simulate_json(SMALL).unwrap();
     let whole = simulate(&input, |_| {}).unwrap();
     let runs: Vec<_> = [2, 0, 1]

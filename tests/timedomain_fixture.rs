@@ -16,7 +16,7 @@
 // native only (processes, files, native-only dev-dependencies): not a wasm32 test
 #![cfg(not(target_arch = "wasm32"))]
 
-use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate};
+use footbridge_crowd::simulate::{parse_simulate_json, simulate};
 
 const INPUT: &str = include_str!("fixtures/timedomain_small.input.json");
 const REPORT_PATH: &str = "tests/fixtures/timedomain_small.report.json";
@@ -50,7 +50,7 @@ const CROWD_RUN_PATH: &str = "tests/fixtures/crowd_short.run-1-1.json";
 /// density 1 of the short crowd simulation, as `run_one` computes it natively.
 #[test]
 fn native_crowd_run_matches_fixture() {
-    use footbridge_crowd::timedomain::simulate::{run_one, RunWorkspace};
+    use footbridge_crowd::simulate::{run_one, RunWorkspace};
     let input = parse_simulate_json(CROWD_INPUT).unwrap();
     let run = run_one(&input, 1, 1, &mut RunWorkspace::default()).unwrap();
     let run = serde_json::to_value(run).unwrap();

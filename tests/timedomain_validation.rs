@@ -15,7 +15,7 @@
 //! comments) plus a bound on the model's known bias, so a failure means a
 //! real disagreement, not bad luck.
 
-use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate, SimulateReport};
+use footbridge_crowd::simulate::{parse_simulate_json, simulate, SimulateReport};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 

@@ -14,7 +14,7 @@
 //! bit may differ. 1e-12 is far above those and far below any real error.
 #![cfg(target_arch = "wasm32")]
 
-use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate};
+use footbridge_crowd::simulate::{parse_simulate_json, simulate};
 use wasm_bindgen_test::*;
 
 const INPUT: &str = include_str!("fixtures/timedomain_small.input.json");

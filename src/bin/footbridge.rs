@@ -1,14 +1,17 @@
 //! `footbridge`: the command-line boundary over the core. JSON in (a file or
 //! `-` for stdin), JSON report on stdout; any error is one JSON line on stderr
-//! `{"error": {"field": ..., "message": ...}}` and exit status 2.
+//! `{"error": {"kind": ..., "field": ..., "message": ...}}`, exit status 2 for
+//! an input, usage or I/O error and 70 for a defect (kind `internal`).
 
-use footbridge_crowd::error::{ErrorEnvelope, InputError};
+use footbridge_crowd::error::{Error, ErrorEnvelope, ErrorKind};
 use footbridge_crowd::report::to_checked_value;
-use footbridge_crowd::timedomain::simulate::{parse_simulate_json, simulate_threaded};
+use footbridge_crowd::simulate::{parse_simulate_json, simulate_threaded};
 use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
 use std::io::{Read, Write};
 use std::process::ExitCode;
 
+#[path = "footbridge/render.rs"]
+mod render;
 #[path = "footbridge/study.rs"]
 mod study;
 
@@ -37,7 +40,8 @@ FILE.json is the assessment input (see README); `-` reads it from stdin.
            study.json, table4.csv, summary.md in DIR (with --shard I/N only
            shard-I-of-N.json, joined later by merge). Progress on stderr.
   merge    joins shard files into study.json, table4.csv and summary.md in DIR.
-Errors: one JSON line on stderr {\"error\": {\"field\", \"message\"}}, exit status 2.
+Errors: one JSON line on stderr {\"error\": {\"kind\", \"field\", \"message\"}}; exit status 2
+for kind input, usage or io, 70 for internal (a defect: please report it).
 ";
 
 /// Command-line arguments after the subcommand: one positional file and flags.
@@ -49,7 +53,7 @@ struct Args {
 impl Args {
     /// Splits `raw` into the file and `--flag [value]` pairs; `valued` lists
     /// the flags that take a value.
-    fn parse(raw: &[String], valued: &[&str], switches: &[&str]) -> Result<Self, InputError> {
+    fn parse(raw: &[String], valued: &[&str], switches: &[&str]) -> Result<Self, Error> {
         let mut file = None;
         let mut flags = Vec::new();
         let mut iter = raw.iter();
@@ -58,12 +62,12 @@ impl Args {
                 if valued.contains(&arg.as_str()) {
                     let value = iter
                         .next()
-                        .ok_or_else(|| InputError::new(arg.as_str(), "needs a value"))?;
+                        .ok_or_else(|| Error::usage(arg.as_str(), "needs a value"))?;
                     flags.push((arg.clone(), Some(value.clone())));
                 } else if switches.contains(&arg.as_str()) {
                     flags.push((arg.clone(), None));
                 } else {
-                    return Err(InputError::new(
+                    return Err(Error::usage(
                         arg.as_str(),
                         "unknown option (see footbridge --help)",
                     ));
@@ -71,7 +75,7 @@ impl Args {
             } else if file.is_none() {
                 file = Some(arg.clone());
             } else {
-                return Err(InputError::new(
+                return Err(Error::usage(
                     arg.as_str(),
                     "unexpected argument: give one input file",
                 ));
@@ -92,29 +96,29 @@ impl Args {
             .and_then(|(_, v)| v.as_deref())
     }
 
-    fn number(&self, name: &str, default: f64) -> Result<f64, InputError> {
+    fn number(&self, name: &str, default: f64) -> Result<f64, Error> {
         match self.value(name) {
             None => Ok(default),
             Some(text) => text
                 .parse::<f64>()
-                .map_err(|_| InputError::new(name, format!("'{text}' is not a number"))),
+                .map_err(|_| Error::usage(name, format!("'{text}' is not a number"))),
         }
     }
 
-    fn input_text(&self) -> Result<String, InputError> {
+    fn input_text(&self) -> Result<String, Error> {
         let path = self
             .file
             .as_deref()
-            .ok_or_else(|| InputError::new("FILE", "give the input JSON file, or - for stdin"))?;
+            .ok_or_else(|| Error::usage("FILE", "give the input JSON file, or - for stdin"))?;
         if path == "-" {
             let mut text = String::new();
             std::io::stdin()
                 .read_to_string(&mut text)
-                .map_err(|e| InputError::new("FILE", format!("cannot read stdin: {e}")))?;
+                .map_err(|e| Error::io("FILE", format!("cannot read stdin: {e}")))?;
             Ok(text)
         } else {
             std::fs::read_to_string(path)
-                .map_err(|e| InputError::new("FILE", format!("cannot read {path}: {e}")))
+                .map_err(|e| Error::io("FILE", format!("cannot read {path}: {e}")))
         }
     }
 }
@@ -126,18 +130,18 @@ struct MultiArgs {
 }
 
 impl MultiArgs {
-    fn parse(raw: &[String]) -> Result<Self, InputError> {
+    fn parse(raw: &[String]) -> Result<Self, Error> {
         let (mut out, mut files) = (None, Vec::new());
         let mut iter = raw.iter();
         while let Some(arg) = iter.next() {
             if arg == "--out" {
                 out = Some(
                     iter.next()
-                        .ok_or_else(|| InputError::new("--out", "needs a value"))?
+                        .ok_or_else(|| Error::usage("--out", "needs a value"))?
                         .clone(),
                 );
             } else if arg.starts_with("--") {
-                return Err(InputError::new(
+                return Err(Error::usage(
                     arg.as_str(),
                     "unknown option (see footbridge --help)",
                 ));
@@ -145,17 +149,17 @@ impl MultiArgs {
                 files.push(arg.clone());
             }
         }
-        let out = out.ok_or_else(|| InputError::new("--out", "give the output directory"))?;
+        let out = out.ok_or_else(|| Error::usage("--out", "give the output directory"))?;
         if files.is_empty() {
-            return Err(InputError::new("FILE", "give one or more shard files"));
+            return Err(Error::usage("FILE", "give one or more shard files"));
         }
         Ok(MultiArgs { out, files })
     }
 }
 
-fn run(argv: &[String]) -> Result<String, InputError> {
+fn run(argv: &[String]) -> Result<String, Error> {
     let (command, rest) = argv.split_first().ok_or_else(|| {
-        InputError::new(
+        Error::usage(
             "command",
             "missing: assess, chart or simulate (see footbridge --help)",
         )
@@ -176,7 +180,7 @@ fn run(argv: &[String]) -> Result<String, InputError> {
             let args = Args::parse(rest, &["--from", "--to", "--points"], &["--compact"])?;
             let points = args.number("--points", 400.0)?;
             if points.fract() != 0.0 || points < 0.0 {
-                return Err(InputError::new(
+                return Err(Error::usage(
                     "--points",
                     format!("{points} is not a whole number"),
                 ));
@@ -186,7 +190,7 @@ fn run(argv: &[String]) -> Result<String, InputError> {
                 args.number("--to", 5.0)?,
                 points as usize,
             )
-            .map_err(|e| InputError::new(format!("--{}", e.field), e.message))?;
+            .map_err(|e| Error::usage(format!("--{}", e.field), e.message))?;
             let input = parse_assess_json(&args.input_text()?)?;
             (
                 to_checked_value(&chart(&input, range))?,
@@ -221,7 +225,7 @@ fn run(argv: &[String]) -> Result<String, InputError> {
             (study::merge(&args.out, &args.files)?, false)
         }
         other => {
-            return Err(InputError::new(
+            return Err(Error::usage(
                 "command",
                 format!(
                 "unknown command '{other}': use assess, chart, simulate, study or merge (see footbridge --help)"
@@ -235,7 +239,16 @@ fn run(argv: &[String]) -> Result<String, InputError> {
     } else {
         serde_json::to_string_pretty(&json)
     };
-    text.map_err(|e| InputError::new("(report)", e.to_string()))
+    text.map_err(|e| Error::internal("(report)", e.to_string()))
+}
+
+/// The exit status of an error: 2 for the user's input, command line or files,
+/// 70 (EX_SOFTWARE of sysexits.h) for a defect of this program.
+fn exit_status(kind: ErrorKind) -> u8 {
+    match kind {
+        ErrorKind::Input | ErrorKind::Usage | ErrorKind::Io => 2,
+        ErrorKind::Internal => 70,
+    }
 }
 
 fn main() -> ExitCode {
@@ -262,11 +275,11 @@ fn main() -> ExitCode {
             let line =
                 serde_json::to_string(&ErrorEnvelope { error: &error }).unwrap_or_else(|_| {
                     String::from(
-                        "{\"error\":{\"field\":\"(internal)\",\"message\":\"unprintable error\"}}",
+                        "{\"error\":{\"kind\":\"internal\",\"field\":\"(error)\",\"message\":\"unprintable error\"}}",
                     )
                 });
             eprintln!("{line}");
-            ExitCode::from(2)
+            ExitCode::from(exit_status(error.kind))
         }
     }
 }

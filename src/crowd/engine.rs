@@ -8,8 +8,8 @@ use super::grid::{CellGrid, Neighbour};
 use super::model::{fluctuation, AgentState, Intent, OperationalModel, PairSums, SocialForce};
 use super::params::CrowdParams;
 use super::scenario::{place, CrowdScenario};
-use crate::error::InputError;
-use crate::timedomain::{Track, Trajectories, CROWD_SAMPLE_INTERVAL_S};
+use crate::error::Error;
+use crate::trajectory::{Track, Trajectories, CROWD_SAMPLE_INTERVAL_S};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
@@ -55,7 +55,7 @@ pub fn simulate(
     scenario: &CrowdScenario,
     params: &CrowdParams,
     seed: u64,
-) -> Result<CrowdRun, InputError> {
+) -> Result<CrowdRun, Error> {
     params.validate()?;
     let model = SocialForce::new(*params, scenario.corridor());
     simulate_with(scenario, params, &model, seed)
@@ -69,13 +69,13 @@ pub fn simulate_with<M: OperationalModel>(
     params: &CrowdParams,
     model: &M,
     seed: u64,
-) -> Result<CrowdRun, InputError> {
+) -> Result<CrowdRun, Error> {
     let dt = params.time_step_s;
     let steps_per_sample = (CROWD_SAMPLE_INTERVAL_S / dt).round() as u64;
     if steps_per_sample == 0
         || ((steps_per_sample as f64) * dt - CROWD_SAMPLE_INTERVAL_S).abs() > 1e-9
     {
-        return Err(InputError::new(
+        return Err(Error::input(
             "traffic.crowd.time_step_s",
             format!("{dt} s must divide the 0.2-s sample interval"),
         ));

@@ -8,8 +8,10 @@
 //! - [`grid`]: cell-grid neighbour search;
 //! - [`model`]: the operational-model trait and the social-force crowd;
 //! - [`engine`]: the double-buffered step loop and trajectory recording;
-//! - [`stats`]: T_full, mean density and speed, pooled step frequencies;
-//! - [`study`]: the paper's study, its jobs on threads through [`crate::parallel`].
+//! - [`stats`]: T_full, mean density and speed, pooled step frequencies.
+//!
+//! The traffic model only: it knows nothing of loads, responses or the
+//! Monte Carlo above it ([`crate::simulate`], [`crate::study`]).
 
 pub mod engine;
 pub mod grid;
@@ -17,7 +19,6 @@ pub mod model;
 pub mod params;
 pub mod scenario;
 pub mod stats;
-pub mod study;
 
 pub use engine::{simulate, CrowdRun};
 pub use params::CrowdParams;

@@ -2,7 +2,7 @@
 //! validation by name against an allowed range. Not the model itself
 //! (see [`super::model`]).
 
-use crate::error::InputError;
+use crate::error::Error;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the social-force crowd ([`super::model::SocialForce`]).
@@ -223,11 +223,11 @@ impl Default for CrowdParams {
 }
 
 /// Checks `value` of the field `name` against [min, max].
-fn check(name: &str, value: f64, min: f64, max: f64) -> Result<(), InputError> {
+fn check(name: &str, value: f64, min: f64, max: f64) -> Result<(), Error> {
     if value.is_finite() && value >= min && value <= max {
         Ok(())
     } else {
-        Err(InputError::new(
+        Err(Error::input(
             format!("traffic.crowd.{name}"),
             format!("{value} is out of range: allowed [{min}, {max}]"),
         ))
@@ -236,7 +236,7 @@ fn check(name: &str, value: f64, min: f64, max: f64) -> Result<(), InputError> {
 
 impl CrowdParams {
     /// Every parameter against its allowed range; the error names the field.
-    pub fn validate(&self) -> Result<(), InputError> {
+    pub fn validate(&self) -> Result<(), Error> {
         check("body_radius_m", self.body_radius_m, 0.1, 0.4)?;
         check(
             "desired_speed_mean_m_s",
@@ -266,7 +266,7 @@ impl CrowdParams {
             || self.desired_speed_mean_m_s < self.desired_speed_min_m_s
             || self.desired_speed_mean_m_s > self.desired_speed_max_m_s
         {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "traffic.crowd.desired_speed_max_m_s",
                 "need desired_speed_min_m_s ≤ desired_speed_mean_m_s ≤ desired_speed_max_m_s, min < max",
             ));
@@ -376,7 +376,7 @@ impl CrowdParams {
         // needs dt well below τ and T
         check("time_step_s", self.time_step_s, 0.01, 0.2)?;
         if self.time_step_s > 0.5 * self.relaxation_time_s.min(self.time_gap_s) {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "traffic.crowd.time_step_s",
                 "must be at most half of relaxation_time_s and of time_gap_s",
             ));

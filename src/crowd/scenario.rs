@@ -6,7 +6,7 @@
 use super::grid::CellGrid;
 use super::model::Corridor;
 use super::params::CrowdParams;
-use crate::error::InputError;
+use crate::error::Error;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
@@ -26,16 +26,12 @@ pub struct CrowdScenario {
 
 impl CrowdScenario {
     /// Validates the ranges the model supports (the error names the field).
-    pub fn new(
-        deck_length_m: f64,
-        deck_width_m: f64,
-        density_ped_m2: f64,
-    ) -> Result<Self, InputError> {
+    pub fn new(deck_length_m: f64, deck_width_m: f64, density_ped_m2: f64) -> Result<Self, Error> {
         let check = |name: &str, v: f64, lo: f64, hi: f64| {
             if v.is_finite() && v >= lo && v <= hi {
                 Ok(())
             } else {
-                Err(InputError::new(
+                Err(Error::input(
                     name,
                     format!("{v} is out of range for the crowd model: allowed [{lo}, {hi}]"),
                 ))
@@ -50,7 +46,7 @@ impl CrowdScenario {
             density_ped_m2,
         };
         if scenario.pedestrians() > 200_000 {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "densities_ped_m2",
                 format!(
                     "{} pedestrians (10ρBL) is more than the crowd model's 200000",
@@ -59,7 +55,7 @@ impl CrowdScenario {
             ));
         }
         if scenario.pedestrians() < 1 {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "densities_ped_m2",
                 "10ρBL rounds to no pedestrian",
             ));
@@ -105,12 +101,12 @@ pub fn place(
     scenario: &CrowdScenario,
     params: &CrowdParams,
     rng: &mut ChaCha8Rng,
-) -> Result<Placement, InputError> {
+) -> Result<Placement, Error> {
     let n = scenario.pedestrians();
     let r = params.body_radius_m;
     let b = scenario.deck_width_m;
     if b < 2.0 * r + 0.1 {
-        return Err(InputError::new(
+        return Err(Error::input(
             "bridge.width_m",
             format!("{b} m is too narrow for pedestrians of radius {r} m"),
         ));
@@ -123,7 +119,7 @@ pub fn place(
     let mut attempts_left = 2000 * n + 10_000;
     while x_m.len() < n {
         if attempts_left == 0 {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "densities_ped_m2",
                 format!(
                     "{} ped/m² cannot be placed without overlaps",
@@ -151,7 +147,7 @@ pub fn place(
         params.desired_speed_mean_m_s,
         params.desired_speed_std_m_s.max(1e-12),
     )
-    .map_err(|e| InputError::new("traffic.crowd.desired_speed_std_m_s", e.to_string()))?;
+    .map_err(|e| Error::input("traffic.crowd.desired_speed_std_m_s", e.to_string()))?;
     let (lo, hi) = (params.desired_speed_min_m_s, params.desired_speed_max_m_s);
     let desired_speed_m_s = (0..n)
         .map(|_| loop {

@@ -4,7 +4,7 @@
 //! the pedestrians on the deck during T_full, pooled so runs can be merged.
 
 use super::scenario::CrowdScenario;
-use crate::timedomain::Trajectories;
+use crate::trajectory::Trajectories;
 use serde::{Deserialize, Serialize};
 
 /// Fraction of Np = ρBL on the deck that opens and closes T_full (paper §3.1).
@@ -233,7 +233,7 @@ pub fn window_stats(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::timedomain::Track;
+    use crate::trajectory::Track;
 
     #[test]
     fn pool_moments_match_hand_values() {

@@ -1,8 +1,56 @@
 //! Histograms of step frequencies with a Gaussian fit (paper Section 3.2,
 //! Figure 3): fixed bins, running sums for the moment (maximum-likelihood)
-//! fit, mergeable across Monte Carlo runs.
+//! fit, mergeable across Monte Carlo runs. The named bin sets
+//! ([`BinSet::STEP_FREQUENCY_RESPONSE`], [`BinSet::STEP_FREQUENCY_TABLE4`])
+//! are the two the project uses; each says what happens to a value outside.
 
 use serde::{Deserialize, Serialize};
+
+/// What a histogram does with a value outside its bins (the value is in the
+/// moment fit either way).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum OutOfRange {
+    /// Counted in [`Histogram::outside`], in no bin.
+    #[default]
+    CountOutside,
+    /// Counted in the first or last bin.
+    ClampToEndBins,
+}
+
+impl OutOfRange {
+    fn is_count_outside(&self) -> bool {
+        *self == OutOfRange::CountOutside
+    }
+}
+
+/// A histogram's bins: lower edge, width, count and the out-of-range rule.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BinSet {
+    pub lower: f64,
+    pub bin_width: f64,
+    pub bins: usize,
+    pub out_of_range: OutOfRange,
+}
+
+impl BinSet {
+    /// Step frequencies of the time-domain engine's walkers on the deck:
+    /// 0.01 Hz from 0.5 to 3.5 Hz, values outside counted apart.
+    pub const STEP_FREQUENCY_RESPONSE: BinSet = BinSet {
+        lower: 0.5,
+        bin_width: 0.01,
+        bins: 300,
+        out_of_range: OutOfRange::CountOutside,
+    };
+    /// Step frequencies of the crowd study (Table 4, Figure 3): 0.01 Hz from
+    /// 0.8 to 2.6 Hz, values outside in the end bins.
+    pub const STEP_FREQUENCY_TABLE4: BinSet = BinSet {
+        lower: 0.8,
+        bin_width: 0.01,
+        bins: 180,
+        out_of_range: OutOfRange::ClampToEndBins,
+    };
+}
 
 /// A fixed-bin histogram with the sums of a Gaussian moment fit.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -10,11 +58,15 @@ pub struct Histogram {
     pub lower: f64,
     pub bin_width: f64,
     pub counts: Vec<u64>,
-    /// Values below `lower` or at/above the last bin's upper edge (still in the fit).
+    /// Values below `lower` or at/above the last bin's upper edge that no bin
+    /// holds (still in the fit).
     pub outside: u64,
     pub count: u64,
     pub sum: f64,
     pub sum_squares: f64,
+    /// The rule for values outside the bins (absent in JSON: counted outside).
+    #[serde(default, skip_serializing_if = "OutOfRange::is_count_outside")]
+    pub out_of_range: OutOfRange,
 }
 
 /// A Gaussian fitted by moments: mean and (population) standard deviation.
@@ -25,7 +77,8 @@ pub struct GaussianFit {
 }
 
 impl Histogram {
-    /// `bins` bins of `bin_width` from `lower` (bins ≥ 1, bin_width > 0).
+    /// `bins` bins of `bin_width` from `lower` (bins ≥ 1, bin_width > 0),
+    /// values outside counted apart.
     pub fn new(lower: f64, bin_width: f64, bins: usize) -> Self {
         Histogram {
             lower,
@@ -35,17 +88,31 @@ impl Histogram {
             count: 0,
             sum: 0.0,
             sum_squares: 0.0,
+            out_of_range: OutOfRange::CountOutside,
         }
     }
 
+    /// An empty histogram over a named bin set.
+    pub fn with_bins(bins: BinSet) -> Self {
+        Histogram {
+            out_of_range: bins.out_of_range,
+            ..Histogram::new(bins.lower, bins.bin_width, bins.bins)
+        }
+    }
+
+    /// Adds one value to the sums and to its bin (or per [`OutOfRange`]).
     #[inline]
     pub fn add(&mut self, x: f64) {
         self.count += 1;
         self.sum += x;
         self.sum_squares += x * x;
         let position = (x - self.lower) / self.bin_width;
-        if position >= 0.0 && position < self.counts.len() as f64 {
+        let bins = self.counts.len();
+        if position >= 0.0 && position < bins as f64 {
             self.counts[position as usize] += 1;
+        } else if self.out_of_range == OutOfRange::ClampToEndBins && !position.is_nan() {
+            let end = if position < 0.0 { 0 } else { bins - 1 };
+            self.counts[end] += 1;
         } else {
             self.outside += 1;
         }
@@ -129,5 +196,31 @@ mod tests {
         merged.add(5.0);
         merged.merge(&h);
         assert_eq!((merged.count, merged.outside), (5, 1));
+    }
+
+    #[test]
+    fn clamping_bins_hold_every_value() {
+        // the Table 4 set: bins of 0.01 Hz from 0.8 Hz, 180 of them (to 2.6 Hz)
+        let mut h = Histogram::with_bins(BinSet::STEP_FREQUENCY_TABLE4);
+        for x in [0.5, 0.805, 2.595, 3.0] {
+            h.add(x);
+        }
+        assert_eq!((h.counts[0], h.counts[179], h.outside), (2, 2, 0));
+        let mut apart = Histogram::with_bins(BinSet::STEP_FREQUENCY_RESPONSE);
+        apart.add(0.4);
+        apart.add(3.5); // the upper edge of the last bin is outside
+        assert_eq!((apart.outside, apart.counts.iter().sum::<u64>()), (2, 0));
+    }
+
+    #[test]
+    fn default_rule_is_absent_from_json() {
+        let h = Histogram::new(0.5, 0.01, 3);
+        let json = serde_json::to_string(&h).unwrap();
+        assert!(!json.contains("out_of_range"));
+        let back: Histogram = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, h);
+        let clamped = Histogram::with_bins(BinSet::STEP_FREQUENCY_TABLE4);
+        let json = serde_json::to_string(&clamped).unwrap();
+        assert!(json.contains(r#""out_of_range":"clamp_to_end_bins""#));
     }
 }

@@ -12,7 +12,7 @@
 //! have grown to size; they are meant to be reused across runs.
 
 use crate::bridge::{Footbridge, ModeShape};
-use crate::signal::histogram::Histogram;
+use crate::signal::histogram::{BinSet, Histogram};
 use crate::timedomain::force::{
     force_and_sine_modal_force_over_interval, force_over_interval, phase_advance_cycles,
     wrap_cycles,
@@ -23,11 +23,6 @@ use crate::timedomain::walker::WalkerLoads;
 
 /// The force time step T_s of paper Section 3.3 [s].
 pub const FORCE_STEP_S: f64 = 0.01;
-
-/// Step-frequency histogram bins: 0.01 Hz from 0.5 to 3.5 Hz.
-pub const STEP_HISTOGRAM_LOWER_HZ: f64 = 0.5;
-pub const STEP_HISTOGRAM_BIN_HZ: f64 = 0.01;
-pub const STEP_HISTOGRAM_BINS: usize = 300;
 
 /// How a mode shape is evaluated along a pedestrian's path within one interval.
 #[derive(Debug, Clone)]
@@ -81,11 +76,7 @@ impl Default for Recording {
             force_step_s: FORCE_STEP_S,
             modal_force_n: Vec::new(),
             acceleration_m_s2: Vec::new(),
-            step_frequency_hz: Histogram::new(
-                STEP_HISTOGRAM_LOWER_HZ,
-                STEP_HISTOGRAM_BIN_HZ,
-                STEP_HISTOGRAM_BINS,
-            ),
+            step_frequency_hz: Histogram::with_bins(BinSet::STEP_FREQUENCY_RESPONSE),
         }
     }
 }
@@ -209,11 +200,7 @@ impl Engine {
             series.reserve(record_to - record_from);
         }
         let histogram = &mut recording.step_frequency_hz;
-        *histogram = Histogram::new(
-            STEP_HISTOGRAM_LOWER_HZ,
-            STEP_HISTOGRAM_BIN_HZ,
-            STEP_HISTOGRAM_BINS,
-        );
+        *histogram = Histogram::with_bins(BinSet::STEP_FREQUENCY_RESPONSE);
 
         let interval = self.sample_interval_s;
         let step = self.force_step_s;

@@ -7,7 +7,7 @@
 
 use crate::pedestrian::step_frequency_hz;
 use crate::signal::moving_average;
-use crate::timedomain::trajectory::Trajectories;
+use crate::trajectory::Trajectories;
 use rand::Rng;
 
 /// One pedestrian as a load, sampled every [`WalkerLoads::sample_interval_s`]
@@ -91,7 +91,7 @@ impl WalkerLoads {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::timedomain::trajectory::Track;
+    use crate::trajectory::Track;
     use rand::SeedableRng;
 
     #[test]

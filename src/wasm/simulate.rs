@@ -4,47 +4,39 @@
 //! `SimulationResults` collects finished runs on the main thread and reports
 //! them — the same [`report_from_runs`] the command line's `simulate` ends
 //! with, so any split of the runs gives the CLI's report. Inputs are the
-//! CLI's `simulate` documents; every error is a value `{error: {field, message}}`.
+//! CLI's `simulate` documents; every error is a value `{error: {kind, field, message}}`.
 
 use super::{json_value, to_js};
-use crate::error::InputError;
+use crate::error::{Error, Range};
 use crate::report::to_checked_json;
-use crate::timedomain::plan::plan;
 #[cfg(feature = "simulate-run")]
-use crate::timedomain::simulate::{check_traffic, run_one, RunWorkspace};
-use crate::timedomain::simulate::{
-    parse_simulate_json, parse_simulate_value, report_from_runs, RunResult, SimulateInput,
+use crate::simulate::{check_traffic, run_one, RunWorkspace};
+use crate::simulate::{
+    estimate, parse_simulate_json, parse_simulate_value, report_from_runs, RunResult, SimulateInput,
 };
 use wasm_bindgen::prelude::*;
 
-fn parse_simulate_input(input: &JsValue) -> Result<SimulateInput, InputError> {
+fn parse_simulate_input(input: &JsValue) -> Result<SimulateInput, Error> {
     if let Some(text) = input.as_string() {
         return parse_simulate_json(&text);
     }
     if input.is_undefined() || input.is_null() {
-        return Err(InputError::new(
+        return Err(Error::input(
             "(document)",
             "required: the simulate input { bridge, densities_ped_m2, traffic, runs, seed }",
         ));
     }
     let value = json_value(input)
-        .map_err(|e| InputError::new("(document)", format!("not a JSON document: {e}")))?;
+        .map_err(|e| Error::input("(document)", format!("not a JSON document: {e}")))?;
     parse_simulate_value(value)
 }
 
 /// A whole number in [0, `count`) from JS, or an error naming `field`.
-fn index(field: &str, value: f64, count: usize) -> Result<usize, InputError> {
-    if value.is_finite() && value.fract() == 0.0 && value >= 0.0 && value < count as f64 {
-        Ok(value as usize)
-    } else {
-        Err(InputError::new(
-            field,
-            format!(
-                "{value} is out of range: allowed a whole number 0 to {}",
-                count.saturating_sub(1)
-            ),
-        ))
-    }
+fn index(field: &str, value: f64, count: usize) -> Result<usize, Error> {
+    let last = count.saturating_sub(1) as f64;
+    Range::closed(0.0, last, "")
+        .check_whole(field, Some(value))
+        .map(|i| i as usize)
 }
 
 /// The validated settings of a `simulate` request and per density the work
@@ -52,7 +44,7 @@ fn index(field: &str, value: f64, count: usize) -> Result<usize, InputError> {
 /// estimate; or `{error}` (bad input, or a density the crowd model refuses).
 #[wasm_bindgen]
 pub fn simulate_plan(input: JsValue) -> JsValue {
-    to_js(parse_simulate_input(&input).and_then(|input| to_checked_json(&plan(&input)?)))
+    to_js(parse_simulate_input(&input).and_then(|input| to_checked_json(&estimate(&input)?)))
 }
 
 /// Run number `run_index` of density number `density_index`: what one
@@ -77,7 +69,7 @@ pub fn simulate_run(input: JsValue, density_index: f64, run_index: f64) -> JsVal
 /// crosses the boundary once and a report costs no re-parsing.
 #[wasm_bindgen]
 pub struct SimulationResults {
-    input: Result<SimulateInput, InputError>,
+    input: Result<SimulateInput, Error>,
     runs: Vec<RunResult>,
 }
 
@@ -119,10 +111,10 @@ impl SimulationResults {
         to_js(result)
     }
 
-    fn checked_run(&self, run: &JsValue) -> Result<RunResult, InputError> {
+    fn checked_run(&self, run: &JsValue) -> Result<RunResult, Error> {
         let input = self.input.as_ref().map_err(Clone::clone)?;
         let run: RunResult = serde_wasm_bindgen::from_value(run.clone())
-            .map_err(|e| InputError::new("run", format!("not a run of simulate_run: {e}")))?;
+            .map_err(|e| Error::input("run", format!("not a run of simulate_run: {e}")))?;
         index(
             "run.density_index",
             run.density_index as f64,
@@ -130,7 +122,7 @@ impl SimulationResults {
         )?;
         index("run.run_index", run.run_index as f64, input.runs)?;
         if run.modes.len() != input.assess.bridge.modes.len() {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "run.modes",
                 format!(
                     "{} modes: this simulation has {}",
@@ -144,7 +136,7 @@ impl SimulationResults {
             .iter()
             .any(|r| (r.density_index, r.run_index) == (run.density_index, run.run_index))
         {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "run",
                 format!(
                     "run {} of density {} was already added",

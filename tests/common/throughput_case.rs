@@ -6,7 +6,7 @@
 #![allow(dead_code)]
 
 use footbridge_crowd::bridge::{Footbridge, Mode, ModeShape};
-use footbridge_crowd::timedomain::unrestricted::UnrestrictedTraffic;
+use footbridge_crowd::simulate::traffic::unrestricted::UnrestrictedTraffic;
 use footbridge_crowd::timedomain::{Engine, RecordWindow, WalkerLoads};
 use rand::SeedableRng;
 

@@ -1,41 +1,36 @@
 //! `study` and `merge` arms: argument checks, files and progress; the work
-//! is in `footbridge_crowd::crowd::{study, parallel}`.
+//! is in `footbridge_crowd::study`, the files' text in [`super::render`].
 
+use super::render::{markdown, table4_csv};
 use super::Args;
-use footbridge_crowd::crowd::study::{
-    markdown, run_jobs, shard, study_jobs, summarize, table4_csv, JobResult,
-};
 use footbridge_crowd::crowd::CrowdParams;
-use footbridge_crowd::error::InputError;
+use footbridge_crowd::error::{Error, Range};
+use footbridge_crowd::study::{run_jobs, shard, study_jobs, summarize, JobResult};
 use serde_json::{json, Value};
 use std::path::Path;
 use std::time::Instant;
 
 /// A whole-number option `name` in [lo, hi] (default `default`), or an error naming it.
-pub fn whole(args: &Args, name: &str, default: f64, lo: f64, hi: f64) -> Result<u64, InputError> {
+pub fn whole(args: &Args, name: &str, default: f64, lo: f64, hi: f64) -> Result<u64, Error> {
     let v = args.number(name, default)?;
-    if v.fract() != 0.0 || v < lo || v > hi {
-        return Err(InputError::new(
-            name,
-            format!("{v} is out of range: allowed whole numbers [{lo}, {hi}]"),
-        ));
-    }
-    Ok(v as u64)
+    Range::closed(lo, hi, "")
+        .check_whole(name, Some(v))
+        .map_err(|e| Error::usage(e.field, e.message))
 }
 
-fn write(dir: &Path, name: &str, text: &str) -> Result<String, InputError> {
+fn write(dir: &Path, name: &str, text: &str) -> Result<String, Error> {
     let path = dir.join(name);
     std::fs::write(&path, text)
-        .map_err(|e| InputError::new("--out", format!("cannot write {}: {e}", path.display())))?;
+        .map_err(|e| Error::io("--out", format!("cannot write {}: {e}", path.display())))?;
     Ok(path.display().to_string())
 }
 
-fn to_json(value: &impl serde::Serialize) -> Result<String, InputError> {
-    serde_json::to_string_pretty(value).map_err(|e| InputError::new("(report)", e.to_string()))
+fn to_json(value: &impl serde::Serialize) -> Result<String, Error> {
+    serde_json::to_string_pretty(value).map_err(|e| Error::internal("(report)", e.to_string()))
 }
 
 /// Writes study.json, table4.csv and summary.md for `results`.
-fn write_summary(dir: &Path, results: &[JobResult], elapsed_s: f64) -> Result<Value, InputError> {
+fn write_summary(dir: &Path, results: &[JobResult], elapsed_s: f64) -> Result<Value, Error> {
     let summary = summarize(results);
     let files = vec![
         write(
@@ -62,21 +57,21 @@ pub fn cores() -> f64 {
         .unwrap_or(1) as f64
 }
 
-pub fn run_study(args: &Args) -> Result<Value, InputError> {
+pub fn run_study(args: &Args) -> Result<Value, Error> {
     let runs = whole(args, "--runs", 100.0, 1.0, 10_000.0)? as usize;
     let threads = whole(args, "--threads", cores(), 1.0, 256.0)? as usize;
     let seed = whole(args, "--seed", 1.0, 0.0, 1e15)?;
     let out = args
         .value("--out")
-        .ok_or_else(|| InputError::new("--out", "give the output directory"))?;
+        .ok_or_else(|| Error::usage("--out", "give the output directory"))?;
     let dir = Path::new(out);
     std::fs::create_dir_all(dir)
-        .map_err(|e| InputError::new("--out", format!("cannot create {out}: {e}")))?;
+        .map_err(|e| Error::io("--out", format!("cannot create {out}: {e}")))?;
     let all = study_jobs(runs, seed);
     let (jobs, shard_name) = match args.value("--shard") {
         None => (all, None),
         Some(text) => {
-            let bad = || InputError::new("--shard", format!("'{text}' is not I/N with 0 ≤ I < N"));
+            let bad = || Error::usage("--shard", format!("'{text}' is not I/N with 0 ≤ I < N"));
             let (i, n) = text.split_once('/').ok_or_else(bad)?;
             let (i, n): (usize, usize) =
                 (i.parse().map_err(|_| bad())?, n.parse().map_err(|_| bad())?);
@@ -109,13 +104,13 @@ pub fn run_study(args: &Args) -> Result<Value, InputError> {
     }
 }
 
-pub fn merge(out: &str, files: &[String]) -> Result<Value, InputError> {
+pub fn merge(out: &str, files: &[String]) -> Result<Value, Error> {
     let mut results: Vec<JobResult> = Vec::new();
     for f in files {
         let text = std::fs::read_to_string(f)
-            .map_err(|e| InputError::new("FILE", format!("cannot read {f}: {e}")))?;
+            .map_err(|e| Error::io("FILE", format!("cannot read {f}: {e}")))?;
         let mut part: Vec<JobResult> = serde_json::from_str(&text)
-            .map_err(|e| InputError::new("FILE", format!("{f} is not a study shard: {e}")))?;
+            .map_err(|e| Error::input("FILE", format!("{f} is not a study shard: {e}")))?;
         results.append(&mut part);
     }
     results.sort_by_key(|r| {
@@ -136,6 +131,6 @@ pub fn merge(out: &str, files: &[String]) -> Result<Value, InputError> {
     });
     let dir = Path::new(out);
     std::fs::create_dir_all(dir)
-        .map_err(|e| InputError::new("--out", format!("cannot create {out}: {e}")))?;
+        .map_err(|e| Error::io("--out", format!("cannot create {out}: {e}")))?;
     write_summary(dir, &results, 0.0)
 }

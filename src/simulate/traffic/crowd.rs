@@ -5,7 +5,7 @@
 
 use crate::crowd::stats::{on_deck_counts, peak_occupancy_window, window_stats};
 use crate::crowd::{run_stats, simulate as simulate_crowd, CrowdParams, CrowdScenario};
-use crate::error::InputError;
+use crate::error::Error;
 use crate::timedomain::{RecordWindow, WalkerLoads};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
@@ -23,10 +23,10 @@ pub fn check_scenario(
     length_m: f64,
     width_m: f64,
     density_ped_m2: f64,
-) -> Result<CrowdScenario, InputError> {
+) -> Result<CrowdScenario, Error> {
     let scenario = CrowdScenario::new(length_m, width_m, density_ped_m2)?;
     if CrowdParams::default().body_radius_m * 2.0 + 0.1 > width_m {
-        return Err(InputError::new(
+        return Err(Error::input(
             "bridge.width_m",
             format!("{width_m} m is too narrow for the crowd model"),
         ));
@@ -43,7 +43,7 @@ pub fn crowd_loads(
     density_ped_m2: f64,
     force_amplitude_n: f64,
     rng: &mut impl Rng,
-) -> Result<(WalkerLoads, RecordWindow, CrowdRunStats), InputError> {
+) -> Result<(WalkerLoads, RecordWindow, CrowdRunStats), Error> {
     let scenario = check_scenario(length_m, width_m, density_ped_m2)?;
     let run = simulate_crowd(&scenario, &CrowdParams::default(), rng.random::<u64>())?;
     let stats = run_stats(&scenario, &run.trajectories);
@@ -55,7 +55,7 @@ pub fn crowd_loads(
         stats
     } else {
         let (from, to) = peak_occupancy_window(length_m, &run.trajectories).ok_or_else(|| {
-            InputError::new(
+            Error::input(
                 "densities_ped_m2",
                 format!("{density_ped_m2} ped/m²: the crowd never occupied the deck"),
             )

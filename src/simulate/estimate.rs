@@ -6,17 +6,20 @@
 //! its time estimate. A cost model, not physics: within a factor of about
 //! 1.5 of the measured run times, refined from the first finished runs.
 
+use super::request::{SimulateInput, TrafficModel};
+use super::schedule::distinct_warnings;
+use super::traffic::check_traffic;
 use crate::crowd::scenario::START_AREA_FACTOR;
 use crate::crowd::{CrowdParams, CrowdScenario};
-use crate::error::InputError;
+use crate::error::Error;
 use crate::pedestrian;
-use crate::timedomain::simulate::{check_traffic, distinct_warnings, SimulateInput, TrafficModel};
 use crate::timedomain::FORCE_STEP_S;
+use crate::trajectory::CROWD_SAMPLE_INTERVAL_S;
 use serde::Serialize;
 
 /// One density's expected work per run.
 #[derive(Debug, Clone, Serialize)]
-pub struct DensityWork {
+pub struct DensityCost {
     pub density_ped_m2: f64,
     /// Pedestrians on the deck: round(ρBL) for unrestricted traffic, ρBL for the crowd.
     pub pedestrians_on_deck: f64,
@@ -30,14 +33,14 @@ pub struct DensityWork {
 
 /// The validated settings of a request and its expected work.
 #[derive(Debug, Clone, Serialize)]
-pub struct SimulationPlan {
+pub struct CostEstimate {
     pub traffic: TrafficModel,
     pub runs: usize,
     pub seed: u64,
     pub duration_s: f64,
     /// runs × densities: the jobs a pool of workers shares.
     pub total_runs: usize,
-    pub densities: Vec<DensityWork>,
+    pub densities: Vec<DensityCost>,
     pub warnings: Vec<String>,
 }
 
@@ -62,20 +65,20 @@ pub fn force_samples(pedestrians: f64, modes: usize, seconds: f64) -> f64 {
     pedestrians * modes as f64 * seconds / FORCE_STEP_S
 }
 
-/// The plan of a validated request; an error (naming the field) if the
-/// traffic model refuses a density.
-pub fn plan(input: &SimulateInput) -> Result<SimulationPlan, InputError> {
+/// The cost estimate of a validated request; an error (naming the field) if
+/// the traffic model refuses a density.
+pub fn estimate(input: &SimulateInput) -> Result<CostEstimate, Error> {
     check_traffic(input)?;
     let bridge = &input.assess.bridge;
     let modes = bridge.modes.len();
-    let plans = input.density_plans();
-    let densities = plans
+    let schedules = input.density_schedules();
+    let densities = schedules
         .iter()
         .map(|p| match input.traffic {
             TrafficModel::Unrestricted => {
                 let on_deck = p.traffic.pedestrians as f64;
-                let seconds = p.samples as f64 * crate::timedomain::CROWD_SAMPLE_INTERVAL_S;
-                Ok(DensityWork {
+                let seconds = p.samples as f64 * CROWD_SAMPLE_INTERVAL_S;
+                Ok(DensityCost {
                     density_ped_m2: p.density_ped_m2,
                     pedestrians_on_deck: on_deck,
                     crowd_agents: 0,
@@ -87,7 +90,7 @@ pub fn plan(input: &SimulateInput) -> Result<SimulationPlan, InputError> {
                 let scenario =
                     CrowdScenario::new(bridge.length_m, bridge.width_m, p.density_ped_m2)?;
                 let on_deck = scenario.deck_pedestrians();
-                Ok(DensityWork {
+                Ok(DensityCost {
                     density_ped_m2: p.density_ped_m2,
                     pedestrians_on_deck: on_deck,
                     crowd_agents: scenario.pedestrians(),
@@ -96,14 +99,14 @@ pub fn plan(input: &SimulateInput) -> Result<SimulationPlan, InputError> {
                 })
             }
         })
-        .collect::<Result<Vec<_>, InputError>>()?;
-    let warnings = distinct_warnings(&plans);
-    Ok(SimulationPlan {
+        .collect::<Result<Vec<_>, Error>>()?;
+    let warnings = distinct_warnings(&schedules);
+    Ok(CostEstimate {
         traffic: input.traffic,
         runs: input.runs,
         seed: input.seed,
         duration_s: input.duration_s,
-        total_runs: input.runs * plans.len(),
+        total_runs: input.runs * schedules.len(),
         densities,
         warnings,
     })
@@ -112,7 +115,7 @@ pub fn plan(input: &SimulateInput) -> Result<SimulationPlan, InputError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::timedomain::simulate::parse_simulate_json;
+    use crate::simulate::parse_simulate_json;
 
     #[test]
     fn de_gasperi_crowd_by_hand() {
@@ -124,9 +127,9 @@ mod tests {
                 "densities_ped_m2":[0.3],"traffic":{"model":"crowd"},"runs":10}"#,
         )
         .unwrap();
-        let plan = plan(&input).unwrap();
-        assert_eq!(plan.total_runs, 10);
-        let d = &plan.densities[0];
+        let cost = estimate(&input).unwrap();
+        assert_eq!(cost.total_runs, 10);
+        let d = &cost.densities[0];
         assert_eq!(d.crowd_agents, 486);
         assert!(
             (d.agent_seconds / 141_793.0 - 1.0).abs() < 1e-4,
@@ -147,6 +150,6 @@ mod tests {
                 "traffic":{"model":"crowd"}}"#,
         )
         .unwrap();
-        assert_eq!(plan(&input).unwrap_err().field, "bridge.width_m");
+        assert_eq!(estimate(&input).unwrap_err().field, "bridge.width_m");
     }
 }

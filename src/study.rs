@@ -1,15 +1,15 @@
 //! The paper's crowd study (Section 3.2): widths 1.5, 2.7, 4.5 m × densities
 //! 0.3, 0.7, 1.1, 1.5 ped/m² on the L = 60 m deck, many runs per cell; job
 //! lists that can be split into shards, per-run results that merge, and the
-//! summary beside the paper (Table 4, Figure 2 / Eq 11). Pure: no threads or
-//! files here (see [`super::parallel`] and the CLI).
+//! summary beside the paper (Table 4, Figure 2 / Eq 11). Above
+//! [`crate::simulate`]'s floor: it drives the crowd, the time-domain engine
+//! and `assess`. No files here (the CLI writes them); jobs run on threads
+//! through [`crate::parallel`].
 
-use super::engine::simulate;
-use super::params::CrowdParams;
-use super::scenario::CrowdScenario;
-use super::stats::{run_stats, RunStats, StepFrequencyPool};
 use crate::assess::{assess, AssessOptions};
-use crate::error::InputError;
+use crate::crowd::stats::{run_stats, RunStats, StepFrequencyPool};
+use crate::crowd::{simulate, CrowdParams, CrowdScenario};
+use crate::error::Error;
 use crate::input::{parse_assess_json, AssessInput};
 use crate::parallel::map_in_order;
 use crate::pedestrian::{mean_speed_m_s, step_frequency_hz};
@@ -63,11 +63,11 @@ pub fn shard(jobs: &[StudyJob], index: usize, count: usize) -> Vec<StudyJob> {
 pub const STUDY_BRIDGES: [(&str, &str); 2] = [
     (
         "De Gasperi (2.17 Hz, 51 000 kg)",
-        include_str!("../../examples/de-gasperi.json"),
+        include_str!("../examples/de-gasperi.json"),
     ),
     (
         "ideal footbridge (1.65 Hz, 151 000 kg)",
-        include_str!("../../examples/ideal-footbridge.json"),
+        include_str!("../examples/ideal-footbridge.json"),
     ),
 ];
 /// Width of the study's bridges [m]; the cells of this width also give the response.
@@ -75,7 +75,7 @@ pub const STUDY_BRIDGE_WIDTH_M: f64 = 2.7;
 /// First-harmonic force amplitude αG of each pedestrian [N] (paper §3.3).
 pub const FORCE_AMPLITUDE_N: f64 = 280.0;
 
-fn study_bridges() -> Result<Vec<AssessInput>, InputError> {
+fn study_bridges() -> Result<Vec<AssessInput>, Error> {
     STUDY_BRIDGES
         .iter()
         .map(|(_, text)| parse_assess_json(text))
@@ -105,7 +105,7 @@ pub fn run_jobs(
     params: &CrowdParams,
     threads: usize,
     progress: &(dyn Fn(usize, usize, &JobResult) + Sync),
-) -> Result<Vec<JobResult>, InputError> {
+) -> Result<Vec<JobResult>, Error> {
     map_in_order(
         jobs,
         threads,
@@ -116,7 +116,7 @@ pub fn run_jobs(
 }
 
 /// Runs one job of the study.
-pub fn run_job(job: StudyJob, params: &CrowdParams) -> Result<JobResult, InputError> {
+pub fn run_job(job: StudyJob, params: &CrowdParams) -> Result<JobResult, Error> {
     let width_m = TABLE4_WIDTHS[job.width_index];
     let density_ped_m2 = TABLE4_DENSITIES[job.density_index];
     let scenario = CrowdScenario::new(STUDY_DECK_LENGTH_M, width_m, density_ped_m2)?;
@@ -137,7 +137,7 @@ pub fn run_job(job: StudyJob, params: &CrowdParams) -> Result<JobResult, InputEr
             let peak = recording
                 .acceleration_m_s2
                 .first()
-                .map_or(0.0, |a| a.iter().fold(0.0f64, |m, x| m.max(x.abs())));
+                .map_or(0.0, |a| ensemble::max_abs(a));
             a_max_m_s2.push(peak);
         }
     }
@@ -245,17 +245,6 @@ pub fn summarize(results: &[JobResult]) -> StudySummary {
                 duration += r.stats.full_occupancy_s;
             }
             let k = full.len().max(1) as f64;
-            let mean_of_means = run_means.iter().sum::<f64>() / k;
-            let spread = if run_means.len() > 1 {
-                (run_means
-                    .iter()
-                    .map(|m| (m - mean_of_means).powi(2))
-                    .sum::<f64>()
-                    / (k - 1.0))
-                    .sqrt()
-            } else {
-                0.0
-            };
             let (pm, ps) = (TABLE4_MEAN_HZ[w][d], TABLE4_STD_HZ[w][d]);
             if !full.is_empty() {
                 worst_mean = worst_mean.max((pool.mean_hz() - pm).abs());
@@ -273,7 +262,7 @@ pub fn summarize(results: &[JobResult]) -> StudySummary {
                 step_std_hz: pool.std_hz(),
                 paper_step_mean_hz: pm,
                 paper_step_std_hz: ps,
-                step_mean_standard_error_hz: spread / k.sqrt(),
+                step_mean_standard_error_hz: ensemble::standard_error(&run_means),
                 speed_mean_m_s: speed / k,
                 paper_speed_m_s: speed_for_step_frequency(pm),
                 eq11_speed_m_s: mean_speed_m_s(density_ped_m2),
@@ -330,107 +319,6 @@ pub fn summarize_response(results: &[JobResult]) -> Vec<ResponseSummary> {
         }
     }
     out
-}
-
-/// Markdown table of the response summary (Figures 9, 11), or None when no run gave one.
-pub fn response_markdown(summary: &StudySummary) -> Option<String> {
-    if summary.response.is_empty() {
-        return None;
-    }
-    let mut md = String::from("Time-domain a_max: maximum |antinode acceleration| over T_full of each B = 2.7 m crowd run (Eq 3, 6, 7, αG 280 N), mean of the runs ± standard error; beside the methods of `assess`.\n\n| bridge | ρ [ped/m²] | runs | time domain a_max [m/s²] | M-GESM | GESM | HiVOSS SDOF | HiVOSS SDOF without ψ (paper's Eq 23) | HiVOSS RS |\n|---|---|---|---|---|---|---|---|---|\n");
-    for r in &summary.response {
-        md.push_str(&format!(
-            "| {} | {} | {} | {:.3} ± {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |\n",
-            r.bridge,
-            r.density_ped_m2,
-            r.runs,
-            r.time_domain_a_max_mean_m_s2,
-            r.time_domain_a_max_standard_error_m_s2,
-            r.mgesm_a_max_m_s2,
-            r.gesm_a_max_m_s2,
-            r.hivoss_sdof_a_max_m_s2,
-            r.hivoss_sdof_without_psi_m_s2,
-            r.hivoss_rs_a_max_m_s2
-        ));
-    }
-    Some(md)
-}
-
-/// CSV of Table 4, ours beside the paper's.
-pub fn table4_csv(summary: &StudySummary) -> String {
-    let mut out = String::from(
-        "width_m,density_ped_m2,runs,step_mean_hz,paper_step_mean_hz,step_std_hz,paper_step_std_hz,speed_mean_m_s,paper_speed_m_s,eq11_speed_m_s,deck_density_mean_ped_m2,full_occupancy_mean_s\n",
-    );
-    for c in &summary.cells {
-        out.push_str(&format!(
-            "{},{},{},{:.4},{},{:.4},{},{:.4},{:.4},{:.4},{:.4},{:.1}\n",
-            c.width_m,
-            c.density_ped_m2,
-            c.runs,
-            c.step_mean_hz,
-            c.paper_step_mean_hz,
-            c.step_std_hz,
-            c.paper_step_std_hz,
-            c.speed_mean_m_s,
-            c.paper_speed_m_s,
-            c.eq11_speed_m_s,
-            c.deck_density_mean_ped_m2,
-            c.full_occupancy_mean_s
-        ));
-    }
-    out
-}
-
-/// Markdown summary: Table 4 beside the paper's and the speed–density relation beside Eq 11.
-pub fn markdown(summary: &StudySummary, response: Option<&str>) -> String {
-    let mut md = String::from("# Crowd study (Venuti & Tubino, Section 3)\n\n");
-    md.push_str(&format!(
-        "{} runs, {:.3e} simulated agent-seconds. Worst |Δn_m| {:.4} Hz, worst |n_std ratio − 1| {:.2}.\n\n",
-        summary.runs_total, summary.agent_seconds_total, summary.worst_mean_error_hz, summary.worst_std_ratio_error
-    ));
-    md.push_str("## Table 4: step frequency over T_full, ours beside the paper's\n\n");
-    md.push_str("| B [m] | ρ [ped/m²] | runs | n_m ours [Hz] | n_m paper | Δ [Hz] | n_std ours [Hz] | n_std paper | ratio | within ±0.03 Hz / ±25 % |\n|---|---|---|---|---|---|---|---|---|---|\n");
-    for c in &summary.cells {
-        let dm = c.step_mean_hz - c.paper_step_mean_hz;
-        let ratio = c.step_std_hz / c.paper_step_std_hz;
-        let ok = dm.abs() <= 0.03
-            && (ratio - 1.0).abs() <= 0.25
-            && c.runs_without_full_occupancy < c.runs;
-        md.push_str(&format!(
-            "| {} | {} | {} | {:.4} | {:.4} | {:+.4} | {:.4} | {:.4} | {:.2} | {} |\n",
-            c.width_m,
-            c.density_ped_m2,
-            c.runs,
-            c.step_mean_hz,
-            c.paper_step_mean_hz,
-            dm,
-            c.step_std_hz,
-            c.paper_step_std_hz,
-            ratio,
-            if ok { "yes" } else { "no" }
-        ));
-    }
-    md.push_str("\n## Figure 2: speed–density over T_full beside Eq 11\n\n");
-    md.push_str("| B [m] | ρ target | deck ρ ours [ped/m²] | v ours [m/s] | v paper (Eq 10 inverse of Table 4 n_m) | v Eq 11 | T_full [s] | runs without T_full |\n|---|---|---|---|---|---|---|---|\n");
-    for c in &summary.cells {
-        md.push_str(&format!(
-            "| {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.0} | {} |\n",
-            c.width_m,
-            c.density_ped_m2,
-            c.deck_density_mean_ped_m2,
-            c.speed_mean_m_s,
-            c.paper_speed_m_s,
-            c.eq11_speed_m_s,
-            c.full_occupancy_mean_s,
-            c.runs_without_full_occupancy
-        ));
-    }
-    md.push_str("\n## Time-domain response (Figures 9, 11)\n\n");
-    let computed = response_markdown(summary);
-    md.push_str(response.or(computed.as_deref()).unwrap_or(
-        "No B = 2.7 m run reached full occupancy, so there is no time-domain response.\n",
-    ));
-    md
 }
 
 #[cfg(test)]

@@ -1,0 +1,249 @@
+//! Averages finished runs into the report of one density, in named steps:
+//! the runs of the density in run order, their pooled step-frequency
+//! histogram (Section 3.2, Figure 3), the crowd's own T_full statistics, and
+//! per mode the acceleration statistics, the mean Welch spectra (Section 3.3)
+//! and the M-GESM prediction beside them (Eq 15, 19-21).
+
+use super::calibration::calibrated_mgesm;
+use super::report::{
+    AccelerationPsdReport, AccelerationStats, ForcePsdReport, HistogramReport, SimulatedDensity,
+    SpectralReference, StepFrequencyStats,
+};
+use super::request::SimulateInput;
+use super::run::{ModeRun, RunResult};
+use super::traffic::crowd::CrowdRunStats;
+use crate::assess::LoadModel;
+use crate::bridge::Mode;
+use crate::signal::ensemble;
+use crate::signal::histogram::{BinSet, Histogram};
+use crate::signal::welch::WELCH_WINDOW_SAMPLES;
+use crate::spectral::{mgesm, peak, response, GaussianStepPdf};
+use crate::timedomain::FORCE_STEP_S;
+
+/// Averages `runs` (any order, any subset) of density number `density_index`
+/// into one result per mode (empty for a density the input does not have).
+pub fn aggregate(
+    input: &SimulateInput,
+    density_index: usize,
+    runs: &[RunResult],
+) -> Vec<SimulatedDensity> {
+    let schedules = input.density_schedules();
+    let Some(schedule) = schedules.get(density_index) else {
+        return Vec::new();
+    };
+    let ordered = runs_of_density(runs, density_index);
+    let histogram = pooled_step_frequencies(&ordered);
+    let step_frequency = step_frequency_stats(&histogram, schedule.density_ped_m2, input);
+    let pedestrians_on_deck = ensemble::mean(
+        &ordered
+            .iter()
+            .map(|r| r.pedestrians_on_deck)
+            .collect::<Vec<_>>(),
+    );
+    let crowd = crowd_means(&ordered);
+    let density = Density {
+        input,
+        density_index,
+        histogram: &histogram,
+        step_frequency: &step_frequency,
+        pedestrians_on_deck,
+        crowd,
+        warnings: &schedule.warnings,
+    };
+    input
+        .assess
+        .bridge
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(m, mode)| {
+            let runs_of_mode: Vec<&ModeRun> =
+                ordered.iter().filter_map(|r| r.modes.get(m)).collect();
+            density.mode_result(mode, &runs_of_mode)
+        })
+        .collect()
+}
+
+/// The runs of density `density_index`, in run order.
+fn runs_of_density(runs: &[RunResult], density_index: usize) -> Vec<&RunResult> {
+    let mut ordered: Vec<&RunResult> = runs
+        .iter()
+        .filter(|r| r.density_index == density_index)
+        .collect();
+    ordered.sort_by_key(|r| r.run_index);
+    ordered
+}
+
+/// Every run's on-deck step frequencies in one histogram.
+fn pooled_step_frequencies(runs: &[&RunResult]) -> Histogram {
+    let mut histogram = Histogram::with_bins(BinSet::STEP_FREQUENCY_RESPONSE);
+    for run in runs {
+        histogram.merge(&run.step_frequency);
+    }
+    histogram
+}
+
+/// The pooled histogram over its occupied bins, its Gaussian fit (moments)
+/// and the M-GESM Gaussian of Table 4 at the same bin centres (Figure 3).
+fn step_frequency_stats(
+    histogram: &Histogram,
+    density_ped_m2: f64,
+    input: &SimulateInput,
+) -> StepFrequencyStats {
+    let fit = histogram.gaussian_fit();
+    let occupied: Vec<usize> = match histogram.occupied_range() {
+        Some((first, last)) if histogram.count > 0 => (first..=last).collect(),
+        _ => Vec::new(),
+    };
+    let centres: Vec<f64> = occupied.iter().map(|&i| histogram.bin_centre(i)).collect();
+    let gaussian_at_centres = |pdf: GaussianStepPdf| -> Vec<f64> {
+        if pdf.std_hz > 0.0 {
+            centres.iter().map(|&n| pdf.density_per_hz(n)).collect()
+        } else {
+            vec![0.0; centres.len()]
+        }
+    };
+    let (table4_pdf, _) = mgesm::step_pdf(density_ped_m2, input.assess.bridge.width_m);
+    StepFrequencyStats {
+        mean_hz: fit.map_or(0.0, |f| f.mean),
+        std_hz: fit.map_or(0.0, |f| f.std),
+        histogram: HistogramReport {
+            bin_width_hz: histogram.bin_width,
+            density_per_hz: occupied.iter().map(|&i| histogram.density(i)).collect(),
+            gaussian_fit_per_hz: fit.map_or_else(
+                || vec![0.0; centres.len()],
+                |f| {
+                    gaussian_at_centres(GaussianStepPdf {
+                        mean_hz: f.mean,
+                        std_hz: f.std,
+                    })
+                },
+            ),
+            mgesm_per_hz: gaussian_at_centres(table4_pdf),
+            bin_centre_hz: centres.clone(),
+        },
+    }
+}
+
+/// Run means of the crowd's own T_full statistics (crowd traffic only).
+fn crowd_means(runs: &[&RunResult]) -> Option<CrowdRunStats> {
+    let crowd_runs: Vec<CrowdRunStats> = runs.iter().filter_map(|r| r.crowd).collect();
+    (!crowd_runs.is_empty()).then(|| {
+        let mean = |f: fn(&CrowdRunStats) -> f64| {
+            ensemble::mean(&crowd_runs.iter().map(f).collect::<Vec<_>>())
+        };
+        CrowdRunStats {
+            speed_mean_m_s: mean(|c| c.speed_mean_m_s),
+            deck_density_mean_ped_m2: mean(|c| c.deck_density_mean_ped_m2),
+            full_occupancy_s: mean(|c| c.full_occupancy_s),
+        }
+    })
+}
+
+/// What every mode's result at one density shares.
+struct Density<'a> {
+    input: &'a SimulateInput,
+    density_index: usize,
+    histogram: &'a Histogram,
+    step_frequency: &'a StepFrequencyStats,
+    pedestrians_on_deck: f64,
+    crowd: Option<CrowdRunStats>,
+    warnings: &'a [String],
+}
+
+impl Density<'_> {
+    /// One mode's runs averaged, beside the M-GESM prediction.
+    fn mode_result(&self, mode: &Mode, runs: &[&ModeRun]) -> SimulatedDensity {
+        let assess = &self.input.assess;
+        let load = assess.loads[self.density_index];
+        let force_variances = pick(runs, |r| r.modal_force_variance_n2);
+        let model = LoadModel::new(&assess.bridge, mode, load, &assess.constants);
+        let mgesm_sigma = response::acceleration_variance_m2_s4(mode, &model.mgesm).sqrt();
+        let (g, _) = peak::davenport_peak_factor(mode.frequency_hz, model.observation_time_s);
+        let (modal_force_psd, acceleration_psd) = mean_spectra(runs);
+        SimulatedDensity {
+            density_ped_m2: load.density_ped_m2,
+            runs: runs.len(),
+            pedestrians_on_deck: self.pedestrians_on_deck,
+            step_frequency: self.step_frequency.clone(),
+            modal_force_variance_n2: ensemble::mean(&force_variances),
+            modal_force_variance_standard_error_n2: ensemble::standard_error(&force_variances),
+            acceleration: acceleration_stats(runs),
+            modal_force_psd,
+            acceleration_psd,
+            mgesm: SpectralReference {
+                mean_step_hz: model.mgesm.step_pdf.mean_hz,
+                std_step_hz: model.mgesm.step_pdf.std_hz,
+                modal_force_variance_n2: model.mgesm.variance_n2(),
+                sigma_m_s2: mgesm_sigma,
+                a_max_m_s2: g * mgesm_sigma,
+            },
+            calibrated_mgesm: calibrated_mgesm(mode, model.mgesm.scale_n2, g, self.histogram),
+            crowd: self.crowd,
+            warnings: self.warnings.to_vec(),
+        }
+    }
+}
+
+/// One number of every run.
+fn pick(runs: &[&ModeRun], f: fn(&ModeRun) -> f64) -> Vec<f64> {
+    runs.iter().map(|r| f(r)).collect()
+}
+
+/// σ (run mean and ensemble rms, with its standard error by the delta
+/// method), a_max (mean, standard error, 95th percentile) and the peak factor.
+fn acceleration_stats(runs: &[&ModeRun]) -> AccelerationStats {
+    let variances = pick(runs, |r| r.acceleration_variance_m2_s4);
+    let sigmas: Vec<f64> = variances.iter().map(|v| v.sqrt()).collect();
+    let a_max = pick(runs, |r| r.a_max_m_s2);
+    let peak_factors: Vec<f64> = a_max
+        .iter()
+        .zip(&sigmas)
+        .map(|(a, s)| if *s > 0.0 { a / s } else { 0.0 })
+        .collect();
+    let sigma_rms = ensemble::mean(&variances).sqrt();
+    AccelerationStats {
+        sigma_mean_m_s2: ensemble::mean(&sigmas),
+        sigma_rms_m_s2: sigma_rms,
+        sigma_rms_standard_error_m_s2: if sigma_rms > 0.0 {
+            ensemble::standard_error(&variances) / (2.0 * sigma_rms)
+        } else {
+            0.0
+        },
+        a_max_mean_m_s2: ensemble::mean(&a_max),
+        a_max_standard_error_m_s2: ensemble::standard_error(&a_max),
+        a_max_p95_m_s2: ensemble::percentile(&a_max, 95.0),
+        peak_factor_mean: ensemble::mean(&peak_factors),
+    }
+}
+
+/// The run mean of the force and acceleration Welch psds over the bins all
+/// runs have, and the force psd's centroid from the runs' summed moments.
+fn mean_spectra(runs: &[&ModeRun]) -> (ForcePsdReport, AccelerationPsdReport) {
+    let bin_hz = 1.0 / (WELCH_WINDOW_SAMPLES as f64 * FORCE_STEP_S);
+    let m0: f64 = runs.iter().map(|r| r.modal_force_psd_moments[0]).sum();
+    let m1: f64 = runs.iter().map(|r| r.modal_force_psd_moments[1]).sum();
+    let bins = runs
+        .iter()
+        .map(|r| r.modal_force_psd_n2_per_hz.len())
+        .min()
+        .unwrap_or(0);
+    let average = |get: fn(&ModeRun) -> &Vec<f64>| -> Vec<f64> {
+        let count = runs.len().max(1) as f64;
+        (0..bins)
+            .map(|k| runs.iter().map(|r| get(r)[k]).sum::<f64>() / count)
+            .collect()
+    };
+    let frequency_hz: Vec<f64> = (0..bins).map(|k| k as f64 * bin_hz).collect();
+    (
+        ForcePsdReport {
+            frequency_hz: frequency_hz.clone(),
+            psd_n2_per_hz: average(|r| &r.modal_force_psd_n2_per_hz),
+            centroid_hz: if m0 > 0.0 { m1 / m0 } else { 0.0 },
+        },
+        AccelerationPsdReport {
+            frequency_hz,
+            psd_m2_s4_per_hz: average(|r| &r.acceleration_psd_m2_s4_per_hz),
+        },
+    )
+}

@@ -1,0 +1,119 @@
+//! What `simulate` returns: per mode and density the simulated statistics
+//! and spectra beside the spectral (M-GESM) prediction.
+
+use super::calibration::CalibratedMgesm;
+use super::request::TrafficModel;
+use super::traffic::crowd::CrowdRunStats;
+use serde::Serialize;
+
+/// Step-frequency statistics over runs (paper Section 3.2, Figure 3).
+#[derive(Debug, Clone, Serialize)]
+pub struct StepFrequencyStats {
+    /// Gaussian fit (moments) of all on-deck samples of all runs [Hz].
+    pub mean_hz: f64,
+    pub std_hz: f64,
+    pub histogram: HistogramReport,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct HistogramReport {
+    pub bin_width_hz: f64,
+    pub bin_centre_hz: Vec<f64>,
+    pub density_per_hz: Vec<f64>,
+    /// The Gaussian fit (`mean_hz`, `std_hz`) at the bin centres [1/Hz] (Figure 3).
+    pub gaussian_fit_per_hz: Vec<f64>,
+    /// The M-GESM Gaussian (Table 4) at the bin centres [1/Hz] (Figure 3).
+    pub mgesm_per_hz: Vec<f64>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct AccelerationStats {
+    /// Mean over runs of each run's σ of the antinode acceleration [m/s²].
+    pub sigma_mean_m_s2: f64,
+    /// √(mean over runs of the variance): the ensemble σ Eq 19 predicts [m/s²].
+    pub sigma_rms_m_s2: f64,
+    /// Standard error of `sigma_rms_m_s2` (from the runs' variances, delta method).
+    pub sigma_rms_standard_error_m_s2: f64,
+    /// Mean over runs of max |p̈| [m/s²].
+    pub a_max_mean_m_s2: f64,
+    /// Standard error of `a_max_mean_m_s2`: the runs' sample std / √runs
+    /// (0 for one run) [m/s²].
+    pub a_max_standard_error_m_s2: f64,
+    /// 95th percentile over runs of max |p̈| [m/s²].
+    pub a_max_p95_m_s2: f64,
+    /// Mean over runs of a_max / σ.
+    pub peak_factor_mean: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct ForcePsdReport {
+    pub frequency_hz: Vec<f64>,
+    pub psd_n2_per_hz: Vec<f64>,
+    /// Σ n S / Σ S over the whole one-sided psd, averaged over runs [Hz].
+    pub centroid_hz: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct AccelerationPsdReport {
+    pub frequency_hz: Vec<f64>,
+    pub psd_m2_s4_per_hz: Vec<f64>,
+}
+
+/// The spectral (M-GESM) prediction for the same mode and density, for comparison.
+#[derive(Debug, Clone, Serialize)]
+pub struct SpectralReference {
+    pub mean_step_hz: f64,
+    pub std_step_hz: f64,
+    /// (αG)² Np ½⟨φ²⟩ with Np = ρBL (Eq 15) [N²].
+    pub modal_force_variance_n2: f64,
+    /// Eq 19 [m/s²].
+    pub sigma_m_s2: f64,
+    /// Eq 20-21 [m/s²].
+    pub a_max_m_s2: f64,
+}
+
+/// One mode at one density, averaged over runs.
+#[derive(Debug, Clone, Serialize)]
+pub struct SimulatedDensity {
+    pub density_ped_m2: f64,
+    pub runs: usize,
+    pub pedestrians_on_deck: f64,
+    pub step_frequency: StepFrequencyStats,
+    pub modal_force_variance_n2: f64,
+    pub modal_force_variance_standard_error_n2: f64,
+    pub acceleration: AccelerationStats,
+    pub modal_force_psd: ForcePsdReport,
+    pub acceleration_psd: AccelerationPsdReport,
+    pub mgesm: SpectralReference,
+    /// The M-GESM with the simulated step frequencies (their Gaussian fit, and
+    /// their histogram) instead of Table 4; absent when no step frequency was recorded.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub calibrated_mgesm: Option<CalibratedMgesm>,
+    /// Crowd traffic only: run means of the crowd's own T_full statistics.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub crowd: Option<CrowdRunStats>,
+    pub warnings: Vec<String>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct SimulatedMode {
+    pub index: usize,
+    pub frequency_hz: f64,
+    pub modal_mass_kg: f64,
+    pub damping_ratio: f64,
+    pub shape: String,
+    pub results: Vec<SimulatedDensity>,
+}
+
+/// `simulate` output.
+#[derive(Debug, Clone, Serialize)]
+pub struct SimulateReport {
+    pub traffic: TrafficModel,
+    pub runs: usize,
+    pub seed: u64,
+    pub duration_s: f64,
+    pub force_step_s: f64,
+    pub welch_window_samples: usize,
+    pub modes: Vec<SimulatedMode>,
+    pub warnings: Vec<String>,
+}

@@ -1,0 +1,173 @@
+//! One run of the Monte Carlo: the traffic model's loads, the engine's
+//! recording (Eq 3, 5-7) and its reduction to the run's statistics and Welch
+//! spectra (Section 3.3), serialisable so browser workers can hand it back.
+
+use super::request::{SimulateInput, TrafficModel};
+use super::schedule::DensitySchedule;
+use super::streams::run_rng;
+use super::traffic::crowd::{self as crowd_traffic, CrowdRunStats};
+use crate::error::Error;
+use crate::signal::ensemble;
+use crate::signal::histogram::Histogram;
+use crate::signal::welch::{self, Welch, WELCH_WINDOW_SAMPLES};
+use crate::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording};
+use crate::trajectory::CROWD_SAMPLE_INTERVAL_S;
+use serde::{Deserialize, Serialize};
+
+/// One mode's numbers from one run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModeRun {
+    /// Variance of F_j over the recording [N²].
+    pub modal_force_variance_n2: f64,
+    /// Variance of the antinode acceleration [(m/s²)²].
+    pub acceleration_variance_m2_s4: f64,
+    /// max |p̈| over the recording [m/s²].
+    pub a_max_m_s2: f64,
+    /// Σ S Δf and Σ n S Δf of the whole one-sided force psd.
+    pub modal_force_psd_moments: [f64; 2],
+    /// Welch psd of F_j, bins 0 … the reported band [N²/Hz].
+    pub modal_force_psd_n2_per_hz: Vec<f64>,
+    /// Welch psd of the acceleration, same bins [(m/s²)²/Hz].
+    pub acceleration_psd_m2_s4_per_hz: Vec<f64>,
+}
+
+/// One run's results: what a worker hands back.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunResult {
+    pub density_index: usize,
+    pub run_index: usize,
+    /// Step frequencies of pedestrians on the deck, one per pedestrian per 0.2-s sample.
+    pub step_frequency: Histogram,
+    /// Mean number of pedestrians on the deck over the recording.
+    pub pedestrians_on_deck: f64,
+    pub modes: Vec<ModeRun>,
+    /// The crowd run's own T_full statistics (crowd traffic only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub crowd: Option<CrowdRunStats>,
+}
+
+/// Reusable buffers for [`run_one`].
+#[derive(Debug)]
+pub struct RunWorkspace {
+    engine: EngineWorkspace,
+    recording: Recording,
+    welch: Welch,
+    psd: Vec<f64>,
+}
+
+impl Default for RunWorkspace {
+    fn default() -> Self {
+        let welch = Welch::new(WELCH_WINDOW_SAMPLES);
+        RunWorkspace {
+            psd: vec![0.0; welch.bins()],
+            engine: EngineWorkspace::default(),
+            recording: Recording::default(),
+            welch,
+        }
+    }
+}
+
+/// Runs number `run_index` of density number `density_index`.
+pub fn run_one(
+    input: &SimulateInput,
+    density_index: usize,
+    run_index: usize,
+    workspace: &mut RunWorkspace,
+) -> Result<RunResult, Error> {
+    let schedule = input
+        .density_schedules()
+        .into_iter()
+        .nth(density_index)
+        .ok_or_else(|| Error::input("density_index", "no such density"))?;
+    let engine = Engine::new(&input.assess.bridge, CROWD_SAMPLE_INTERVAL_S);
+    run_scheduled(
+        input,
+        &engine,
+        &schedule,
+        density_index,
+        run_index,
+        workspace,
+    )
+}
+
+/// Runs number `run_index` of the density `schedule` (number `density_index`)
+/// on a ready `engine`.
+pub fn run_scheduled(
+    input: &SimulateInput,
+    engine: &Engine,
+    schedule: &DensitySchedule,
+    density_index: usize,
+    run_index: usize,
+    ws: &mut RunWorkspace,
+) -> Result<RunResult, Error> {
+    let mut rng = run_rng(input.seed, density_index, run_index);
+    // Each model gives the loads of the run and the samples to record.
+    let mut crowd_stats = None;
+    let (loads, window) = match input.traffic {
+        TrafficModel::Unrestricted => (
+            schedule
+                .traffic
+                .generate(schedule.samples, engine.sample_interval_s(), &mut rng),
+            schedule.window,
+        ),
+        TrafficModel::Crowd => {
+            let bridge = &input.assess.bridge;
+            let (loads, window, own) = crowd_traffic::crowd_loads(
+                bridge.length_m,
+                bridge.width_m,
+                schedule.density_ped_m2,
+                input.assess.constants.force_amplitude_n,
+                &mut rng,
+            )?;
+            crowd_stats = Some(own);
+            (loads, window)
+        }
+    };
+    engine.run(&loads, window, &mut ws.engine, &mut ws.recording);
+    let mut result = reduce_recording(input, window, density_index, run_index, ws);
+    result.crowd = crowd_stats;
+    Ok(result)
+}
+
+/// Reduces a run's recording to its statistics and spectra.
+fn reduce_recording(
+    input: &SimulateInput,
+    window: RecordWindow,
+    density_index: usize,
+    run_index: usize,
+    ws: &mut RunWorkspace,
+) -> RunResult {
+    let dt = ws.recording.force_step_s;
+    let bin_hz = ws.welch.bin_frequency_hz(1, dt);
+    let band_bins = ((input.psd_max_hz() / bin_hz).floor() as usize + 1).min(ws.welch.bins());
+    let recording = &ws.recording;
+    let modes = recording
+        .modal_force_n
+        .iter()
+        .zip(&recording.acceleration_m_s2)
+        .map(|(force, acceleration)| {
+            ws.welch.psd_into(force, dt, &mut ws.psd);
+            let (m0, m1) = welch::moments(&ws.psd, bin_hz);
+            let force_psd = ws.psd[..band_bins].to_vec();
+            ws.welch.psd_into(acceleration, dt, &mut ws.psd);
+            ModeRun {
+                modal_force_variance_n2: ensemble::variance(force),
+                acceleration_variance_m2_s4: ensemble::variance(acceleration),
+                a_max_m_s2: ensemble::max_abs(acceleration),
+                modal_force_psd_moments: [m0, m1],
+                modal_force_psd_n2_per_hz: force_psd,
+                acceleration_psd_m2_s4_per_hz: ws.psd[..band_bins].to_vec(),
+            }
+        })
+        .collect();
+    let window_samples = window.end_sample.saturating_sub(window.start_sample);
+    RunResult {
+        density_index,
+        run_index,
+        pedestrians_on_deck: recording.step_frequency_hz.count as f64
+            / window_samples.max(1) as f64,
+        step_frequency: recording.step_frequency_hz.clone(),
+        modes,
+        crowd: None,
+    }
+}
