@@ -1,5 +1,5 @@
 """JuPedSim 1.4.2 SocialForceModel on the paper's crowd scenario (Section 3.1),
-set up as DESIGN.md ("The peer we measure the crowd engine against") says:
+set up as docs/design-readings.md ("The crowd engine's peer: JuPedSim") says:
 B x (600 m starting area + 60 m deck), 10*rho*B*L agents placed with a minimum
 spacing of 0.6 m and 0.35 m from the walls, desired speeds N(1.35, 0.25)
 truncated to [0.65, 2.05], dt 0.01 s, a direct-steering stage whose target is

@@ -62,7 +62,7 @@ fn hivoss_sdof_overestimates_mgesm_on_de_gasperi() {
 
 #[test]
 fn response_spectra_check_value() {
-    // DESIGN.md reading 8: ideal footbridge at ρ = 0.3 gives a_max ≈ 0.525 m/s²
+    // docs/design-readings.md reading 8: ideal footbridge at ρ = 0.3 gives a_max ≈ 0.525 m/s²
     let report = assess(&input(IDEAL), AssessOptions::default());
     let rs = &report.modes[0].results[0].hivoss_rs;
     assert!((rs.a_max_m_s2 - 0.525).abs() < 1e-3, "{}", rs.a_max_m_s2);

@@ -90,7 +90,7 @@ fn de_gasperi_report_matches_the_native_cli() {
 fn ideal_footbridge_report_matches_the_native_cli_from_json_text() {
     let report = rust(wasm::assess(JsValue::from_str(IDEAL), None));
     assert_same(&report, &parsed(IDEAL_REPORT), "report");
-    // the design check value of DESIGN.md reading 8: HiVOSS RS 0.525 m/s² at 0.3
+    // the design check value of docs/design-readings.md reading 8: HiVOSS RS 0.525 m/s² at 0.3
     let a = report["modes"][0]["results"][0]["hivoss_rs"]["a_max_m_s2"]
         .as_f64()
         .unwrap();

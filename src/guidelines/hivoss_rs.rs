@@ -75,7 +75,7 @@ mod tests {
 
     #[test]
     fn design_check_value_ideal_bridge() {
-        // DESIGN.md reading 8: n 1.65, M 151 000, ξ 0.005, L 60, B 2.7, ρ 0.3 → a ≈ 0.525 m/s².
+        // docs/design-readings.md reading 8: n 1.65, M 151 000, ξ 0.005, L 60, B 2.7, ρ 0.3 → a ≈ 0.525 m/s².
         // k1 = −0.07·2.7225 + 0.6·1.65 + 0.075 = 0.874425; k2 = 0.003·2.7225 − 0.066 − 1 = −1.0578325;
         // ξ^k2 = 271.79; σ² = 0.874425·271.79·2.95·(0.012e6·48.6)/151000² = 0.017934; σ = 0.13392; ·3.92
         let (c, clamped) = coefficients(0.3);
