@@ -8,7 +8,7 @@
 //! report's objects field by field, and exactly the CLI's documents.
 //!
 //! The time-domain Monte Carlo for browser workers is in [`simulate`]
-//! (`simulate_plan`, `simulate_run`, `SimulationResults`).
+//! (`simulate_estimate`, `simulate_run`, `SimulationResults`).
 //!
 //! Not here: any physics (that is [`crate::assess`]) or any DOM (that is www/).
 //! An escaped panic would trap; the panic hook installed at start-up puts its

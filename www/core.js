@@ -2,7 +2,7 @@
 // it. Every number on the page comes from here; nothing is computed in JS.
 // The page's lean build (pkg-page/: no simulate_run, so no crowd or time-domain engine);
 // the simulation workers load the full one (pkg/, see simulate/worker.js).
-import init, { assess, chart, simulate_plan, SimulationResults } from "./pkg-page/footbridge_crowd.js";
+import init, { assess, chart, simulate_estimate, SimulationResults } from "./pkg-page/footbridge_crowd.js";
 
 let ready = null;
 
@@ -33,7 +33,7 @@ export function chartInput(input, fromHz, toHz, points) {
 
 /** The validated simulation settings and per density the work of one run (for the time estimate). */
 export function simulationPlan(input) {
-  return guarded(() => simulate_plan(input));
+  return guarded(() => simulate_estimate(input));
 }
 
 /** A store of finished runs on the main thread: add(run) and report(), both returning values or `{error}`. */

@@ -1,5 +1,5 @@
 //! The time-domain Monte Carlo across the browser boundary, built for a pool
-//! of Web Workers: `simulate_plan` validates a request and says what it will
+//! of Web Workers: `simulate_estimate` validates a request and says what it will
 //! cost, `simulate_run` computes one run (in a worker), and
 //! `SimulationResults` collects finished runs on the main thread and reports
 //! them — the same [`report_from_runs`] the command line's `simulate` ends
@@ -43,7 +43,7 @@ fn index(field: &str, value: f64, count: usize) -> Result<usize, Error> {
 /// of one run (crowd agent-seconds, pedestrian-mode force samples) for a time
 /// estimate; or `{error}` (bad input, or a density the crowd model refuses).
 #[wasm_bindgen]
-pub fn simulate_plan(input: JsValue) -> JsValue {
+pub fn simulate_estimate(input: JsValue) -> JsValue {
     to_js(parse_simulate_input(&input).and_then(|input| to_checked_json(&estimate(&input)?)))
 }
 
