@@ -15,6 +15,7 @@
 //! message on the console so the page can show a readable error.
 
 use crate::error::{ErrorEnvelope, InputError};
+use crate::guidelines::classes;
 use crate::report::to_checked_json;
 use crate::{AssessInput, AssessOptions, ChartRange};
 use serde::Deserialize;
@@ -64,6 +65,15 @@ pub fn chart(input: JsValue, from_hz: f64, to_hz: f64, points: f64) -> JsValue {
         to_checked_json(&crate::chart(&input, range))
     });
     to_js(result)
+}
+
+/// The HiVOSS comfort classes (best first, each with its upper limit
+/// `upper_m_s2` [m/s²], CL4 without) and traffic classes (weakest first, TC1
+/// with `pedestrians` on the deck, the others with `density_ped_m2`):
+/// `{comfort_classes: [{name, upper_m_s2}], traffic_classes: [{name, pedestrians | density_ped_m2}]}`.
+#[wasm_bindgen]
+pub fn reference_classes() -> JsValue {
+    to_js(to_checked_json(&classes::reference_classes()))
 }
 
 fn parse_flags(options: Option<JsValue>) -> Result<AssessFlags, InputError> {

@@ -1,5 +1,6 @@
 //! HiVOSS comfort classes (vertical acceleration limits) and traffic classes
-//! (design densities).
+//! (design densities), and both as data for a boundary to hand out
+//! ([`reference_classes`]: the page labels and colours its classes from it).
 
 use serde::{Deserialize, Serialize};
 
@@ -17,6 +18,24 @@ pub enum ComfortClass {
 pub const COMFORT_LIMITS_M_S2: [f64; 3] = [0.5, 1.0, 2.5];
 
 impl ComfortClass {
+    /// Every comfort class, best first.
+    pub const ALL: [ComfortClass; 4] = [
+        ComfortClass::CL1,
+        ComfortClass::CL2,
+        ComfortClass::CL3,
+        ComfortClass::CL4,
+    ];
+
+    /// The upper acceleration limit of the class [m/s²]; `None` for CL4, which has none.
+    pub fn upper_limit_m_s2(self) -> Option<f64> {
+        match self {
+            ComfortClass::CL1 => Some(COMFORT_LIMITS_M_S2[0]),
+            ComfortClass::CL2 => Some(COMFORT_LIMITS_M_S2[1]),
+            ComfortClass::CL3 => Some(COMFORT_LIMITS_M_S2[2]),
+            ComfortClass::CL4 => None,
+        }
+    }
+
     /// The class a peak vertical acceleration `a_max_m_s2` [m/s²] falls in.
     pub fn of_acceleration(a_max_m_s2: f64) -> Self {
         match a_max_m_s2 {
@@ -39,16 +58,91 @@ pub enum TrafficClass {
     TC5,
 }
 
+/// What a traffic class puts on the deck: a number of pedestrians whatever
+/// the deck's size (TC1), or a density.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DesignTraffic {
+    /// Pedestrians on the whole deck.
+    Pedestrians(u32),
+    /// Pedestrians per square metre of deck [ped/m²].
+    DensityPedM2(f64),
+}
+
 impl TrafficClass {
+    /// Every traffic class, weakest first.
+    pub const ALL: [TrafficClass; 5] = [
+        TrafficClass::TC1,
+        TrafficClass::TC2,
+        TrafficClass::TC3,
+        TrafficClass::TC4,
+        TrafficClass::TC5,
+    ];
+
+    /// What the class puts on the deck.
+    pub fn design_traffic(self) -> DesignTraffic {
+        match self {
+            TrafficClass::TC1 => DesignTraffic::Pedestrians(15),
+            TrafficClass::TC2 => DesignTraffic::DensityPedM2(0.2),
+            TrafficClass::TC3 => DesignTraffic::DensityPedM2(0.5),
+            TrafficClass::TC4 => DesignTraffic::DensityPedM2(1.0),
+            TrafficClass::TC5 => DesignTraffic::DensityPedM2(1.5),
+        }
+    }
+
     /// Design density [ped/m²] on a deck of area `deck_area_m2` [m²].
     pub fn density_ped_m2(self, deck_area_m2: f64) -> f64 {
-        match self {
-            TrafficClass::TC1 => 15.0 / deck_area_m2,
-            TrafficClass::TC2 => 0.2,
-            TrafficClass::TC3 => 0.5,
-            TrafficClass::TC4 => 1.0,
-            TrafficClass::TC5 => 1.5,
+        match self.design_traffic() {
+            DesignTraffic::Pedestrians(count) => f64::from(count) / deck_area_m2,
+            DesignTraffic::DensityPedM2(density) => density,
         }
+    }
+}
+
+/// One comfort class as data: `{"name": "CL1", "upper_m_s2": 0.5}`, CL4 without `upper_m_s2`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ComfortClassLimit {
+    pub name: ComfortClass,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub upper_m_s2: Option<f64>,
+}
+
+/// One traffic class as data: `{"name": "TC1", "pedestrians": 15}` or
+/// `{"name": "TC2", "density_ped_m2": 0.2}`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TrafficClassLoad {
+    pub name: TrafficClass,
+    #[serde(flatten)]
+    pub design: DesignTraffic,
+}
+
+/// The HiVOSS comfort and traffic classes, in their order (best comfort,
+/// weakest traffic first), as the boundaries hand them out.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReferenceClasses {
+    pub comfort_classes: Vec<ComfortClassLimit>,
+    pub traffic_classes: Vec<TrafficClassLoad>,
+}
+
+/// Every comfort class with its upper limit and every traffic class with
+/// what it puts on the deck: the data [`ComfortClass::of_acceleration`] and
+/// [`TrafficClass::density_ped_m2`] use.
+pub fn reference_classes() -> ReferenceClasses {
+    ReferenceClasses {
+        comfort_classes: ComfortClass::ALL
+            .into_iter()
+            .map(|name| ComfortClassLimit {
+                name,
+                upper_m_s2: name.upper_limit_m_s2(),
+            })
+            .collect(),
+        traffic_classes: TrafficClass::ALL
+            .into_iter()
+            .map(|name| TrafficClassLoad {
+                name,
+                design: name.design_traffic(),
+            })
+            .collect(),
     }
 }
 
@@ -69,5 +163,38 @@ mod tests {
     fn tc1_is_fifteen_pedestrians() {
         // 15 / (60 · 2.7) = 0.092593 ped/m²
         assert!((TrafficClass::TC1.density_ped_m2(162.0) - 0.0925926).abs() < 1e-6);
+    }
+
+    #[test]
+    fn reference_classes_serialise_as_the_boundaries_hand_them_out() {
+        let json = serde_json::to_value(reference_classes()).unwrap();
+        assert_eq!(
+            json,
+            serde_json::json!({
+                "comfort_classes": [
+                    {"name": "CL1", "upper_m_s2": 0.5},
+                    {"name": "CL2", "upper_m_s2": 1.0},
+                    {"name": "CL3", "upper_m_s2": 2.5},
+                    {"name": "CL4"},
+                ],
+                "traffic_classes": [
+                    {"name": "TC1", "pedestrians": 15},
+                    {"name": "TC2", "density_ped_m2": 0.2},
+                    {"name": "TC3", "density_ped_m2": 0.5},
+                    {"name": "TC4", "density_ped_m2": 1.0},
+                    {"name": "TC5", "density_ped_m2": 1.5},
+                ],
+            })
+        );
+    }
+
+    #[test]
+    fn the_limits_handed_out_are_those_that_classify() {
+        for limit in reference_classes().comfort_classes {
+            if let Some(upper) = limit.upper_m_s2 {
+                assert_eq!(ComfortClass::of_acceleration(upper), limit.name);
+                assert!(ComfortClass::of_acceleration(upper * (1.0 + 1e-12)) > limit.name);
+            }
+        }
     }
 }
