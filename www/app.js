@@ -8,6 +8,7 @@ import { writeForm, readForm, markErrors } from "./form.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts } from "./results.js";
 import { formatNumber } from "./methods.js";
+import { showStatus, errorText, isInternal } from "./status.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
 
 const DEBOUNCE_MS = 150;
@@ -15,13 +16,6 @@ const DESIGN_CHART = { fromHz: 1, toHz: 5, points: 400 };
 const $ = (id) => document.getElementById(id);
 let shown = null; // { input, report, spectra, chart } of the results on screen
 let valid = false; // whether the calculator's inputs are valid (the Simulate panel needs them)
-
-function showStatus(kind, text) {
-  const status = $("status");
-  status.hidden = !text;
-  status.className = `status ${kind}`;
-  status.textContent = text ?? "";
-}
 
 function showResults(visible) {
   for (const panel of document.querySelectorAll(".results .panel:not(#simulate-panel)")) panel.classList.toggle("stale", !visible);
@@ -52,7 +46,7 @@ function computePlots(input, generation) {
     const chart = chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
     const failed = [spectra, chart].find((r) => r.error);
     if (failed) {
-      showStatus("invalid", `${failed.error.field}: ${failed.error.message}`);
+      showStatus("status", "invalid", errorText(failed.error));
       return;
     }
     Object.assign(shown, { spectra, chart });
@@ -75,13 +69,14 @@ function update() {
   const report = assessInput(input);
   const byTrafficClass = report.error ? report : assessInput(trafficClassInput(input));
   if (report.error || byTrafficClass.error) {
-    const unplaced = markErrors(inputErrors(input));
+    const internal = [report, byTrafficClass].find((r) => isInternal(r.error))?.error;
+    const unplaced = markErrors(internal ? [] : inputErrors(input));
     shown = null;
     $("results-table").replaceChildren();
     $("verdicts").replaceChildren();
     showResults(false);
-    const detail = unplaced.map((e) => `${e.field}: ${e.message}`).join("; ");
-    showStatus("invalid", `No results: correct the marked fields.${detail ? " " + detail : ""}`);
+    const detail = unplaced.map(errorText).join("; ");
+    showStatus("status", "invalid", internal ? `No results: ${errorText(internal)}` : `No results: correct the marked fields.${detail ? " " + detail : ""}`);
     document.body.dataset.state = "invalid";
     valid = false;
     refreshSimulation();
@@ -89,7 +84,7 @@ function update() {
   }
   markErrors([]);
   shown = { input, report };
-  showStatus("ok", "");
+  showStatus("status", "ok", "");
   showResults(true);
   renderTable($("results-table"), report);
   renderWarnings($("warnings-panel"), $("warnings"), report);
@@ -142,7 +137,7 @@ function wire() {
     examples.value = "";
   });
   $("export-csv").addEventListener("click", async () => shown && (await exportModule()).exportCsv(shown.report));
-  $("export-json").addEventListener("click", async () => shown && (await exportModule()).exportJson(shown.input, shown.report));
+  $("export-json").addEventListener("click", async () => shown && (await exportModule()).exportJson("footbridge-report.json", shown.input, shown.report));
   $("print").addEventListener("click", () => window.print());
   $("plot-mode").addEventListener("change", drawPlots);
   $("chart-density").addEventListener("change", drawPlots);
@@ -155,7 +150,7 @@ async function main() {
   try {
     await loadCore();
   } catch (e) {
-    showStatus("invalid", `The calculation core could not be loaded: ${e?.message ?? e}`);
+    showStatus("status", "invalid", `The calculation core could not be loaded: ${e?.message ?? e}`);
     return;
   }
   const coreLoadedMs = performance.now();

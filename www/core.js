@@ -3,6 +3,7 @@
 // The page's lean build (pkg-page/: no simulate_run, so no crowd or time-domain engine);
 // the simulation workers load the full one (pkg/, see simulate/worker.js).
 import init, { assess, chart, simulate_plan, SimulationResults } from "./pkg-page/footbridge_crowd.js";
+import { guarded } from "./status.js";
 
 let ready = null;
 
@@ -10,15 +11,6 @@ let ready = null;
 export function loadCore() {
   ready ??= init();
   return ready;
-}
-
-/** A trap (an escaped panic) becomes an error value like any other. */
-function guarded(call) {
-  try {
-    return call();
-  } catch (e) {
-    return { error: { field: "(core)", message: `the calculation failed: ${e?.message ?? e}` } };
-  }
 }
 
 /** Every method for every mode and density; `spectra` adds psds and pdfs. */

@@ -1,5 +1,6 @@
 // Export of the report shown: CSV (one row per mode and density, full
-// precision) and JSON (the input and the core's report as it came).
+// precision) and JSON (the input and the core's report as it came; the
+// Simulate panel's JSON export is this one too).
 import { METHODS } from "./methods.js";
 
 /** Offers `text` as a file download. */
@@ -42,6 +43,7 @@ export function exportCsv(report) {
   download("footbridge-report.csv", "text/csv", reportCsv(report));
 }
 
-export function exportJson(input, report) {
-  download("footbridge-report.json", "application/json", JSON.stringify({ input, report }, null, 2) + "\n");
+/** Offers `{input, report}` as the JSON file `filename` (the core's report as it came). */
+export function exportJson(filename, input, report) {
+  download(filename, "application/json", JSON.stringify({ input, report }, null, 2) + "\n");
 }

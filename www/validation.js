@@ -2,6 +2,7 @@
 // reports the first error it meets, so the field it names is set aside (given
 // a placeholder the core accepts) and the core is asked again.
 import { assessInput } from "./core.js";
+import { isInternal } from "./status.js";
 
 const MAX_ERRORS = 12;
 const PLACEHOLDERS = {
@@ -37,7 +38,8 @@ function setAside(doc, path) {
   return true;
 }
 
-/** The core's errors for `input`, every field that has one: [{field, message}]. */
+/** The core's errors for `input`, every field that has one: [{kind, field, message}]
+ * (an internal error ends the list: no placeholder corrects it). */
 export function inputErrors(input) {
   const doc = structuredClone(input);
   const errors = [];
@@ -45,7 +47,7 @@ export function inputErrors(input) {
     const result = assessInput(doc);
     if (!result.error) break;
     errors.push(result.error);
-    if (!setAside(doc, fieldPath(result.error.field))) break;
+    if (isInternal(result.error) || !setAside(doc, fieldPath(result.error.field))) break;
   }
   return errors;
 }

@@ -7,6 +7,7 @@
 import { assessInput, simulationPlan, simulationResults } from "../core.js";
 import { simulationInput, coreInput, SIMULATION_DEFAULTS } from "../state.js";
 import { formatNumber } from "../methods.js";
+import { showStatus, errorText, errorValue, isInternal } from "../status.js";
 import { runPool, jobsOf, poolSize } from "./pool.js";
 import { planSeconds, runSeconds, remainingSeconds, clock } from "./estimate.js";
 import { renderSimulationTable } from "./simtable.js";
@@ -38,12 +39,13 @@ function showDurationField() {
   $("sim-duration-field").hidden = $("sim-traffic").value !== "unrestricted";
 }
 
+/** Marks the setting an input error names; false if it names none of them (or is internal). */
 function markSimulationError(error) {
   for (const block of document.querySelectorAll("#sim-settings .field")) {
     block.classList.remove("invalid");
     block.querySelector(".field-error").textContent = "";
   }
-  const key = error && { runs: "runs", seed: "seed", duration_s: "duration", "traffic.model": "traffic" }[error.field];
+  const key = error && !isInternal(error) && { runs: "runs", seed: "seed", duration_s: "duration", "traffic.model": "traffic" }[error.field];
   const block = key && document.querySelector(`#sim-settings .field[data-field="${key}"]`);
   if (block) {
     block.classList.add("invalid");
@@ -58,18 +60,11 @@ function planOf(state) {
   const runs = Number(text);
   if (text === "" || !Number.isInteger(runs) || runs < 1 || runs > MAX_BROWSER_RUNS) {
     const what = text === "" ? "required" : `${text} is out of range`;
-    return { error: { field: "runs", message: `${what}: allowed a whole number 1 to ${MAX_BROWSER_RUNS} in the browser (the command line allows up to 10 000)` } };
+    return errorValue("input", "runs", `${what}: allowed a whole number 1 to ${MAX_BROWSER_RUNS} in the browser (the command line allows up to 10 000)`);
   }
   const input = simulationInput(state);
   const plan = simulationPlan(input);
   return plan.error ? plan : { input, plan };
-}
-
-function showStatus(kind, text) {
-  const status = $("sim-status");
-  status.hidden = !text;
-  status.className = `status ${kind}`;
-  status.textContent = text ?? "";
 }
 
 /** Re-validates the settings and the estimate (the calculator or the panel changed). */
@@ -85,7 +80,7 @@ export function refreshSimulation() {
   const planned = planOf(state);
   if (planned.error) {
     const placed = markSimulationError(planned.error);
-    $("sim-estimate").textContent = placed ? "" : `Cannot simulate: ${planned.error.field}: ${planned.error.message}`;
+    $("sim-estimate").textContent = placed ? "" : `Cannot simulate: ${errorText(planned.error)}`;
     $("sim-start").disabled = true;
     return;
   }
@@ -135,7 +130,7 @@ async function redraw(sim) {
   if (sim !== current || sim.done === 0) return;
   const report = sim.results.report();
   if (report.error) {
-    showStatus("invalid", `${report.error.field}: ${report.error.message}`);
+    showStatus("sim-status", "invalid", errorText(report.error));
     return;
   }
   sim.report = report;
@@ -178,7 +173,7 @@ function onRun(sim, { run, densityIndex, runIndex, ms }) {
   sim.runLog.push({ densityIndex, runIndex, ms });
   const added = run.error ? run : sim.results.add(run);
   if (added.error) {
-    showStatus("invalid", `The simulation stopped: ${added.error.field}: ${added.error.message}`);
+    showStatus("sim-status", "invalid", `The simulation stopped: ${errorText(added.error)}`);
     sim.pool.cancel();
     finish(sim, "failed");
     return;
@@ -204,7 +199,7 @@ export function startSimulation() {
   const curve = assessInput({ bridge: input.bridge, densities_ped_m2: SPEED_CURVE_DENSITIES });
   const failed = [assessment, curve].find((r) => r.error);
   if (failed) {
-    showStatus("invalid", `${failed.error.field}: ${failed.error.message}`);
+    showStatus("sim-status", "invalid", errorText(failed.error));
     return;
   }
   const sim = {
@@ -227,7 +222,7 @@ export function startSimulation() {
     outcome: "running",
   };
   current = sim;
-  showStatus("ok", "");
+  showStatus("sim-status", "ok", "");
   $("sim-table").replaceChildren();
   $("sim-plots").hidden = true;
   $("sim-progress-block").hidden = false;
@@ -253,6 +248,7 @@ export function cancelSimulation() {
 }
 
 const exportModule = () => import("./simexport.js");
+const jsonExportModule = () => import("../export.js");
 
 /** Wires the panel; `state()` is the calculator's state with the panel's settings, or null if invalid. */
 export function wireSimulation({ state, onSettingsChange }) {
@@ -273,5 +269,5 @@ export function wireSimulation({ state, onSettingsChange }) {
     resized = setTimeout(() => current && drawPlots(current), 250);
   });
   $("sim-export-csv").addEventListener("click", async () => current?.report && (await exportModule()).exportSimulationCsv(current.report));
-  $("sim-export-json").addEventListener("click", async () => current?.report && (await exportModule()).exportSimulationJson(current.input, current.report));
+  $("sim-export-json").addEventListener("click", async () => current?.report && (await jsonExportModule()).exportJson("footbridge-simulation.json", current.input, current.report));
 }

@@ -4,6 +4,7 @@
 // depends only on (seed, density index, run index), so the results do not
 // depend on how many workers there are or which one ran what. Cancel
 // terminates every worker at once; runs already handed back are kept by the caller.
+import { errorValue } from "../status.js";
 
 /** Workers for this machine: one per logical processor, at least one. */
 export function poolSize() {
@@ -64,7 +65,7 @@ export function runPool(input, jobs, { size = poolSize(), onRun }) {
     worker.onerror = (event) => {
       event.preventDefault();
       busy -= 1;
-      onRun({ job: -1, run: { error: { field: "(worker)", message: event.message || "a simulation worker failed to start" } }, ms: 0 });
+      onRun({ job: -1, run: errorValue("io", "(worker)", event.message || "a simulation worker failed to start"), ms: 0 });
       stopAll("failed");
     };
     workers.push(worker);

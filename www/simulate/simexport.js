@@ -1,6 +1,7 @@
-// Export of the simulation on screen: CSV (one row per mode and density, the
-// table's numbers at full precision) and JSON (the simulate input and the
-// core's report exactly as `footbridge simulate` prints it for that input).
+// Export of the simulation on screen as CSV (one row per mode and density, the
+// table's numbers at full precision). Its JSON export is the calculator's
+// (export.js exportJson: the simulate input and the core's report exactly as
+// `footbridge simulate` prints it for that input).
 import { download, csvText } from "../export.js";
 import { SIMULATION_COLUMNS } from "./simtable.js";
 
@@ -19,8 +20,4 @@ export function simulationCsv(report) {
 
 export function exportSimulationCsv(report) {
   download("footbridge-simulation.csv", "text/csv", simulationCsv(report));
-}
-
-export function exportSimulationJson(input, report) {
-  download("footbridge-simulation.json", "application/json", JSON.stringify({ input, report }, null, 2) + "\n");
 }
