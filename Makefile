@@ -9,13 +9,18 @@ CHROMIUM ?= /usr/bin/chromium
 CHROMEDRIVER ?= /usr/bin/chromedriver
 # cargo-installed tools and npm's binaryen (its wasm-opt handles table.fill; Debian's does not)
 export PATH := $(HOME)/.cargo/bin:$(CURDIR)/node_modules/.bin:$(PATH)
+# Where cargo puts what it builds: $(CARGO_TARGET_DIR) when set, else the target_directory of
+# `cargo metadata` (target/ unless cargo's configuration says otherwise); asked only when used
+TARGET_DIR = $(or $(CARGO_TARGET_DIR),$(shell $(CARGO) metadata --format-version 1 --no-deps \
+	| python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])'))
+FOOTBRIDGE = $(TARGET_DIR)/release/footbridge
 
 .PHONY: all serve site test test-native test-wasm test-wasm-node test-wasm-chrome test-wasm-worker test-e2e \
 	bench bench-web fixtures cli tools-wasm tools-chromium fmt lint clean
 
 all: cli
 
-## The native command line, release build: target/release/footbridge
+## The native command line, release build: $(TARGET_DIR)/release/footbridge (the e2e finds it there too)
 cli:
 	$(CARGO) build --release --bin footbridge
 
@@ -101,9 +106,9 @@ test-e2e: site cli tools-chromium
 
 ## Writes the native CLI's reports that tests/web.rs expects (tests/native_fixtures.rs checks them)
 fixtures: cli
-	target/release/footbridge assess examples/de-gasperi.json > tests/fixtures/native/de-gasperi.assess.json
-	target/release/footbridge assess examples/ideal-footbridge.json > tests/fixtures/native/ideal-footbridge.assess.json
-	target/release/footbridge chart examples/de-gasperi.json --from 1 --to 5 --points 41 \
+	"$(FOOTBRIDGE)" assess examples/de-gasperi.json > tests/fixtures/native/de-gasperi.assess.json
+	"$(FOOTBRIDGE)" assess examples/ideal-footbridge.json > tests/fixtures/native/ideal-footbridge.assess.json
+	"$(FOOTBRIDGE)" chart examples/de-gasperi.json --from 1 --to 5 --points 41 \
 		> tests/fixtures/native/de-gasperi.chart-1-5-41.json
 
 ## Benchmarks (criterion); figures recorded in the README

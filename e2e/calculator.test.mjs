@@ -1,16 +1,15 @@
 // The served calculator driven like a user in Debian's headless Chromium:
 // a paper-example link, the table read off the page and checked against the
-// native command line (target/release/footbridge) to 3 significant digits, an
+// native command line (footbridge, where cargo put it: cli.mjs) to 3 significant digits, an
 // edit that changes table and URL, invalid input, CSV export, no console
 // error, no request leaving 127.0.0.1, and a screenshot (e2e/artifacts/).
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { execFileSync } from "node:child_process";
 import { mkdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { ROOT, serveSite, startBrowser, watchPage } from "./serve.mjs";
+import { runCli } from "./cli.mjs";
 
-const CLI = join(ROOT, "target/release/footbridge");
 const ARTIFACTS = join(ROOT, "e2e/artifacts");
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 const METHOD_VALUES = {
@@ -28,7 +27,7 @@ let problems;
 
 /** The native CLI's report for an input document. */
 function cliAssess(input) {
-  return JSON.parse(execFileSync(CLI, ["assess", "-"], { input: JSON.stringify(input) }));
+  return runCli(["assess", "-"], JSON.stringify(input));
 }
 
 /** Every number of the results table as shown: { "mode|density|method": text }. */

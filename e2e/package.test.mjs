@@ -3,10 +3,10 @@
 // the native CLI's numbers and errors as values.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { execFileSync } from "node:child_process";
 import { existsSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { ROOT } from "./serve.mjs";
+import { runCli } from "./cli.mjs";
 
 const PKG = join(ROOT, "pkg");
 
@@ -23,7 +23,7 @@ test("from Node, assess returns the native CLI's numbers and errors as values", 
   const { initSync, assess, chart } = await import(join(PKG, "footbridge_crowd.js"));
   initSync({ module: readFileSync(join(PKG, "footbridge_crowd_bg.wasm")) });
   const input = JSON.parse(readFileSync(join(ROOT, "examples/ideal-footbridge.json"), "utf8"));
-  const cli = JSON.parse(execFileSync(join(ROOT, "target/release/footbridge"), ["assess", join(ROOT, "examples/ideal-footbridge.json")]));
+  const cli = runCli(["assess", join(ROOT, "examples/ideal-footbridge.json")]);
   const report = assess(input);
   report.modes[0].results.forEach((r, i) => {
     const expected = cli.modes[0].results[i];

@@ -8,12 +8,11 @@
 // is cancelled: the workers are gone, the finished runs stay, the page works.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { execFileSync } from "node:child_process";
 import { mkdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { ROOT, serveSite, startBrowser, watchPage } from "./serve.mjs";
+import { runCli } from "./cli.mjs";
 
-const CLI = join(ROOT, "target/release/footbridge");
 const ARTIFACTS = join(ROOT, "e2e/artifacts");
 const INPUT_FILE = join(ROOT, "tests/fixtures/crowd_short.input.json");
 // the same document as the fixture file, as calculator and panel settings
@@ -134,7 +133,7 @@ test("a short crowd simulation runs in workers, shows progress and plots, never 
   await download.saveAs(path);
   const exported = JSON.parse(readFileSync(path, "utf8"));
   assert.deepEqual(exported.input, JSON.parse(readFileSync(INPUT_FILE, "utf8")), "the page simulated the fixture's input");
-  const native = JSON.parse(execFileSync(CLI, ["simulate", INPUT_FILE, "--quiet"]));
+  const native = runCli(["simulate", INPUT_FILE, "--quiet"]);
   const { worst, at } = worstDifference(exported.report, native);
   assert.ok(worst < CLI_TOLERANCE, `page vs CLI: worst relative difference ${worst} at ${at}`);
   t.diagnostic(`page vs CLI: worst relative difference ${worst.toExponential(2)} at ${at}`);
