@@ -1,7 +1,8 @@
 // The served calculator driven like a user in Debian's headless Chromium:
 // a paper-example link, the table read off the page and checked against the
 // native command line (footbridge, where cargo put it: cli.mjs) to 3 significant digits, an
-// edit that changes table and URL, invalid input, CSV export, no console
+// edit that changes table and URL, the comfort legend and traffic-class choices
+// (the core's classes), invalid input, CSV export, no console
 // error, no request leaving 127.0.0.1, and a screenshot (e2e/artifacts/).
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
@@ -89,6 +90,20 @@ test("a De Gasperi link shows the native CLI's numbers to 3 significant digits",
   assert.equal(await page.locator("#verdicts li").count(), 5, "one verdict per traffic class");
   assert.equal(await page.locator(".plots canvas").count() >= 5, true, "five plots drawn");
   await page.screenshot({ path: join(ARTIFACTS, "calculator.png"), fullPage: true });
+});
+
+test("the comfort legend and the traffic-class choices show the core's classes as they always read", async () => {
+  const legend = (await page.textContent("#comfort-legend")).replace(/\s+/g, " ").trim();
+  assert.equal(legend, "CL1 max. comfort ≤ 0.5 CL2 medium ≤ 1.0 CL3 minimum ≤ 2.5 CL4 unacceptable > 2.5 m/s²");
+  assert.deepEqual(await page.$$eval("#tc-list input", (boxes) => boxes.map((b) => b.value)), ["TC1", "TC2", "TC3", "TC4", "TC5"]);
+  assert.deepEqual(await page.$$eval("#tc-list label", (labels) => labels.map((l) => l.textContent.trim())), [
+    "TC1 very weak — 15 pedestrians",
+    "TC2 weak — 0.2 ped/m²",
+    "TC3 dense — 0.5 ped/m²",
+    "TC4 very dense — 1.0 ped/m²",
+    "TC5 exceptionally dense — 1.5 ped/m²",
+  ]);
+  assert.equal(await page.locator("#tc-list input:checked").count(), 5, "an example ticks every traffic class");
 });
 
 test("editing the frequency changes the table and the URL", async () => {

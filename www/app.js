@@ -6,7 +6,7 @@ import { EXAMPLES, exampleState } from "./examples.js";
 import { stateFromQuery, queryFromState, coreInput, trafficClassInput } from "./state.js";
 import { writeForm, readForm, markErrors } from "./form.js";
 import { inputErrors } from "./validation.js";
-import { renderTable, renderWarnings, renderVerdicts } from "./results.js";
+import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
 import { formatNumber } from "./methods.js";
 import { showStatus, errorText, isInternal } from "./status.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
@@ -154,6 +154,7 @@ async function main() {
     return;
   }
   const coreLoadedMs = performance.now();
+  renderComfortLegend($("comfort-legend"));
   wire();
   const state = stateFromQuery(location.search);
   load(state);

@@ -2,16 +2,27 @@
 // it. Every number on the page comes from here; nothing is computed in JS.
 // The page's lean build (pkg-page/: no simulate_run, so no crowd or time-domain engine);
 // the simulation workers load the full one (pkg/, see simulate/worker.js).
-import init, { assess, chart, simulate_plan, SimulationResults } from "./pkg-page/footbridge_crowd.js";
+import init, { assess, chart, simulate_plan, reference_classes, SimulationResults } from "./pkg-page/footbridge_crowd.js";
 import { guarded } from "./status.js";
 
 let ready = null;
+let classes = null;
 
 /** Loads the wasm module (once). */
 export function loadCore() {
   ready ??= init();
   return ready;
 }
+
+/** The core's HiVOSS classes, once it is loaded: `{comfort_classes: [{name, upper_m_s2}] (best first,
+ * CL4 without a limit), traffic_classes: [{name, pedestrians | density_ped_m2}] (weakest first)}`. */
+export function referenceClasses() {
+  classes ??= reference_classes();
+  return classes;
+}
+
+/** The names of the HiVOSS traffic classes, weakest first. */
+export const trafficClassNames = () => referenceClasses().traffic_classes.map((c) => c.name);
 
 /** Every method for every mode and density; `spectra` adds psds and pdfs. */
 export function assessInput(input, { spectra = false } = {}) {

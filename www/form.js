@@ -1,15 +1,17 @@
 // The input form: fields for the deck, the modes (add/remove), the crowd;
 // reads the page state from them and marks the fields the core rejects.
-import { TRAFFIC_CLASSES } from "./state.js";
+import { referenceClasses } from "./core.js";
+import { classNumber } from "./methods.js";
 import { fieldPath } from "./validation.js";
 
-const TC_LABELS = {
-  TC1: "TC1 very weak — 15 pedestrians",
-  TC2: "TC2 weak — 0.2 ped/m²",
-  TC3: "TC3 dense — 0.5 ped/m²",
-  TC4: "TC4 very dense — 1.0 ped/m²",
-  TC5: "TC5 exceptionally dense — 1.5 ped/m²",
-};
+/** How the page names the HiVOSS traffic classes; what each puts on the deck is the core's. */
+const TC_NAMES = { TC1: "very weak", TC2: "weak", TC3: "dense", TC4: "very dense", TC5: "exceptionally dense" };
+
+/** "TC2 weak — 0.2 ped/m²" for a traffic class of the core's list. */
+function trafficClassLabel({ name, pedestrians, density_ped_m2 }) {
+  const load = pedestrians !== undefined ? `${pedestrians} pedestrians` : `${classNumber(density_ped_m2)} ped/m²`;
+  return `${[name, TC_NAMES[name]].filter(Boolean).join(" ")} — ${load}`;
+}
 
 const MODE_FIELDS = [
   { key: "f", label: "Frequency n", unit: "Hz" },
@@ -66,11 +68,12 @@ export function writeForm(state) {
   for (const radio of document.querySelectorAll('input[name="crowd"]')) radio.checked = radio.value === state.crowd;
   const tcList = $("#tc-list");
   tcList.replaceChildren(
-    ...TRAFFIC_CLASSES.map((tc) => {
+    ...referenceClasses().traffic_classes.map((tc) => {
       const label = document.createElement("label");
-      label.innerHTML = `<input type="checkbox" name="tc" value="${tc}"> <span></span>`;
-      $("span", label).textContent = TC_LABELS[tc];
-      $("input", label).checked = state.tc.includes(tc);
+      label.innerHTML = `<input type="checkbox" name="tc"> <span></span>`;
+      $("input", label).value = tc.name;
+      $("span", label).textContent = trafficClassLabel(tc);
+      $("input", label).checked = state.tc.includes(tc.name);
       return label;
     }),
   );

@@ -1,5 +1,8 @@
 // The methods the report carries, how the page names them, and where in a
 // density result their numbers are (`comfort` null: the core gives no class). Shared by the table, the plots and the export.
+// Also how the page names and colours the comfort classes; the classes and their limits are the core's.
+import { referenceClasses } from "./core.js";
+
 export const METHODS = [
   { key: "hivoss_sdof", label: "HiVOSS SDOF", short: "SDOF (ψ)", color: "#1f5fa8",
     value: (r) => r.hivoss_sdof.a_max_m_s2, comfort: (r) => r.hivoss_sdof.comfort_class, chart: "hivoss_sdof_m_s2" },
@@ -23,14 +26,28 @@ export function methodsWarned(warning) {
 }
 
 export const COMFORT_NAMES = { CL1: "maximum comfort", CL2: "medium comfort", CL3: "minimum comfort", CL4: "unacceptable" };
+/** The shorter names of the legend under the table. */
+export const COMFORT_LEGEND_NAMES = { CL1: "max. comfort", CL2: "medium", CL3: "minimum", CL4: "unacceptable" };
+const COMFORT_FILLS = {
+  CL1: "rgba(39, 174, 96, 0.10)", CL2: "rgba(241, 196, 15, 0.13)", CL3: "rgba(230, 126, 34, 0.12)", CL4: "rgba(192, 57, 43, 0.10)",
+};
 
-/** The HiVOSS comfort-class bands, for the plots' backgrounds [m/s²] (HiVOSS's limits, as in the core). */
-export const COMFORT_BANDS = [
-  { cl: "CL1", from: 0, to: 0.5, fill: "rgba(39, 174, 96, 0.10)" },
-  { cl: "CL2", from: 0.5, to: 1.0, fill: "rgba(241, 196, 15, 0.13)" },
-  { cl: "CL3", from: 1.0, to: 2.5, fill: "rgba(230, 126, 34, 0.12)" },
-  { cl: "CL4", from: 2.5, to: Infinity, fill: "rgba(192, 57, 43, 0.10)" },
-];
+/** The HiVOSS comfort classes, best first, as bands [from, to] of a_max [m/s²] (the core's limits;
+ * the last one open above), with the plots' background fill. */
+export function comfortBands() {
+  let from = 0;
+  return referenceClasses().comfort_classes.map(({ name, upper_m_s2 }) => {
+    const band = { cl: name, from, to: upper_m_s2 ?? Infinity, fill: COMFORT_FILLS[name] };
+    from = band.to;
+    return band;
+  });
+}
+
+/** A comfort class's rank in the core's order: 0 for the best. */
+export const comfortRank = (cl) => referenceClasses().comfort_classes.findIndex((c) => c.name === cl);
+
+/** A class's number in a label (a limit, a density): at least one decimal, as HiVOSS writes them (1.0, 0.5). */
+export const classNumber = (x) => (Number.isInteger(x) ? x.toFixed(1) : String(x));
 
 /** A number for display: four significant digits. */
 export function formatNumber(x) {

@@ -2,21 +2,21 @@
 // the design chart (both over comfort-class bands), and per density the modal
 // force psd, the acceleration psd and the step-frequency pdf.
 import uPlot from "./vendor/uPlot.esm.js";
-import { METHODS, COMFORT_BANDS, formatNumber } from "./methods.js";
+import { METHODS, comfortBands, formatNumber } from "./methods.js";
 
 const DENSITY_COLORS = ["#1f5fa8", "#c0392b", "#1e8449", "#8e44ad", "#e67e22", "#16a085", "#7f8c8d", "#d35400"];
 export const densityColor = (i) => DENSITY_COLORS[i % DENSITY_COLORS.length];
 const plots = new Map();
 
 /** uPlot hook: the HiVOSS comfort classes as coloured bands behind the curves. */
-function comfortBands(u) {
+function drawComfortBands(u) {
   const { ctx, bbox } = u;
   const [yMin, yMax] = [u.scales.y.min, u.scales.y.max];
   ctx.save();
   ctx.beginPath();
   ctx.rect(bbox.left, bbox.top, bbox.width, bbox.height);
   ctx.clip();
-  for (const band of COMFORT_BANDS) {
+  for (const band of comfortBands()) {
     const lo = Math.max(band.from, yMin);
     const hi = Math.min(band.to, yMax);
     if (hi <= lo) continue;
@@ -60,7 +60,7 @@ export function draw(id, { xLabel, yLabel, series, data, bands = false, points =
       { label: xLabel },
       ...series.map((s) => ({ width: 2, points: { show: points, size: 6 }, ...s })),
     ],
-    hooks: bands ? { drawClear: [comfortBands] } : {},
+    hooks: bands ? { drawClear: [drawComfortBands] } : {},
   };
   plots.set(id, new uPlot(options, data, target));
 }

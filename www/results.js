@@ -1,6 +1,6 @@
 // The results table (every mode and density, every method, comfort classes
 // coloured, warnings beside the numbers), the verdicts and the warning list.
-import { METHODS, COMFORT_NAMES, formatNumber, methodsWarned } from "./methods.js";
+import { METHODS, COMFORT_NAMES, COMFORT_LEGEND_NAMES, comfortBands, comfortRank, classNumber, formatNumber, methodsWarned } from "./methods.js";
 
 export const el = (tag, className, text) => {
   const node = document.createElement(tag);
@@ -81,7 +81,17 @@ export function renderWarnings(panel, list, report) {
   list.replaceChildren(...report.warnings.map((w, i) => el("li", "", `⚠${i + 1} ${w}`)));
 }
 
-const RANK = { CL1: 1, CL2: 2, CL3: 3, CL4: 4 };
+/** The comfort-class legend: each class with its limit, from the core. */
+export function renderComfortLegend(container) {
+  container.replaceChildren(
+    ...comfortBands().flatMap((band) => [
+      el("span", `cl ${band.cl}`, band.cl),
+      document.createTextNode(
+        ` ${COMFORT_LEGEND_NAMES[band.cl]} ${band.to === Infinity ? `> ${classNumber(band.from)} m/s²` : `≤ ${classNumber(band.to)}`} `,
+      ),
+    ]),
+  );
+}
 
 /** One line per traffic class: each method's comfort class, and the worst. */
 export function renderVerdicts(list, tcReport) {
@@ -89,7 +99,7 @@ export function renderVerdicts(list, tcReport) {
   for (const mode of tcReport.modes) {
     for (const result of mode.results) {
       const classed = METHODS.filter((m) => m.comfort).map((m) => ({ m, cl: m.comfort(result) }));
-      const worst = classed.reduce((a, b) => (RANK[b.cl] > RANK[a.cl] ? b : a));
+      const worst = classed.reduce((a, b) => (comfortRank(b.cl) > comfortRank(a.cl) ? b : a));
       const li = el("li", `verdict ${worst.cl}`);
       const where = tcReport.modes.length > 1 ? ` · mode ${mode.index + 1}` : "";
       li.append(el("strong", "", `${result.traffic_class}${where}`), el("span", "muted", ` ρ ${formatNumber(result.density_ped_m2)} ped/m²: `));

@@ -3,8 +3,8 @@
 // simulation's &traffic=crowd&runs=10&seed=1&dur=600&run=1), and the core's
 // input documents built from it. Only shape, no physics.
 import { exampleState, DEFAULT_EXAMPLE } from "./examples.js";
+import { trafficClassNames } from "./core.js";
 
-export const TRAFFIC_CLASSES = ["TC1", "TC2", "TC3", "TC4", "TC5"];
 const MODE_KEYS = ["f", "M", "xi", "k"];
 
 /** The Simulate panel's defaults (the reduced Monte Carlo of the paper: 10 runs, crowd model). */
@@ -85,7 +85,7 @@ export function coreInput(state) {
 
 /** The same bridge at every HiVOSS traffic class (for the verdicts). */
 export function trafficClassInput(input) {
-  return { bridge: input.bridge, traffic_classes: [...TRAFFIC_CLASSES] };
+  return { bridge: input.bridge, traffic_classes: trafficClassNames() };
 }
 
 /** The core's `simulate` document: the assessment input plus the Simulate panel's settings
