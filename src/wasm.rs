@@ -15,6 +15,7 @@
 //! message on the console so the page can show a readable error.
 
 use crate::error::{Error, ErrorEnvelope};
+use crate::guidelines::classes;
 use crate::report::to_checked_json;
 use crate::{AssessInput, AssessOptions, ChartRange};
 use serde::Deserialize;
@@ -66,6 +67,15 @@ pub fn chart(input: JsValue, from_hz: f64, to_hz: f64, points: f64) -> JsValue {
     to_js(result)
 }
 
+/// The HiVOSS comfort classes (best first, each with its upper limit
+/// `upper_m_s2` [m/s²], CL4 without) and traffic classes (weakest first, TC1
+/// with `pedestrians` on the deck, the others with `density_ped_m2`):
+/// `{comfort_classes: [{name, upper_m_s2}], traffic_classes: [{name, pedestrians | density_ped_m2}]}`.
+#[wasm_bindgen]
+pub fn reference_classes() -> JsValue {
+    to_js(to_checked_json(&classes::reference_classes()))
+}
+
 fn parse_flags(options: Option<JsValue>) -> Result<AssessFlags, Error> {
     let Some(options) = options.filter(|o| !o.is_undefined() && !o.is_null()) else {
         return Ok(AssessFlags::default());
@@ -111,7 +121,9 @@ pub(crate) fn json_value(value: &JsValue) -> Result<Value, String> {
 pub(crate) fn to_js(result: Result<String, Error>) -> JsValue {
     let text = result.or_else(|error| serde_json::to_string(&ErrorEnvelope { error: &error }));
     let text = text.unwrap_or_else(|_| {
-        String::from(r#"{"error":{"field":"(report)","message":"could not serialise the report"}}"#)
+        String::from(
+            r#"{"error":{"kind":"internal","field":"(report)","message":"could not serialise the report; this is a defect of footbridge-crowd: please report it with the input"}}"#,
+        )
     });
     js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)
 }
