@@ -20,11 +20,8 @@ use wasm_bindgen_test::*;
 const INPUT: &str = include_str!("fixtures/timedomain_small.input.json");
 const NATIVE_REPORT: &str = include_str!("fixtures/timedomain_small.report.json");
 
-#[path = "common/json_compare.rs"]
-mod json_compare;
-#[path = "common/throughput_case.rs"]
-mod throughput_case;
-use json_compare::compare;
+mod common;
+use common::json_compare::compare;
 
 #[wasm_bindgen_test]
 fn wasm_simulate_matches_native_fixture() {
@@ -45,29 +42,4 @@ fn wasm_runs_are_bit_identical() {
     let a = serde_json::to_string(&simulate(&input, |_| {}).unwrap()).unwrap();
     let b = serde_json::to_string(&simulate(&input, |_| {}).unwrap()).unwrap();
     assert_eq!(a, b);
-}
-
-/// Throughput in wasm (the README's benchmark table): not a timed test —
-/// ignored by default, run with `-- --include-ignored`; it prints, never asserts.
-#[wasm_bindgen_test]
-#[ignore]
-fn wasm_engine_throughput() {
-    use footbridge_crowd::timedomain::{EngineWorkspace, Recording};
-    for (pedestrians, duration_s) in throughput_case::CASES {
-        let case = throughput_case::ThroughputCase::new(1, pedestrians, duration_s);
-        let (engine, loads, window, count) =
-            (&case.engine, &case.loads, case.window, case.force_samples);
-        let (mut ws, mut rec) = (EngineWorkspace::default(), Recording::default());
-        engine.run(loads, window, &mut ws, &mut rec); // warm up
-        let repeats = 5;
-        let start = js_sys::Date::now();
-        for _ in 0..repeats {
-            engine.run(loads, window, &mut ws, &mut rec);
-        }
-        let seconds = (js_sys::Date::now() - start) / 1000.0;
-        console_log!(
-            "wasm engine one mode, {pedestrians} ped x {duration_s} s: {:.1} M pedestrian-force samples/s",
-            (count * repeats) as f64 / seconds / 1e6
-        );
-    }
 }

@@ -17,9 +17,8 @@ wasm_bindgen_test_configure!(run_in_dedicated_worker);
 const INPUT: &str = include_str!("fixtures/crowd_short.input.json");
 const NATIVE_RUN: &str = include_str!("fixtures/crowd_short.run-1-1.json");
 
-#[path = "common/json_compare.rs"]
-mod json_compare;
-use json_compare::compare;
+mod common;
+use common::json_compare::compare;
 
 fn to_value(js: &JsValue) -> Value {
     let text = js_sys::JSON::stringify(js).unwrap().as_string().unwrap();

@@ -1,5 +1,5 @@
 //! Running the `footbridge` binary as a user does, for the CLI tests
-//! (included with `#[path]`): its output, and the one-line JSON error.
+//! in `tests/it/`: its output, and the one-line JSON error.
 #![allow(dead_code)]
 
 use std::io::Write;

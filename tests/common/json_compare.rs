@@ -1,5 +1,5 @@
 //! Comparison of two JSON reports number by number, shared by the native
-//! fixture test and the wasm test (included with `#[path]`).
+//! fixture tests (`tests/it/timedomain_fixture.rs`) and the wasm tests.
 
 /// Compares the numbers of two JSON trees of the same shape (None if the
 /// shapes differ). A number's difference is relative to its own magnitude,

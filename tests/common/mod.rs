@@ -1,5 +1,12 @@
-//! Shared fixtures for the integration tests: the paper's two example bridges.
+//! What the integration tests share: the paper's two example bridges, the
+//! CLI runner (native only), and the JSON comparison of the fixture tests
+//! (native and wasm). `tests/it/` (every native integration test, one
+//! binary) and the wasm tests `tests/web*.rs` include it as `mod common`.
 #![allow(dead_code)]
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli_runner;
+pub mod json_compare;
 
 use footbridge_crowd::{parse_assess_json, AssessInput};
 

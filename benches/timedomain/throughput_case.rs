@@ -1,9 +1,6 @@
-//! The time-domain engine's throughput case, shared by the criterion bench
-//! (benches/timedomain.rs), the native CPU-time measurement
-//! (tests/timedomain_throughput.rs) and the wasm one (tests/web_timedomain.rs),
-//! included with `#[path]`: unrestricted traffic at ρ 0.7 on the De Gasperi
-//! deck, pedestrians × duration varied to show the cost is linear.
-#![allow(dead_code)]
+//! The time-domain engine's throughput case of the bench (native and
+//! wasm32): unrestricted traffic at ρ 0.7 on the De Gasperi deck,
+//! pedestrians × duration varied to show the cost is linear.
 
 use footbridge_crowd::bridge::{Footbridge, Mode, ModeShape};
 use footbridge_crowd::simulate::traffic::unrestricted::UnrestrictedTraffic;

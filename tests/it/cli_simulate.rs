@@ -1,12 +1,7 @@
 //! `footbridge simulate` as a user runs it: the report's fields, progress on
 //! stderr, and errors by field with exit status 2.
 
-// native only (processes, files, native-only dev-dependencies): not a wasm32 test
-#![cfg(not(target_arch = "wasm32"))]
-
-#[path = "common/cli_runner.rs"]
-mod cli_runner;
-use cli_runner::{error_of, footbridge};
+use crate::common::cli_runner::{error_of, footbridge};
 
 fn input(extra: &str) -> String {
     format!(

@@ -2,10 +2,8 @@
 //! statistics or pdf) against numbers from elsewhere: with Table 4's mean and
 //! std it is the plain M-GESM of `assess` (an independent code path: the
 //! assessment's LoadModel); in a simulation of unrestricted traffic (step
-//! frequencies drawn from Table 4) both variants are near the plain M-GESM.
-#![cfg(not(target_arch = "wasm32"))]
 
-mod common;
+use crate::common;
 
 use footbridge_crowd::assess;
 use footbridge_crowd::simulate::{parse_simulate_json, simulate};

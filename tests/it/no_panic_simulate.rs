@@ -2,9 +2,6 @@
 //! random JSON documents, and small valid bridges anywhere in their ranges
 //! (small so that each case runs in a moment).
 
-// native only (processes, files, native-only dev-dependencies): not a wasm32 test
-#![cfg(not(target_arch = "wasm32"))]
-
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::simulate::{parse_simulate_json, simulate};
 use proptest::prelude::*;

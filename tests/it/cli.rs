@@ -1,12 +1,7 @@
 //! The `footbridge` command line as a user runs it: report JSON on stdout,
 //! errors as one JSON line on stderr with exit status 2.
 
-// runs the native binary: not a wasm32 test
-#![cfg(not(target_arch = "wasm32"))]
-
-#[path = "common/cli_runner.rs"]
-mod cli_runner;
-use cli_runner::{error_of, footbridge};
+use crate::common::cli_runner::{error_of, footbridge};
 
 const GOOD: &str = r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [
     {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005}]}}"#;

@@ -13,17 +13,12 @@
 //! with the checked-in file, so the two platforms are compared through a
 //! number neither test produced in the same process.
 
-// native only (processes, files, native-only dev-dependencies): not a wasm32 test
-#![cfg(not(target_arch = "wasm32"))]
-
 use footbridge_crowd::simulate::{parse_simulate_json, simulate};
 
-const INPUT: &str = include_str!("fixtures/timedomain_small.input.json");
+const INPUT: &str = include_str!("../fixtures/timedomain_small.input.json");
 const REPORT_PATH: &str = "tests/fixtures/timedomain_small.report.json";
 
-#[path = "common/json_compare.rs"]
-mod json_compare;
-use json_compare::compare;
+use crate::common::json_compare::compare;
 
 #[test]
 fn native_report_matches_fixture() {
@@ -43,7 +38,7 @@ fn native_report_matches_fixture() {
     );
 }
 
-const CROWD_INPUT: &str = include_str!("fixtures/crowd_short.input.json");
+const CROWD_INPUT: &str = include_str!("../fixtures/crowd_short.input.json");
 const CROWD_RUN_PATH: &str = "tests/fixtures/crowd_short.run-1-1.json";
 
 /// The native half of the worker check (`tests/web_worker.rs`): run 1 of

@@ -1,14 +1,9 @@
 //! `footbridge study` and `merge` as a user runs them (errors by field; a
 //! shard merged into the summary).
 
-// native only (processes, files, native-only dev-dependencies): not a wasm32 test
-#![cfg(not(target_arch = "wasm32"))]
-
+use crate::common::cli_runner::{error_of, footbridge};
 use footbridge_crowd::crowd::CrowdParams;
 use footbridge_crowd::study::{run_job, StudyJob};
-#[path = "common/cli_runner.rs"]
-mod cli_runner;
-use cli_runner::{error_of, footbridge};
 
 #[test]
 fn study_arguments_are_checked_by_name() {

@@ -3,9 +3,6 @@
 //! CLI as built now, so they never drift from the core. Regenerate them with
 //! `make fixtures`.
 
-// runs the native binary: not a wasm32 test
-#![cfg(not(target_arch = "wasm32"))]
-
 use std::process::Command;
 
 fn cli_json(args: &[&str]) -> serde_json::Value {

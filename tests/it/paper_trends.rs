@@ -1,8 +1,7 @@
 //! The paper's stated results (Sections 4.1-4.2, Figures 9 and 11) and the
 //! design notes' check value, through the public `assess` entry point.
 
-mod common;
-use common::*;
+use crate::common::*;
 use footbridge_crowd::guidelines::classes::ComfortClass;
 use footbridge_crowd::{assess, AssessOptions};
 

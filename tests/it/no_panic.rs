@@ -1,9 +1,6 @@
 //! No input makes the core panic or return a non-finite number: random JSON
 //! documents, and valid documents with every number replaced by random values.
 
-// property tests need proptest, which is a native-only dev-dependency
-#![cfg(not(target_arch = "wasm32"))]
-
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
 use proptest::prelude::*;
@@ -53,12 +50,18 @@ fn number() -> impl Strategy<Value = f64> {
     ]
 }
 
+/// A parsed input's report and chart hold only finite numbers.
+fn reports_are_finite(input: &footbridge_crowd::AssessInput) {
+    let report = assess(input, AssessOptions { spectra: true });
+    to_checked_value(&report).expect("every reported number is finite");
+    let range = ChartRange::new(1.0, 5.0, 5).unwrap();
+    to_checked_value(&chart(input, range)).expect("every chart number is finite");
+}
+
+/// Any document: an error value, or a report of finite numbers.
 fn assess_never_panics(text: &str) {
     if let Ok(input) = parse_assess_json(text) {
-        let report = assess(&input, AssessOptions { spectra: true });
-        to_checked_value(&report).expect("every reported number is finite");
-        let range = ChartRange::new(1.0, 5.0, 5).unwrap();
-        to_checked_value(&chart(&input, range)).expect("every chart number is finite");
+        reports_are_finite(&input);
     }
 }
 
@@ -96,7 +99,8 @@ fn extreme_but_valid_inputs_stay_finite() {
     ] {
         let doc = json!({"bridge": {"length_m": length, "width_m": width, "modes": [
             {"frequency_hz": f, "modal_mass_kg": m, "damping_ratio": xi}]}, "densities_ped_m2": [rho]});
-        assess_never_panics(&doc.to_string());
+        let input = parse_assess_json(&doc.to_string()).expect("each edge is inside its range");
+        reports_are_finite(&input);
     }
 }
 

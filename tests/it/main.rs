@@ -1,0 +1,26 @@
+//! Every native integration test, in one binary (one link, one run): each
+//! module is one subject. The wasm tests are `tests/web*.rs` (they build for
+//! wasm32 only); what both share is `tests/common/`. Where a new test goes:
+//! `tests/README.md`.
+
+// runs the native binary and uses native-only dev-dependencies (proptest)
+#![cfg(not(target_arch = "wasm32"))]
+
+#[path = "../common/mod.rs"]
+mod common;
+
+mod calibrated_mgesm;
+mod cli;
+mod cli_simulate;
+mod cli_study;
+mod crowd_physics;
+mod crowd_table4;
+mod layering;
+mod native_fixtures;
+mod no_panic;
+mod no_panic_simulate;
+mod paper_trends;
+mod spectral_accuracy;
+mod timedomain_engine;
+mod timedomain_fixture;
+mod timedomain_validation;
