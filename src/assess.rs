@@ -5,7 +5,7 @@
 use crate::bridge::{Footbridge, Mode};
 use crate::error::InputError;
 use crate::guidelines::classes::ComfortClass;
-use crate::guidelines::{hivoss_rs, hivoss_sdof};
+use crate::guidelines::{hivoss_rs, hivoss_sdof, setra, uk_na, DesignCodes};
 use crate::input::{AssessInput, Constants, LoadCase, FREQUENCY_RANGE};
 use crate::pedestrian;
 use crate::report::*;
@@ -276,15 +276,34 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
                 shape: mode.shape.label(),
                 results: loads.iter().map(|l| l.evaluate(mode)).collect(),
                 spectra,
+                codes: mode_codes(&input.bridge, mode, &input.codes),
             }
         })
         .collect::<Vec<_>>();
+    let code_warnings = modes.iter().flat_map(|m| {
+        m.codes
+            .iter()
+            .flat_map(|c| c.uk_na.iter().flat_map(|u| u.warnings.iter()))
+    });
     let warnings = distinct(
         modes
             .iter()
-            .flat_map(|m| m.results.iter().flat_map(|r| r.warnings.iter())),
+            .flat_map(|m| m.results.iter().flat_map(|r| r.warnings.iter()))
+            .chain(code_warnings),
     );
     Report { modes, warnings }
+}
+
+/// The requested design codes' checks of `mode`; `None` when none is asked for.
+fn mode_codes(bridge: &Footbridge, mode: &Mode, codes: &DesignCodes) -> Option<ModeCodes> {
+    codes.any().then(|| ModeCodes {
+        setra: codes
+            .setra
+            .map(|request| setra::assess_mode(bridge, mode, &request)),
+        uk_na: codes
+            .uk_na
+            .map(|request| uk_na::assess_mode(bridge, mode, &request)),
+    })
 }
 
 /// The range of a design chart's frequency sweep.

@@ -5,6 +5,9 @@
 use crate::bridge::{Footbridge, Mode, ModeShape};
 use crate::error::InputError;
 use crate::guidelines::classes::TrafficClass;
+use crate::guidelines::setra::{ComfortLevel, SetraClass, SetraRequest};
+use crate::guidelines::uk_na::{UkNaClass, UkNaRequest};
+use crate::guidelines::DesignCodes;
 use crate::pedestrian::JAM_DENSITY_PED_M2;
 use serde::Deserialize;
 
@@ -50,6 +53,8 @@ pub struct AssessInput {
     pub bridge: Footbridge,
     pub loads: Vec<LoadCase>,
     pub constants: Constants,
+    /// The design codes to check every mode against (none unless `codes` is given).
+    pub codes: DesignCodes,
 }
 
 #[derive(Deserialize)]
@@ -61,6 +66,31 @@ struct RawInput {
     force_amplitude_n: Option<f64>,
     separation_m: Option<f64>,
     peak_crossings: Option<f64>,
+    codes: Option<RawCodes>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCodes {
+    setra: Option<RawSetra>,
+    uk_na: Option<RawUkNa>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSetra {
+    class: Option<String>,
+    required_comfort: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawUkNa {
+    class: Option<String>,
+    k1: Option<f64>,
+    k2: Option<f64>,
+    k3: Option<f64>,
+    k4: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -189,6 +219,11 @@ pub const DENSITY_RANGE: Range = Range::open(0.0, JAM_DENSITY_PED_M2, "ped/m²")
 const FORCE_RANGE: Range = Range::open_closed(0.0, 5000.0, "N");
 const SEPARATION_RANGE: Range = Range::open_closed(0.0, 100.0, "m");
 const CROSSINGS_RANGE: Range = Range::open_closed(0.0, 1000.0, "");
+/// UK NA comfort factors (NA.2.44.6): k₁ site usage, k₂ route redundancy, k₃ height, k₄ exposure.
+pub const UK_NA_K1_RANGE: Range = Range::closed(0.6, 1.6, "");
+pub const UK_NA_K2_RANGE: Range = Range::closed(0.7, 1.3, "");
+pub const UK_NA_K3_RANGE: Range = Range::closed(0.7, 1.1, "");
+pub const UK_NA_K4_RANGE: Range = Range::closed(0.8, 1.2, "");
 
 /// Parses and validates an assessment request from JSON text.
 pub fn parse_assess_json(text: &str) -> Result<AssessInput, InputError> {
@@ -245,11 +280,84 @@ fn validate(raw: RawInput) -> Result<AssessInput, InputError> {
         raw.traffic_classes,
         bridge.deck_area_m2(),
     )?;
+    let codes = validate_codes(raw.codes)?;
     Ok(AssessInput {
         bridge,
         loads,
         constants,
+        codes,
     })
+}
+
+fn validate_codes(raw: Option<RawCodes>) -> Result<DesignCodes, InputError> {
+    let Some(raw) = raw else {
+        return Ok(DesignCodes::default());
+    };
+    let setra = match raw.setra {
+        None => None,
+        Some(s) => {
+            let class = match s.class.as_deref() {
+                None => {
+                    return Err(InputError::new(
+                        "codes.setra.class",
+                        "required: one of \"I\", \"II\", \"III\", \"IV\"",
+                    ))
+                }
+                Some(text) => SetraClass::parse(text).ok_or_else(|| {
+                    InputError::new(
+                        "codes.setra.class",
+                        format!("\"{text}\" is not a Sétra class: allowed \"I\", \"II\", \"III\", \"IV\""),
+                    )
+                })?,
+            };
+            let required_comfort = match s.required_comfort.as_deref() {
+                None => ComfortLevel::Mean,
+                Some(text) => ComfortLevel::parse_required(text).ok_or_else(|| {
+                    InputError::new(
+                        "codes.setra.required_comfort",
+                        format!(
+                            "\"{text}\" is not a Sétra comfort level: allowed \"maximum\", \"mean\", \"minimum\""
+                        ),
+                    )
+                })?,
+            };
+            Some(SetraRequest {
+                class,
+                required_comfort,
+            })
+        }
+    };
+    let uk_na = match raw.uk_na {
+        None => None,
+        Some(u) => {
+            let class = match u.class.as_deref() {
+                None => {
+                    return Err(InputError::new(
+                        "codes.uk_na.class",
+                        "required: one of \"A\", \"B\", \"C\", \"D\" (Table NA.7)",
+                    ))
+                }
+                Some(text) => UkNaClass::parse(text).ok_or_else(|| {
+                    InputError::new(
+                        "codes.uk_na.class",
+                        format!("\"{text}\" is not a UK NA bridge class: allowed \"A\", \"B\", \"C\", \"D\" (Table NA.7)"),
+                    )
+                })?,
+            };
+            let factor = |field: &str, range: Range, value: Option<f64>| match value {
+                None => Ok(1.0),
+                v => range.check(&format!("codes.uk_na.{field}"), v),
+            };
+            Some(UkNaRequest {
+                class,
+                k1: factor("k1", UK_NA_K1_RANGE, u.k1)?,
+                k2: factor("k2", UK_NA_K2_RANGE, u.k2)?,
+                k3: factor("k3", UK_NA_K3_RANGE, u.k3)?,
+                k4: factor("k4", UK_NA_K4_RANGE, u.k4)?,
+            })
+        }
+    };
+    Ok(DesignCodes { setra, uk_na })
 }
 
 fn validate_bridge(raw: Option<RawBridge>) -> Result<Footbridge, InputError> {

@@ -3,6 +3,8 @@
 
 use crate::error::InputError;
 use crate::guidelines::classes::{ComfortClass, TrafficClass};
+use crate::guidelines::setra::SetraResult;
+use crate::guidelines::uk_na::UkNaResult;
 use serde::Serialize;
 
 /// `assess` output: per mode, per density, every method.
@@ -23,6 +25,20 @@ pub struct ModeReport {
     pub results: Vec<DensityResult>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spectra: Option<ModeSpectra>,
+    /// The design codes' checks of this mode, when the input asks for any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub codes: Option<ModeCodes>,
+}
+
+/// Each requested design code's check of one mode, with its verdict.
+#[derive(Debug, Clone, Serialize)]
+pub struct ModeCodes {
+    /// Sétra 2006, vertical.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub setra: Option<SetraResult>,
+    /// UK NA to BS EN 1991-2, NA.2.44, vertical.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub uk_na: Option<UkNaResult>,
 }
 
 #[derive(Debug, Clone, Serialize)]
