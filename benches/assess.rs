@@ -1,5 +1,6 @@
 //! Benchmarks of the analytic core: one `assess` of the paper's De Gasperi
-//! example and a 400-point design chart. Results are recorded in the README.
+//! example (alone and with both design codes) and a 400-point design chart.
+//! Results are recorded in the README.
 
 // criterion does not build for wasm32 (`clippy --target wasm32-unknown-unknown`): there
 // this bench is an empty program.
@@ -22,6 +23,17 @@ mod native {
                     AssessOptions::default(),
                 )
             })
+        });
+        let mut with_codes: serde_json::Value =
+            serde_json::from_str(DE_GASPERI).expect("example is JSON");
+        with_codes["codes"] = serde_json::json!({
+            "setra": { "class": "II", "required_comfort": "mean" },
+            "uk_na": { "class": "C", "k1": 1.0, "k2": 1.0, "k3": 1.0, "k4": 1.0 }
+        });
+        let input_codes =
+            parse_assess_json(&with_codes.to_string()).expect("example with codes parses");
+        c.bench_function("assess de-gasperi with Setra and UK NA", |b| {
+            b.iter(|| assess(black_box(&input_codes), AssessOptions::default()))
         });
         let range = ChartRange::new(1.0, 5.0, 400).expect("valid range");
         c.bench_function("chart 400 points x 4 densities", |b| {

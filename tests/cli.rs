@@ -236,3 +236,24 @@ fn bad_command_lines_are_errors_too() {
     );
     assert!(footbridge(&["--help"], None).status.success());
 }
+
+#[test]
+fn assess_carries_the_design_codes() {
+    // the 30-m bridge of the issue: 15 000 kg at 2.0 Hz, ξ 0.5 %, b 2.5 m, UK NA class C
+    let text = r#"{"bridge": {"length_m": 30, "width_m": 2.5, "modes": [
+        {"frequency_hz": 2.0, "modal_mass_kg": 15000, "damping_ratio": 0.005}]},
+        "codes": {"setra": {"class": "II"}, "uk_na": {"class": "C"}}}"#;
+    let out = footbridge(&["assess", "-", "--compact"], Some(text));
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let codes = &v["modes"][0]["codes"];
+    assert_eq!(codes["setra"]["verdict"]["result"], "fail");
+    // crowd: W₀ = 1.8·280/75·0.997·√(0.0408·60/0.6366) = 13.14 N/m², a = 13.14·2.5·19.099/150 = 4.18
+    assert_eq!(
+        codes["uk_na"]["verdict"]["reason"],
+        "crowd 4.18 m/s² > a_limit 1.0 m/s²"
+    );
+    let bad = text.replace(r#""class": "C""#, r#""class": "C", "k3": 2"#);
+    let (field, _) = error_of(&footbridge(&["assess", "-"], Some(&bad)));
+    assert_eq!(field, "codes.uk_na.k3");
+}

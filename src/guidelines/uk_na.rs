@@ -325,10 +325,7 @@ pub fn group_peak_acceleration_m_s2(
     let harmonic: Vec<f64> = (0..per_period)
         .map(|k| (2.0 * PI * k as f64 / per_period as f64).sin())
         .collect();
-    let force_at = |k: usize| {
-        let x_m = speed_m_s * step_s * k as f64;
-        force_amplitude_n * harmonic[k % per_period] * mode.shape.value(x_m, bridge.length_m)
-    };
+    let advance_m = speed_m_s * step_s;
     let sdof = ExactSdof::new(
         mode.frequency_hz,
         mode.damping_ratio,
@@ -336,10 +333,17 @@ pub fn group_peak_acceleration_m_s2(
         step_s,
     );
     let mut state = SdofState::default();
-    let mut force_before = force_at(0);
+    // at t = 0 the force is F·sin 0 = 0
+    let mut force_before = 0.0;
+    let mut phase = 0; // k mod n, without a division per step
     let mut peak = PeakTracker::default();
     for k in 1..=steps {
-        let force = force_at(k);
+        phase += 1;
+        if phase == per_period {
+            phase = 0;
+        }
+        let x_m = advance_m * k as f64;
+        let force = force_amplitude_n * harmonic[phase] * mode.shape.value(x_m, bridge.length_m);
         sdof.step(&mut state, force_before, force);
         peak.push(sdof.acceleration_m_s2(&state, force));
         force_before = force;
@@ -642,8 +646,11 @@ mod tests {
             assert_eq!(row["force_amplitude_n"], activity.force_amplitude_n);
             assert_eq!(row["speed_m_s"], activity.speed_m_s);
         }
-        // the copy in the repository is the project's file
-        let shared = std::path::Path::new("/work/shared/codes/uk-na-figures.json");
+        // the copy in the repository is the project's file, where that is at hand (../shared/codes/)
+        let shared = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../shared/codes/uk-na-figures.json"
+        );
         if let Ok(text) = std::fs::read_to_string(shared) {
             let theirs: serde_json::Value = serde_json::from_str(&text).unwrap();
             assert_eq!(theirs, file);

@@ -1,0 +1,216 @@
+//! The design codes end to end: an input with `codes` through
+//! `parse_assess_json` → `assess` → `report::to_checked_value`, the report's
+//! field names and values, and the errors that name the field.
+
+// property tests need proptest, which is a native-only dev-dependency
+#![cfg(not(target_arch = "wasm32"))]
+
+use footbridge_crowd::report::to_checked_value;
+use footbridge_crowd::{assess, parse_assess_json, AssessOptions};
+use proptest::prelude::*;
+use serde_json::{json, Value};
+
+/// The Sétra guide's Warren-truss footbridge (L 38.85 m, B 2.5 m, ξ 0.6 %,
+/// 2.16 Hz, M = 1 456 kg/m · L/2 = 28 283 kg) with the given `codes`.
+fn warren_truss(codes: &str) -> String {
+    format!(
+        r#"{{"bridge": {{"length_m": 38.85, "width_m": 2.5, "modes": [
+            {{"frequency_hz": 2.16, "modal_mass_kg": 28283, "damping_ratio": 0.006}}]}},
+          "densities_ped_m2": [0.5, 0.8]{codes}}}"#
+    )
+}
+
+fn report(text: &str) -> Value {
+    let input = parse_assess_json(text).expect("valid input");
+    to_checked_value(&assess(&input, AssessOptions::default())).expect("finite report")
+}
+
+fn error_field(text: &str) -> (String, String) {
+    let e = parse_assess_json(text).expect_err("invalid input");
+    (e.field, e.message)
+}
+
+#[test]
+fn both_codes_in_the_report() {
+    let v = report(&warren_truss(
+        r#", "codes": {"setra": {"class": "II", "required_comfort": "mean"},
+                       "uk_na": {"class": "C", "k1": 1.0, "k2": 1.0, "k3": 1.0, "k4": 1.0}}"#,
+    ));
+    let codes = &v["modes"][0]["codes"];
+    let setra = &codes["setra"];
+    assert_eq!(setra["class"], "II");
+    assert_eq!(setra["frequency_range"], 1);
+    let case = &setra["cases"][0];
+    for field in [
+        "case",
+        "harmonic",
+        "density_ped_m2",
+        "pedestrians",
+        "equivalent_pedestrians",
+        "loaded_frequency_hz",
+        "loaded_modal_mass_kg",
+        "psi",
+        "load_n_m2",
+        "a_max_m_s2",
+        "comfort",
+    ] {
+        assert!(case.get(field).is_some(), "setra case lacks {field}");
+    }
+    // published 3.53 m/s² (class II); hand: M_loaded 31 002.5 kg, load 21.26 N/m²
+    assert!((case["a_max_m_s2"].as_f64().unwrap() - 3.53).abs() < 0.01);
+    assert!((case["loaded_modal_mass_kg"].as_f64().unwrap() - 31_002.5).abs() < 1e-6);
+    assert_eq!(case["comfort"], "unacceptable");
+    assert_eq!(setra["verdict"]["result"], "fail");
+    assert_eq!(
+        setra["verdict"]["reason"],
+        "Case 1: 3.53 m/s² > 1.0 m/s² (mean comfort required)"
+    );
+
+    let uk = &codes["uk_na"];
+    for field in [
+        "class",
+        "effective_span_m",
+        "lambda",
+        "log_decrement",
+        "k_walking",
+        "k_jogging",
+        "walking_group",
+        "jogging_group",
+        "crowd",
+        "a_limit_m_s2",
+        "verdict",
+    ] {
+        assert!(uk.get(field).is_some(), "uk_na lacks {field}");
+    }
+    // half-sine: S_eff = 38.85·(2/π)/0.637 = 38.8268 m; λ = 2/π; δ = 2π·0.006 = 0.0377
+    assert!((uk["effective_span_m"].as_f64().unwrap() - 38.8268).abs() < 1e-3);
+    assert!((uk["lambda"].as_f64().unwrap() - 0.636620).abs() < 1e-6);
+    assert_eq!(uk["walking_group"]["pedestrians"], 8);
+    assert_eq!(uk["jogging_group"]["pedestrians"], 2);
+    assert_eq!(uk["crowd"]["density_in_load_ped_m2"], 0.8);
+    assert_eq!(uk["a_limit_m_s2"], 1.0);
+    for key in ["result", "reason"] {
+        assert!(uk["verdict"][key].is_string());
+    }
+}
+
+#[test]
+fn no_codes_no_codes_field() {
+    let v = report(&warren_truss(""));
+    assert!(v["modes"][0].get("codes").is_none());
+    // codes asked for: the HiVOSS and spectral results are the same numbers
+    let with = report(&warren_truss(r#", "codes": {"setra": {"class": "IV"}}"#));
+    assert_eq!(v["modes"][0]["results"], with["modes"][0]["results"]);
+    assert_eq!(
+        with["modes"][0]["codes"]["setra"]["verdict"]["result"],
+        "not_required"
+    );
+    assert!(with["modes"][0]["codes"].get("uk_na").is_none());
+}
+
+#[test]
+fn class_d_density_is_capped_in_the_crowd_load() {
+    let v = report(&warren_truss(r#", "codes": {"uk_na": {"class": "D"}}"#));
+    let crowd = &v["modes"][0]["codes"]["uk_na"]["crowd"];
+    assert_eq!(crowd["density_ped_m2"], 1.5);
+    assert_eq!(crowd["density_in_load_ped_m2"], 1.0);
+    // k defaults: a_limit 1.0
+    assert_eq!(v["modes"][0]["codes"]["uk_na"]["a_limit_m_s2"], 1.0);
+}
+
+#[test]
+fn bad_codes_name_the_field() {
+    let (field, message) = error_field(&warren_truss(
+        r#", "codes": {"uk_na": {"class": "C", "k1": 1.7}}"#,
+    ));
+    assert_eq!(field, "codes.uk_na.k1");
+    assert!(message.contains("[0.6, 1.6]"), "{message}");
+    for (factor, value) in [("k2", 0.6), ("k3", 1.2), ("k4", 0.7)] {
+        let (field, _) = error_field(&warren_truss(&format!(
+            r#", "codes": {{"uk_na": {{"class": "C", "{factor}": {value}}}}}"#
+        )));
+        assert_eq!(field, format!("codes.uk_na.{factor}"));
+    }
+    let (field, message) = error_field(&warren_truss(r#", "codes": {"setra": {"class": "V"}}"#));
+    assert_eq!(field, "codes.setra.class");
+    assert!(message.contains("\"V\""), "{message}");
+    let (field, _) = error_field(&warren_truss(
+        r#", "codes": {"setra": {"class": "II", "required_comfort": "luxury"}}"#,
+    ));
+    assert_eq!(field, "codes.setra.required_comfort");
+    let (field, _) = error_field(&warren_truss(r#", "codes": {"uk_na": {"class": "E"}}"#));
+    assert_eq!(field, "codes.uk_na.class");
+    let (field, _) = error_field(&warren_truss(r#", "codes": {"uk_na": {}}"#));
+    assert_eq!(field, "codes.uk_na.class");
+    let (field, message) = error_field(&warren_truss(
+        r#", "codes": {"uk_na": {"class": "C", "k5": 1.0}}"#,
+    ));
+    assert_eq!(field, "codes.uk_na.k5", "{message}");
+    assert!(message.contains("unknown field"), "{message}");
+    let (field, message) = error_field(&warren_truss(r#", "codes": {"hivoss": {}}"#));
+    assert_eq!(field, "codes.hivoss", "{message}");
+    assert!(message.contains("unknown field"), "{message}");
+}
+
+#[test]
+fn incomplete_and_not_required_are_finite_and_worded() {
+    // ξ 4 %: δ = 0.251 > 0.2 (UK NA incomplete); 9 Hz: above 8 Hz and Sétra range 4
+    let text = r#"{"bridge": {"length_m": 38.85, "width_m": 2.5, "modes": [
+        {"frequency_hz": 2.16, "modal_mass_kg": 28283, "damping_ratio": 0.04},
+        {"frequency_hz": 9.0, "modal_mass_kg": 28283, "damping_ratio": 0.006}]},
+        "codes": {"setra": {"class": "I"}, "uk_na": {"class": "B", "k1": 1.6, "k2": 1.3, "k3": 1.1, "k4": 1.2}}}"#;
+    let v = report(text);
+    let first = &v["modes"][0]["codes"];
+    assert_eq!(first["uk_na"]["verdict"]["result"], "incomplete");
+    assert!(first["uk_na"]["verdict"]["reason"]
+        .as_str()
+        .unwrap()
+        .contains("Figure NA.9"));
+    // 1.6·1.3·1.1·1.2 = 2.7456 held at 2.0, with a warning
+    assert_eq!(first["uk_na"]["a_limit_m_s2"], 2.0);
+    assert!(v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|w| w.as_str().unwrap().contains("held at 2.0")));
+    let second = &v["modes"][1]["codes"];
+    assert_eq!(second["uk_na"]["verdict"]["result"], "not_required");
+    assert_eq!(second["setra"]["verdict"]["result"], "not_required");
+    assert_eq!(second["setra"]["frequency_range"], 4);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// Valid bridges anywhere in their ranges, any classes and factors: every
+    /// number of the codes' report is finite and every verdict has a reason.
+    #[test]
+    fn codes_reports_are_finite(
+        length in 1.0..2000.0f64, width in 0.1..50.0f64, f in 0.01..12.0f64,
+        m in 1.0..1e10f64, xi in 1e-4..0.2f64, k in 1u32..6,
+        setra in 0usize..4, comfort in 0usize..3, uk in 0usize..4,
+        k1 in 0.6..1.6f64, k2 in 0.7..1.3f64, k3 in 0.7..1.1f64, k4 in 0.8..1.2f64,
+    ) {
+        let setra_class = ["I", "II", "III", "IV"][setra];
+        let required = ["maximum", "mean", "minimum"][comfort];
+        let uk_class = ["A", "B", "C", "D"][uk];
+        let doc = json!({
+            "bridge": {"length_m": length, "width_m": width, "modes": [
+                {"frequency_hz": f, "modal_mass_kg": m, "damping_ratio": xi,
+                 "shape": {"sine_half_waves": k}}]},
+            "densities_ped_m2": [0.5],
+            "codes": {
+                "setra": {"class": setra_class, "required_comfort": required},
+                "uk_na": {"class": uk_class, "k1": k1, "k2": k2, "k3": k3, "k4": k4}
+            }
+        });
+        let input = parse_assess_json(&doc.to_string()).expect("valid by construction");
+        let v = to_checked_value(&assess(&input, AssessOptions::default()));
+        prop_assert!(v.is_ok(), "{:?}", v.err());
+        let v = v.unwrap();
+        for code in ["setra", "uk_na"] {
+            let reason = v["modes"][0]["codes"][code]["verdict"]["reason"].as_str().unwrap();
+            prop_assert!(!reason.is_empty());
+        }
+    }
+}
