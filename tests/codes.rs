@@ -84,7 +84,7 @@ fn both_codes_in_the_report() {
     }
     // half-sine: S_eff = 38.85·(2/π)/0.637 = 38.8268 m; λ = 2/π; δ = 2π·0.006 = 0.0377
     assert!((uk["effective_span_m"].as_f64().unwrap() - 38.8268).abs() < 1e-3);
-    assert!((uk["lambda"].as_f64().unwrap() - 0.636620).abs() < 1e-6);
+    assert!((uk["lambda"].as_f64().unwrap() - std::f64::consts::FRAC_2_PI).abs() < 1e-12);
     assert_eq!(uk["walking_group"]["pedestrians"], 8);
     assert_eq!(uk["jogging_group"]["pedestrians"], 2);
     assert_eq!(uk["crowd"]["density_in_load_ped_m2"], 0.8);

@@ -17,13 +17,13 @@ use crate::bridge::{Footbridge, Mode};
 use crate::numeric::interpolate::piecewise_linear_zero_outside;
 use serde::Serialize;
 
-/// Mass of one pedestrian on the loaded deck [kg] (Sétra 2006 §2.4, Stage 4: the loaded deck; 700 N/m² at 1 ped/m²).
+/// Mass of one pedestrian on the loaded deck \[kg\] (Sétra 2006 §2.4, Stage 4: the loaded deck; 700 N/m² at 1 ped/m²).
 pub const PEDESTRIAN_MASS_KG: f64 = 70.0;
 
-/// First-harmonic vertical force of one pedestrian [N] (Sétra 2006 §2.4, Stage 4, Cases 1 and 2).
+/// First-harmonic vertical force of one pedestrian \[N\] (Sétra 2006 §2.4, Stage 4, Cases 1 and 2).
 pub const FIRST_HARMONIC_FORCE_N: f64 = 280.0;
 
-/// Second-harmonic vertical force of one pedestrian [N] (Sétra 2006 §2.4, Stage 4, Case 3).
+/// Second-harmonic vertical force of one pedestrian \[N\] (Sétra 2006 §2.4, Stage 4, Case 3).
 pub const SECOND_HARMONIC_FORCE_N: f64 = 70.0;
 
 /// Sétra's footbridge class (§2.1, Stage 1), the owner's choice: I urban, very heavy
@@ -198,14 +198,14 @@ pub fn psi_second_harmonic(frequency_hz: f64) -> f64 {
 }
 
 /// Modal mass of the deck loaded by a crowd of `density_ped_m2` at 70 kg per
-/// pedestrian [kg]: M + d·70·B·∫φ²dx (Sétra 2006 §2.4; φ normalised to
+/// pedestrian \[kg\]: M + d·70·B·∫φ²dx (Sétra 2006 §2.4; φ normalised to
 /// max |φ| = 1, as `modal_mass_kg` is).
 pub fn loaded_modal_mass_kg(bridge: &Footbridge, mode: &Mode, density_ped_m2: f64) -> f64 {
     let square_integral_m = mode.shape.mean_square() * bridge.length_m;
     mode.modal_mass_kg + density_ped_m2 * PEDESTRIAN_MASS_KG * bridge.width_m * square_integral_m
 }
 
-/// Natural frequency of the loaded deck [Hz]: f·√(M/M_loaded) (stiffness unchanged).
+/// Natural frequency of the loaded deck \[Hz\]: f·√(M/M_loaded) (stiffness unchanged).
 pub fn loaded_frequency_hz(
     frequency_hz: f64,
     modal_mass_kg: f64,

@@ -29,7 +29,7 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-/// Vertical modes at or below this frequency need the check [Hz] (NA.2.44.4;
+/// Vertical modes at or below this frequency need the check \[Hz\] (NA.2.44.4;
 /// a mode exactly at 8 Hz is checked, the conservative reading of the boundary).
 pub const VERTICAL_CHECK_UP_TO_HZ: f64 = 8.0;
 
@@ -109,7 +109,7 @@ impl UkNaClass {
 /// A pedestrian activity of Table NA.8: its force amplitude F₀ and speed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Activity {
-    /// F₀ [N].
+    /// F₀ \[N\].
     pub force_amplitude_n: f64,
     /// Speed over the deck [m/s].
     pub speed_m_s: f64,
@@ -214,7 +214,7 @@ pub fn log_decrement(damping_ratio: f64) -> f64 {
     2.0 * PI * damping_ratio
 }
 
-/// Effective span S_eff = ∫|φ|dx / (0.637·max|φ|) [m] (NA+A1:2020, NA.2.44.4);
+/// Effective span S_eff = ∫|φ|dx / (0.637·max|φ|) \[m\] (NA+A1:2020, NA.2.44.4);
 /// φ is normalised to max |φ| = 1. A half-sine gives L·(2/π)/0.637 ≈ 0.9994 L.
 pub fn effective_span_m(shape: &ModeShape, span_m: f64) -> f64 {
     shape.abs_integral_m(span_m) / SPAN_CONSTANT
@@ -286,7 +286,7 @@ pub fn gamma_crowd(log_decrement: f64) -> Option<f64> {
     ))
 }
 
-/// Amplitude of a group's pulsating point force [N] (NA.2.44.4):
+/// Amplitude of a group's pulsating point force \[N\] (NA.2.44.4):
 /// F₀·k(f_v)·√(1 + γ(N − 1)).
 pub fn group_force_amplitude_n(
     force_amplitude_n: f64,
@@ -385,7 +385,7 @@ pub fn crowd_density_in_load_ped_m2(density_ped_m2: f64) -> f64 {
 }
 
 /// Amplitude of the crowd's distributed load W₀ [N/m²] (NA.2.44.5):
-/// w(t) = 1.8·(F₀/A)·k(f_v)·√(γN/λ)·sin(2πf_v t), A = S·b the deck area [m²],
+/// w(t) = 1.8·(F₀/A)·k(f_v)·√(γN/λ)·sin(2πf_v t), A = S·b the deck area \[m²\],
 /// N = ρA the pedestrians in the load; applied with the sign of the mode.
 pub fn crowd_load_n_m2(
     force_amplitude_n: f64,
@@ -423,7 +423,7 @@ pub struct GroupResult {
     pub pedestrians: u32,
     pub speed_m_s: f64,
     pub gamma: f64,
-    /// F₀·k·√(1 + γ(N − 1)) [N].
+    /// F₀·k·√(1 + γ(N − 1)) \[N\].
     pub force_amplitude_n: f64,
     pub a_max_m_s2: f64,
 }
