@@ -792,7 +792,7 @@ mod tests {
             let ours = group_peak_acceleration_m_s2(&bridge, &mode, speed, force);
             let reference = rk4_peak(&bridge, &mode, speed, force, 2000);
             assert!(
-                (ours / reference - 1.0).abs() < 0.005,
+                (ours / reference - 1.0).abs() < 0.001,
                 "{speed} m/s: {ours} vs RK4 {reference}"
             );
         }
@@ -814,7 +814,7 @@ mod tests {
         let ours = group_peak_acceleration_m_s2(&wide, &sampled, 1.7, 400.0);
         let reference = rk4_peak(&wide, &sampled, 1.7, 400.0, 2000);
         assert!(
-            (ours / reference - 1.0).abs() < 0.005,
+            (ours / reference - 1.0).abs() < 0.001,
             "{ours} vs {reference}"
         );
     }
