@@ -289,75 +289,79 @@ fn validate(raw: RawInput) -> Result<AssessInput, InputError> {
     })
 }
 
+/// `codes`: the design codes asked for, each validated by name (absent: none).
 fn validate_codes(raw: Option<RawCodes>) -> Result<DesignCodes, InputError> {
     let Some(raw) = raw else {
         return Ok(DesignCodes::default());
     };
-    let setra = match raw.setra {
-        None => None,
-        Some(s) => {
-            let class = match s.class.as_deref() {
-                None => {
-                    return Err(InputError::new(
-                        "codes.setra.class",
-                        "required: one of \"I\", \"II\", \"III\", \"IV\"",
-                    ))
-                }
-                Some(text) => SetraClass::parse(text).ok_or_else(|| {
-                    InputError::new(
-                        "codes.setra.class",
-                        format!("\"{text}\" is not a Sétra class: allowed \"I\", \"II\", \"III\", \"IV\""),
-                    )
-                })?,
-            };
-            let required_comfort = match s.required_comfort.as_deref() {
-                None => ComfortLevel::Mean,
-                Some(text) => ComfortLevel::parse_required(text).ok_or_else(|| {
-                    InputError::new(
-                        "codes.setra.required_comfort",
-                        format!(
-                            "\"{text}\" is not a Sétra comfort level: allowed \"maximum\", \"mean\", \"minimum\""
-                        ),
-                    )
-                })?,
-            };
-            Some(SetraRequest {
-                class,
-                required_comfort,
-            })
+    Ok(DesignCodes {
+        setra: raw.setra.map(validate_setra).transpose()?,
+        uk_na: raw.uk_na.map(validate_uk_na).transpose()?,
+    })
+}
+
+/// `codes.setra`: the class (required) and the comfort level required (mean by default).
+fn validate_setra(raw: RawSetra) -> Result<SetraRequest, InputError> {
+    const CLASSES: &str = "\"I\", \"II\", \"III\", \"IV\"";
+    let class = match raw.class.as_deref() {
+        None => {
+            return Err(InputError::new(
+                "codes.setra.class",
+                format!("required: one of {CLASSES}"),
+            ))
         }
+        Some(text) => SetraClass::parse(text).ok_or_else(|| {
+            InputError::new(
+                "codes.setra.class",
+                format!("\"{text}\" is not a Sétra class: allowed {CLASSES}"),
+            )
+        })?,
     };
-    let uk_na = match raw.uk_na {
-        None => None,
-        Some(u) => {
-            let class = match u.class.as_deref() {
-                None => {
-                    return Err(InputError::new(
-                        "codes.uk_na.class",
-                        "required: one of \"A\", \"B\", \"C\", \"D\" (Table NA.7)",
-                    ))
-                }
-                Some(text) => UkNaClass::parse(text).ok_or_else(|| {
-                    InputError::new(
-                        "codes.uk_na.class",
-                        format!("\"{text}\" is not a UK NA bridge class: allowed \"A\", \"B\", \"C\", \"D\" (Table NA.7)"),
-                    )
-                })?,
-            };
-            let factor = |field: &str, range: Range, value: Option<f64>| match value {
-                None => Ok(1.0),
-                v => range.check(&format!("codes.uk_na.{field}"), v),
-            };
-            Some(UkNaRequest {
-                class,
-                k1: factor("k1", UK_NA_K1_RANGE, u.k1)?,
-                k2: factor("k2", UK_NA_K2_RANGE, u.k2)?,
-                k3: factor("k3", UK_NA_K3_RANGE, u.k3)?,
-                k4: factor("k4", UK_NA_K4_RANGE, u.k4)?,
-            })
+    let required_comfort = match raw.required_comfort.as_deref() {
+        None => ComfortLevel::Mean,
+        Some(text) => ComfortLevel::parse_required(text).ok_or_else(|| {
+            InputError::new(
+                "codes.setra.required_comfort",
+                format!(
+                    "\"{text}\" is not a Sétra comfort level: allowed \"maximum\", \"mean\", \"minimum\""
+                ),
+            )
+        })?,
+    };
+    Ok(SetraRequest {
+        class,
+        required_comfort,
+    })
+}
+
+/// `codes.uk_na`: the class (required) and k₁-k₄ (1.0 each by default), each in its range.
+fn validate_uk_na(raw: RawUkNa) -> Result<UkNaRequest, InputError> {
+    const CLASSES: &str = "\"A\", \"B\", \"C\", \"D\" (Table NA.7)";
+    let class = match raw.class.as_deref() {
+        None => {
+            return Err(InputError::new(
+                "codes.uk_na.class",
+                format!("required: one of {CLASSES}"),
+            ))
         }
+        Some(text) => UkNaClass::parse(text).ok_or_else(|| {
+            InputError::new(
+                "codes.uk_na.class",
+                format!("\"{text}\" is not a UK NA bridge class: allowed {CLASSES}"),
+            )
+        })?,
     };
-    Ok(DesignCodes { setra, uk_na })
+    let factor = |field: &str, range: Range, value: Option<f64>| match value {
+        None => Ok(1.0),
+        v => range.check(&format!("codes.uk_na.{field}"), v),
+    };
+    Ok(UkNaRequest {
+        class,
+        k1: factor("k1", UK_NA_K1_RANGE, raw.k1)?,
+        k2: factor("k2", UK_NA_K2_RANGE, raw.k2)?,
+        k3: factor("k3", UK_NA_K3_RANGE, raw.k3)?,
+        k4: factor("k4", UK_NA_K4_RANGE, raw.k4)?,
+    })
 }
 
 fn validate_bridge(raw: Option<RawBridge>) -> Result<Footbridge, InputError> {
