@@ -311,6 +311,9 @@ pub fn group_peak_acceleration_m_s2(
     speed_m_s: f64,
     force_amplitude_n: f64,
 ) -> f64 {
+    if force_amplitude_n == 0.0 {
+        return 0.0; // k(f_v) = 0: no load, no response
+    }
     let period_s = 1.0 / mode.frequency_hz;
     let duration_s = bridge.length_m / speed_m_s + period_s;
     let periods = duration_s / period_s;
