@@ -199,7 +199,7 @@ fn validate(raw: RawInput) -> Result<AssessInput, Error> {
 }
 
 /// `codes`: the design codes asked for, each validated by name (absent: none).
-fn validate_codes(raw: Option<RawCodes>) -> Result<DesignCodes, InputError> {
+fn validate_codes(raw: Option<RawCodes>) -> Result<DesignCodes, Error> {
     let Some(raw) = raw else {
         return Ok(DesignCodes::default());
     };
@@ -210,17 +210,17 @@ fn validate_codes(raw: Option<RawCodes>) -> Result<DesignCodes, InputError> {
 }
 
 /// `codes.setra`: the class (required) and the comfort level required (mean by default).
-fn validate_setra(raw: RawSetra) -> Result<SetraRequest, InputError> {
+fn validate_setra(raw: RawSetra) -> Result<SetraRequest, Error> {
     const CLASSES: &str = "\"I\", \"II\", \"III\", \"IV\"";
     let class = match raw.class.as_deref() {
         None => {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "codes.setra.class",
                 format!("required: one of {CLASSES}"),
             ))
         }
         Some(text) => SetraClass::parse(text).ok_or_else(|| {
-            InputError::new(
+            Error::input(
                 "codes.setra.class",
                 format!("\"{text}\" is not a Sétra class: allowed {CLASSES}"),
             )
@@ -229,7 +229,7 @@ fn validate_setra(raw: RawSetra) -> Result<SetraRequest, InputError> {
     let required_comfort = match raw.required_comfort.as_deref() {
         None => ComfortLevel::Mean,
         Some(text) => ComfortLevel::parse_required(text).ok_or_else(|| {
-            InputError::new(
+            Error::input(
                 "codes.setra.required_comfort",
                 format!(
                     "\"{text}\" is not a Sétra comfort level: allowed \"maximum\", \"mean\", \"minimum\""
@@ -244,17 +244,17 @@ fn validate_setra(raw: RawSetra) -> Result<SetraRequest, InputError> {
 }
 
 /// `codes.uk_na`: the class (required) and k₁-k₄ (1.0 each by default), each in its range.
-fn validate_uk_na(raw: RawUkNa) -> Result<UkNaRequest, InputError> {
+fn validate_uk_na(raw: RawUkNa) -> Result<UkNaRequest, Error> {
     const CLASSES: &str = "\"A\", \"B\", \"C\", \"D\" (Table NA.7)";
     let class = match raw.class.as_deref() {
         None => {
-            return Err(InputError::new(
+            return Err(Error::input(
                 "codes.uk_na.class",
                 format!("required: one of {CLASSES}"),
             ))
         }
         Some(text) => UkNaClass::parse(text).ok_or_else(|| {
-            InputError::new(
+            Error::input(
                 "codes.uk_na.class",
                 format!("\"{text}\" is not a UK NA bridge class: allowed {CLASSES}"),
             )

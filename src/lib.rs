@@ -11,6 +11,7 @@
 pub mod assess;
 pub mod bridge;
 pub mod crowd;
+pub mod dynamics;
 pub mod error;
 pub mod guidelines;
 pub mod input;

@@ -23,8 +23,8 @@
 
 use super::verdict::{significant, Verdict, VerdictResult};
 use crate::bridge::{Footbridge, Mode, ModeShape};
+use crate::dynamics::sdof::{ExactSdof, SdofState};
 use crate::numeric::interpolate::{bracket, mix, piecewise_linear_zero_outside};
-use crate::timedomain::sdof::{ExactSdof, SdofState};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::sync::OnceLock;

@@ -12,13 +12,13 @@
 //! have grown to size; they are meant to be reused across runs.
 
 use crate::bridge::{Footbridge, ModeShape};
+use crate::dynamics::sdof::{ExactSdof, SdofState};
 use crate::signal::histogram::{BinSet, Histogram};
 use crate::timedomain::force::{
     force_and_sine_modal_force_over_interval, force_over_interval, phase_advance_cycles,
     wrap_cycles,
 };
 use crate::timedomain::phase::sin_cos_cycles;
-use crate::timedomain::sdof::{ExactSdof, SdofState};
 use crate::timedomain::walker::WalkerLoads;
 
 /// The force time step T_s of paper Section 3.3 [s].

@@ -11,7 +11,6 @@
 pub mod engine;
 pub mod force;
 pub mod phase;
-pub mod sdof;
 pub mod walker;
 
 pub use engine::{Engine, EngineWorkspace, RecordWindow, Recording, FORCE_STEP_S};

@@ -13,6 +13,7 @@ mod calibrated_mgesm;
 mod cli;
 mod cli_simulate;
 mod cli_study;
+mod codes;
 mod crowd_physics;
 mod crowd_table4;
 mod layering;

@@ -2,9 +2,6 @@
 //! `parse_assess_json` → `assess` → `report::to_checked_value`, the report's
 //! field names and values, and the errors that name the field.
 
-// property tests need proptest, which is a native-only dev-dependency
-#![cfg(not(target_arch = "wasm32"))]
-
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::{assess, parse_assess_json, AssessOptions};
 use proptest::prelude::*;

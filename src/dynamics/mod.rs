@@ -1,0 +1,6 @@
+//! Modal dynamics shared by the methods that integrate a mode in time: the
+//! exact discrete recurrence of Eq 3 for a force linear within each step
+//! ([`sdof`]), used by the time-domain engine and by the UK NA's moving
+//! group load. Pure numerics on one mode: no loads, no traffic.
+
+pub mod sdof;
