@@ -117,17 +117,22 @@ struct RawShape {
     samples: Option<Vec<Option<f64>>>,
 }
 
-// Lower bounds beyond "positive" keep every result finite: a footbridge
-// shorter than 1 m, lighter than 1 kg or damped less than 0.01 % is not one.
+// Lower bounds beyond "positive" come from the physics and keep every result
+// finite: a footbridge shorter than 1 m, lighter than 1 kg or damped less
+// than 0.01 % is not one; a mode below 0.1 Hz (a period over 10 s) is no
+// footbridge mode a walker excites (the slowest lateral modes of long spans
+// are near 0.3 Hz); a pedestrian keeps more than 0.1 m from the next (ε of
+// the GESM's coherence, Eq 9 and 12; bodies are 0.3-0.5 m wide); a peak
+// factor observed over less than a hundredth of a crossing means nothing.
 pub const LENGTH_RANGE: Range = Range::closed(1.0, 2000.0, "m");
 pub const WIDTH_RANGE: Range = Range::closed(0.1, 50.0, "m");
-pub const FREQUENCY_RANGE: Range = Range::open_closed(0.0, 50.0, "Hz");
+pub const FREQUENCY_RANGE: Range = Range::closed(0.1, 50.0, "Hz");
 pub const MASS_RANGE: Range = Range::closed(1.0, 1e10, "kg");
 pub const DAMPING_RANGE: Range = Range::closed(1e-4, 0.2, "");
 pub const DENSITY_RANGE: Range = Range::open(0.0, JAM_DENSITY_PED_M2, "ped/m²");
-const FORCE_RANGE: Range = Range::open_closed(0.0, 5000.0, "N");
-const SEPARATION_RANGE: Range = Range::open_closed(0.0, 100.0, "m");
-const CROSSINGS_RANGE: Range = Range::open_closed(0.0, 1000.0, "");
+pub const FORCE_RANGE: Range = Range::open_closed(0.0, 5000.0, "N");
+pub const SEPARATION_RANGE: Range = Range::closed(0.1, 100.0, "m");
+pub const CROSSINGS_RANGE: Range = Range::closed(0.01, 1000.0, "");
 /// UK NA comfort factors (NA.2.44.6): k₁ site usage, k₂ route redundancy, k₃ height, k₄ exposure.
 pub const UK_NA_K1_RANGE: Range = Range::closed(0.6, 1.6, "");
 pub const UK_NA_K2_RANGE: Range = Range::closed(0.7, 1.3, "");
