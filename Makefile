@@ -16,7 +16,7 @@ TARGET_DIR = $(or $(CARGO_TARGET_DIR),$(shell $(CARGO) metadata --format-version
 FOOTBRIDGE = $(TARGET_DIR)/release/footbridge
 
 .PHONY: all serve site test test-native test-wasm test-wasm-node test-wasm-chrome test-wasm-worker test-e2e \
-	bench bench-web fixtures cli tools-wasm tools-chromium fmt lint clean
+	bench bench-wasm bench-web fixtures fuzz cli tools-wasm tools-chromium fmt lint clean
 
 all: cli
 
@@ -111,11 +111,25 @@ fixtures: cli
 	"$(FOOTBRIDGE)" chart examples/de-gasperi.json --from 1 --to 5 --points 41 \
 		> tests/fixtures/native/de-gasperi.chart-1-5-41.json
 
-## Benchmarks (criterion); figures recorded in the README
+## Benchmarks (criterion and CPU-time tables); figures recorded in docs/benchmarks.md
 bench:
 	$(CARGO) bench --bench assess
 	$(CARGO) bench --bench timedomain
 	$(CARGO) bench --bench crowd
+
+## The engine and crowd benchmarks inside wasm32, in Node (the wasm-to-native ratios)
+bench-wasm: tools-wasm
+	CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+		$(CARGO) bench --target $(WASM_TARGET) --bench timedomain
+	CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+		$(CARGO) test --release --target $(WASM_TARGET) --bench crowd -- --nocapture
+
+## Random documents through parse, assess, checked JSON and simulate's parser (not a test:
+## ~10 min on 2 cores); FUZZ_DOCUMENTS and FUZZ_SEED choose how many and which
+FUZZ_DOCUMENTS ?= 1000000
+FUZZ_SEED ?= 1
+fuzz:
+	$(CARGO) run --release --example fuzz -- --documents $(FUZZ_DOCUMENTS) --seed $(FUZZ_SEED)
 
 ## Browser benchmarks on the served site (not a test): the calculator, then the Simulate panel's
 ## reduced Monte Carlo (~2 min); figures recorded in the README
@@ -128,6 +142,7 @@ fmt:
 
 lint: tools-wasm
 	$(CARGO) fmt --all -- --check
+	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --no-deps
 	$(CARGO) clippy --all-targets --release -- -D warnings
 	$(CARGO) clippy --lib --tests --target $(WASM_TARGET) -- -D warnings
 	$(CARGO) clippy --lib --target $(WASM_TARGET) --no-default-features -- -D warnings

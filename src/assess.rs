@@ -18,7 +18,7 @@ pub struct LoadModel {
     pub load: LoadCase,
     pub pedestrians: f64,
     pub mean_speed_m_s: f64,
-    /// T of Eq 21 [s].
+    /// T of Eq 21 \[s\].
     pub observation_time_s: f64,
     pub gesm: ModalForceSpectrum,
     pub gesm_admittance_m2: f64,
@@ -341,7 +341,7 @@ impl ChartRange {
         })
     }
 
-    /// The swept frequencies, evenly spaced, both ends included [Hz].
+    /// The swept frequencies, evenly spaced, both ends included \[Hz\].
     pub fn frequencies_hz(&self) -> Vec<f64> {
         let step = (self.to_hz - self.from_hz) / (self.points - 1) as f64;
         (0..self.points)

@@ -42,7 +42,7 @@ impl ModeShape {
         }
     }
 
-    /// ∫₀ᴸ |φ(x)| dx [m]: the load integral of HiVOSS Eq 23 (load follows the
+    /// ∫₀ᴸ |φ(x)| dx \[m\]: the load integral of HiVOSS Eq 23 (load follows the
     /// sign of the mode). Sine: 2L/π for any number of half-waves.
     pub fn abs_integral_m(&self, length_m: f64) -> f64 {
         match self {
@@ -73,7 +73,7 @@ impl ModeShape {
         }
     }
 
-    /// Abscissae [m] where φ is not smooth (the stations of a sampled shape),
+    /// Abscissae \[m\] where φ is not smooth (the stations of a sampled shape),
     /// for placing quadrature panels. Empty for a sine.
     pub fn kinks_m(&self, length_m: f64) -> Vec<f64> {
         match self {
@@ -129,7 +129,7 @@ pub struct Footbridge {
 }
 
 impl Footbridge {
-    /// Walkable deck area S = B·L [m²].
+    /// Walkable deck area S = B·L \[m²\].
     pub fn deck_area_m2(&self) -> f64 {
         self.length_m * self.width_m
     }

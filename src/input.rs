@@ -22,9 +22,9 @@ pub const MAX_SHAPE_SAMPLES: usize = 1001;
 /// Constants of the load models, with the paper's values as defaults.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Constants {
-    /// αG: amplitude of one pedestrian's first-harmonic force [N] (280).
+    /// αG: amplitude of one pedestrian's first-harmonic force \[N\] (280).
     pub force_amplitude_n: f64,
-    /// ε: separation distance of the GESM coherence (Eq 9, 12) [m] (4).
+    /// ε: separation distance of the GESM coherence (Eq 9, 12) \[m\] (4).
     pub separation_m: f64,
     /// N in Eq 21: crossings that make the observation time T (10).
     pub peak_crossings: f64,

@@ -9,7 +9,7 @@ pub const FUNDAMENTAL_GAMMA: f64 = 0.354;
 /// Free walking speed v_max of Eq 11 [m/s].
 pub const FREE_SPEED_M_S: f64 = 1.34;
 
-/// Eq 10: mean step frequency n_m [Hz] of pedestrians walking at `speed_m_s` [m/s]:
+/// Eq 10: mean step frequency n_m \[Hz\] of pedestrians walking at `speed_m_s` [m/s]:
 /// n = 0.35 v³ − 1.59 v² + 2.93 v (monotonic increasing for all v ≥ 0).
 pub fn step_frequency_hz(speed_m_s: f64) -> f64 {
     let v = speed_m_s;
@@ -27,7 +27,7 @@ pub fn mean_speed_m_s(density_ped_m2: f64) -> f64 {
     FREE_SPEED_M_S * (1.0 - exponent.exp())
 }
 
-/// n_m of the original GESM: Eq 10 of Eq 11 at the given density [Hz].
+/// n_m of the original GESM: Eq 10 of Eq 11 at the given density \[Hz\].
 pub fn gesm_mean_step_frequency_hz(density_ped_m2: f64) -> f64 {
     step_frequency_hz(mean_speed_m_s(density_ped_m2))
 }

@@ -82,7 +82,7 @@ pub struct GesmResult {
     pub peak_factor: f64,
     pub mean_step_hz: f64,
     pub std_step_hz: f64,
-    /// χ of Eq 14 [m²].
+    /// χ of Eq 14 \[m²\].
     pub admittance_m2: f64,
     /// C of Eq 12 [1/m].
     pub coherence_decay_per_m: f64,

@@ -19,7 +19,7 @@ use crate::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording, Walker
 use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
 
-/// Deck length of the paper's study [m] (§3.1).
+/// Deck length of the paper's study \[m\] (§3.1).
 pub const STUDY_DECK_LENGTH_M: f64 = 60.0;
 
 /// One run of one cell.
@@ -70,9 +70,9 @@ pub const STUDY_BRIDGES: [(&str, &str); 2] = [
         include_str!("../examples/ideal-footbridge.json"),
     ),
 ];
-/// Width of the study's bridges [m]; the cells of this width also give the response.
+/// Width of the study's bridges \[m\]; the cells of this width also give the response.
 pub const STUDY_BRIDGE_WIDTH_M: f64 = 2.7;
-/// First-harmonic force amplitude αG of each pedestrian [N] (paper §3.3).
+/// First-harmonic force amplitude αG of each pedestrian \[N\] (paper §3.3).
 pub const FORCE_AMPLITUDE_N: f64 = 280.0;
 
 fn study_bridges() -> Result<Vec<AssessInput>, Error> {
@@ -164,7 +164,7 @@ pub struct CellSummary {
     pub step_std_hz: f64,
     pub paper_step_mean_hz: f64,
     pub paper_step_std_hz: f64,
-    /// standard error of the mean step frequency from the run-to-run spread [Hz]
+    /// standard error of the mean step frequency from the run-to-run spread \[Hz\]
     pub step_mean_standard_error_hz: f64,
     pub speed_mean_m_s: f64,
     /// v from Eq 10 inverted at the paper's n_m [m/s]

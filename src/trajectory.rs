@@ -6,10 +6,10 @@
 use crate::pedestrian::step_frequency_hz;
 use crate::signal::moving_average;
 
-/// Sampling period of trajectories, T_s,c of paper Section 3.1 [s].
+/// Sampling period of trajectories, T_s,c of paper Section 3.1 \[s\].
 pub const CROWD_SAMPLE_INTERVAL_S: f64 = 0.2;
 /// Window of the moving average of speed that sets the step frequency
-/// (paper Section 3.2: pedestrians' reaction time) [s].
+/// (paper Section 3.2: pedestrians' reaction time) \[s\].
 pub const STEP_FREQUENCY_WINDOW_S: f64 = 5.0;
 
 /// One pedestrian's walk, sampled every [`Trajectories::sample_interval_s`]
@@ -17,7 +17,7 @@ pub const STEP_FREQUENCY_WINDOW_S: f64 = 5.0;
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Track {
     pub first_sample: usize,
-    /// Position along the deck axis [m], one per sample.
+    /// Position along the deck axis \[m\], one per sample.
     pub position_m: Vec<f64>,
     /// Walking speed [m/s], one per sample.
     pub speed_m_s: Vec<f64>,
@@ -29,7 +29,7 @@ impl Track {
         self.first_sample + self.position_m.len()
     }
 
-    /// Instantaneous step frequency [Hz] at every sample: Eq 10 of the
+    /// Instantaneous step frequency \[Hz\] at every sample: Eq 10 of the
     /// trailing moving average of speed over `window_samples` samples.
     pub fn step_frequency_into(
         &self,

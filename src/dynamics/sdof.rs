@@ -6,7 +6,7 @@
 
 use nalgebra::Matrix4;
 
-/// State of the principal coordinate: p [m] and ṗ [m/s].
+/// State of the principal coordinate: p \[m\] and ṗ [m/s].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SdofState {
     pub displacement_m: f64,
@@ -30,7 +30,7 @@ pub struct ExactSdof {
 
 impl ExactSdof {
     /// The map for natural frequency `frequency_hz`, damping ratio, modal mass
-    /// [kg] and time step `step_s` [s] (all positive and finite).
+    /// \[kg\] and time step `step_s` \[s\] (all positive and finite).
     pub fn new(frequency_hz: f64, damping_ratio: f64, modal_mass_kg: f64, step_s: f64) -> Self {
         let omega = 2.0 * std::f64::consts::PI * frequency_hz;
         // w = (p, u = ṗ/ω, g, d) with g(s) = g_k + d s/h: ṗ = ω u,
@@ -55,7 +55,7 @@ impl ExactSdof {
     }
 
     /// Advances `state` one step under a force going linearly from
-    /// `force_start_n` to `force_end_n` [N].
+    /// `force_start_n` to `force_end_n` \[N\].
     #[inline]
     pub fn step(&self, state: &mut SdofState, force_start_n: f64, force_end_n: f64) {
         let g0 = force_start_n * self.inverse_stiffness;

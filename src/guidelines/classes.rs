@@ -90,7 +90,7 @@ impl TrafficClass {
         }
     }
 
-    /// Design density [ped/m²] on a deck of area `deck_area_m2` [m²].
+    /// Design density [ped/m²] on a deck of area `deck_area_m2` \[m²\].
     pub fn density_ped_m2(self, deck_area_m2: f64) -> f64 {
         match self.design_traffic() {
             DesignTraffic::Pedestrians(count) => f64::from(count) / deck_area_m2,

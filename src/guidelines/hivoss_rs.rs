@@ -15,7 +15,7 @@ const B2: [f64; 3] = [-0.040, -0.045, -0.060];
 const B3: [f64; 3] = [-1.000, -1.000, -1.005];
 const G_HS: [f64; 3] = [3.92, 3.80, 3.74];
 
-/// Vertical natural frequencies [Hz] for which HiVOSS derived Table 1 (the
+/// Vertical natural frequencies \[Hz\] for which HiVOSS derived Table 1 (the
 /// first-harmonic critical range).
 pub const CRITICAL_RANGE_HZ: (f64, f64) = (1.25, 2.3);
 
@@ -28,7 +28,7 @@ pub fn applies_at(frequency_hz: f64) -> bool {
 /// Table 1's coefficients at one density, interpolated linearly between rows.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Coefficients {
-    /// k_F in SI [N²] (Table 1's kN² × 10⁶).
+    /// k_F in SI \[N²\] (Table 1's kN² × 10⁶).
     pub k_f_n2: f64,
     pub c_sigma: f64,
     pub a: [f64; 3],

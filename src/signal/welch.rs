@@ -27,7 +27,7 @@ impl std::fmt::Debug for Welch {
     }
 }
 
-/// The periodic Hann window w[n] = ½(1 − cos 2πn/N), n = 0..N−1.
+/// The periodic Hann window w\[n\] = ½(1 − cos 2πn/N), n = 0..N−1.
 pub fn hann_window(samples: usize) -> Vec<f64> {
     (0..samples)
         .map(|n| 0.5 * (1.0 - (2.0 * PI * n as f64 / samples as f64).cos()))
@@ -57,7 +57,7 @@ impl Welch {
         self.window.len() / 2 + 1
     }
 
-    /// Frequency of bin k: k / (N Δt) [Hz].
+    /// Frequency of bin k: k / (N Δt) \[Hz\].
     pub fn bin_frequency_hz(&self, bin: usize, sample_interval_s: f64) -> f64 {
         bin as f64 / (self.window.len() as f64 * sample_interval_s)
     }
@@ -125,7 +125,7 @@ fn accumulate_one_sided(spectrum: &[Complex64], scale: f64, out: &mut [f64]) {
     }
 }
 
-/// Centroid Σ n S / Σ S of a one-sided psd on bins of width `bin_hz` [Hz],
+/// Centroid Σ n S / Σ S of a one-sided psd on bins of width `bin_hz` \[Hz\],
 /// or None if the spectrum is zero.
 pub fn centroid_hz(psd: &[f64], bin_hz: f64) -> Option<f64> {
     let (m0, m1) = moments(psd, bin_hz);

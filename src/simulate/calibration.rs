@@ -52,7 +52,7 @@ pub fn histogram_pdf(histogram: &Histogram) -> HistogramStepPdf {
 }
 
 /// The calibrated M-GESM of `mode` for the force scale (αG)² Np ½⟨φ²⟩
-/// `scale_n2` [N²] and the M-GESM peak factor `peak_factor`, from the
+/// `scale_n2` \[N²\] and the M-GESM peak factor `peak_factor`, from the
 /// simulated step frequencies `histogram` (None when it is empty).
 pub fn calibrated_mgesm(
     mode: &Mode,

@@ -54,7 +54,7 @@ pub fn crowd_agent_seconds(scenario: &CrowdScenario) -> f64 {
 }
 
 /// The crowd's recorded time: the deck is full from when the front leaves it
-/// (L/v after entering) until the tail of the 10 L crowd enters it, ≈ 9 L / v_m [s].
+/// (L/v after entering) until the tail of the 10 L crowd enters it, ≈ 9 L / v_m \[s\].
 pub fn crowd_recorded_s(scenario: &CrowdScenario) -> f64 {
     (START_AREA_FACTOR - 1.0) * scenario.deck_length_m
         / pedestrian::mean_speed_m_s(scenario.density_ped_m2)

@@ -6,8 +6,8 @@
 //! density's runs → per run a traffic adapter ([`traffic`]: the agent-based
 //! crowd or unrestricted traffic) gives the walkers' loads, the time-domain
 //! engine records the response and [`run::run_one`] reduces it to a
-//! [`RunResult`] → [`aggregate`] averages runs into the [`report`].
-//! [`estimate`] says what a request will cost before it runs.
+//! [`RunResult`] → [`aggregate()`] averages runs into the [`report`].
+//! [`estimate()`] says what a request will cost before it runs.
 //!
 //! Built for distribution: one run is computed from (input, density index,
 //! run index) alone — its random stream ([`streams`]) is derived from (seed,
@@ -92,7 +92,7 @@ pub fn simulate_threaded(
 }
 
 /// The report of any collection of finished runs (any order, any subset, as
-/// browser workers hand them back): [`aggregate`] per density, densities
+/// browser workers hand them back): [`aggregate()`] per density, densities
 /// without a finished run left out. With every run it is [`simulate`]'s report.
 pub fn report_from_runs(input: &SimulateInput, runs: &[RunResult]) -> SimulateReport {
     let schedules = input.density_schedules();

@@ -9,7 +9,7 @@ use serde::Serialize;
 /// Step-frequency statistics over runs (paper Section 3.2, Figure 3).
 #[derive(Debug, Clone, Serialize)]
 pub struct StepFrequencyStats {
-    /// Gaussian fit (moments) of all on-deck samples of all runs [Hz].
+    /// Gaussian fit (moments) of all on-deck samples of all runs \[Hz\].
     pub mean_hz: f64,
     pub std_hz: f64,
     pub histogram: HistogramReport,
@@ -49,7 +49,7 @@ pub struct AccelerationStats {
 pub struct ForcePsdReport {
     pub frequency_hz: Vec<f64>,
     pub psd_n2_per_hz: Vec<f64>,
-    /// Σ n S / Σ S over the whole one-sided psd, averaged over runs [Hz].
+    /// Σ n S / Σ S over the whole one-sided psd, averaged over runs \[Hz\].
     pub centroid_hz: f64,
 }
 
@@ -64,7 +64,7 @@ pub struct AccelerationPsdReport {
 pub struct SpectralReference {
     pub mean_step_hz: f64,
     pub std_step_hz: f64,
-    /// (αG)² Np ½⟨φ²⟩ with Np = ρBL (Eq 15) [N²].
+    /// (αG)² Np ½⟨φ²⟩ with Np = ρBL (Eq 15) \[N²\].
     pub modal_force_variance_n2: f64,
     /// Eq 19 [m/s²].
     pub sigma_m_s2: f64,

@@ -14,7 +14,7 @@ pub const DEFAULT_DURATION_S: f64 = 600.0;
 pub const MAX_RUNS: usize = 10_000;
 /// Most pedestrians on the deck at once (keeps one run's cost bounded).
 pub const MAX_PEDESTRIANS_ON_DECK: usize = 20_000;
-/// Longest spin-up (one crossing at v_m) [s].
+/// Longest spin-up (one crossing at v_m) \[s\].
 pub const MAX_CROSSING_S: f64 = 3600.0;
 const DURATION_RANGE: Range = Range::closed(60.0, 3600.0, "s");
 /// Mode frequencies the time domain accepts: a 600-s record and 0.024-Hz
@@ -40,7 +40,7 @@ pub struct SimulateInput {
     pub traffic: TrafficModel,
     pub runs: usize,
     pub seed: u64,
-    /// Recorded duration of each run (after the spin-up) [s].
+    /// Recorded duration of each run (after the spin-up) \[s\].
     pub duration_s: f64,
 }
 

@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 /// One mode's numbers from one run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ModeRun {
-    /// Variance of F_j over the recording [N²].
+    /// Variance of F_j over the recording \[N²\].
     pub modal_force_variance_n2: f64,
     /// Variance of the antinode acceleration [(m/s²)²].
     pub acceleration_variance_m2_s4: f64,

@@ -56,7 +56,7 @@ impl SimulateInput {
     }
 
     /// Highest frequency of the reported spectra: 1.25 × the highest mode,
-    /// at least 5 Hz, at most Nyquist [Hz].
+    /// at least 5 Hz, at most Nyquist \[Hz\].
     pub fn psd_max_hz(&self) -> f64 {
         let highest = self
             .assess

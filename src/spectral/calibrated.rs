@@ -16,7 +16,7 @@ use crate::numeric::quadrature;
 use crate::spectral::response::{self, acceleration_gain_per_kg2, ModalForceSpectrum};
 use crate::spectral::GaussianStepPdf;
 
-/// Below this standard deviation [Hz] a Gaussian pdf is treated as a delta at
+/// Below this standard deviation \[Hz\] a Gaussian pdf is treated as a delta at
 /// its mean (all pedestrians at one frequency): σ² = scale · gain(n_m).
 pub const DELTA_PDF_STD_HZ: f64 = 1e-9;
 
@@ -37,7 +37,7 @@ impl HistogramStepPdf {
 }
 
 /// Eq 19 with Eq 15 and a Gaussian p_N of mean `pdf.mean_hz`, std
-/// `pdf.std_hz`: σ² [(m/s²)²] for the force scale `scale_n2` [N²]. A pdf
+/// `pdf.std_hz`: σ² [(m/s²)²] for the force scale `scale_n2` \[N²\]. A pdf
 /// narrower than [`DELTA_PDF_STD_HZ`] is the delta limit scale · gain(n_m).
 pub fn gaussian_acceleration_variance_m2_s4(
     mode: &Mode,

@@ -12,7 +12,7 @@ use crate::numeric::quadrature;
 use rustfft::num_complex::Complex64;
 use std::f64::consts::PI;
 
-/// Step-frequency standard deviation of the original GESM [Hz].
+/// Step-frequency standard deviation of the original GESM \[Hz\].
 pub const GESM_STEP_STD_HZ: f64 = 0.18;
 /// Coherence decay coefficients of Eq 12: C = exp(C₁ n_m + C₂) [1/m].
 const DECAY_C1: f64 = 22.7;
@@ -23,7 +23,7 @@ pub fn coherence_decay_per_m(mean_step_hz: f64) -> f64 {
     (DECAY_C1 * mean_step_hz + DECAY_C2).exp()
 }
 
-/// Eq 12: coherence of the force per unit length at separation `r_m` [m]:
+/// Eq 12: coherence of the force per unit length at separation `r_m` \[m\]:
 /// 1 within the separation distance ε, exp[−C(r − ε)] beyond.
 pub fn coherence(r_m: f64, separation_m: f64, decay_per_m: f64) -> f64 {
     if r_m < separation_m {
@@ -43,7 +43,7 @@ pub fn force_per_length_psd_scale(
     force_amplitude_n * force_amplitude_n * pedestrians / (4.0 * separation_m * length_m)
 }
 
-/// Eq 14: admittance χ [m²] of `shape` on a span `length_m` for coherence Eq 12.
+/// Eq 14: admittance χ \[m²\] of `shape` on a span `length_m` for coherence Eq 12.
 /// Closed form for sine modes, numerical double integral otherwise. χ is the
 /// variance gain of a force field, so it is held at ≥ 0: for a mode whose
 /// ∫φ vanishes (an even number of half-waves) under near-full coherence the
@@ -93,7 +93,7 @@ pub fn admittance_sine_closed_form(
     near + tail
 }
 
-/// R(r) = ∫₀^{L−r} φ(x) φ(x+r) dx [m] by composite Gauss–Legendre, with panel
+/// R(r) = ∫₀^{L−r} φ(x) φ(x+r) dx \[m\] by composite Gauss–Legendre, with panel
 /// edges at the shape's kinks (and the kinks shifted by r) so that a sampled
 /// shape is integrated exactly.
 pub fn shape_autocorrelation_m(shape: &ModeShape, length_m: f64, r_m: f64) -> f64 {

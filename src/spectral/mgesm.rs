@@ -7,15 +7,15 @@ use crate::spectral::GaussianStepPdf;
 
 /// Densities of Table 4 [ped/m²].
 pub const TABLE4_DENSITIES: [f64; 4] = [0.3, 0.7, 1.1, 1.5];
-/// Widths of Table 4 [m].
+/// Widths of Table 4 \[m\].
 pub const TABLE4_WIDTHS: [f64; 3] = [1.5, 2.7, 4.5];
-/// Table 4, mean step frequency n_m [Hz]: rows by width, columns by density.
+/// Table 4, mean step frequency n_m \[Hz\]: rows by width, columns by density.
 pub const TABLE4_MEAN_HZ: [[f64; 4]; 3] = [
     [1.6509, 1.5920, 1.5425, 1.4631],
     [1.7894, 1.6732, 1.5822, 1.4831],
     [1.8166, 1.7027, 1.5789, 1.4455],
 ];
-/// Table 4, standard deviation of step frequency n_std [Hz].
+/// Table 4, standard deviation of step frequency n_std \[Hz\].
 pub const TABLE4_STD_HZ: [[f64; 4]; 3] = [
     [0.0931, 0.0697, 0.0518, 0.0382],
     [0.1042, 0.0949, 0.0704, 0.0462],
@@ -52,7 +52,7 @@ pub fn step_pdf(density_ped_m2: f64, width_m: f64) -> (GaussianStepPdf, Vec<Stri
 }
 
 /// Eq 15 generalised to any mode shape: the constant multiplying p_N(n) in
-/// S_F(n) = (αG)² Np ½⟨φ²⟩ p_N(n) [N²]; ½⟨φ²⟩ = ¼ for a sine mode.
+/// S_F(n) = (αG)² Np ½⟨φ²⟩ p_N(n) \[N²\]; ½⟨φ²⟩ = ¼ for a sine mode.
 pub fn modal_force_psd_scale_n2(
     force_amplitude_n: f64,
     pedestrians: f64,

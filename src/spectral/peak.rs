@@ -1,7 +1,7 @@
 //! Expected peak of a stationary Gaussian response (Davenport 1964): Eq 20-21.
 
-/// Eq 21 peak factor g = √(2 ln 2νT) + 0.5772/√(2 ln 2νT), with ν ≈ n_j [Hz] and
-/// T = N L / v_m [s]. Davenport's formula needs 2 ln 2νT ≥ 1; below that (tiny
+/// Eq 21 peak factor g = √(2 ln 2νT) + 0.5772/√(2 ln 2νT), with ν ≈ n_j \[Hz\] and
+/// T = N L / v_m \[s\]. Davenport's formula needs 2 ln 2νT ≥ 1; below that (tiny
 /// spans or very low frequencies) it is held at 1 and `clamped` is true.
 pub fn davenport_peak_factor(upcrossing_rate_hz: f64, duration_s: f64) -> (f64, bool) {
     let x = 2.0 * (2.0 * upcrossing_rate_hz * duration_s).ln();
@@ -11,7 +11,7 @@ pub fn davenport_peak_factor(upcrossing_rate_hz: f64, duration_s: f64) -> (f64, 
     (root + 0.5772 / root, clamped)
 }
 
-/// T of Eq 21: the time N crossings of the span take at the mean speed [s].
+/// T of Eq 21: the time N crossings of the span take at the mean speed \[s\].
 pub fn observation_time_s(crossings: f64, length_m: f64, mean_speed_m_s: f64) -> f64 {
     crossings * length_m / mean_speed_m_s
 }

@@ -11,7 +11,7 @@ use crate::spectral::GaussianStepPdf;
 /// A modal force psd of the form S_F(n) = `scale_n2` · p_N(n) (Eq 13 and 15).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModalForceSpectrum {
-    /// The factor multiplying the step-frequency pdf [N²].
+    /// The factor multiplying the step-frequency pdf \[N²\].
     pub scale_n2: f64,
     pub step_pdf: GaussianStepPdf,
 }
@@ -23,7 +23,7 @@ impl ModalForceSpectrum {
         self.scale_n2 * self.step_pdf.density_per_hz(frequency_hz)
     }
 
-    /// ∫₀^∞ S_F dn [N²]: the modal force variance (≈ `scale_n2`, the Gaussian's
+    /// ∫₀^∞ S_F dn \[N²\]: the modal force variance (≈ `scale_n2`, the Gaussian's
     /// mass below n = 0 being negligible at every mean step frequency met here).
     pub fn variance_n2(&self) -> f64 {
         self.scale_n2
@@ -106,7 +106,7 @@ pub fn acceleration_variance_m2_s4(mode: &Mode, force: &ModalForceSpectrum) -> f
     quadrature::composite(edges, |n| acceleration_psd(mode, force, n))
 }
 
-/// A frequency grid [Hz] for plotting spectra of `mode` against loads spanning
+/// A frequency grid \[Hz\] for plotting spectra of `mode` against loads spanning
 /// `lowest_hz`..`highest_hz`: 0.01 Hz steps over the band that holds the
 /// loads and the resonance, refined to ξn/5 within ±20 ξn of the resonance.
 pub fn plot_grid_hz(mode: &Mode, lowest_hz: f64, highest_hz: f64) -> Vec<f64> {

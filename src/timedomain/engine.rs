@@ -21,7 +21,7 @@ use crate::timedomain::force::{
 use crate::timedomain::phase::sin_cos_cycles;
 use crate::timedomain::walker::WalkerLoads;
 
-/// The force time step T_s of paper Section 3.3 [s].
+/// The force time step T_s of paper Section 3.3 \[s\].
 pub const FORCE_STEP_S: f64 = 0.01;
 
 /// How a mode shape is evaluated along a pedestrian's path within one interval.
@@ -61,7 +61,7 @@ pub struct RecordWindow {
 #[derive(Debug, Clone)]
 pub struct Recording {
     pub force_step_s: f64,
-    /// F_j(t) of Eq 7 [N], per mode.
+    /// F_j(t) of Eq 7 \[N\], per mode.
     pub modal_force_n: Vec<Vec<f64>>,
     /// p̈_j(t) at the antinode [m/s²], per mode.
     pub acceleration_m_s2: Vec<Vec<f64>>,
@@ -100,7 +100,7 @@ pub fn force_substeps(sample_interval_s: f64) -> usize {
     ((sample_interval_s / FORCE_STEP_S).round() as usize).max(1)
 }
 
-/// The force step [s] of an engine for trajectories sampled every
+/// The force step \[s\] of an engine for trajectories sampled every
 /// `sample_interval_s` (what [`Engine::force_step_s`] returns, without building one).
 pub fn force_step_s(sample_interval_s: f64) -> f64 {
     sample_interval_s / force_substeps(sample_interval_s) as f64

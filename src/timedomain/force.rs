@@ -9,13 +9,13 @@
 use crate::timedomain::phase::sin_cos_cycles;
 use std::f64::consts::TAU;
 
-/// Eq 6 at one instant: αG sin(2π θ) [N] with the phase θ in cycles.
+/// Eq 6 at one instant: αG sin(2π θ) \[N\] with the phase θ in cycles.
 #[inline]
 pub fn pedestrian_force_n(amplitude_n: f64, phase_cycles: f64) -> f64 {
     amplitude_n * (TAU * phase_cycles).sin()
 }
 
-/// ∫₀^τ n(s) ds [cycles] for a step frequency going linearly from `start_hz`
+/// ∫₀^τ n(s) ds \[cycles\] for a step frequency going linearly from `start_hz`
 /// to `end_hz` over `interval_s`, at elapsed time `elapsed_s` = τ.
 #[inline]
 pub fn phase_advance_cycles(start_hz: f64, end_hz: f64, interval_s: f64, elapsed_s: f64) -> f64 {

@@ -15,11 +15,11 @@ use rand::Rng;
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct WalkerLoad {
     pub first_sample: usize,
-    /// Position along the deck axis [m] (off the deck outside [0, L]).
+    /// Position along the deck axis \[m\] (off the deck outside [0, L]).
     pub position_m: Vec<f64>,
-    /// Instantaneous step frequency n_i [Hz], one per sample.
+    /// Instantaneous step frequency n_i \[Hz\], one per sample.
     pub step_frequency_hz: Vec<f64>,
-    /// αG of Eq 6 [N].
+    /// αG of Eq 6 \[N\].
     pub force_amplitude_n: f64,
     /// Phase of Eq 6 at the first sample [cycles, 0..1].
     pub initial_phase_cycles: f64,

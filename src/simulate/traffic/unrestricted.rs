@@ -23,7 +23,7 @@ pub struct UnrestrictedTraffic {
     pub speed_m_s: f64,
     /// The M-GESM step-frequency pdf at (ρ, B).
     pub step_pdf: GaussianStepPdf,
-    /// αG [N].
+    /// αG \[N\].
     pub force_amplitude_n: f64,
 }
 
@@ -47,7 +47,7 @@ impl UnrestrictedTraffic {
         (model, warnings)
     }
 
-    /// One crossing, L / v_m [s]: the spin-up before recording.
+    /// One crossing, L / v_m \[s\]: the spin-up before recording.
     pub fn crossing_time_s(&self) -> f64 {
         self.length_m / self.speed_m_s
     }
