@@ -247,3 +247,93 @@ fn mean_spectra(runs: &[&ModeRun]) -> (ForcePsdReport, AccelerationPsdReport) {
         },
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mode_run(variance: f64, a_max: f64, psd: &[f64], moments: [f64; 2]) -> ModeRun {
+        ModeRun {
+            modal_force_variance_n2: 0.0,
+            acceleration_variance_m2_s4: variance,
+            a_max_m_s2: a_max,
+            modal_force_psd_moments: moments,
+            modal_force_psd_n2_per_hz: psd.to_vec(),
+            acceleration_psd_m2_s4_per_hz: psd.iter().map(|p| 10.0 * p).collect(),
+        }
+    }
+
+    fn run(density_index: usize, run_index: usize) -> RunResult {
+        RunResult {
+            density_index,
+            run_index,
+            step_frequency: Histogram::with_bins(BinSet::STEP_FREQUENCY_RESPONSE),
+            pedestrians_on_deck: 0.0,
+            modes: Vec::new(),
+            crowd: None,
+        }
+    }
+
+    #[test]
+    fn runs_of_one_density_in_run_order() {
+        let runs = [run(1, 2), run(0, 0), run(1, 0), run(1, 1)];
+        let picked: Vec<usize> = runs_of_density(&runs, 1)
+            .iter()
+            .map(|r| r.run_index)
+            .collect();
+        assert_eq!(picked, vec![0, 1, 2]);
+    }
+
+    #[test]
+    fn acceleration_statistics_by_hand() {
+        // variances 4 and 16: σ 2 and 4 (mean 3), rms √10; a_max 6 and 12: mean 9,
+        // sample std 3√2 so standard error 3, p95 6 + 0.95·6 = 11.7, peak factors 3 and 3;
+        // the variances' standard error 6√2/√2 = 6, so σ_rms's is 6/(2√10)
+        let (a, b) = (
+            mode_run(4.0, 6.0, &[], [0.0; 2]),
+            mode_run(16.0, 12.0, &[], [0.0; 2]),
+        );
+        let stats = acceleration_stats(&[&a, &b]);
+        assert!((stats.sigma_mean_m_s2 - 3.0).abs() < 1e-12);
+        assert!((stats.sigma_rms_m_s2 - 10f64.sqrt()).abs() < 1e-12);
+        assert!((stats.sigma_rms_standard_error_m_s2 - 6.0 / (2.0 * 10f64.sqrt())).abs() < 1e-12);
+        assert!((stats.a_max_mean_m_s2 - 9.0).abs() < 1e-12);
+        assert!((stats.a_max_standard_error_m_s2 - 3.0).abs() < 1e-12);
+        assert!((stats.a_max_p95_m_s2 - 11.7).abs() < 1e-12);
+        assert!((stats.peak_factor_mean - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn mean_spectra_over_the_common_bins() {
+        // psds [1, 2, 3] and [3, 4]: two common bins, means [2, 3]; bins of
+        // 1/(4096 · 0.01 s) = 0.0244140625 Hz; centroid (1 + 9)/(2 + 6) = 1.25 Hz
+        let a = mode_run(0.0, 0.0, &[1.0, 2.0, 3.0], [2.0, 1.0]);
+        let b = mode_run(0.0, 0.0, &[3.0, 4.0], [6.0, 9.0]);
+        let (force, acceleration) = mean_spectra(&[&a, &b]);
+        assert_eq!(force.psd_n2_per_hz, vec![2.0, 3.0]);
+        assert_eq!(force.frequency_hz, vec![0.0, 0.0244140625]);
+        assert!((force.centroid_hz - 1.25).abs() < 1e-12);
+        assert_eq!(acceleration.psd_m2_s4_per_hz, vec![20.0, 30.0]);
+    }
+
+    #[test]
+    fn crowd_means_only_over_crowd_runs() {
+        let mut with = run(0, 0);
+        with.crowd = Some(CrowdRunStats {
+            speed_mean_m_s: 1.0,
+            deck_density_mean_ped_m2: 0.5,
+            full_occupancy_s: 100.0,
+        });
+        let mut other = run(0, 1);
+        other.crowd = Some(CrowdRunStats {
+            speed_mean_m_s: 2.0,
+            deck_density_mean_ped_m2: 0.7,
+            full_occupancy_s: 300.0,
+        });
+        let means = crowd_means(&[&with, &other, &run(0, 2)]).unwrap();
+        assert!((means.speed_mean_m_s - 1.5).abs() < 1e-12);
+        assert!((means.deck_density_mean_ped_m2 - 0.6).abs() < 1e-12);
+        assert!((means.full_occupancy_s - 200.0).abs() < 1e-12);
+        assert!(crowd_means(&[&run(0, 0)]).is_none());
+    }
+}

@@ -160,3 +160,85 @@ fn parse_traffic(value: Option<serde_json::Value>) -> Result<TrafficModel, Error
 fn whole_number(field: &str, value: &serde_json::Value, min: u64, max: u64) -> Result<u64, Error> {
     Range::closed(min as f64, max as f64, "").check_whole(field, value.as_f64())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BRIDGE: &str = r#""bridge": {"length_m": 60, "width_m": 2.7, "modes": [
+        {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005}]}"#;
+
+    fn parse(extra: &str) -> Result<SimulateInput, Error> {
+        parse_simulate_json(&format!("{{{BRIDGE}{extra}}}"))
+    }
+
+    fn field_of(extra: &str) -> String {
+        parse(extra).expect_err("refused").field
+    }
+
+    #[test]
+    fn absent_keys_take_the_defaults() {
+        let input = parse("").unwrap();
+        assert_eq!(input.traffic, TrafficModel::Unrestricted);
+        assert_eq!((input.runs, input.seed), (DEFAULT_RUNS, DEFAULT_SEED));
+        assert_eq!(input.duration_s, DEFAULT_DURATION_S);
+        // the paper's four densities when none are given
+        assert_eq!(input.assess.loads.len(), 4);
+    }
+
+    #[test]
+    fn given_keys_are_taken() {
+        let input =
+            parse(r#", "traffic": {"model": "crowd"}, "runs": 3, "seed": 9007199254740992, "duration_s": 60"#)
+                .unwrap();
+        assert_eq!(input.traffic, TrafficModel::Crowd);
+        assert_eq!(
+            (input.runs, input.seed, input.duration_s),
+            (3, 1 << 53, 60.0)
+        );
+    }
+
+    #[test]
+    fn each_bad_key_is_named() {
+        assert_eq!(field_of(r#", "runs": 0"#), "runs");
+        assert_eq!(field_of(r#", "runs": 2.5"#), "runs");
+        assert_eq!(field_of(r#", "runs": 10001"#), "runs");
+        assert_eq!(field_of(r#", "seed": -1"#), "seed");
+        assert_eq!(field_of(r#", "seed": 9007199254740994"#), "seed");
+        assert_eq!(field_of(r#", "duration_s": 59.9"#), "duration_s");
+        assert_eq!(field_of(r#", "duration_s": "600""#), "duration_s");
+        assert_eq!(field_of(r#", "traffic": "crowd""#), "traffic");
+        assert_eq!(
+            field_of(r#", "traffic": {"model": "dense"}"#),
+            "traffic.model"
+        );
+        assert_eq!(
+            field_of(r#", "traffic": {"mode": "crowd"}"#),
+            "traffic.mode"
+        );
+        // the rest is the assessment input, with its own checks and unknown keys
+        assert_eq!(field_of(r#", "run": 2"#), "run");
+    }
+
+    #[test]
+    fn the_time_domain_limits_are_checked_up_front() {
+        // 50 Hz, the 0.01-s force step's Nyquist frequency, is the highest mode accepted
+        let fast = r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [
+            {"frequency_hz": 50, "modal_mass_kg": 51000, "damping_ratio": 0.005}]}}"#;
+        assert!(parse_simulate_json(fast).is_ok());
+        // 2000 m × 50 m at 1 ped/m² puts 100 000 pedestrians on the deck (> 20 000)
+        let crowded = r#"{"bridge": {"length_m": 2000, "width_m": 50, "modes": [
+            {"frequency_hz": 2, "modal_mass_kg": 51000, "damping_ratio": 0.005}]},
+            "densities_ped_m2": [0.1, 1.0]}"#;
+        assert_eq!(
+            parse_simulate_json(crowded).unwrap_err().field,
+            "densities_ped_m2[1]"
+        );
+        // at 5.3 ped/m² Eq 11 gives v_m = 1.34·(1 − e^(−0.354·5.4·(1/5.3 − 1/5.4))) ≈ 0.0089 m/s:
+        // one 60-m crossing takes ≈ 6 700 s, over the 3 600-s limit
+        let slow = format!("{{{BRIDGE}, \"densities_ped_m2\": [5.3]}}");
+        let error = parse_simulate_json(&slow).unwrap_err();
+        assert_eq!(error.field, "densities_ped_m2[0]");
+        assert!(error.message.contains("3600"), "{}", error.message);
+    }
+}
