@@ -9,12 +9,11 @@
 
 use footbridge_crowd::crowd::stats::for_each_deck_sample;
 use footbridge_crowd::crowd::{run_stats, simulate, CrowdParams, CrowdScenario, StepFrequencyPool};
+use footbridge_crowd::parallel::map_in_order;
 use footbridge_crowd::spectral::mgesm::{
     step_pdf, TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS,
 };
 use footbridge_crowd::trajectory::Trajectories;
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -55,65 +54,61 @@ fn main() {
         .iter()
         .flat_map(|&(w, d)| (0..runs as u64).map(move |s| (w, d, s)))
         .collect();
-    let next = AtomicUsize::new(0);
-    let results = Mutex::new(Vec::new());
     let started = std::time::Instant::now();
-    std::thread::scope(|scope| {
-        for _ in 0..threads {
-            scope.spawn(|| loop {
-                let j = next.fetch_add(1, Ordering::Relaxed);
-                let Some(&(w, d, seed)) = jobs.get(j) else {
-                    break;
-                };
-                let sc = CrowdScenario::new(60.0, width_of(w), TABLE4_DENSITIES[d]).unwrap();
-                let t0 = std::time::Instant::now();
-                let run = simulate(&sc, &params, seed + 1000 * (w * 4 + d) as u64).unwrap();
-                let cpu = t0.elapsed().as_secs_f64();
-                let st = run_stats(&sc, &run.trajectories);
-                let between = between_agent_variance(
-                    &sc,
-                    &run.trajectories,
-                    &run.desired_speed_m_s,
-                    st.full_from_sample,
-                    st.full_to_sample,
-                );
-                if st.full_occupancy_s == 0.0 {
-                    let mut on = vec![0u32; run.trajectories.samples];
-                    for t in &run.trajectories.tracks {
-                        for (k, &x) in t.position_m.iter().enumerate() {
-                            if (0.0..=60.0).contains(&x) {
-                                on[t.first_sample + k] += 1;
-                            }
+    let results = map_in_order(
+        &jobs,
+        threads,
+        || (),
+        |&(w, d, seed), _| {
+            let sc = CrowdScenario::new(60.0, width_of(w), TABLE4_DENSITIES[d])?;
+            let t0 = std::time::Instant::now();
+            let run = simulate(&sc, &params, seed + 1000 * (w * 4 + d) as u64)?;
+            let cpu = t0.elapsed().as_secs_f64();
+            let st = run_stats(&sc, &run.trajectories);
+            let between = between_agent_variance(
+                &sc,
+                &run.trajectories,
+                &run.desired_speed_m_s,
+                st.full_from_sample,
+                st.full_to_sample,
+            );
+            if st.full_occupancy_s == 0.0 {
+                let mut on = vec![0u32; run.trajectories.samples];
+                for t in &run.trajectories.tracks {
+                    for (k, &x) in t.position_m.iter().enumerate() {
+                        if (0.0..=60.0).contains(&x) {
+                            on[t.first_sample + k] += 1;
                         }
                     }
-                    eprintln!(
-                        "B {} rho {}: never full; peak deck density {:.3}",
-                        sc.deck_width_m,
-                        sc.density_ped_m2,
-                        *on.iter().max().unwrap() as f64 / (60.0 * sc.deck_width_m)
-                    );
                 }
-                let time_var = time_variance(
-                    &sc,
-                    &run.trajectories,
-                    st.full_from_sample,
-                    st.full_to_sample,
+                eprintln!(
+                    "B {} rho {}: never full; peak deck density {:.3}",
+                    sc.deck_width_m,
+                    sc.density_ped_m2,
+                    *on.iter().max().unwrap() as f64 / (60.0 * sc.deck_width_m)
                 );
-                results.lock().unwrap().push((
-                    w,
-                    d,
-                    st,
-                    run.agent_seconds,
-                    cpu,
-                    run.max_overlap_m,
-                    run.completed,
-                    between,
-                    time_var,
-                ));
-            });
-        }
-    });
-    let results = results.into_inner().unwrap();
+            }
+            let time_var = time_variance(
+                &sc,
+                &run.trajectories,
+                st.full_from_sample,
+                st.full_to_sample,
+            );
+            Ok((
+                w,
+                d,
+                st,
+                run.agent_seconds,
+                cpu,
+                run.max_overlap_m,
+                run.completed,
+                between,
+                time_var,
+            ))
+        },
+        |_, _| {},
+    )
+    .expect("every calibration run");
     println!("B    rho  | n_m ours  paper   diff   | n_std ours paper  ratio | v ours  dens   Tfull | kag-s/s overlap | between-agent share");
     let mut worst_m: f64 = 0.0;
     let mut worst_s: f64 = 0.0;
