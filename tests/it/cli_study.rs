@@ -65,3 +65,37 @@ fn a_shard_merges_into_the_summary() {
     let csv = std::fs::read_to_string(dir.join("table4.csv")).unwrap();
     assert_eq!(csv.lines().count(), 2);
 }
+
+/// The worked example of docs/study.md, run as written (with the CLI cargo
+/// built): two shards on two "machines", merged, equal the unsharded study.
+#[test]
+fn the_documented_two_shard_example_runs() {
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/study.md"))
+        .expect("docs/study.md");
+    let example = doc
+        .split("## A worked example")
+        .nth(1)
+        .and_then(|rest| rest.split("```sh\n").nth(1))
+        .and_then(|block| block.split("```").next())
+        .expect("the worked example's shell block");
+    let script = example.replace(
+        "fb=target/release/footbridge",
+        &format!("fb={}", env!("CARGO_BIN_EXE_footbridge")),
+    );
+    assert_ne!(
+        script, example,
+        "the example names the CLI as fb=target/release/footbridge"
+    );
+    let out = std::process::Command::new("bash")
+        .arg("-c")
+        .arg(&script)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("bash runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success() && stdout.contains("2 shards merged = the whole study"),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
