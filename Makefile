@@ -16,7 +16,7 @@ TARGET_DIR = $(or $(CARGO_TARGET_DIR),$(shell $(CARGO) metadata --format-version
 FOOTBRIDGE = $(TARGET_DIR)/release/footbridge
 
 .PHONY: all serve site test test-native test-wasm test-wasm-node test-wasm-chrome test-wasm-worker test-e2e \
-	bench bench-wasm bench-web fixtures fuzz cli tools-wasm tools-chromium fmt lint clean
+	bench bench-wasm bench-web fixtures fuzz screenshot cli tools-wasm tools-chromium fmt lint clean
 
 all: cli
 
@@ -123,6 +123,10 @@ bench-wasm: tools-wasm
 		$(CARGO) bench --target $(WASM_TARGET) --bench timedomain
 	CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
 		$(CARGO) test --release --target $(WASM_TARGET) --bench crowd -- --nocapture
+
+## The README's picture of the page: docs/screenshot.png
+screenshot: site tools-chromium
+	node e2e/screenshot.mjs
 
 ## Random documents through parse, assess, checked JSON and simulate's parser (not a test:
 ## ~10 min on 2 cores); FUZZ_DOCUMENTS and FUZZ_SEED choose how many and which
