@@ -25,7 +25,7 @@ pub struct CellGrid {
     x0: f64,
     nx: usize,
     ny: usize,
-    /// corridor width B [m]
+    /// corridor width B \[m\]
     width: f64,
     /// start[c]..start[c+1] are cell c's items (after `build`).
     start: Vec<u32>,

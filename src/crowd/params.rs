@@ -90,7 +90,7 @@ macro_rules! crowd_parameters {
         #[serde(deny_unknown_fields, default)]
         pub struct $params {
             $(
-                #[doc = concat!($doc, " [", $unit, "]")]
+                #[doc = concat!($doc, " \\[", $unit, "\\]")]
                 pub $name: $ty,
             )*
         }

@@ -13,7 +13,7 @@ use rand_distr::{Distribution, Normal};
 
 /// Length of the starting area as a multiple of the deck length (paper §3.1).
 pub const START_AREA_FACTOR: f64 = 10.0;
-/// Extra clearance kept between placed discs [m], so no two start in contact.
+/// Extra clearance kept between placed discs \[m\], so no two start in contact.
 pub const PLACEMENT_CLEARANCE_M: f64 = 0.02;
 
 /// One crowd cell of the paper's study: deck length, width and density.
@@ -85,7 +85,7 @@ impl CrowdScenario {
         }
     }
 
-    /// Length of the starting area [m].
+    /// Length of the starting area \[m\].
     pub fn start_area_length_m(&self) -> f64 {
         START_AREA_FACTOR * self.deck_length_m
     }

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 /// Fraction of Np = ρBL on the deck that opens and closes T_full (paper §3.1).
 pub const FULL_OCCUPANCY_FRACTION: f64 = 0.95;
-/// Histogram of step frequencies: lower edge, bin width and bin count [Hz].
+/// Histogram of step frequencies: lower edge, bin width and bin count \[Hz\].
 pub const HISTOGRAM_FROM_HZ: f64 = 0.8;
 pub const HISTOGRAM_BIN_HZ: f64 = 0.01;
 pub const HISTOGRAM_BINS: usize = 180;
@@ -56,7 +56,7 @@ impl StepFrequencyPool {
         }
     }
 
-    /// Mean [Hz] (0 when empty).
+    /// Mean \[Hz\] (0 when empty).
     pub fn mean_hz(&self) -> f64 {
         if self.count == 0 {
             0.0
@@ -65,7 +65,7 @@ impl StepFrequencyPool {
         }
     }
 
-    /// Standard deviation [Hz] (population; 0 when empty).
+    /// Standard deviation \[Hz\] (population; 0 when empty).
     pub fn std_hz(&self) -> f64 {
         if self.count == 0 {
             return 0.0;
@@ -92,7 +92,7 @@ impl StepFrequencyPool {
 /// Statistics of one run over its full-occupancy window.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunStats {
-    /// Duration of T_full [s] (0 if the deck never held 95 % of Np).
+    /// Duration of T_full \[s\] (0 if the deck never held 95 % of Np).
     pub full_occupancy_s: f64,
     /// First and last sample of T_full (equal when empty).
     pub full_from_sample: usize,

@@ -1,0 +1,119 @@
+//! The sample stage: every 0.2 s each active agent's position and speed on
+//! its track, from [`RECORD_BEFORE_DECK_M`] before the deck to the first
+//! sample past the deck end, and every 5 s the overlap and wall checks.
+
+use super::agents::Agents;
+use super::{CrowdRun, RECORD_BEFORE_DECK_M};
+use crate::timedomain::{Track, Trajectories, CROWD_SAMPLE_INTERVAL_S};
+
+/// Samples between two overlap and wall checks (5 s).
+const CHECK_EVERY_SAMPLES: usize = 25;
+
+/// Where an agent's track is: not started (more than 12 m before the deck),
+/// being recorded, or closed (past the deck, walking the run-out).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum TrackState {
+    NotYet,
+    Recording,
+    Closed,
+}
+
+/// The tracks of a run being recorded, and the checks so far.
+pub(super) struct Recorder {
+    tracks: Vec<Track>,
+    state: Vec<TrackState>,
+    /// Samples taken.
+    samples: usize,
+    deck_end_m: f64,
+    radius_m: f64,
+    width_m: f64,
+    max_overlap_m: f64,
+    min_wall_clearance_m: f64,
+}
+
+impl Recorder {
+    /// No sample yet of `agents` agents of radius `radius_m` on a deck ending
+    /// at `deck_end_m`, `width_m` wide.
+    pub fn new(agents: usize, deck_end_m: f64, radius_m: f64, width_m: f64) -> Self {
+        Recorder {
+            tracks: vec![Track::default(); agents],
+            state: vec![TrackState::NotYet; agents],
+            samples: 0,
+            deck_end_m,
+            radius_m,
+            width_m,
+            max_overlap_m: 0.0,
+            min_wall_clearance_m: f64::INFINITY,
+        }
+    }
+
+    /// Sample: the trajectory sample at t = samples · 0.2 s, and every 5 s
+    /// the checks.
+    pub fn sample(&mut self, agents: &Agents) {
+        for &id in agents.active() {
+            self.record(id as usize, agents);
+        }
+        if self.samples.is_multiple_of(CHECK_EVERY_SAMPLES) {
+            self.check(agents);
+        }
+        self.samples += 1;
+    }
+
+    /// Agent `i`'s track: started within [`RECORD_BEFORE_DECK_M`] of the
+    /// deck, closed by the first sample past the deck end.
+    #[inline]
+    fn record(&mut self, i: usize, agents: &Agents) {
+        let s = agents.state(i as u32);
+        if self.state[i] == TrackState::NotYet && s.x >= -RECORD_BEFORE_DECK_M {
+            self.state[i] = TrackState::Recording;
+            self.tracks[i].first_sample = self.samples;
+        }
+        if self.state[i] == TrackState::Recording {
+            self.tracks[i].position_m.push(s.x);
+            self.tracks[i]
+                .speed_m_s
+                .push((s.vx * s.vx + s.vy * s.vy).sqrt());
+            if s.x > self.deck_end_m {
+                self.state[i] = TrackState::Closed;
+            }
+        }
+    }
+
+    /// The largest overlap of two discs and the smallest wall clearance so far.
+    fn check(&mut self, agents: &Agents) {
+        let r = self.radius_m;
+        self.max_overlap_m = self.max_overlap_m.max(agents.largest_overlap(r));
+        for &id in agents.active() {
+            let y = agents.state(id).y;
+            self.min_wall_clearance_m = self
+                .min_wall_clearance_m
+                .min(y - r)
+                .min(self.width_m - r - y);
+        }
+    }
+
+    /// The run: the tracks that were recorded, with their desired speeds.
+    pub fn finish(self, agents: Agents, agent_seconds: f64) -> CrowdRun {
+        let completed = agents.active().is_empty();
+        let n = agents.len();
+        let (mut kept, mut desired_kept) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for (track, v0) in self.tracks.into_iter().zip(agents.desired_speed_m_s) {
+            if !track.position_m.is_empty() {
+                kept.push(track);
+                desired_kept.push(v0);
+            }
+        }
+        CrowdRun {
+            trajectories: Trajectories {
+                sample_interval_s: CROWD_SAMPLE_INTERVAL_S,
+                samples: self.samples,
+                tracks: kept,
+            },
+            desired_speed_m_s: desired_kept,
+            completed,
+            agent_seconds,
+            max_overlap_m: self.max_overlap_m,
+            min_wall_clearance_m: self.min_wall_clearance_m,
+        }
+    }
+}
