@@ -123,3 +123,109 @@ fn max_steps(scenario: &CrowdScenario, walkway_end_m: f64, dt: f64) -> u64 {
         (scenario.start_area_length_m() + walkway_end_m + RECORD_BEFORE_DECK_M) / STUCK_SPEED_M_S;
     (max_time / dt).ceil() as u64
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::crowd::grid::CellGrid;
+    use crate::crowd::model::{AgentState, Intent, PairSums};
+
+    /// Every agent walks straight on at `speed_m_s`, whatever is around it;
+    /// it counts how often each agent perceives (once a step while active).
+    struct ConstantVelocity {
+        speed_m_s: f64,
+        dt: f64,
+        perceived: Vec<u64>,
+    }
+
+    impl OperationalModel for ConstantVelocity {
+        fn start(&mut self, agents: usize) {
+            self.perceived = vec![0; agents];
+        }
+
+        fn wish_m_s(&self, _id: u32) -> f32 {
+            0.0
+        }
+
+        fn perceive(
+            &mut self,
+            id: u32,
+            _me: AgentState,
+            _desired_speed_m_s: f64,
+            _grid: &CellGrid,
+            _sums: &mut [PairSums],
+        ) -> Intent {
+            self.perceived[id as usize] += 1;
+            Intent::default()
+        }
+
+        fn advance(
+            &self,
+            me: AgentState,
+            _desired_speed_m_s: f64,
+            _intent: Intent,
+            _sums: PairSums,
+            _noise: [f64; 2],
+        ) -> AgentState {
+            AgentState {
+                x: me.x + self.dt * self.speed_m_s,
+                vx: self.speed_m_s,
+                ..me
+            }
+        }
+    }
+
+    /// The crowd loop alone, by hand: at 1.25 m/s and dt = 0.2 s (one step a
+    /// sample) agent i is at xᵢ = x0ᵢ + 0.25 s at sample s. Its track starts
+    /// at the first sample with xᵢ ≥ −12 m (0 if placed there), ends with the
+    /// first sample past the 10-m deck, and it leaves at the first sample
+    /// past deck + run-out (15 m), perceiving once a step until then; the run
+    /// ends at the sample where the last one leaves.
+    #[test]
+    fn a_constant_velocity_crowd_is_recorded_from_before_the_deck_and_leaves_after_it() {
+        let scenario = CrowdScenario::new(10.0, 2.0, 0.02).unwrap();
+        let params = CrowdParams {
+            run_out_m: 5.0,
+            ..CrowdParams::default()
+        };
+        let (seed, step_m) = (5, 0.25);
+        let placed = place(&scenario, &params, &mut ChaCha8Rng::seed_from_u64(seed)).unwrap();
+        assert_eq!(placed.x_m.len(), 4);
+        let mut model = ConstantVelocity {
+            speed_m_s: 1.25,
+            dt: 0.2,
+            perceived: Vec::new(),
+        };
+        let run = simulate_with(&scenario, &params, &mut model, seed).unwrap();
+        // the first sample at or past x, the first past x
+        let at_or_past = |x0: f64, x: f64| larger_zero(((x - x0) / step_m).ceil());
+        let past = |x0: f64, x: f64| ((x - x0) / step_m).floor() as usize + 1;
+        let leaves: Vec<usize> = placed.x_m.iter().map(|&x0| past(x0, 15.0)).collect();
+        assert!(run.completed);
+        assert_eq!(run.trajectories.samples, leaves.iter().max().unwrap() + 1);
+        assert_eq!(run.trajectories.tracks.len(), 4);
+        assert_eq!(run.desired_speed_m_s, placed.desired_speed_m_s);
+        for (i, (track, &x0)) in run.trajectories.tracks.iter().zip(&placed.x_m).enumerate() {
+            let (first, last) = (at_or_past(x0, -RECORD_BEFORE_DECK_M), past(x0, 10.0));
+            assert_eq!(track.first_sample, first, "agent {i} at {x0}");
+            assert_eq!(track.position_m.len(), last - first + 1, "agent {i}");
+            for (j, (&x, &v)) in track.position_m.iter().zip(&track.speed_m_s).enumerate() {
+                let s = first + j;
+                assert!((x - (x0 + step_m * s as f64)).abs() < 1e-9, "{i} {s}: {x}");
+                assert_eq!(v, if s == 0 { 0.0 } else { 1.25 });
+            }
+            assert_eq!(model.perceived[i], leaves[i] as u64, "agent {i}");
+        }
+        let agent_steps: usize = leaves.iter().sum();
+        assert!((run.agent_seconds - 0.2 * agent_steps as f64).abs() < 1e-9);
+    }
+
+    /// ⌈x⌉ as a sample index, 0 for a negative x.
+    fn larger_zero(x: f64) -> usize {
+        if x > 0.0 {
+            x as usize
+        } else {
+            0
+        }
+    }
+}
