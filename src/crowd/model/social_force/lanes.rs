@@ -38,26 +38,32 @@ pub(super) struct Lanes {
 }
 
 impl Lanes {
-    /// The lanes around an agent at `y_m`, every gap the lookahead.
-    #[inline]
-    pub fn around(y_m: f64, reach: &ScanReach, lane_step_m: f64, r: f64, b: f64) -> Self {
-        let k = reach.k;
-        let mut lanes = Lanes {
+    /// No lane placed yet, every gap `lookahead_m` (built in place: a
+    /// perceive step makes one per agent).
+    #[inline(always)]
+    pub fn new(lookahead_m: f64) -> Self {
+        Lanes {
             y: [0.0; MAX_LANES],
             ok: [false; MAX_LANES],
-            gap: [reach.lookahead; MAX_LANES],
-        };
-        for (slot, (ly, ok)) in lanes
+            gap: [lookahead_m; MAX_LANES],
+        }
+    }
+
+    /// Places the lanes around an agent at `y_m` on a walkway `b` wide, for
+    /// discs of radius `r`.
+    #[inline(always)]
+    pub fn place_around(&mut self, y_m: f64, reach: &ScanReach, lane_step_m: f64, r: f64, b: f64) {
+        let k = reach.k;
+        for (slot, (ly, ok)) in self
             .y
             .iter_mut()
-            .zip(lanes.ok.iter_mut())
+            .zip(self.ok.iter_mut())
             .enumerate()
             .take(reach.lanes)
         {
             *ly = y_m + (slot as f64 - k as f64) * lane_step_m;
             *ok = slot == k || (*ly >= r && *ly <= b - r);
         }
-        lanes
     }
 }
 

@@ -136,7 +136,8 @@ impl OperationalModel for SocialForce {
         sums: &mut [PairSums],
     ) -> Intent {
         let p = &self.params;
-        let mut lanes = Lanes::around(
+        let mut lanes = Lanes::new(self.reach.lookahead);
+        lanes.place_around(
             me.y,
             &self.reach,
             p.lane_step_m,
