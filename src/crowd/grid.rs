@@ -9,8 +9,11 @@ use crate::numeric::select::{larger, smaller};
 /// What a neighbour query sees of an agent: a packed copy, contiguous per cell.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Neighbour {
+    /// Position along the walkway \[m\].
     pub x: f64,
+    /// Position across the walkway \[m\].
     pub y: f64,
+    /// The agent's id.
     pub id: u32,
     /// The pace the agent pressed the walker ahead with in its last step
     /// [m/s] (0 when it was not stuck): what that walker feels as pressure.
@@ -38,6 +41,7 @@ pub struct CellGrid {
 }
 
 impl CellGrid {
+    /// An empty grid of cells `cell_m` wide \[m\].
     pub fn new(cell_m: f64) -> Self {
         CellGrid {
             cell_m,

@@ -3,11 +3,13 @@
 //! Section 3.2 (Table 4, Figure 2). Pure core: no I/O, threads only for the
 //! study's jobs (natively); a seed gives one result on every target.
 //!
-//! - [`params`]: every parameter with its value and source, validated by name;
+//! - [`params`]: the table of every parameter (default, unit, range, source),
+//!   validated by name;
 //! - [`scenario`]: deck, starting area, initial placement and desired speeds;
 //! - [`grid`]: cell-grid neighbour search;
 //! - [`model`]: the operational-model trait and the social-force crowd;
-//! - [`engine`]: the double-buffered step loop and trajectory recording;
+//! - [`engine`]: the step loop as a pipeline (sample, exit, neighbourhood,
+//!   perceive, advance, swap) and trajectory recording;
 //! - [`stats`]: T_full, mean density and speed, pooled step frequencies;
 //! - [`study`]: the paper's study, its jobs on threads through [`crate::parallel`].
 

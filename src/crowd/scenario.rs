@@ -19,8 +19,11 @@ pub const PLACEMENT_CLEARANCE_M: f64 = 0.02;
 /// One crowd cell of the paper's study: deck length, width and density.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CrowdScenario {
+    /// Deck length L \[m\].
     pub deck_length_m: f64,
+    /// Deck width B, also of the starting area and the run-out \[m\].
     pub deck_width_m: f64,
+    /// Crowd density ρ [ped/m²].
     pub density_ped_m2: f64,
 }
 
@@ -93,8 +96,11 @@ impl CrowdScenario {
 
 /// Initial position and desired speed of every pedestrian.
 pub struct Placement {
+    /// Position along the walkway of each pedestrian (−10L to 0) \[m\].
     pub x_m: Vec<f64>,
+    /// Position across the walkway of each pedestrian \[m\].
     pub y_m: Vec<f64>,
+    /// Desired speed v⁰ of each pedestrian [m/s].
     pub desired_speed_m_s: Vec<f64>,
 }
 
@@ -106,7 +112,6 @@ pub fn place(
     params: &CrowdParams,
     rng: &mut ChaCha8Rng,
 ) -> Result<Placement, InputError> {
-    let n = scenario.pedestrians();
     let r = params.body_radius_m;
     let b = scenario.deck_width_m;
     if b < 2.0 * r + 0.1 {
@@ -115,6 +120,23 @@ pub fn place(
             format!("{b} m is too narrow for pedestrians of radius {r} m"),
         ));
     }
+    let (x_m, y_m) = place_discs(scenario, r, rng)?;
+    let desired_speed_m_s = desired_speeds(params, x_m.len(), rng)?;
+    Ok(Placement {
+        x_m,
+        y_m,
+        desired_speed_m_s,
+    })
+}
+
+/// Positions of 10ρBL discs of radius `r` in the starting area, by random
+/// sequential addition (rejecting overlaps).
+fn place_discs(
+    scenario: &CrowdScenario,
+    r: f64,
+    rng: &mut ChaCha8Rng,
+) -> Result<(Vec<f64>, Vec<f64>), InputError> {
+    let (n, b) = (scenario.pedestrians(), scenario.deck_width_m);
     let length = scenario.start_area_length_m();
     let min_gap = 2.0 * r + PLACEMENT_CLEARANCE_M;
     let mut grid = CellGrid::new(min_gap.max(0.5));
@@ -147,23 +169,27 @@ pub fn place(
             y_m.push(y);
         }
     }
+    Ok((x_m, y_m))
+}
+
+/// `n` desired speeds from the truncated Gaussian of paper §3.1 (by rejection).
+fn desired_speeds(
+    params: &CrowdParams,
+    n: usize,
+    rng: &mut ChaCha8Rng,
+) -> Result<Vec<f64>, InputError> {
     let normal = Normal::new(
         params.desired_speed_mean_m_s,
         params.desired_speed_std_m_s.max(1e-12),
     )
     .map_err(|e| InputError::new("traffic.crowd.desired_speed_std_m_s", e.to_string()))?;
     let (lo, hi) = (params.desired_speed_min_m_s, params.desired_speed_max_m_s);
-    let desired_speed_m_s = (0..n)
+    Ok((0..n)
         .map(|_| loop {
             let v = normal.sample(rng);
             if (lo..=hi).contains(&v) {
                 break v;
             }
         })
-        .collect();
-    Ok(Placement {
-        x_m,
-        y_m,
-        desired_speed_m_s,
-    })
+        .collect())
 }

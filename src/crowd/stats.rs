@@ -9,16 +9,21 @@ use serde::{Deserialize, Serialize};
 
 /// Fraction of Np = ρBL on the deck that opens and closes T_full (paper §3.1).
 pub const FULL_OCCUPANCY_FRACTION: f64 = 0.95;
-/// Histogram of step frequencies: lower edge, bin width and bin count \[Hz\].
+/// Lower edge of the step-frequency histogram \[Hz\].
 pub const HISTOGRAM_FROM_HZ: f64 = 0.8;
+/// Bin width of the step-frequency histogram \[Hz\].
 pub const HISTOGRAM_BIN_HZ: f64 = 0.01;
+/// Number of bins of the step-frequency histogram (0.8 to 2.6 Hz).
 pub const HISTOGRAM_BINS: usize = 180;
 
 /// Pooled step-frequency samples: moments and a histogram, mergeable.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StepFrequencyPool {
+    /// Number of samples.
     pub count: u64,
+    /// Sum of the samples \[Hz\].
     pub sum_hz: f64,
+    /// Sum of their squares \[Hz²\].
     pub sum_sq_hz2: f64,
     /// counts per bin from [`HISTOGRAM_FROM_HZ`] in steps of [`HISTOGRAM_BIN_HZ`]
     /// (samples outside fall in the end bins).
@@ -37,6 +42,7 @@ impl Default for StepFrequencyPool {
 }
 
 impl StepFrequencyPool {
+    /// Adds one step-frequency sample `n_hz` \[Hz\].
     pub fn add(&mut self, n_hz: f64) {
         self.count += 1;
         self.sum_hz += n_hz;
@@ -47,6 +53,7 @@ impl StepFrequencyPool {
         self.histogram[bin as usize] += 1;
     }
 
+    /// Adds every sample of `other` (another run's pool).
     pub fn merge(&mut self, other: &StepFrequencyPool) {
         self.count += other.count;
         self.sum_hz += other.sum_hz;
@@ -82,6 +89,7 @@ impl StepFrequencyPool {
         self.histogram.iter().map(|&c| c as f64 / total).collect()
     }
 
+    /// Centre of every histogram bin \[Hz\].
     pub fn bin_centres_hz() -> Vec<f64> {
         (0..HISTOGRAM_BINS)
             .map(|k| HISTOGRAM_FROM_HZ + (k as f64 + 0.5) * HISTOGRAM_BIN_HZ)
@@ -94,13 +102,15 @@ impl StepFrequencyPool {
 pub struct RunStats {
     /// Duration of T_full \[s\] (0 if the deck never held 95 % of Np).
     pub full_occupancy_s: f64,
-    /// First and last sample of T_full (equal when empty).
+    /// First sample of T_full.
     pub full_from_sample: usize,
+    /// Last sample of T_full (equal to the first when empty).
     pub full_to_sample: usize,
     /// Mean over T_full of (pedestrians on the deck)/(BL) [ped/m²].
     pub deck_density_mean_ped_m2: f64,
     /// Mean speed of the pedestrians on the deck over T_full [m/s] (all agent-samples).
     pub speed_mean_m_s: f64,
+    /// Step frequencies of the pedestrians on the deck over T_full.
     pub step_frequency: StepFrequencyPool,
 }
 
