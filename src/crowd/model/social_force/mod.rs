@@ -36,9 +36,9 @@ pub use self::lanes::{MAX_LANE_CANDIDATES, STUCK_MARGIN_M_S};
 ///    fᵢ is 1 on a narrow walkway and the own-pace factor on a
 ///    wider one (some own pace survives where others can pass);
 ///    pressure from behind: the strongest wish w of a follower stuck in its
-///    path within `pressure_gap_m` behind raises vᵢ to vᵢ + λ_B(ρᵢ)(w − vᵢ)
-///    , at most max(vᵢ, c_B·V(ρᵢ)), c_B 1
-///    on a narrow walkway (the wish is last step's, from the frozen generation);
+///    path within `pressure_gap_m` behind raises vᵢ to vᵢ + λ_B(ρᵢ)(w − vᵢ),
+///    at most max(vᵢ, c_B·V(ρᵢ)), c_B 1 on a narrow walkway (the wish is last
+///    step's, remembered by the model and shown through the grid);
 /// 2. lane choice: for lateral offsets 0, ±δ, …, ±Kδ the free gap s_c to the
 ///    nearest agent ahead whose disc overlaps that lane; expected speed
 ///    min(vᵢ, s_c/T) minus `lane_change_cost_per_s`·|offset|; the best lane is
@@ -55,8 +55,11 @@ pub use self::lanes::{MAX_LANE_CANDIDATES, STUCK_MARGIN_M_S};
 ///    than the free gap s₀ (so no one walks into the agent ahead), contact
 ///    overlaps removed by half each (Jacobi projection), walls impenetrable.
 ///
-/// Steps 1-3 and the pair terms of 4 are [`OperationalModel::perceive`]; the
+/// Steps 0-3 and the pair terms of 4 are [`OperationalModel::perceive`]
+/// (neighbour scan, desired pace, lane choice, preferred velocity); the
 /// walls, the fluctuation, the integration and 5 are [`OperationalModel::advance`].
+/// What it remembers of an agent between steps (perceived density, wish) is
+/// its own [`SocialForceMemory`].
 pub struct SocialForce {
     /// The parameters (validated).
     pub params: CrowdParams,

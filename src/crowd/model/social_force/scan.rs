@@ -31,7 +31,7 @@ pub(super) struct ScanReach {
     half_length: f64,
     /// Lookahead of the lanes \[m\].
     pub lookahead: f64,
-    /// Candidate lanes on each side k, and all of them 2k + 1.
+    /// Candidate lanes on each side, k.
     pub k: usize,
     /// Number of candidate lanes, 2k + 1.
     pub lanes: usize,
