@@ -6,40 +6,43 @@
 use super::grid::CellGrid;
 use super::model::Corridor;
 use super::params::CrowdParams;
-use crate::error::Error;
+use crate::error::{Error, Range};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 
 /// Length of the starting area as a multiple of the deck length (paper §3.1).
 pub const START_AREA_FACTOR: f64 = 10.0;
-/// Extra clearance kept between placed discs [m], so no two start in contact.
+/// Extra clearance kept between placed discs \[m\], so no two start in contact.
 pub const PLACEMENT_CLEARANCE_M: f64 = 0.02;
 
 /// One crowd cell of the paper's study: deck length, width and density.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CrowdScenario {
+    /// Deck length L \[m\].
     pub deck_length_m: f64,
+    /// Deck width B, also of the starting area and the run-out \[m\].
     pub deck_width_m: f64,
+    /// Crowd density ρ [ped/m²].
     pub density_ped_m2: f64,
 }
+
+/// Decks and densities the crowd model is built and calibrated for.
+pub const CROWD_LENGTH_RANGE: Range = Range::closed(5.0, 500.0, "m");
+pub const CROWD_WIDTH_RANGE: Range = Range::closed(1.0, 10.0, "m");
+pub const CROWD_DENSITY_RANGE: Range = Range::closed(0.001, 2.5, "ped/m²");
 
 impl CrowdScenario {
     /// Validates the ranges the model supports (the error names the field).
     pub fn new(deck_length_m: f64, deck_width_m: f64, density_ped_m2: f64) -> Result<Self, Error> {
-        let check = |name: &str, v: f64, lo: f64, hi: f64| {
-            if v.is_finite() && v >= lo && v <= hi {
-                Ok(())
-            } else {
-                Err(Error::input(
-                    name,
-                    format!("{v} is out of range for the crowd model: allowed [{lo}, {hi}]"),
-                ))
-            }
+        let check = |field: &str, value: f64, range: Range| {
+            range.check(field, Some(value)).map_err(|e| {
+                Error::input(e.field, format!("{} (the crowd model's range)", e.message))
+            })
         };
-        check("bridge.length_m", deck_length_m, 5.0, 500.0)?;
-        check("bridge.width_m", deck_width_m, 1.0, 10.0)?;
-        check("densities_ped_m2", density_ped_m2, 0.001, 2.5)?;
+        check("bridge.length_m", deck_length_m, CROWD_LENGTH_RANGE)?;
+        check("bridge.width_m", deck_width_m, CROWD_WIDTH_RANGE)?;
+        check("densities_ped_m2", density_ped_m2, CROWD_DENSITY_RANGE)?;
         let scenario = CrowdScenario {
             deck_length_m,
             deck_width_m,
@@ -81,7 +84,7 @@ impl CrowdScenario {
         }
     }
 
-    /// Length of the starting area [m].
+    /// Length of the starting area \[m\].
     pub fn start_area_length_m(&self) -> f64 {
         START_AREA_FACTOR * self.deck_length_m
     }
@@ -89,8 +92,11 @@ impl CrowdScenario {
 
 /// Initial position and desired speed of every pedestrian.
 pub struct Placement {
+    /// Position along the walkway of each pedestrian (−10L to 0) \[m\].
     pub x_m: Vec<f64>,
+    /// Position across the walkway of each pedestrian \[m\].
     pub y_m: Vec<f64>,
+    /// Desired speed v⁰ of each pedestrian [m/s].
     pub desired_speed_m_s: Vec<f64>,
 }
 
@@ -102,7 +108,6 @@ pub fn place(
     params: &CrowdParams,
     rng: &mut ChaCha8Rng,
 ) -> Result<Placement, Error> {
-    let n = scenario.pedestrians();
     let r = params.body_radius_m;
     let b = scenario.deck_width_m;
     if b < 2.0 * r + 0.1 {
@@ -111,6 +116,23 @@ pub fn place(
             format!("{b} m is too narrow for pedestrians of radius {r} m"),
         ));
     }
+    let (x_m, y_m) = place_discs(scenario, r, rng)?;
+    let desired_speed_m_s = desired_speeds(params, x_m.len(), rng)?;
+    Ok(Placement {
+        x_m,
+        y_m,
+        desired_speed_m_s,
+    })
+}
+
+/// Positions of 10ρBL discs of radius `r` in the starting area, by random
+/// sequential addition (rejecting overlaps).
+fn place_discs(
+    scenario: &CrowdScenario,
+    r: f64,
+    rng: &mut ChaCha8Rng,
+) -> Result<(Vec<f64>, Vec<f64>), Error> {
+    let (n, b) = (scenario.pedestrians(), scenario.deck_width_m);
     let length = scenario.start_area_length_m();
     let min_gap = 2.0 * r + PLACEMENT_CLEARANCE_M;
     let mut grid = CellGrid::new(min_gap.max(0.5));
@@ -143,23 +165,23 @@ pub fn place(
             y_m.push(y);
         }
     }
+    Ok((x_m, y_m))
+}
+
+/// `n` desired speeds from the truncated Gaussian of paper §3.1 (by rejection).
+fn desired_speeds(params: &CrowdParams, n: usize, rng: &mut ChaCha8Rng) -> Result<Vec<f64>, Error> {
     let normal = Normal::new(
         params.desired_speed_mean_m_s,
         params.desired_speed_std_m_s.max(1e-12),
     )
     .map_err(|e| Error::input("traffic.crowd.desired_speed_std_m_s", e.to_string()))?;
     let (lo, hi) = (params.desired_speed_min_m_s, params.desired_speed_max_m_s);
-    let desired_speed_m_s = (0..n)
+    Ok((0..n)
         .map(|_| loop {
             let v = normal.sample(rng);
             if (lo..=hi).contains(&v) {
                 break v;
             }
         })
-        .collect();
-    Ok(Placement {
-        x_m,
-        y_m,
-        desired_speed_m_s,
-    })
+        .collect())
 }
