@@ -8,8 +8,9 @@
 //! Table 4 width, beside M-GESM's interpolation of Table 4 at B.
 
 use footbridge_crowd::crowd::stats::for_each_deck_sample;
-use footbridge_crowd::crowd::{run_stats, simulate, CrowdParams, CrowdScenario, StepFrequencyPool};
+use footbridge_crowd::crowd::{run_stats, simulate, CrowdParams, CrowdScenario};
 use footbridge_crowd::parallel::map_in_order;
+use footbridge_crowd::signal::histogram::{BinSet, Histogram};
 use footbridge_crowd::spectral::mgesm::{
     step_pdf, TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS,
 };
@@ -72,7 +73,7 @@ fn main() {
                 st.full_from_sample,
                 st.full_to_sample,
             );
-            if st.full_occupancy_s == 0.0 {
+            if st.occupancy.full_occupancy_s == 0.0 {
                 let mut on = vec![0u32; run.trajectories.samples];
                 for t in &run.trajectories.tracks {
                     for (k, &x) in t.position_m.iter().enumerate() {
@@ -114,16 +115,16 @@ fn main() {
     let mut worst_s: f64 = 0.0;
     for &(w, d) in &cells {
         let mine: Vec<_> = results.iter().filter(|r| r.0 == w && r.1 == d).collect();
-        let mut pool = StepFrequencyPool::default();
+        let mut pool = Histogram::with_bins(BinSet::STEP_FREQUENCY_TABLE4);
         let (mut v, mut dens, mut tf, mut ags, mut cpu, mut ov) = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0f64);
         let mut between = 0.0;
         let mut explained = 0.0;
         let mut time_share = 0.0;
         for r in &mine {
             pool.merge(&r.2.step_frequency);
-            v += r.2.speed_mean_m_s;
-            dens += r.2.deck_density_mean_ped_m2;
-            tf += r.2.full_occupancy_s;
+            v += r.2.occupancy.speed_mean_m_s;
+            dens += r.2.occupancy.deck_density_mean_ped_m2;
+            tf += r.2.occupancy.full_occupancy_s;
             ags += r.3;
             cpu += r.4;
             ov = ov.max(r.5);
@@ -142,18 +143,18 @@ fn main() {
             }
             None => (TABLE4_MEAN_HZ[w][d], TABLE4_STD_HZ[w][d]),
         };
-        worst_m = worst_m.max((pool.mean_hz() - pm).abs());
-        worst_s = worst_s.max((pool.std_hz() / ps - 1.0).abs());
+        worst_m = worst_m.max((pool.mean() - pm).abs());
+        worst_s = worst_s.max((pool.std() / ps - 1.0).abs());
         println!(
             "{:.1}  {:.1}  | {:.4}  {:.4}  {:+.4} | {:.4}  {:.4}  {:.2}  | {:.3}  {:.3}  {:5.0} | {:5.0}  {:.3} | {:.2}",
-            width_of(w), TABLE4_DENSITIES[d], pool.mean_hz(), pm, pool.mean_hz() - pm, pool.std_hz(), ps,
-            pool.std_hz() / ps, v / k, dens / k, tf / k, ags / cpu / 1000.0, ov,
-            between / k / pool.std_hz().powi(2)
+            width_of(w), TABLE4_DENSITIES[d], pool.mean(), pm, pool.mean() - pm, pool.std(), ps,
+            pool.std() / ps, v / k, dens / k, tf / k, ags / cpu / 1000.0, ov,
+            between / k / pool.std().powi(2)
         );
         println!(
             "      share of the between-walker variance explained by v0: {:.2}; share of the variance in the deck mean over time: {:.2}",
             explained / between,
-            time_share / k / pool.std_hz().powi(2)
+            time_share / k / pool.std().powi(2)
         );
     }
     println!(

@@ -7,13 +7,14 @@
 //! through [`crate::parallel`].
 
 use crate::assess::{assess, AssessOptions};
-use crate::crowd::stats::{run_stats, RunStats, StepFrequencyPool};
+use crate::crowd::stats::{run_stats, RunStats};
 use crate::crowd::{simulate, CrowdParams, CrowdScenario};
 use crate::error::Error;
 use crate::input::{parse_assess_json, AssessInput};
 use crate::parallel::map_in_order;
 use crate::pedestrian::{mean_speed_m_s, step_frequency_hz};
 use crate::signal::ensemble;
+use crate::signal::histogram::{BinSet, Histogram};
 use crate::spectral::mgesm::{TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS};
 use crate::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording, WalkerLoads};
 use rand::SeedableRng;
@@ -123,7 +124,7 @@ pub fn run_job(job: StudyJob, params: &CrowdParams) -> Result<JobResult, Error> 
     let run = simulate(&scenario, params, job.seed)?;
     let stats = run_stats(&scenario, &run.trajectories);
     let mut a_max_m_s2 = Vec::new();
-    if width_m == STUDY_BRIDGE_WIDTH_M && stats.full_occupancy_s > 0.0 {
+    if width_m == STUDY_BRIDGE_WIDTH_M && stats.occupancy.full_occupancy_s > 0.0 {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(job.seed ^ 0x5EED_F00D);
         let loads = WalkerLoads::from_trajectories(&run.trajectories, FORCE_AMPLITUDE_N, &mut rng);
         let window = RecordWindow {
@@ -172,7 +173,7 @@ pub struct CellSummary {
     pub eq11_speed_m_s: f64,
     pub deck_density_mean_ped_m2: f64,
     pub full_occupancy_mean_s: f64,
-    pub step_frequency: StepFrequencyPool,
+    pub step_frequency: Histogram,
 }
 
 /// One bridge at one density: the time-domain mean a_max beside the spectral and guideline methods.
@@ -230,25 +231,22 @@ pub fn summarize(results: &[JobResult]) -> StudySummary {
             }
             let full: Vec<&&JobResult> = mine
                 .iter()
-                .filter(|r| r.stats.full_occupancy_s > 0.0)
+                .filter(|r| r.stats.occupancy.full_occupancy_s > 0.0)
                 .collect();
-            let mut pool = StepFrequencyPool::default();
+            let mut pool = Histogram::with_bins(BinSet::STEP_FREQUENCY_TABLE4);
             let (mut speed, mut density, mut duration) = (0.0, 0.0, 0.0);
-            let run_means: Vec<f64> = full
-                .iter()
-                .map(|r| r.stats.step_frequency.mean_hz())
-                .collect();
+            let run_means: Vec<f64> = full.iter().map(|r| r.stats.step_frequency.mean()).collect();
             for r in &full {
                 pool.merge(&r.stats.step_frequency);
-                speed += r.stats.speed_mean_m_s;
-                density += r.stats.deck_density_mean_ped_m2;
-                duration += r.stats.full_occupancy_s;
+                speed += r.stats.occupancy.speed_mean_m_s;
+                density += r.stats.occupancy.deck_density_mean_ped_m2;
+                duration += r.stats.occupancy.full_occupancy_s;
             }
             let k = full.len().max(1) as f64;
             let (pm, ps) = (TABLE4_MEAN_HZ[w][d], TABLE4_STD_HZ[w][d]);
             if !full.is_empty() {
-                worst_mean = worst_mean.max((pool.mean_hz() - pm).abs());
-                worst_std = worst_std.max((pool.std_hz() / ps - 1.0).abs());
+                worst_mean = worst_mean.max((pool.mean() - pm).abs());
+                worst_std = worst_std.max((pool.std() / ps - 1.0).abs());
             } else {
                 worst_mean = f64::max(worst_mean, pm);
                 worst_std = f64::max(worst_std, 1.0);
@@ -258,8 +256,8 @@ pub fn summarize(results: &[JobResult]) -> StudySummary {
                 density_ped_m2,
                 runs: mine.len(),
                 runs_without_full_occupancy: mine.len() - full.len(),
-                step_mean_hz: pool.mean_hz(),
-                step_std_hz: pool.std_hz(),
+                step_mean_hz: pool.mean(),
+                step_std_hz: pool.std(),
                 paper_step_mean_hz: pm,
                 paper_step_std_hz: ps,
                 step_mean_standard_error_hz: ensemble::standard_error(&run_means),

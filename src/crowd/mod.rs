@@ -25,4 +25,4 @@ pub mod stats;
 pub use engine::{simulate, CrowdRun};
 pub use params::CrowdParams;
 pub use scenario::CrowdScenario;
-pub use stats::{run_stats, RunStats, StepFrequencyPool};
+pub use stats::{run_stats, OccupancyStats, RunStats};

@@ -1,117 +1,65 @@
 //! Crowd statistics of paper §3.1-3.2 from one run's trajectories: the
 //! full-occupancy window T_full, the mean deck density and speed over it, and
 //! the step-frequency samples (Eq 10 of the 5-s moving average of speed) of
-//! the pedestrians on the deck during T_full, pooled so runs can be merged.
+//! the pedestrians on the deck during T_full, in a histogram runs can merge.
 
 use super::scenario::CrowdScenario;
+use crate::signal::ensemble;
+use crate::signal::histogram::{BinSet, Histogram};
 use crate::trajectory::Trajectories;
 use serde::{Deserialize, Serialize};
 
 /// Fraction of Np = ρBL on the deck that opens and closes T_full (paper §3.1).
 pub const FULL_OCCUPANCY_FRACTION: f64 = 0.95;
-/// Lower edge of the step-frequency histogram \[Hz\].
-pub const HISTOGRAM_FROM_HZ: f64 = 0.8;
-/// Bin width of the step-frequency histogram \[Hz\].
-pub const HISTOGRAM_BIN_HZ: f64 = 0.01;
-/// Number of bins of the step-frequency histogram (0.8 to 2.6 Hz).
-pub const HISTOGRAM_BINS: usize = 180;
-
-/// Pooled step-frequency samples: moments and a histogram, mergeable.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct StepFrequencyPool {
-    /// Number of samples.
-    pub count: u64,
-    /// Sum of the samples \[Hz\].
-    pub sum_hz: f64,
-    /// Sum of their squares \[Hz²\].
-    pub sum_sq_hz2: f64,
-    /// counts per bin from [`HISTOGRAM_FROM_HZ`] in steps of [`HISTOGRAM_BIN_HZ`]
-    /// (samples outside fall in the end bins).
-    pub histogram: Vec<u64>,
+/// The crowd's statistics over T_full (paper §3.1): one run's, or the mean
+/// of many runs'.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct OccupancyStats {
+    /// Mean speed of the pedestrians on the deck over T_full \[m/s\] (all agent-samples).
+    pub speed_mean_m_s: f64,
+    /// Mean over T_full of (pedestrians on the deck)/(BL) \[ped/m²\].
+    pub deck_density_mean_ped_m2: f64,
+    /// Duration of T_full \[s\] (0 if the deck never held 95 % of Np).
+    pub full_occupancy_s: f64,
 }
 
-impl Default for StepFrequencyPool {
-    fn default() -> Self {
-        StepFrequencyPool {
-            count: 0,
-            sum_hz: 0.0,
-            sum_sq_hz2: 0.0,
-            histogram: vec![0; HISTOGRAM_BINS],
-        }
-    }
-}
-
-impl StepFrequencyPool {
-    /// Adds one step-frequency sample `n_hz` \[Hz\].
-    pub fn add(&mut self, n_hz: f64) {
-        self.count += 1;
-        self.sum_hz += n_hz;
-        self.sum_sq_hz2 += n_hz * n_hz;
-        let bin = ((n_hz - HISTOGRAM_FROM_HZ) / HISTOGRAM_BIN_HZ)
-            .floor()
-            .clamp(0.0, (HISTOGRAM_BINS - 1) as f64);
-        self.histogram[bin as usize] += 1;
-    }
-
-    /// Adds every sample of `other` (another run's pool).
-    pub fn merge(&mut self, other: &StepFrequencyPool) {
-        self.count += other.count;
-        self.sum_hz += other.sum_hz;
-        self.sum_sq_hz2 += other.sum_sq_hz2;
-        for (a, b) in self.histogram.iter_mut().zip(&other.histogram) {
-            *a += b;
-        }
-    }
-
-    /// Mean \[Hz\] (0 when empty).
-    pub fn mean_hz(&self) -> f64 {
-        if self.count == 0 {
-            0.0
-        } else {
-            self.sum_hz / self.count as f64
-        }
-    }
-
-    /// Standard deviation \[Hz\] (population; 0 when empty).
-    pub fn std_hz(&self) -> f64 {
-        if self.count == 0 {
-            return 0.0;
-        }
-        let m = self.mean_hz();
-        (self.sum_sq_hz2 / self.count as f64 - m * m)
-            .max(0.0)
-            .sqrt()
-    }
-
-    /// Probability density per bin [1/Hz] (bin centres from [`Self::bin_centres_hz`]).
-    pub fn pdf_per_hz(&self) -> Vec<f64> {
-        let total = self.count.max(1) as f64 * HISTOGRAM_BIN_HZ;
-        self.histogram.iter().map(|&c| c as f64 / total).collect()
-    }
-
-    /// Centre of every histogram bin \[Hz\].
-    pub fn bin_centres_hz() -> Vec<f64> {
-        (0..HISTOGRAM_BINS)
-            .map(|k| HISTOGRAM_FROM_HZ + (k as f64 + 0.5) * HISTOGRAM_BIN_HZ)
-            .collect()
+impl OccupancyStats {
+    /// The mean of each statistic over `runs` (None for no run).
+    pub fn mean_of(runs: &[OccupancyStats]) -> Option<OccupancyStats> {
+        let mean =
+            |f: fn(&OccupancyStats) -> f64| ensemble::mean(&runs.iter().map(f).collect::<Vec<_>>());
+        (!runs.is_empty()).then(|| OccupancyStats {
+            speed_mean_m_s: mean(|c| c.speed_mean_m_s),
+            deck_density_mean_ped_m2: mean(|c| c.deck_density_mean_ped_m2),
+            full_occupancy_s: mean(|c| c.full_occupancy_s),
+        })
     }
 }
 
 /// Statistics of one run over its full-occupancy window.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct RunStats {
-    /// Duration of T_full \[s\] (0 if the deck never held 95 % of Np).
-    pub full_occupancy_s: f64,
     /// First sample of T_full.
     pub full_from_sample: usize,
     /// Last sample of T_full (equal to the first when empty).
     pub full_to_sample: usize,
-    /// Mean over T_full of (pedestrians on the deck)/(BL) [ped/m²].
-    pub deck_density_mean_ped_m2: f64,
-    /// Mean speed of the pedestrians on the deck over T_full [m/s] (all agent-samples).
-    pub speed_mean_m_s: f64,
-    /// Step frequencies of the pedestrians on the deck over T_full.
-    pub step_frequency: StepFrequencyPool,
+    /// Speed, density and duration of T_full.
+    #[serde(flatten)]
+    pub occupancy: OccupancyStats,
+    /// Step frequencies of the pedestrians on the deck over T_full, in the
+    /// Table 4 bins ([`BinSet::STEP_FREQUENCY_TABLE4`]).
+    pub step_frequency: Histogram,
+}
+
+impl RunStats {
+    fn empty(first: usize, last: usize) -> Self {
+        RunStats {
+            full_from_sample: first,
+            full_to_sample: last,
+            occupancy: OccupancyStats::default(),
+            step_frequency: Histogram::with_bins(BinSet::STEP_FREQUENCY_TABLE4),
+        }
+    }
 }
 
 /// Number of pedestrians on the deck [0, L] at every sample.
@@ -155,19 +103,11 @@ pub fn run_stats(scenario: &CrowdScenario, trajectories: &Trajectories) -> RunSt
     let full = |k: &usize| on_deck[*k] as f64 >= threshold;
     let first = (0..samples).find(full);
     let last = (0..samples).rev().find(full);
-    let mut stats = RunStats {
-        full_occupancy_s: 0.0,
-        full_from_sample: 0,
-        full_to_sample: 0,
-        deck_density_mean_ped_m2: 0.0,
-        speed_mean_m_s: 0.0,
-        step_frequency: StepFrequencyPool::default(),
-    };
     let (Some(first), Some(last)) = (first, last) else {
-        return stats;
+        return RunStats::empty(0, 0);
     };
-    stats = window_stats(scenario, trajectories, &on_deck, first, last);
-    stats.full_occupancy_s = (last - first) as f64 * trajectories.sample_interval_s;
+    let mut stats = window_stats(scenario, trajectories, &on_deck, first, last);
+    stats.occupancy.full_occupancy_s = (last - first) as f64 * trajectories.sample_interval_s;
     stats
 }
 
@@ -200,7 +140,7 @@ pub fn for_each_deck_sample(
 }
 
 /// Mean density, speed and pooled step frequencies over samples first..=last
-/// (`full_occupancy_s` left 0: the caller says whether this is T_full).
+/// (`occupancy.full_occupancy_s` left 0: the caller says whether this is T_full).
 pub fn window_stats(
     scenario: &CrowdScenario,
     trajectories: &Trajectories,
@@ -208,17 +148,10 @@ pub fn window_stats(
     first: usize,
     last: usize,
 ) -> RunStats {
-    let mut stats = RunStats {
-        full_occupancy_s: 0.0,
-        full_from_sample: first,
-        full_to_sample: last,
-        deck_density_mean_ped_m2: 0.0,
-        speed_mean_m_s: 0.0,
-        step_frequency: StepFrequencyPool::default(),
-    };
+    let mut stats = RunStats::empty(first, last);
     let area = scenario.deck_length_m * scenario.deck_width_m;
     let occupied: f64 = on_deck[first..=last].iter().map(|&c| c as f64).sum();
-    stats.deck_density_mean_ped_m2 = occupied / ((last - first + 1) as f64 * area);
+    stats.occupancy.deck_density_mean_ped_m2 = occupied / ((last - first + 1) as f64 * area);
     let mut speed_sum = 0.0;
     let mut speed_count = 0u64;
     for_each_deck_sample(
@@ -232,7 +165,7 @@ pub fn window_stats(
             speed_count += 1;
         },
     );
-    stats.speed_mean_m_s = if speed_count > 0 {
+    stats.occupancy.speed_mean_m_s = if speed_count > 0 {
         speed_sum / speed_count as f64
     } else {
         0.0
@@ -246,16 +179,22 @@ mod tests {
     use crate::trajectory::Track;
 
     #[test]
-    fn pool_moments_match_hand_values() {
-        // samples 1.5, 1.7: mean 1.6, population std 0.1
-        let mut p = StepFrequencyPool::default();
-        p.add(1.5);
-        p.add(1.7);
-        assert!((p.mean_hz() - 1.6).abs() < 1e-12);
-        assert!((p.std_hz() - 0.1).abs() < 1e-9);
-        let mut q = StepFrequencyPool::default();
-        q.merge(&p);
-        assert_eq!(q, p);
+    fn occupancy_means_by_hand() {
+        let a = OccupancyStats {
+            speed_mean_m_s: 1.0,
+            deck_density_mean_ped_m2: 0.5,
+            full_occupancy_s: 100.0,
+        };
+        let b = OccupancyStats {
+            speed_mean_m_s: 2.0,
+            deck_density_mean_ped_m2: 0.7,
+            full_occupancy_s: 300.0,
+        };
+        let mean = OccupancyStats::mean_of(&[a, b]).unwrap();
+        assert!((mean.speed_mean_m_s - 1.5).abs() < 1e-12);
+        assert!((mean.deck_density_mean_ped_m2 - 0.6).abs() < 1e-12);
+        assert!((mean.full_occupancy_s - 200.0).abs() < 1e-12);
+        assert_eq!(OccupancyStats::mean_of(&[]), None);
     }
 
     #[test]
@@ -282,12 +221,13 @@ mod tests {
             tracks,
         };
         let s = run_stats(&scenario, &t);
-        assert!(s.full_occupancy_s > 0.0);
-        assert!((s.step_frequency.mean_hz() - 1.69).abs() < 1e-9);
-        assert!(s.step_frequency.std_hz() < 1e-6);
-        assert!((s.speed_mean_m_s - 1.0).abs() < 1e-12);
+        assert!(s.occupancy.full_occupancy_s > 0.0);
+        assert!((s.step_frequency.mean() - 1.69).abs() < 1e-9);
+        assert!(s.step_frequency.std() < 1e-6);
+        assert!((s.occupancy.speed_mean_m_s - 1.0).abs() < 1e-12);
         // 5 or 6 on a 10 m² deck: mean density between 0.5 and 0.6
-        assert!(s.deck_density_mean_ped_m2 >= 0.5 && s.deck_density_mean_ped_m2 <= 0.6);
+        let density = s.occupancy.deck_density_mean_ped_m2;
+        assert!((0.5..=0.6).contains(&density));
     }
 
     #[test]

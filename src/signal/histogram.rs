@@ -152,6 +152,16 @@ impl Histogram {
         })
     }
 
+    /// Mean of every value added (0 when empty).
+    pub fn mean(&self) -> f64 {
+        self.gaussian_fit().map_or(0.0, |fit| fit.mean)
+    }
+
+    /// Population standard deviation of every value added (0 when empty).
+    pub fn std(&self) -> f64 {
+        self.gaussian_fit().map_or(0.0, |fit| fit.std)
+    }
+
     /// Centre of bin `i`.
     pub fn bin_centre(&self, i: usize) -> f64 {
         self.lower + (i as f64 + 0.5) * self.bin_width

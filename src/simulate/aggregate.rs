@@ -11,9 +11,9 @@ use super::report::{
 };
 use super::request::SimulateInput;
 use super::run::{ModeRun, RunResult};
-use super::traffic::crowd::CrowdRunStats;
 use crate::assess::LoadModel;
 use crate::bridge::Mode;
+use crate::crowd::OccupancyStats;
 use crate::signal::ensemble;
 use crate::signal::histogram::{BinSet, Histogram};
 use crate::signal::welch::WELCH_WINDOW_SAMPLES;
@@ -126,18 +126,9 @@ fn step_frequency_stats(
 }
 
 /// Run means of the crowd's own T_full statistics (crowd traffic only).
-fn crowd_means(runs: &[&RunResult]) -> Option<CrowdRunStats> {
-    let crowd_runs: Vec<CrowdRunStats> = runs.iter().filter_map(|r| r.crowd).collect();
-    (!crowd_runs.is_empty()).then(|| {
-        let mean = |f: fn(&CrowdRunStats) -> f64| {
-            ensemble::mean(&crowd_runs.iter().map(f).collect::<Vec<_>>())
-        };
-        CrowdRunStats {
-            speed_mean_m_s: mean(|c| c.speed_mean_m_s),
-            deck_density_mean_ped_m2: mean(|c| c.deck_density_mean_ped_m2),
-            full_occupancy_s: mean(|c| c.full_occupancy_s),
-        }
-    })
+fn crowd_means(runs: &[&RunResult]) -> Option<OccupancyStats> {
+    let crowd_runs: Vec<OccupancyStats> = runs.iter().filter_map(|r| r.crowd).collect();
+    OccupancyStats::mean_of(&crowd_runs)
 }
 
 /// What every mode's result at one density shares.
@@ -147,7 +138,7 @@ struct Density<'a> {
     histogram: &'a Histogram,
     step_frequency: &'a StepFrequencyStats,
     pedestrians_on_deck: f64,
-    crowd: Option<CrowdRunStats>,
+    crowd: Option<OccupancyStats>,
     warnings: &'a [String],
 }
 
@@ -319,13 +310,13 @@ mod tests {
     #[test]
     fn crowd_means_only_over_crowd_runs() {
         let mut with = run(0, 0);
-        with.crowd = Some(CrowdRunStats {
+        with.crowd = Some(OccupancyStats {
             speed_mean_m_s: 1.0,
             deck_density_mean_ped_m2: 0.5,
             full_occupancy_s: 100.0,
         });
         let mut other = run(0, 1);
-        other.crowd = Some(CrowdRunStats {
+        other.crowd = Some(OccupancyStats {
             speed_mean_m_s: 2.0,
             deck_density_mean_ped_m2: 0.7,
             full_occupancy_s: 300.0,

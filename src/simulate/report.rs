@@ -3,7 +3,7 @@
 
 use super::calibration::CalibratedMgesm;
 use super::request::TrafficModel;
-use super::traffic::crowd::CrowdRunStats;
+use crate::crowd::OccupancyStats;
 use serde::Serialize;
 
 /// Step-frequency statistics over runs (paper Section 3.2, Figure 3).
@@ -91,7 +91,7 @@ pub struct SimulatedDensity {
     pub calibrated_mgesm: Option<CalibratedMgesm>,
     /// Crowd traffic only: run means of the crowd's own T_full statistics.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub crowd: Option<CrowdRunStats>,
+    pub crowd: Option<OccupancyStats>,
     pub warnings: Vec<String>,
 }
 

@@ -5,7 +5,8 @@
 use super::request::{SimulateInput, TrafficModel};
 use super::schedule::DensitySchedule;
 use super::streams::run_rng;
-use super::traffic::crowd::{self as crowd_traffic, CrowdRunStats};
+use super::traffic::crowd as crowd_traffic;
+use crate::crowd::OccupancyStats;
 use crate::error::Error;
 use crate::signal::ensemble;
 use crate::signal::histogram::Histogram;
@@ -43,7 +44,7 @@ pub struct RunResult {
     pub modes: Vec<ModeRun>,
     /// The crowd run's own T_full statistics (crowd traffic only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub crowd: Option<CrowdRunStats>,
+    pub crowd: Option<OccupancyStats>,
 }
 
 /// Reusable buffers for [`run_one`].

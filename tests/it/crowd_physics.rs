@@ -97,7 +97,9 @@ fn speed_falls_with_density() {
         let mut sum = 0.0;
         for seed in 0..2 {
             let run = simulate(&scenario, &params, seed).unwrap();
-            sum += run_stats(&scenario, &run.trajectories).speed_mean_m_s;
+            sum += run_stats(&scenario, &run.trajectories)
+                .occupancy
+                .speed_mean_m_s;
         }
         sum / 2.0
     };
@@ -136,7 +138,7 @@ fn bad_parameters_are_errors_that_name_the_field() {
 /// Mean speed of the samples on the deck stretch [from, to) during T_full [m/s].
 fn stretch_speed(run: &CrowdRun, scenario: &CrowdScenario, from: f64, to: f64) -> f64 {
     let stats = run_stats(scenario, &run.trajectories);
-    assert!(stats.full_occupancy_s > 0.0);
+    assert!(stats.occupancy.full_occupancy_s > 0.0);
     let (mut sum, mut count) = (0.0, 0.0);
     for track in &run.trajectories.tracks {
         for (j, (&x, &v)) in track.position_m.iter().zip(&track.speed_m_s).enumerate() {

@@ -202,7 +202,7 @@ fn an_engine_importing_the_monte_carlo_is_caught() {
         std::fs::create_dir_all(target.parent().unwrap()).unwrap();
         std::fs::copy(file, &target).unwrap();
     }
-    let engine = copy.join("crowd/engine.rs");
+    let engine = copy.join("crowd/mod.rs");
     let text = std::fs::read_to_string(&engine).unwrap();
     std::fs::write(
         &engine,

@@ -89,7 +89,7 @@ pub fn run_study(args: &Args) -> Result<Value, Error> {
             r.width_m,
             r.density_ped_m2,
             r.job.run,
-            r.stats.step_frequency.mean_hz(),
+            r.stats.step_frequency.mean(),
             started.elapsed().as_secs_f64()
         );
     };

@@ -4,19 +4,12 @@
 //! statistics. Not the crowd itself (see [`crate::crowd`]).
 
 use crate::crowd::stats::{on_deck_counts, peak_occupancy_window, window_stats};
-use crate::crowd::{run_stats, simulate as simulate_crowd, CrowdParams, CrowdScenario};
+use crate::crowd::{
+    run_stats, simulate as simulate_crowd, CrowdParams, CrowdScenario, OccupancyStats,
+};
 use crate::error::Error;
 use crate::timedomain::{RecordWindow, WalkerLoads};
 use rand::Rng;
-use serde::{Deserialize, Serialize};
-
-/// One crowd run's own statistics over T_full.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct CrowdRunStats {
-    pub speed_mean_m_s: f64,
-    pub deck_density_mean_ped_m2: f64,
-    pub full_occupancy_s: f64,
-}
 
 /// Checks that the crowd model accepts this deck and density (errors name the field).
 pub fn check_scenario(
@@ -43,7 +36,7 @@ pub fn crowd_loads(
     density_ped_m2: f64,
     force_amplitude_n: f64,
     rng: &mut impl Rng,
-) -> Result<(WalkerLoads, RecordWindow, CrowdRunStats), Error> {
+) -> Result<(WalkerLoads, RecordWindow, OccupancyStats), Error> {
     let scenario = check_scenario(length_m, width_m, density_ped_m2)?;
     let run = simulate_crowd(&scenario, &CrowdParams::default(), rng.random::<u64>())?;
     let stats = run_stats(&scenario, &run.trajectories);
@@ -51,7 +44,7 @@ pub fn crowd_loads(
     // saturates just below ρ, e.g. 2 of 20 runs at B 2.7 m, ρ 1.5) is
     // recorded over its own fullest stretch instead, and reports
     // full_occupancy_s = 0 so the shortfall shows.
-    let stats = if stats.full_occupancy_s > 0.0 {
+    let stats = if stats.occupancy.full_occupancy_s > 0.0 {
         stats
     } else {
         let (from, to) = peak_occupancy_window(length_m, &run.trajectories).ok_or_else(|| {
@@ -68,10 +61,5 @@ pub fn crowd_loads(
         start_sample: stats.full_from_sample,
         end_sample: stats.full_to_sample,
     };
-    let own = CrowdRunStats {
-        speed_mean_m_s: stats.speed_mean_m_s,
-        deck_density_mean_ped_m2: stats.deck_density_mean_ped_m2,
-        full_occupancy_s: stats.full_occupancy_s,
-    };
-    Ok((loads, window, own))
+    Ok((loads, window, stats.occupancy))
 }
