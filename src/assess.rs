@@ -5,6 +5,7 @@
 use crate::bridge::{Footbridge, Mode};
 use crate::error::Error;
 use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::verdict::VerdictResult;
 use crate::guidelines::{hivoss_rs, hivoss_sdof, setra, uk_na, DesignCodes};
 use crate::input::{AssessInput, Constants, LoadCase, FREQUENCY_RANGE};
 use crate::pedestrian;
@@ -350,8 +351,56 @@ impl ChartRange {
     }
 }
 
+/// The design codes' governing a_max of `mode` with its natural frequency
+/// swept over `frequencies` (see [`ChartCodes`]); their warnings join `warnings`.
+fn chart_codes(
+    bridge: &Footbridge,
+    mode: &Mode,
+    codes: &DesignCodes,
+    frequencies: &[f64],
+    warnings: &mut Vec<String>,
+) -> ChartCodes {
+    let swept = |frequency_hz| Mode {
+        frequency_hz,
+        ..mode.clone()
+    };
+    let setra_m_s2 = codes.setra.map(|request| {
+        frequencies
+            .iter()
+            .map(|&f| {
+                setra::assess_mode(bridge, &swept(f), &request)
+                    .governing_a_max_m_s2()
+                    .unwrap_or(0.0)
+            })
+            .collect()
+    });
+    let uk_na_m_s2 = codes.uk_na.and_then(|request| {
+        let mut curve = Vec::with_capacity(frequencies.len());
+        for &f in frequencies {
+            let result = uk_na::assess_mode(bridge, &swept(f), &request);
+            for warning in &result.warnings {
+                if !warnings.contains(warning) {
+                    warnings.push(warning.clone());
+                }
+            }
+            if result.verdict.result == VerdictResult::Incomplete {
+                // δ = 2πξ does not change with the frequency: the whole curve is outside Figure NA.9
+                warnings.push(format!("UK NA: no curve: {}", result.verdict.reason));
+                return None;
+            }
+            curve.push(result.governing_a_max_m_s2().unwrap_or(0.0));
+        }
+        Some(curve)
+    });
+    ChartCodes {
+        setra_m_s2,
+        uk_na_m_s2,
+    }
+}
+
 /// The design chart: each mode's natural frequency swept over `range` (mass,
-/// damping and shape kept), a_max of every method at every density.
+/// damping and shape kept), a_max of every method at every density, and of
+/// each design code the input asks for.
 pub fn chart(input: &AssessInput, range: ChartRange) -> ChartReport {
     let frequencies = range.frequencies_hz();
     let mut warnings = Vec::new();
@@ -392,12 +441,22 @@ pub fn chart(input: &AssessInput, range: ChartRange) -> ChartReport {
                     row
                 })
                 .collect();
+            let codes = input.codes.any().then(|| {
+                chart_codes(
+                    &input.bridge,
+                    mode,
+                    &input.codes,
+                    &frequencies,
+                    &mut warnings,
+                )
+            });
             ChartMode {
                 index,
                 modal_mass_kg: mode.modal_mass_kg,
                 damping_ratio: mode.damping_ratio,
                 shape: mode.shape.label(),
                 densities,
+                codes,
             }
         })
         .collect();

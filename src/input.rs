@@ -5,8 +5,8 @@
 use crate::bridge::{Footbridge, Mode, ModeShape};
 use crate::error::{Error, Range};
 use crate::guidelines::classes::TrafficClass;
-use crate::guidelines::setra::{ComfortLevel, SetraClass, SetraRequest};
-use crate::guidelines::uk_na::{UkNaClass, UkNaRequest};
+use crate::guidelines::setra::{self, ComfortLevel, SetraClass, SetraRequest};
+use crate::guidelines::uk_na::{self, UkNaClass, UkNaRequest};
 use crate::guidelines::DesignCodes;
 use crate::pedestrian::JAM_DENSITY_PED_M2;
 use serde::Deserialize;
@@ -129,10 +129,10 @@ const FORCE_RANGE: Range = Range::open_closed(0.0, 5000.0, "N");
 const SEPARATION_RANGE: Range = Range::open_closed(0.0, 100.0, "m");
 const CROSSINGS_RANGE: Range = Range::open_closed(0.0, 1000.0, "");
 /// UK NA comfort factors (NA.2.44.6): k₁ site usage, k₂ route redundancy, k₃ height, k₄ exposure.
-pub const UK_NA_K1_RANGE: Range = Range::closed(0.6, 1.6, "");
-pub const UK_NA_K2_RANGE: Range = Range::closed(0.7, 1.3, "");
-pub const UK_NA_K3_RANGE: Range = Range::closed(0.7, 1.1, "");
-pub const UK_NA_K4_RANGE: Range = Range::closed(0.8, 1.2, "");
+pub use crate::guidelines::uk_na::{
+    K1_RANGE as UK_NA_K1_RANGE, K2_RANGE as UK_NA_K2_RANGE, K3_RANGE as UK_NA_K3_RANGE,
+    K4_RANGE as UK_NA_K4_RANGE,
+};
 
 /// Parses and validates an assessment request from JSON text.
 pub fn parse_assess_json(text: &str) -> Result<AssessInput, Error> {
@@ -227,7 +227,7 @@ fn validate_setra(raw: RawSetra) -> Result<SetraRequest, Error> {
         })?,
     };
     let required_comfort = match raw.required_comfort.as_deref() {
-        None => ComfortLevel::Mean,
+        None => setra::DEFAULT_REQUIRED_COMFORT,
         Some(text) => ComfortLevel::parse_required(text).ok_or_else(|| {
             Error::input(
                 "codes.setra.required_comfort",
@@ -261,7 +261,7 @@ fn validate_uk_na(raw: RawUkNa) -> Result<UkNaRequest, Error> {
         })?,
     };
     let factor = |field: &str, range: Range, value: Option<f64>| match value {
-        None => Ok(1.0),
+        None => Ok(uk_na::FACTOR_DEFAULT),
         v => range.check(&format!("codes.uk_na.{field}"), v),
     };
     Ok(UkNaRequest {

@@ -140,6 +140,23 @@ pub struct ChartMode {
     pub damping_ratio: f64,
     pub shape: String,
     pub densities: Vec<ChartDensity>,
+    /// The design codes' curves, when the input asks for codes.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub codes: Option<ChartCodes>,
+}
+
+/// Each requested design code's governing a_max at every swept frequency
+/// [m/s²] (each code takes its own crowd from its class, so the curves do not
+/// depend on the input's densities): Sétra the case Table 2.5 requires, UK NA
+/// the largest of its walking group, jogging group and crowd; 0 where the code
+/// requires no calculation. `uk_na_m_s2` is absent when the UK NA check is
+/// `incomplete` (a log decrement above Figure NA.9; the chart's warnings say so).
+#[derive(Debug, Clone, Serialize)]
+pub struct ChartCodes {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub setra_m_s2: Option<Vec<f64>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub uk_na_m_s2: Option<Vec<f64>>,
 }
 
 #[derive(Debug, Clone, Serialize)]

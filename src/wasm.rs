@@ -15,7 +15,7 @@
 //! message on the console so the page can show a readable error.
 
 use crate::error::{Error, ErrorEnvelope};
-use crate::guidelines::classes;
+use crate::guidelines::{self, classes};
 use crate::report::to_checked_json;
 use crate::{AssessInput, AssessOptions, ChartRange};
 use serde::Deserialize;
@@ -74,6 +74,15 @@ pub fn chart(input: JsValue, from_hz: f64, to_hz: f64, points: f64) -> JsValue {
 #[wasm_bindgen]
 pub fn reference_classes() -> JsValue {
     to_js(to_checked_json(&classes::reference_classes()))
+}
+
+/// The design codes' choices, for the page's selects:
+/// `{setra: {classes: [{name, description, density_ped_m2?}], comfort_levels: [{name, upper_m_s2}],
+/// default_required_comfort}, uk_na: {classes: [{name, walkers, joggers, crowd_density_ped_m2}],
+/// factors: [{field, label, table?, min, max, default, rows?: [{name, value}]}], a_limit_bounds_m_s2}}`.
+#[wasm_bindgen]
+pub fn code_options() -> JsValue {
+    to_js(to_checked_json(&guidelines::code_options()))
 }
 
 fn parse_flags(options: Option<JsValue>) -> Result<AssessFlags, Error> {

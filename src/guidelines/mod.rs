@@ -12,6 +12,8 @@ pub mod setra;
 pub mod uk_na;
 pub mod verdict;
 
+use serde::Serialize;
+
 /// The design codes an assessment asks for (the input's `codes`); none by default.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct DesignCodes {
@@ -23,5 +25,22 @@ impl DesignCodes {
     /// Whether any code is asked for.
     pub fn any(&self) -> bool {
         self.setra.is_some() || self.uk_na.is_some()
+    }
+}
+
+/// The design codes' choices as data (classes, comfort levels, k-factor rows),
+/// for a boundary to offer: `{setra: {classes, comfort_levels,
+/// default_required_comfort}, uk_na: {classes, factors, a_limit_bounds_m_s2}}`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CodeOptions {
+    pub setra: setra::SetraOptions,
+    pub uk_na: uk_na::UkNaOptions,
+}
+
+/// Every code's choices, as [`setra::options`] and [`uk_na::options`] give them.
+pub fn code_options() -> CodeOptions {
+    CodeOptions {
+        setra: setra::options(),
+        uk_na: uk_na::options(),
     }
 }

@@ -61,6 +61,28 @@ impl SetraClass {
     }
 }
 
+impl SetraClass {
+    /// Every class, I (the most demanding) first.
+    pub const ALL: [SetraClass; 4] = [
+        SetraClass::I,
+        SetraClass::II,
+        SetraClass::III,
+        SetraClass::IV,
+    ];
+
+    /// What the class stands for (§2.1, Stage 1), in a word or two: I urban, very heavy
+    /// traffic (dense crowds); II urban or suburban, heavy traffic, at times loaded over
+    /// the whole deck; III standard use, at times crossed by large groups; IV seldom used.
+    pub fn description(self) -> &'static str {
+        match self {
+            SetraClass::I => "very heavy traffic",
+            SetraClass::II => "heavy traffic",
+            SetraClass::III => "standard use",
+            SetraClass::IV => "seldom used",
+        }
+    }
+}
+
 /// Sétra's comfort levels for vertical peak acceleration (§2.2, Stage 2):
 /// maximum ≤ 0.5, mean ≤ 1.0, minimum ≤ 2.5 m/s², above: unacceptable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize)]
@@ -112,6 +134,60 @@ impl ComfortLevel {
             ComfortLevel::Minimum => "minimum",
             ComfortLevel::Unacceptable => "unacceptable",
         }
+    }
+}
+
+/// One Sétra class as data: its name, what it stands for and its crowd density (none for IV).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ClassOption {
+    pub name: SetraClass,
+    pub description: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub density_ped_m2: Option<f64>,
+}
+
+/// One comfort level the owner may require, with its limit [m/s²].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ComfortOption {
+    pub name: ComfortLevel,
+    pub upper_m_s2: f64,
+}
+
+/// What the Sétra check offers an owner: the classes (§2.1), the comfort
+/// levels that can be required (§2.2) and the default one.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SetraOptions {
+    pub classes: Vec<ClassOption>,
+    pub comfort_levels: Vec<ComfortOption>,
+    pub default_required_comfort: ComfortLevel,
+}
+
+/// The comfort level required when the input names none.
+pub const DEFAULT_REQUIRED_COMFORT: ComfortLevel = ComfortLevel::Mean;
+
+/// The Sétra choices as data, for a boundary to offer (the page's selects).
+pub fn options() -> SetraOptions {
+    SetraOptions {
+        classes: SetraClass::ALL
+            .into_iter()
+            .map(|name| ClassOption {
+                name,
+                description: name.description(),
+                density_ped_m2: name.density_ped_m2(),
+            })
+            .collect(),
+        comfort_levels: [
+            ComfortLevel::Maximum,
+            ComfortLevel::Mean,
+            ComfortLevel::Minimum,
+        ]
+        .into_iter()
+        .map(|name| ComfortOption {
+            name,
+            upper_m_s2: name.limit_m_s2(),
+        })
+        .collect(),
+        default_required_comfort: DEFAULT_REQUIRED_COMFORT,
     }
 }
 
@@ -286,6 +362,14 @@ pub struct SetraResult {
     pub loaded_frequency_hz: Option<f64>,
     pub cases: Vec<CaseResult>,
     pub verdict: Verdict,
+}
+
+impl SetraResult {
+    /// The largest peak acceleration of the cases computed [m/s²], the one the
+    /// verdict judges; `None` when no case was required.
+    pub fn governing_a_max_m_s2(&self) -> Option<f64> {
+        self.cases.iter().map(|c| c.a_max_m_s2).reduce(f64::max)
+    }
 }
 
 /// The Sétra 2006 vertical check of `mode` of `bridge` for `request`.
@@ -579,6 +663,24 @@ mod tests {
         // 3.6·0.955134 = 3.4385 Hz: ψ₂ = 1; p = 0.8·70·7.374124/77.7 = 5.31469 N/m²
         assert_eq!(ii.cases[0].psi, 1.0);
         assert!(close(ii.cases[0].load_n_m2, 5.31469, 1e-4));
+    }
+
+    #[test]
+    fn options_serialise_as_the_boundaries_hand_them_out() {
+        let json = serde_json::to_value(options()).unwrap();
+        assert_eq!(json["classes"].as_array().unwrap().len(), 4);
+        assert_eq!(json["classes"][1]["name"], "II");
+        assert_eq!(json["classes"][1]["density_ped_m2"], 0.8);
+        assert!(json["classes"][3].get("density_ped_m2").is_none());
+        assert_eq!(
+            json["comfort_levels"],
+            serde_json::json!([
+                {"name": "maximum", "upper_m_s2": 0.5},
+                {"name": "mean", "upper_m_s2": 1.0},
+                {"name": "minimum", "upper_m_s2": 2.5},
+            ])
+        );
+        assert_eq!(json["default_required_comfort"], "mean");
     }
 
     #[test]

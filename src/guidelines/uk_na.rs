@@ -24,6 +24,7 @@
 use super::verdict::{significant, Verdict, VerdictResult};
 use crate::bridge::{Footbridge, Mode, ModeShape};
 use crate::dynamics::sdof::{ExactSdof, SdofState};
+use crate::error::Range;
 use crate::numeric::interpolate::{bracket, mix, piecewise_linear_zero_outside};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -139,6 +140,139 @@ pub struct UkNaRequest {
     pub k3: f64,
     /// Exposure: 0.8-1.2, 1 by default.
     pub k4: f64,
+}
+
+/// Allowed k₁ (site usage, Table NA.9): the table's rows span 0.6-1.6.
+pub const K1_RANGE: Range = Range::closed(0.6, 1.6, "");
+/// Allowed k₂ (route redundancy, Table NA.10): 0.7-1.3.
+pub const K2_RANGE: Range = Range::closed(0.7, 1.3, "");
+/// Allowed k₃ (structure height, Table NA.11): 0.7-1.1.
+pub const K3_RANGE: Range = Range::closed(0.7, 1.1, "");
+/// Allowed k₄ (exposure, NA.2.44.6): 0.8-1.2.
+pub const K4_RANGE: Range = Range::closed(0.8, 1.2, "");
+/// k₁-k₄ when the input leaves one out (NA.2.44.6: k₄ is 1 unless the designer says otherwise).
+pub const FACTOR_DEFAULT: f64 = 1.0;
+
+/// One named row of a comfort-factor table: its name and its k.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FactorRow {
+    pub name: &'static str,
+    pub value: f64,
+}
+
+const fn row(name: &'static str, value: f64) -> FactorRow {
+    FactorRow { name, value }
+}
+
+/// k₁, site usage (Table NA.9; the school and the stadium or high-usage
+/// primary routes share 0.8 and one row here, so a value names one row).
+pub const K1_SITE_USAGE: [FactorRow; 5] = [
+    row("hospital or high-sensitivity primary route", 0.6),
+    row("school, stadium or high-usage primary route", 0.8),
+    row("major urban centre", 1.0),
+    row("suburban crossing", 1.3),
+    row("rural environment", 1.6),
+];
+
+/// k₂, route redundancy (Table NA.10).
+pub const K2_ROUTE_REDUNDANCY: [FactorRow; 3] = [
+    row("sole means of access", 0.7),
+    row("primary route", 1.0),
+    row("alternative routes readily available", 1.3),
+];
+
+/// k₃, structure height (Table NA.11).
+pub const K3_HEIGHT: [FactorRow; 3] = [
+    row("greater than 8 m", 0.7),
+    row("4 m to 8 m", 1.0),
+    row("less than 4 m", 1.1),
+];
+
+/// One comfort factor as a boundary offers it: its field (`k1`), what it
+/// stands for, its table, its allowed range and default, and the table's rows
+/// by name (none for k₄, a number the designer chooses).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FactorOptions {
+    pub field: &'static str,
+    pub label: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub table: Option<&'static str>,
+    pub min: f64,
+    pub max: f64,
+    pub default: f64,
+    #[serde(skip_serializing_if = "no_rows")]
+    pub rows: &'static [FactorRow],
+}
+
+fn no_rows(rows: &&[FactorRow]) -> bool {
+    rows.is_empty()
+}
+
+/// One bridge class of Table NA.7 as data.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ClassOption {
+    pub name: UkNaClass,
+    pub walkers: u32,
+    pub joggers: u32,
+    pub crowd_density_ped_m2: f64,
+}
+
+/// What the UK NA check offers a designer: the classes (Table NA.7), k₁-k₄
+/// (NA.2.44.6, Tables NA.9-NA.11) and the bounds a_limit is held within.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct UkNaOptions {
+    pub classes: Vec<ClassOption>,
+    pub factors: Vec<FactorOptions>,
+    pub a_limit_bounds_m_s2: [f64; 2],
+}
+
+/// The UK NA's choices as data, for a boundary to offer (the page's selects).
+pub fn options() -> UkNaOptions {
+    let factor = |field, label, table, range: Range, rows| FactorOptions {
+        field,
+        label,
+        table,
+        min: range.min,
+        max: range.max,
+        default: FACTOR_DEFAULT,
+        rows,
+    };
+    UkNaOptions {
+        classes: [UkNaClass::A, UkNaClass::B, UkNaClass::C, UkNaClass::D]
+            .into_iter()
+            .map(|name| ClassOption {
+                name,
+                walkers: name.walkers(),
+                joggers: name.joggers(),
+                crowd_density_ped_m2: name.crowd_density_ped_m2(),
+            })
+            .collect(),
+        factors: vec![
+            factor(
+                "k1",
+                "site usage",
+                Some("NA.9"),
+                K1_RANGE,
+                &K1_SITE_USAGE[..],
+            ),
+            factor(
+                "k2",
+                "route redundancy",
+                Some("NA.10"),
+                K2_RANGE,
+                &K2_ROUTE_REDUNDANCY[..],
+            ),
+            factor(
+                "k3",
+                "structure height",
+                Some("NA.11"),
+                K3_RANGE,
+                &K3_HEIGHT[..],
+            ),
+            factor("k4", "exposure", None, K4_RANGE, &[]),
+        ],
+        a_limit_bounds_m_s2: [A_LIMIT_MIN_M_S2, A_LIMIT_MAX_M_S2],
+    }
 }
 
 /// The digitised figures, as read once from the shipped JSON.
@@ -466,6 +600,22 @@ pub struct UkNaResult {
     pub warnings: Vec<String>,
 }
 
+impl UkNaResult {
+    /// The largest peak acceleration of the walking group, the jogging group and
+    /// the crowd [m/s²], the one the verdict judges; `None` when none was computed
+    /// (`not_required`, `incomplete`).
+    pub fn governing_a_max_m_s2(&self) -> Option<f64> {
+        [
+            self.walking_group.as_ref().map(|g| g.a_max_m_s2),
+            self.jogging_group.as_ref().map(|g| g.a_max_m_s2),
+            self.crowd.as_ref().map(|c| c.a_max_m_s2),
+        ]
+        .into_iter()
+        .flatten()
+        .reduce(f64::max)
+    }
+}
+
 /// The UK NA (NA.2.44) vertical check of `mode` of `bridge` for `request`.
 pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &UkNaRequest) -> UkNaResult {
     let class = request.class;
@@ -658,6 +808,64 @@ mod tests {
             let theirs: serde_json::Value = serde_json::from_str(&text).unwrap();
             assert_eq!(theirs, file);
         }
+    }
+
+    #[test]
+    fn comfort_factor_rows_are_the_tables_of_the_file() {
+        let file: serde_json::Value = serde_json::from_str(FIGURES_JSON).unwrap();
+        let tables = [
+            ("k1", &K1_SITE_USAGE[..], K1_RANGE),
+            ("k2", &K2_ROUTE_REDUNDANCY[..], K2_RANGE),
+            ("k3", &K3_HEIGHT[..], K3_RANGE),
+        ];
+        for (field, rows, range) in tables {
+            let theirs = file["comfort_factors"][field].as_object().unwrap();
+            let mut values: Vec<f64> = theirs.values().map(|v| v.as_f64().unwrap()).collect();
+            values.dedup();
+            let ours: Vec<f64> = rows.iter().map(|r| r.value).collect();
+            // every row of the table, in its order, one row per value (the file's two 0.8 rows are one)
+            assert_eq!(ours, values, "{field}");
+            for (name, value) in theirs {
+                let row = rows
+                    .iter()
+                    .find(|r| r.value == value.as_f64().unwrap())
+                    .unwrap();
+                let first_word = name.split([' ', ',']).next().unwrap();
+                assert!(
+                    row.name.contains(first_word),
+                    "{field}: {name} in {}",
+                    row.name
+                );
+            }
+            // the rows span the allowed range, ends included
+            assert_eq!(
+                (range.min, range.max),
+                (ours[0], *ours.last().unwrap()),
+                "{field}"
+            );
+        }
+    }
+
+    #[test]
+    fn options_serialise_as_the_boundaries_hand_them_out() {
+        let json = serde_json::to_value(options()).unwrap();
+        assert_eq!(
+            json["classes"][2],
+            serde_json::json!({"name": "C", "walkers": 8, "joggers": 2, "crowd_density_ped_m2": 0.8})
+        );
+        assert_eq!(
+            json["factors"][1],
+            serde_json::json!({"field": "k2", "label": "route redundancy", "table": "NA.10",
+                "min": 0.7, "max": 1.3, "default": 1.0, "rows": [
+                    {"name": "sole means of access", "value": 0.7},
+                    {"name": "primary route", "value": 1.0},
+                    {"name": "alternative routes readily available", "value": 1.3}]})
+        );
+        assert_eq!(
+            json["factors"][3],
+            serde_json::json!({"field": "k4", "label": "exposure", "min": 0.8, "max": 1.2, "default": 1.0})
+        );
+        assert_eq!(json["a_limit_bounds_m_s2"], serde_json::json!([0.5, 2.0]));
     }
 
     #[test]

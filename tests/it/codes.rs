@@ -3,7 +3,7 @@
 //! field names and values, and the errors that name the field.
 
 use footbridge_crowd::report::to_checked_value;
-use footbridge_crowd::{assess, parse_assess_json, AssessOptions};
+use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
 use proptest::prelude::*;
 use serde_json::{json, Value};
 
@@ -174,6 +174,64 @@ fn incomplete_and_not_required_are_finite_and_worded() {
     assert_eq!(second["uk_na"]["verdict"]["result"], "not_required");
     assert_eq!(second["setra"]["verdict"]["result"], "not_required");
     assert_eq!(second["setra"]["frequency_range"], 4);
+}
+
+fn chart_value(text: &str, range: ChartRange) -> Value {
+    let input = parse_assess_json(text).expect("valid input");
+    to_checked_value(&chart(&input, range)).expect("finite chart")
+}
+
+#[test]
+fn chart_carries_each_codes_governing_a_max_at_every_frequency() {
+    let codes = r#", "codes": {"setra": {"class": "II"}, "uk_na": {"class": "C", "k1": 1.3}}"#;
+    let range = ChartRange::new(1.0, 5.0, 41).unwrap();
+    let v = chart_value(&warren_truss(codes), range);
+    let curves = &v["modes"][0]["codes"];
+    let setra = curves["setra_m_s2"].as_array().unwrap();
+    let uk_na = curves["uk_na_m_s2"].as_array().unwrap();
+    assert_eq!((setra.len(), uk_na.len()), (41, 41));
+    // each point is the assessment of the mode moved to that frequency
+    for (i, f) in range.frequencies_hz().into_iter().enumerate().step_by(8) {
+        let moved = warren_truss(codes).replace("2.16", &format!("{f}"));
+        let mode = &report(&moved)["modes"][0]["codes"];
+        let setra_expected = mode["setra"]["cases"]
+            .get(0)
+            .map_or(0.0, |c| c["a_max_m_s2"].as_f64().unwrap());
+        assert_eq!(
+            setra[i].as_f64().unwrap(),
+            setra_expected,
+            "Sétra at {f} Hz"
+        );
+        let u = &mode["uk_na"];
+        let uk_expected = ["walking_group", "jogging_group", "crowd"]
+            .iter()
+            .filter_map(|load| u[load]["a_max_m_s2"].as_f64())
+            .fold(0.0, f64::max);
+        assert_eq!(uk_na[i].as_f64().unwrap(), uk_expected, "UK NA at {f} Hz");
+    }
+    // 1.0 Hz: Sétra range 2 for class II (Case 1, ψ = 0 below 1.0 Hz loaded); 5.0 Hz: range 3, Case 3
+    assert!(setra.iter().any(|a| a.as_f64().unwrap() > 1.0));
+    // one code alone gives its curve alone; no codes, no `codes`
+    let alone = chart_value(
+        &warren_truss(r#", "codes": {"setra": {"class": "III"}}"#),
+        range,
+    );
+    assert!(alone["modes"][0]["codes"].get("uk_na_m_s2").is_none());
+    assert!(alone["modes"][0]["codes"]["setra_m_s2"].is_array());
+    let none = chart_value(&warren_truss(""), range);
+    assert!(none["modes"][0].get("codes").is_none());
+}
+
+#[test]
+fn chart_without_a_uk_na_curve_when_incomplete() {
+    // ξ 4 %: δ = 0.251, above Figure NA.9 at every frequency
+    let text = warren_truss(r#", "codes": {"uk_na": {"class": "B"}}"#).replace("0.006", "0.04");
+    let v = chart_value(&text, ChartRange::new(1.0, 5.0, 5).unwrap());
+    assert!(v["modes"][0]["codes"].get("uk_na_m_s2").is_none());
+    assert!(v["warnings"].as_array().unwrap().iter().any(|w| w
+        .as_str()
+        .unwrap()
+        .starts_with("UK NA: no curve: log decrement")));
 }
 
 proptest! {
