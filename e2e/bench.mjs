@@ -1,6 +1,7 @@
 // Browser benchmarks of the served calculator (`make bench-web`; not a test):
 // one assess, a 400-point design chart and an assess with spectra through the
-// wasm boundary in headless Chromium, the wasm size gzipped, and the time from
+// wasm boundary in headless Chromium, the same assess and chart with both design
+// codes (Sétra II, UK NA C), the wasm size gzipped, and the time from
 // navigation start to the first result on screen. Prints a Markdown table.
 import { readFileSync } from "node:fs";
 import { gzipSync } from "node:zlib";
@@ -53,10 +54,13 @@ try {
       return { median: times[Math.floor(batches / 2)], best: times[0] };
     }
     const check = (r) => { if (r.error) throw new Error(r.error.message); return r; };
+    const withCodes = { ...input, codes: { setra: { class: "II" }, uk_na: { class: "C" } } };
     return {
       assess: perCall(() => check(core.assessInput(input)), 200),
       spectra: perCall(() => check(core.assessInput(input, { spectra: true })), 5),
       chart: perCall(() => check(core.chartInput(input, 1, 5, 400)), 2),
+      assessCodes: perCall(() => check(core.assessInput(withCodes)), 20),
+      chartCodes: perCall(() => check(core.chartInput(withCodes, 1, 5, 400)), 1, 5),
     };
   });
   await context.close();
@@ -70,6 +74,8 @@ try {
     ["one `assess`, De Gasperi (1 mode, 4 densities), JS object in and out", "< 0.2 ms", calls.assess.median, calls.assess.best, "ms"],
     ["400-point design chart (1 mode, 4 densities)", "< 50 ms", calls.chart.median, calls.chart.best, "ms"],
     ["`assess` with spectra (psds and pdfs, 4 densities)", "", calls.spectra.median, calls.spectra.best, "ms"],
+    ["one `assess` with both codes (Sétra II, UK NA C: two group integrations)", "", calls.assessCodes.median, calls.assessCodes.best, "ms"],
+    ["400-point design chart with both codes (1 mode, 4 densities)", "", calls.chartCodes.median, calls.chartCodes.best, "ms"],
     ["page wasm (pkg-page/), gzipped (raw " + (wasm.length / 1024).toFixed(0) + " KB)", "< 250 KB", gzipKB, gzipKB, "KB"],
     ["simulation workers' wasm (pkg/), gzipped (raw " + (workerWasm.length / 1024).toFixed(0) + " KB)", "", workerGzipKB, workerGzipKB, "KB"],
     [`first result after page load (navigation start → table, empty cache, ${PAGE_LOADS} loads)`, "< 500 ms", median(firstResults), Math.min(...firstResults), "ms"],

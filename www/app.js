@@ -4,9 +4,10 @@
 import { loadCore, assessInput, chartInput } from "./core.js";
 import { EXAMPLES, exampleState } from "./examples.js";
 import { stateFromQuery, queryFromState, coreInput, trafficClassInput } from "./state.js";
-import { writeForm, readForm, markErrors } from "./form.js";
+import { writeForm, readForm, markErrors, labelCodeFields } from "./form.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
+import { renderCodes } from "./codes.js";
 import { formatNumber } from "./methods.js";
 import { showStatus, errorText, isInternal } from "./status.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
@@ -43,7 +44,10 @@ function computePlots(input, generation) {
   setTimeout(() => {
     if (generation !== updates || !shown) return;
     const spectra = assessInput(input, { spectra: true });
+    const chartStart = performance.now();
     const chart = chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
+    // for the browser benchmark and the e2e: how long the last design chart took in the core
+    (window.footbridgeTimings ??= {}).lastChartMs = performance.now() - chartStart;
     const failed = [spectra, chart].find((r) => r.error);
     if (failed) {
       showStatus("status", "invalid", errorText(failed.error));
@@ -62,6 +66,7 @@ let updates = 0;
 const pageState = () => ({ ...readForm(), sim: readSimulationForm() });
 
 function update() {
+  const started = performance.now();
   updates += 1;
   const state = pageState();
   history.replaceState(null, "", queryFromState(state));
@@ -74,6 +79,8 @@ function update() {
     shown = null;
     $("results-table").replaceChildren();
     $("verdicts").replaceChildren();
+    $("code-verdicts").replaceChildren();
+    $("code-tables").replaceChildren();
     showResults(false);
     const detail = unplaced.map(errorText).join("; ");
     showStatus("status", "invalid", internal ? `No results: ${errorText(internal)}` : `No results: correct the marked fields.${detail ? " " + detail : ""}`);
@@ -89,10 +96,13 @@ function update() {
   renderTable($("results-table"), report);
   renderWarnings($("warnings-panel"), $("warnings"), report);
   renderVerdicts($("verdicts"), byTrafficClass);
+  renderCodes($("codes-panel"), $("code-verdicts"), $("code-tables"), report);
   fillSelect($("plot-mode"), report.modes.map((m) => `${m.index + 1} · ${formatNumber(m.frequency_hz)} Hz`), true);
   $("plot-mode-label").hidden = report.modes.length < 2;
   fillSelect($("chart-density"), report.modes[0].results.map((r) => `${r.traffic_class ? r.traffic_class + " · " : ""}${formatNumber(r.density_ped_m2)} ped/m²`), true);
   document.body.dataset.state = "ready";
+  // for the browser benchmark and the e2e: from reading the form to the results on screen
+  (window.footbridgeTimings ??= {}).lastResultMs = performance.now() - started;
   valid = true;
   refreshSimulation();
   computePlots(input, updates);
@@ -133,7 +143,8 @@ function wire() {
   const examples = $("examples");
   for (const [key, { label }] of Object.entries(EXAMPLES)) examples.append(new Option(label, key));
   examples.addEventListener("change", () => {
-    if (examples.value) load(exampleState(examples.value));
+    // an example is the paper's bridge; the design codes chosen stay
+    if (examples.value) load({ ...exampleState(examples.value), codes: readForm().codes });
     examples.value = "";
   });
   $("export-csv").addEventListener("click", async () => shown && (await exportModule()).exportCsv(shown.report));
@@ -155,12 +166,13 @@ async function main() {
   }
   const coreLoadedMs = performance.now();
   renderComfortLegend($("comfort-legend"));
+  labelCodeFields();
   wire();
   const state = stateFromQuery(location.search);
   load(state);
   if (state.sim.autorun) startSimulation(); // ?run=1: the link starts its simulation
   // for the browser benchmark: from navigation start to the first result on screen
-  window.footbridgeTimings = { coreLoadedMs, firstResultMs: performance.now() };
+  Object.assign((window.footbridgeTimings ??= {}), { coreLoadedMs, firstResultMs: performance.now() });
 }
 
 main();

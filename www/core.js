@@ -2,11 +2,12 @@
 // it. Every number on the page comes from here; nothing is computed in JS.
 // The page's lean build (pkg-page/: no simulate_run, so no crowd or time-domain engine);
 // the simulation workers load the full one (pkg/, see simulate/worker.js).
-import init, { assess, chart, simulate_estimate, reference_classes, SimulationResults } from "./pkg-page/footbridge_crowd.js";
+import init, { assess, chart, simulate_estimate, reference_classes, code_options, SimulationResults } from "./pkg-page/footbridge_crowd.js";
 import { guarded } from "./status.js";
 
 let ready = null;
 let classes = null;
+let codes = null;
 
 /** Loads the wasm module (once). */
 export function loadCore() {
@@ -19,6 +20,15 @@ export function loadCore() {
 export function referenceClasses() {
   classes ??= reference_classes();
   return classes;
+}
+
+/** The design codes' choices, once the core is loaded: `{setra: {classes: [{name, description,
+ * density_ped_m2?}], comfort_levels: [{name, upper_m_s2}], default_required_comfort}, uk_na: {classes:
+ * [{name, walkers, joggers, crowd_density_ped_m2}], factors: [{field, label, table?, min, max, default,
+ * rows?: [{name, value}]}], a_limit_bounds_m_s2}}`. */
+export function codeOptions() {
+  codes ??= code_options();
+  return codes;
 }
 
 /** The names of the HiVOSS traffic classes, weakest first. */

@@ -1,8 +1,9 @@
-// The input form: fields for the deck, the modes (add/remove), the crowd;
-// reads the page state from them and marks the fields the core rejects.
-import { referenceClasses } from "./core.js";
+// The input form: fields for the deck, the modes (add/remove), the crowd, the
+// design codes; reads the page state from them and marks the fields the core rejects.
+import { referenceClasses, codeOptions } from "./core.js";
 import { classNumber } from "./methods.js";
 import { fieldPath } from "./validation.js";
+import { codeDefaults } from "./state.js";
 
 /** How the page names the HiVOSS traffic classes; what each puts on the deck is the core's. */
 const TC_NAMES = { TC1: "very weak", TC2: "weak", TC3: "dense", TC4: "very dense", TC5: "exceptionally dense" };
@@ -78,6 +79,66 @@ export function writeForm(state) {
     }),
   );
   showCrowdChoice(state.crowd);
+  writeCodes(state.codes ?? codeDefaults());
+}
+
+/** The design codes' fields: `key` of the page state → the id of its control. */
+const CODE_FIELDS = { setra: "setra", setra_comfort: "setra-comfort", ukna: "ukna", k1: "ukna-k1", k2: "ukna-k2", k3: "ukna-k3", k4: "ukna-k4" };
+
+/** Fills `select` with `choices` ([value, label]) and selects `value`; a value none of them
+ * has (from a link) gets an option of its own, so the core sees it and names what is wrong. */
+function fillChoices(select, choices, value, matches = (a, b) => a === b) {
+  const options = choices.map(([v, label]) => new Option(label, v));
+  const chosen = choices.find(([v]) => matches(v, value));
+  if (!chosen) options.push(new Option(`${value} (not offered here)`, value));
+  select.replaceChildren(...options);
+  select.value = chosen ? chosen[0] : value;
+}
+
+const sameNumber = (a, b) => a === b || (String(b).trim() !== "" && Number(a) === Number(b));
+
+/** "C — 8 walking, 2 jogging, 0.8 ped/m²" for a class of Table NA.7 (its groups and crowd). */
+function ukNaClassLabel({ name, walkers, joggers, crowd_density_ped_m2: density }) {
+  return `${name} — ${walkers} walking, ${joggers ? `${joggers} jogging` : "no joggers"}, ${density ? `${classNumber(density)} ped/m²` : "no crowd"}`;
+}
+
+/** Writes the design codes' fields (their choices from the core). */
+function writeCodes(codes) {
+  const { setra, uk_na } = codeOptions();
+  fillChoices($("#setra"), [["", "off"], ...setra.classes.map((c) =>
+    [c.name, `${c.name} — ${c.description}${c.density_ped_m2 !== undefined ? ` (${classNumber(c.density_ped_m2)} ped/m²)` : ""}`])], codes.setra);
+  fillChoices($("#setra-comfort"), setra.comfort_levels.map((l) => [l.name, `${l.name} (≤ ${classNumber(l.upper_m_s2)} m/s²)`]), codes.setra_comfort);
+  fillChoices($("#ukna"), [["", "off"], ...uk_na.classes.map((c) => [c.name, ukNaClassLabel(c)])], codes.ukna);
+  for (const factor of uk_na.factors) {
+    const control = $(`#${CODE_FIELDS[factor.field]}`);
+    // the value first, so a narrow select still shows it
+    if (factor.rows) fillChoices(control, factor.rows.map((r) => [String(r.value), `${classNumber(r.value)} — ${r.name}`]), codes[factor.field], sameNumber);
+    else control.value = codes[factor.field];
+  }
+  showCodeChoices(codes);
+}
+
+/** A code's own fields show while the code is on. */
+function showCodeChoices(codes) {
+  $("#setra-comfort-field").hidden = !codes.setra;
+  $("#ukna-factors").hidden = !codes.ukna;
+}
+
+function readCodes() {
+  const codes = Object.fromEntries(Object.entries(CODE_FIELDS).map(([key, id]) => [key, $(`#${id}`).value]));
+  showCodeChoices(codes);
+  return codes;
+}
+
+/** The labels and units of the UK NA factors (k₁ site usage (Table NA.9) …), from the core's list. */
+export function labelCodeFields() {
+  for (const factor of codeOptions().uk_na.factors) {
+    const block = document.querySelector(`.field[data-field="ukna_${factor.field}"]`);
+    const sub = factor.field.replace(/\d/, (d) => "₀₁₂₃₄₅₆₇₈₉"[d]);
+    $("label", block).textContent = `${sub} ${factor.label}${factor.table ? ` (Table ${factor.table})` : ""}`;
+    const unit = $(".unit", block);
+    if (unit) unit.textContent = `${classNumber(factor.min)}–${classNumber(factor.max)}`;
+  }
 }
 
 function showCrowdChoice(crowd) {
@@ -99,6 +160,7 @@ export function readForm() {
     crowd,
     rho: $("#rho").value,
     tc: [...document.querySelectorAll('input[name="tc"]:checked')].map((box) => box.value),
+    codes: readCodes(),
   };
 }
 
@@ -107,6 +169,11 @@ function formFieldOf(coreField) {
   const path = fieldPath(coreField);
   if (path[0] === "densities_ped_m2") return "rho";
   if (path[0] === "traffic_classes") return "tc";
+  if (path[0] === "codes") {
+    if (path[1] === "setra") return { class: "setra", required_comfort: "setra_comfort" }[path[2]] ?? null;
+    if (path[1] === "uk_na") return path[2] === "class" ? "ukna" : /^k[1-4]$/.test(path[2]) ? `ukna_${path[2]}` : null;
+    return null;
+  }
   if (path[0] !== "bridge") return null;
   if (path[1] === "length_m") return "L";
   if (path[1] === "width_m") return "B";
@@ -122,7 +189,7 @@ export function markErrors(errors) {
   for (const block of document.querySelectorAll(".field")) {
     block.classList.remove("invalid");
     $(".field-error", block).textContent = "";
-    $("input", block)?.removeAttribute("aria-invalid");
+    $("input, select", block)?.removeAttribute("aria-invalid");
   }
   const unplaced = [];
   for (const error of errors) {
@@ -133,7 +200,7 @@ export function markErrors(errors) {
       continue;
     }
     block.classList.add("invalid");
-    $("input", block)?.setAttribute("aria-invalid", "true");
+    $("input, select", block)?.setAttribute("aria-invalid", "true");
     const shown = $(".field-error", block);
     shown.textContent = shown.textContent ? `${shown.textContent}; ${error.message}` : error.message;
   }

@@ -3,6 +3,7 @@
 // force psd, the acceleration psd and the step-frequency pdf.
 import uPlot from "./vendor/uPlot.esm.js";
 import { METHODS, comfortBands, formatNumber } from "./methods.js";
+import { chartCodeSeries } from "./codes.js";
 
 const DENSITY_COLORS = ["#1f5fa8", "#c0392b", "#1e8449", "#8e44ad", "#e67e22", "#16a085", "#7f8c8d", "#d35400"];
 export const densityColor = (i) => DENSITY_COLORS[i % DENSITY_COLORS.length];
@@ -92,15 +93,20 @@ function drawSpectra(id, mode, yLabel, series) {
   draw(id, { xLabel: "n [Hz]", yLabel, series: lines, data });
 }
 
-/** The design chart of one mode at one density, every method. */
-function drawDesignChart(chart, modeIndex, densityIndex) {
+/** The design chart of one mode at one density, every method, and the design codes' curves
+ * and limits for their classes (`report`'s codes: the core's, as the chart's curves are). */
+function drawDesignChart(report, chart, modeIndex, densityIndex) {
   const density = chart.modes[modeIndex].densities[densityIndex];
+  const codes = chartCodeSeries(report, chart, modeIndex);
   draw("plot-design", {
     xLabel: "natural frequency n [Hz]",
     yLabel: "a_max [m/s²]",
     bands: true,
-    series: METHODS.map((m) => ({ label: m.short, stroke: m.color, dash: m.dash })),
-    data: [chart.frequency_hz, ...METHODS.map((m) => density[m.chart])],
+    series: [
+      ...METHODS.map((m) => ({ label: m.short, stroke: m.color, dash: m.dash })),
+      ...codes.map(({ data, ...series }) => series),
+    ],
+    data: [chart.frequency_hz, ...METHODS.map((m) => density[m.chart]), ...codes.map((c) => c.data)],
   });
 }
 
@@ -111,5 +117,5 @@ export function renderPlots(report, chart, modeIndex, densityIndex) {
   drawSpectra("plot-force", mode, "S_F [N²/Hz]", "modal_force_psd_n2_per_hz");
   drawSpectra("plot-accel", mode, "S_a [(m/s²)²/Hz]", "acceleration_psd_m2_s4_per_hz");
   drawSpectra("plot-pdf", mode, "p_N [1/Hz]", "step_pdf_per_hz");
-  drawDesignChart(chart, modeIndex, densityIndex);
+  drawDesignChart(report, chart, modeIndex, densityIndex);
 }

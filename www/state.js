@@ -1,15 +1,31 @@
 // The page state: the fields as typed (strings), to and from the URL
-// (?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7 or &tc=TC1,TC3, and the
+// (?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7 or &tc=TC1,TC3, the design
+// codes' &setra=II&setra_comfort=mean&ukna=C&k1=1&k2=1&k3=1&k4=1, and the
 // simulation's &traffic=crowd&runs=10&seed=1&dur=600&run=1), and the core's
 // input documents built from it. Only shape, no physics.
 import { exampleState, DEFAULT_EXAMPLE } from "./examples.js";
-import { trafficClassNames } from "./core.js";
+import { trafficClassNames, codeOptions } from "./core.js";
 
 const MODE_KEYS = ["f", "M", "xi", "k"];
 
 /** The Simulate panel's defaults (the reduced Monte Carlo of the paper: 10 runs, crowd model). */
 export const SIMULATION_DEFAULTS = { traffic: "crowd", runs: "10", seed: "1", duration: "600" };
 const SIMULATION_KEYS = { traffic: "traffic", runs: "runs", seed: "seed", duration: "dur" };
+
+/** The design codes' fields, named as their URL parameters: a code is off while its class is "". */
+const SETRA_KEYS = ["setra", "setra_comfort"];
+const UK_NA_KEYS = ["ukna", "k1", "k2", "k3", "k4"];
+
+/** The design codes as a new page has them: both off, the core's default comfort level and factors. */
+export function codeDefaults() {
+  const { setra, uk_na } = codeOptions();
+  return {
+    setra: "",
+    setra_comfort: setra.default_required_comfort,
+    ukna: "",
+    ...Object.fromEntries(uk_na.factors.map((f) => [f.field, String(f.default)])),
+  };
+}
 
 const list = (text) => (text ?? "").split(",").map((s) => s.trim());
 
@@ -34,6 +50,8 @@ export function stateFromQuery(search) {
     state.crowd = "rho";
     state.rho = list(params.get("rho")).join(", ");
   }
+  state.codes = codeDefaults();
+  for (const key of [...SETRA_KEYS, ...UK_NA_KEYS]) if (params.has(key)) state.codes[key] = params.get(key);
   state.sim = { ...SIMULATION_DEFAULTS };
   for (const [key, param] of Object.entries(SIMULATION_KEYS)) if (params.has(param)) state.sim[key] = params.get(param);
   state.sim.autorun = params.get("run") === "1";
@@ -47,11 +65,18 @@ export function queryFromState(state) {
     ["B", state.B],
     ...MODE_KEYS.map((key) => [key, state.modes.map((m) => m[key].trim()).join(",")]),
     state.crowd === "tc" ? ["tc", state.tc.join(",")] : ["rho", list(state.rho).filter(Boolean).join(",")],
+    ...codeParams(state.codes),
     ...Object.entries(SIMULATION_KEYS)
       .filter(([key]) => state.sim && state.sim[key].trim() !== SIMULATION_DEFAULTS[key])
       .map(([key, param]) => [param, state.sim[key].trim()]),
   ];
   return "?" + parts.map(([key, value]) => `${key}=${encodeURIComponent(value).replaceAll("%2C", ",")}`).join("&");
+}
+
+/** The URL parameters of the design codes: each code's fields while it is on. */
+function codeParams(codes) {
+  if (!codes) return [];
+  return [...(codes.setra ? SETRA_KEYS : []), ...(codes.ukna ? UK_NA_KEYS : [])].map((key) => [key, codes[key].trim()]);
 }
 
 /** A typed field → what the core should see: a number, the text itself (the
@@ -79,8 +104,20 @@ export function coreInput(state) {
     });
   });
   const bridge = withoutUndefined({ length_m: typed(state.L), width_m: typed(state.B), modes });
-  if (state.crowd === "tc") return { bridge, traffic_classes: [...state.tc] };
-  return { bridge, densities_ped_m2: list(state.rho).filter(Boolean).map(typed) };
+  const input = state.crowd === "tc" ? { bridge, traffic_classes: [...state.tc] } : { bridge, densities_ped_m2: list(state.rho).filter(Boolean).map(typed) };
+  const codes = codesInput(state.codes);
+  return codes ? { ...input, codes } : input;
+}
+
+/** The input's `codes` (`{setra: {class, required_comfort}, uk_na: {class, k1…k4}}`), or nothing when both are off. */
+function codesInput(codes) {
+  if (!codes || (!codes.setra && !codes.ukna)) return undefined;
+  return withoutUndefined({
+    setra: codes.setra ? { class: codes.setra, required_comfort: codes.setra_comfort } : undefined,
+    uk_na: codes.ukna
+      ? withoutUndefined({ class: codes.ukna, k1: typed(codes.k1), k2: typed(codes.k2), k3: typed(codes.k3), k4: typed(codes.k4) })
+      : undefined,
+  });
 }
 
 /** The same bridge at every HiVOSS traffic class (for the verdicts). */
@@ -88,10 +125,12 @@ export function trafficClassInput(input) {
   return { bridge: input.bridge, traffic_classes: trafficClassNames() };
 }
 
-/** The core's `simulate` document: the assessment input plus the Simulate panel's settings
- * (`duration_s` only for unrestricted traffic: the crowd records its own T_full). */
+/** The core's `simulate` document: the assessment input (without the design codes, which the
+ * simulation does not use) plus the Simulate panel's settings (`duration_s` only for unrestricted
+ * traffic: the crowd records its own T_full). */
 export function simulationInput(state) {
-  const input = { ...coreInput(state), traffic: { model: state.sim.traffic }, runs: typed(state.sim.runs), seed: typed(state.sim.seed) };
+  const { codes, ...assessment } = coreInput(state);
+  const input = { ...assessment, traffic: { model: state.sim.traffic }, runs: typed(state.sim.runs), seed: typed(state.sim.seed) };
   if (state.sim.traffic === "unrestricted") input.duration_s = typed(state.sim.duration);
   return withoutUndefined(input);
 }

@@ -16,7 +16,14 @@ export function fieldPath(field) {
   return [...field.matchAll(/([^.[\]]+)|\[(\d+)\]/g)].map((m) => (m[2] !== undefined ? Number(m[2]) : m[1]));
 }
 
+/** Valid stand-ins for the design codes' fields: `codes.<code>.<field>`. */
+const CODE_PLACEHOLDERS = {
+  setra: { class: "II", required_comfort: "mean" },
+  uk_na: { class: "C", k1: 1, k2: 1, k3: 1, k4: 1 },
+};
+
 function placeholderAt(path) {
+  if (path[0] === "codes") return path.length === 3 ? CODE_PLACEHOLDERS[path[1]]?.[path[2]] : undefined;
   const last = path.at(-1);
   if (typeof last === "number") {
     const parent = path.at(-2);

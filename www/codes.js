@@ -1,0 +1,248 @@
+// The design codes' results as the core reports them (modes[i].codes): one
+// verdict line per code and mode (PASS / FAIL / NOT REQUIRED / INCOMPLETE with
+// the core's reason, coloured as the comfort classes are), a table per code,
+// the CSV columns and the design chart's curves. Shape only: every number is
+// the core's, every limit and name too (code_options).
+import { codeOptions } from "./core.js";
+import { classNumber, formatNumber } from "./methods.js";
+import { el } from "./results.js";
+
+/** How the page words and colours a verdict: the comfort classes' colours (pass as CL1, fail as
+ * CL4, incomplete with CL3's border), the badge text white on a colour of at least 4.5:1. */
+const RESULTS = {
+  pass: { word: "PASS", line: "CL1", badge: "CL1" },
+  fail: { word: "FAIL", line: "CL4", badge: "CL4" },
+  not_required: { word: "NOT REQUIRED", line: "", badge: "neutral" },
+  incomplete: { word: "INCOMPLETE", line: "CL3", badge: "neutral" },
+};
+
+export const CODE_NAMES = { setra: "Sétra 2006", uk_na: "UK NA NA.2.44" };
+
+/** The comfort level a Sétra check requires, with its limit from the core: {name, upper_m_s2}. */
+export function setraLimit(setra) {
+  return codeOptions().setra.comfort_levels.find((l) => l.name === setra.required_comfort);
+}
+
+/** Whether any mode of `report` carries a code's check. */
+export const hasCodes = (report) => report.modes.some((m) => m.codes);
+
+const modeLabel = (mode) => `mode ${mode.index + 1} (${formatNumber(mode.frequency_hz)} Hz)`;
+
+/** One verdict line: code and class, mode, the result word, the core's reason. */
+function verdictLine(code, result, mode) {
+  const look = RESULTS[result.verdict.result];
+  const li = el("li", `verdict code-verdict ${look.line}`.trim());
+  Object.assign(li.dataset, { code, mode: mode.index, result: result.verdict.result });
+  li.append(
+    el("strong", "", `${CODE_NAMES[code]} · class ${result.class}`),
+    el("span", "muted", ` · ${modeLabel(mode)}: `),
+    el("span", `cl result ${look.badge}`, look.word),
+    el("span", "reason", ` ${result.verdict.reason}`),
+  );
+  return li;
+}
+
+/** A table with a caption, a header row (text and title per column) and a body. */
+function table(caption, columns) {
+  const node = el("table", "results-table code-table");
+  node.createCaption().textContent = caption;
+  const head = node.createTHead().insertRow();
+  for (const { label, title } of columns) {
+    const th = el("th", "", label);
+    th.scope = "col";
+    if (title) th.title = title;
+    head.append(th);
+  }
+  return { node, body: node.createTBody() };
+}
+
+/** A cell holding a number of the core (`data-key`, `data-value` for the tests; four digits shown). */
+function numberCell(row, key, value) {
+  const cell = row.insertCell();
+  cell.className = "num";
+  cell.dataset.key = key;
+  cell.dataset.value = value;
+  cell.textContent = formatNumber(value);
+  return cell;
+}
+
+function textCell(row, key, text) {
+  const cell = row.insertCell();
+  cell.dataset.key = key;
+  cell.textContent = text;
+  return cell;
+}
+
+const SETRA_COLUMNS = [
+  { label: "Mode" }, { label: "Class" }, { label: "Range", title: "Sétra frequency range (1 maximum risk … 4 negligible), the riskier of empty and loaded" },
+  { label: "Case" }, { label: "Harmonic" }, { label: "d [ped/m²]", title: "the case's crowd density" },
+  { label: "N", title: "pedestrians on the deck, d·B·L" }, { label: "N_eq", title: "equivalent pedestrians" },
+  { label: "f loaded [Hz]", title: "the natural frequency with the crowd's mass on the deck" }, { label: "ψ" },
+  { label: "p [N/m²]", title: "load per m², following the sign of the mode" }, { label: "a_max [m/s²]" },
+  { label: "Comfort", title: "the comfort level a_max reaches" }, { label: "Limit [m/s²]", title: "the required comfort level's limit" },
+];
+
+function setraTable(modes) {
+  const { node, body } = table("Sétra 2006 (vertical): every load case Table 2.5 requires", SETRA_COLUMNS);
+  for (const mode of modes) {
+    const setra = mode.codes.setra;
+    const limit = setraLimit(setra);
+    const start = (row) => {
+      row.dataset.mode = mode.index;
+      row.insertCell().textContent = String(mode.index + 1);
+      textCell(row, "class", setra.class);
+      numberCell(row, "frequency_range", setra.frequency_range);
+    };
+    for (const c of setra.cases) {
+      const row = body.insertRow();
+      row.dataset.case = c.case;
+      start(row);
+      for (const key of ["case", "harmonic", "density_ped_m2", "pedestrians", "equivalent_pedestrians", "loaded_frequency_hz", "psi", "load_n_m2", "a_max_m_s2"]) {
+        numberCell(row, key, c[key]);
+      }
+      textCell(row, "comfort", c.comfort);
+      numberCell(row, "limit_m_s2", limit.upper_m_s2).textContent = `${classNumber(limit.upper_m_s2)} (${limit.name})`;
+    }
+    if (setra.cases.length === 0) {
+      const row = body.insertRow();
+      start(row);
+      const cell = row.insertCell();
+      cell.colSpan = SETRA_COLUMNS.length - 3;
+      cell.className = "muted";
+      cell.textContent = "no case required";
+    }
+  }
+  return node;
+}
+
+const UK_NA_MODE_COLUMNS = [
+  { label: "Mode" }, { label: "Class" }, { label: "S_eff [m]", title: "effective span ∫|φ|dx / (0.637·max|φ|)" },
+  { label: "λ", title: "0.637·S_eff/S" }, { label: "δ", title: "log decrement 2πξ" },
+  { label: "k walking", title: "Figure NA.8" }, { label: "k jogging", title: "Figure NA.8" }, { label: "a_limit [m/s²]", title: "1.0·k₁·k₂·k₃·k₄ within [0.5, 2.0]" },
+];
+
+const UK_NA_LOAD_COLUMNS = [
+  { label: "Mode" }, { label: "Load" }, { label: "N", title: "pedestrians in the group or the crowd" }, { label: "γ", title: "Figure NA.9" },
+  { label: "Force or load", title: "a group's force amplitude F₀·k·√(1 + γ(N − 1)) [N]; the crowd's load W₀ [N/m²]" },
+  { label: "a_max [m/s²]" }, { label: "a_limit [m/s²]" },
+];
+
+const UK_NA_LOADS = [
+  ["walking_group", "walking group"],
+  ["jogging_group", "jogging group"],
+  ["crowd", "crowd"],
+];
+
+function ukNaTables(modes) {
+  const perMode = table("UK NA to BS EN 1991-2, NA.2.44 (vertical): each mode", UK_NA_MODE_COLUMNS);
+  const loads = table("UK NA, NA.2.44.4-5: the walking group, the jogging group and the crowd", UK_NA_LOAD_COLUMNS);
+  for (const mode of modes) {
+    const u = mode.codes.uk_na;
+    const row = perMode.body.insertRow();
+    row.dataset.mode = mode.index;
+    row.insertCell().textContent = String(mode.index + 1);
+    textCell(row, "class", u.class);
+    for (const key of ["effective_span_m", "lambda", "log_decrement", "k_walking", "k_jogging", "a_limit_m_s2"]) numberCell(row, key, u[key]);
+    const computed = UK_NA_LOADS.filter(([key]) => u[key]);
+    for (const [key, name] of computed) {
+      const load = u[key];
+      const r = loads.body.insertRow();
+      Object.assign(r.dataset, { mode: mode.index, load: key });
+      r.insertCell().textContent = String(mode.index + 1);
+      textCell(r, "load", name);
+      numberCell(r, "pedestrians", load.pedestrians);
+      numberCell(r, "gamma", load.gamma);
+      const [forceKey, unit] = key === "crowd" ? ["load_n_m2", "N/m²"] : ["force_amplitude_n", "N"];
+      numberCell(r, forceKey, load[forceKey]).textContent = `${formatNumber(load[forceKey])} ${unit}`;
+      numberCell(r, "a_max_m_s2", load.a_max_m_s2);
+      numberCell(r, "a_limit_m_s2", u.a_limit_m_s2);
+    }
+    if (computed.length === 0) {
+      const r = loads.body.insertRow();
+      r.dataset.mode = mode.index;
+      r.insertCell().textContent = String(mode.index + 1);
+      const cell = r.insertCell();
+      cell.colSpan = UK_NA_LOAD_COLUMNS.length - 1;
+      cell.className = "muted";
+      cell.textContent = u.verdict.result === "incomplete" ? "not computed (incomplete)" : "no check required";
+    }
+  }
+  return [perMode.node, loads.node];
+}
+
+/** The design codes' panel: hidden without codes; else a verdict line per code and mode, the tables. */
+export function renderCodes(panel, verdicts, tables, report) {
+  panel.hidden = !hasCodes(report);
+  const lines = [];
+  const content = [];
+  for (const code of ["setra", "uk_na"]) {
+    const modes = report.modes.filter((m) => m.codes?.[code]);
+    if (modes.length === 0) continue;
+    for (const mode of modes) lines.push(verdictLine(code, mode.codes[code], mode));
+    content.push(...(code === "setra" ? [setraTable(modes)] : ukNaTables(modes)));
+  }
+  verdicts.replaceChildren(...lines);
+  tables.replaceChildren(...content.map((t) => {
+    const wrap = el("div", "table-scroll");
+    wrap.append(t);
+    return wrap;
+  }));
+}
+
+/** The CSV columns of the codes ([name, value of a mode's `codes`]), for a report that has them. */
+export function codeCsvColumns(report) {
+  const columns = [];
+  // the governing case (Table 2.5 requires one at most)
+  const setraCase = (c) => (c.setra ? c.setra.cases.reduce((a, b) => (a && a.a_max_m_s2 >= b.a_max_m_s2 ? a : b), undefined) : undefined);
+  if (report.modes.some((m) => m.codes?.setra)) {
+    columns.push(
+      ["setra_class", (c) => c.setra?.class],
+      ["setra_required_comfort", (c) => c.setra?.required_comfort],
+      ["setra_limit_m_s2", (c) => c.setra && setraLimit(c.setra).upper_m_s2],
+      ["setra_frequency_range", (c) => c.setra?.frequency_range],
+      ...["case", "harmonic", "density_ped_m2", "pedestrians", "equivalent_pedestrians", "loaded_frequency_hz", "loaded_modal_mass_kg", "psi", "load_n_m2", "a_max_m_s2", "comfort"]
+        .map((key) => [`setra_${key}`, (c) => setraCase(c)?.[key]]),
+      ["setra_result", (c) => c.setra?.verdict.result],
+      ["setra_reason", (c) => c.setra?.verdict.reason],
+    );
+  }
+  if (report.modes.some((m) => m.codes?.uk_na)) {
+    columns.push(
+      ...["class", "effective_span_m", "lambda", "log_decrement", "k_walking", "k_jogging"].map((key) => [`uk_na_${key}`, (c) => c.uk_na?.[key]]),
+      ...UK_NA_LOADS.flatMap(([load]) => [
+        [`uk_na_${load}_pedestrians`, (c) => c.uk_na?.[load]?.pedestrians],
+        [`uk_na_${load}_gamma`, (c) => c.uk_na?.[load]?.gamma],
+        load === "crowd" ? [`uk_na_crowd_load_n_m2`, (c) => c.uk_na?.crowd?.load_n_m2] : [`uk_na_${load}_force_amplitude_n`, (c) => c.uk_na?.[load]?.force_amplitude_n],
+        [`uk_na_${load}_a_max_m_s2`, (c) => c.uk_na?.[load]?.a_max_m_s2],
+      ]),
+      ["uk_na_a_limit_m_s2", (c) => c.uk_na?.a_limit_m_s2],
+      ["uk_na_result", (c) => c.uk_na?.verdict.result],
+      ["uk_na_reason", (c) => c.uk_na?.verdict.reason],
+    );
+  }
+  return columns.map(([name, value]) => [name, (mode) => (mode.codes ? value(mode.codes) ?? "" : "")]);
+}
+
+/** The design chart's code series for mode `modeIndex`: each code's curve (the chart's) and its limit
+ * (the report's), as uPlot series with their data. */
+export function chartCodeSeries(report, chart, modeIndex) {
+  const curves = chart.modes[modeIndex]?.codes;
+  const codes = report.modes[modeIndex]?.codes;
+  if (!curves || !codes) return [];
+  const points = chart.frequency_hz.length;
+  const series = [];
+  if (curves.setra_m_s2 && codes.setra) {
+    const limit = setraLimit(codes.setra);
+    series.push(
+      { label: `Sétra ${codes.setra.class}`, stroke: "#6c3483", width: 2.5, data: curves.setra_m_s2 },
+      { label: `Sétra ${limit.name} limit`, stroke: "#6c3483", width: 1, dash: [2, 3], data: Array(points).fill(limit.upper_m_s2) },
+    );
+  }
+  if (curves.uk_na_m_s2 && codes.uk_na) {
+    series.push(
+      { label: `UK NA ${codes.uk_na.class}`, stroke: "#17202a", width: 2.5, dash: [10, 4], data: curves.uk_na_m_s2 },
+      { label: "UK NA a_limit", stroke: "#17202a", width: 1, dash: [2, 3], data: Array(points).fill(codes.uk_na.a_limit_m_s2) },
+    );
+  }
+  return series;
+}
