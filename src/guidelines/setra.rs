@@ -59,9 +59,7 @@ impl SetraClass {
             SetraClass::IV => None,
         }
     }
-}
 
-impl SetraClass {
     /// Every class, I (the most demanding) first.
     pub const ALL: [SetraClass; 4] = [
         SetraClass::I,
