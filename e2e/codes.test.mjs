@@ -4,7 +4,7 @@
 // name; the verdicts and every number of the codes' tables against the native
 // command line (`footbridge assess` with the same `codes`) to 3 significant
 // digits; the design chart's code curves (the page's core against `footbridge
-// chart`); the URL round trip; a factor out of range marked with the core's
+// chart`; the plotted mode's, another's when it is chosen); the URL round trip; a factor out of range marked with the core's
 // message; CSV and JSON export; the printed page; the verdict badges' contrast;
 // no console error. Screenshots go to e2e/artifacts/.
 import { test, before, after } from "node:test";
@@ -345,6 +345,14 @@ test("the verdict badges keep AA contrast (4.5:1) and every code control has its
   assert.match(shown.tables[2].rows.map((r) => r.mode).join(","), /^0,1$/, "a row per mode even without loads");
   const all = await page.$$eval("#code-verdicts .cl", (badges) => badges.map((b) => ({ text: b.textContent, fg: getComputedStyle(b).color, bg: getComputedStyle(b).backgroundColor })));
   for (const { text, fg, bg } of all) assert.ok(contrast(fg, bg) >= 4.5, `${text}: ${contrast(fg, bg).toFixed(2)}:1`);
+  // the design chart: the plotted mode's curves, the other mode's when it is chosen (mode 2 is
+  // damped above Figure NA.9: no UK NA curve, its warning in the chart)
+  const legend = () => page.$$eval("#plot-design .u-legend .u-label", (ls) => ls.map((l) => l.textContent));
+  await page.waitForFunction(() => Number(document.body.dataset.plots) >= 1 && document.querySelector("#plot-design .u-legend"));
+  assert.ok((await legend()).includes("UK NA B"), "mode 1's UK NA curve");
+  await page.selectOption("#plot-mode", "1");
+  await page.waitForFunction(() => ![...document.querySelectorAll("#plot-design .u-legend .u-label")].some((l) => l.textContent === "UK NA B"));
+  assert.ok((await legend()).includes("Sétra II"), "mode 2's Sétra curve");
   const unlabelled = await page.$$eval("#codes-fieldset select, #codes-fieldset input", (controls) =>
     controls.filter((c) => !document.querySelector(`label[for="${c.id}"]`)?.textContent.trim()).map((c) => c.id),
   );

@@ -31,12 +31,30 @@ function fillSelect(select, labels, keep) {
 const plotsModule = () => import("./plots.js");
 const exportModule = () => import("./export.js");
 
+const chartOf = (input) => chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
+
+/** Adds to `chart` (swept without codes) the design codes' curves of mode `index`, once: they cost
+ * two group integrations a point (~0.5 ms in the page), so only the plotted mode's are computed,
+ * from the input with that mode alone (each mode's checks are its own). An error value, or null. */
+function addCodeCurves(chart, input, index) {
+  const mode = chart.modes[index];
+  if (!input.codes || !mode || mode.codes) return null;
+  const alone = chartOf({ ...input, bridge: { ...input.bridge, modes: [input.bridge.modes[index]] } });
+  if (alone.error) return alone;
+  mode.codes = alone.modes[0].codes;
+  chart.warnings = [...new Set([...chart.warnings, ...alone.warnings])];
+  return null;
+}
+
 async function drawPlots() {
   const current = shown;
   if (!current?.spectra) return;
   const { renderPlots } = await plotsModule();
   if (shown !== current) return; // a newer input came while uPlot loaded
-  renderPlots(current.spectra, current.chart, Number($("plot-mode").value || 0), Number($("chart-density").value || 0));
+  const modeIndex = Number($("plot-mode").value || 0);
+  const failed = addCodeCurves(current.chart, current.input, modeIndex);
+  if (failed) showStatus("status", "invalid", errorText(failed.error));
+  renderPlots(current.spectra, current.chart, modeIndex, Number($("chart-density").value || 0));
 }
 
 /** The spectra and the design chart, a moment after the table (they take milliseconds, not microseconds). */
@@ -45,10 +63,13 @@ function computePlots(input, generation) {
     if (generation !== updates || !shown) return;
     const spectra = assessInput(input, { spectra: true });
     const chartStart = performance.now();
-    const chart = chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
+    const methodsOnly = { ...input };
+    delete methodsOnly.codes; // the codes' curves: the plotted mode's only (addCodeCurves)
+    const chart = chartOf(methodsOnly);
+    const curves = chart.error ? null : addCodeCurves(chart, input, Number($("plot-mode").value || 0));
     // for the browser benchmark and the e2e: how long the last design chart took in the core
     (window.footbridgeTimings ??= {}).lastChartMs = performance.now() - chartStart;
-    const failed = [spectra, chart].find((r) => r.error);
+    const failed = [spectra, chart, curves ?? {}].find((r) => r.error);
     if (failed) {
       showStatus("status", "invalid", errorText(failed.error));
       return;
