@@ -1,11 +1,15 @@
 //! The one entry point both boundaries call: a validated [`AssessInput`] →
 //! [`Report`] (every method, every mode, every density), and the design
-//! chart that sweeps each mode's natural frequency.
+//! chart that sweeps each mode's natural frequency. A lateral mode gets the
+//! methods that have lateral constants (HiVOSS SDOF, lock-in, the codes'
+//! lateral checks) and none of the vertical-only ones.
 
-use crate::bridge::{Footbridge, Mode};
+use crate::bridge::{Direction, Footbridge, Mode};
 use crate::error::Error;
 use crate::guidelines::classes::ComfortClass;
-use crate::guidelines::{hivoss_rs, hivoss_sdof, setra, uk_na, DesignCodes};
+use crate::guidelines::{
+    hivoss_lateral, hivoss_rs, hivoss_sdof, lock_in, setra, uk_na, DesignCodes,
+};
 use crate::input::{AssessInput, Constants, LoadCase, FREQUENCY_RANGE};
 use crate::pedestrian;
 use crate::report::*;
@@ -181,14 +185,15 @@ impl LoadModel {
                 psi,
                 equivalent_pedestrians_per_m2: n_prime,
                 comfort_class: ComfortClass::of_acceleration(sdof),
+                lock_in_risk: None,
             },
-            hivoss_rs: ResponseSpectraResult {
+            hivoss_rs: Some(ResponseSpectraResult {
                 a_max_m_s2: rs,
                 sigma_m_s2: rs_sigma,
                 peak_factor: coefficients.peak_factor,
                 comfort_class: ComfortClass::of_acceleration(rs),
-            },
-            gesm: GesmResult {
+            }),
+            gesm: Some(GesmResult {
                 a_max_m_s2: gesm_a,
                 sigma_m_s2: gesm_sigma,
                 peak_factor,
@@ -198,8 +203,8 @@ impl LoadModel {
                 coherence_decay_per_m: self.gesm_decay_per_m,
                 modal_force_variance_n2: self.gesm.variance_n2(),
                 comfort_class: ComfortClass::of_acceleration(gesm_a),
-            },
-            mgesm: MgesmResult {
+            }),
+            mgesm: Some(MgesmResult {
                 a_max_m_s2: mgesm_a,
                 sigma_m_s2: mgesm_sigma,
                 peak_factor,
@@ -207,7 +212,8 @@ impl LoadModel {
                 std_step_hz: self.mgesm.step_pdf.std_hz,
                 modal_force_variance_n2: self.mgesm.variance_n2(),
                 comfort_class: ComfortClass::of_acceleration(mgesm_a),
-            },
+            }),
+            lock_in: None,
             warnings: Vec::new(),
         }
     }
@@ -248,6 +254,9 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
         .iter()
         .enumerate()
         .map(|(index, mode)| {
+            if mode.direction == Direction::Lateral {
+                return lateral_mode_report(input, index, mode, options);
+            }
             let loads: Vec<LoadModel> = input
                 .loads
                 .iter()
@@ -274,6 +283,7 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
                 modal_mass_kg: mode.modal_mass_kg,
                 damping_ratio: mode.damping_ratio,
                 shape: mode.shape.label(),
+                direction: mode.direction,
                 results: loads.iter().map(|l| l.evaluate(mode)).collect(),
                 spectra,
                 codes: mode_codes(&input.bridge, mode, &input.codes),
@@ -292,6 +302,100 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
             .chain(code_warnings),
     );
     Report { modes, warnings }
+}
+
+/// A lateral mode's report: per density the HiVOSS lateral SDOF and lock-in;
+/// the codes' lateral checks; no spectra (GESM and M-GESM are vertical).
+fn lateral_mode_report(
+    input: &AssessInput,
+    index: usize,
+    mode: &Mode,
+    options: AssessOptions,
+) -> ModeReport {
+    let mut extra = Vec::new();
+    if options.spectra {
+        extra.push(format!(
+            "Mode {index} is lateral: no spectra (they are GESM's and M-GESM's, whose constants are vertical)"
+        ));
+    }
+    ModeReport {
+        index,
+        frequency_hz: mode.frequency_hz,
+        modal_mass_kg: mode.modal_mass_kg,
+        damping_ratio: mode.damping_ratio,
+        shape: mode.shape.label(),
+        direction: mode.direction,
+        results: input
+            .loads
+            .iter()
+            .map(|&load| {
+                let mut result =
+                    lateral_density_result(&input.bridge, index, mode, load, &input.constants);
+                result.warnings.extend(extra.iter().cloned());
+                result
+            })
+            .collect(),
+        spectra: None,
+        codes: mode_codes(&input.bridge, mode, &input.codes),
+    }
+}
+
+/// The methods that apply to lateral `mode` (number `index`) at one density:
+/// the HiVOSS lateral SDOF (αG = 35 N, the lateral ψ and comfort classes, the
+/// lock-in trigger) and lock-in after Dallard et al. (2001), with the warnings.
+pub fn lateral_density_result(
+    bridge: &Footbridge,
+    index: usize,
+    mode: &Mode,
+    load: LoadCase,
+    constants: &Constants,
+) -> DensityResult {
+    let density = load.density_ped_m2;
+    let pedestrians = bridge.pedestrians(density);
+    let sdof = hivoss_lateral::lateral_sdof(
+        mode.frequency_hz,
+        density,
+        pedestrians,
+        mode.damping_ratio,
+        bridge.deck_area_m2(),
+        bridge.width_m,
+        mode.shape.abs_integral_m(bridge.length_m),
+        mode.modal_mass_kg,
+    );
+    let mut warnings = vec![format!(
+        "Mode {index} is lateral: GESM, M-GESM and the HiVOSS response spectra are left out          (their constants, the coherence of Eq 12, Table 4 and Table 1, are vertical)"
+    )];
+    if sdof.psi == 0.0 {
+        warnings.push(format!(
+            "HiVOSS SDOF (lateral): {} Hz is outside the lateral critical range 0.5-1.2 Hz: ψ = 0",
+            mode.frequency_hz
+        ));
+    }
+    warnings.extend(lock_in::frequency_warning(mode.frequency_hz));
+    DensityResult {
+        density_ped_m2: density,
+        traffic_class: load.traffic_class,
+        pedestrians,
+        mean_speed_m_s: pedestrian::mean_speed_m_s(density),
+        hivoss_sdof: SdofResult {
+            a_max_m_s2: sdof.a_max_m_s2,
+            a_max_without_psi_m_s2: sdof.a_max_without_psi_m_s2,
+            psi: sdof.psi,
+            equivalent_pedestrians_per_m2: sdof.equivalent_pedestrians_per_m2,
+            comfort_class: sdof.comfort_class,
+            lock_in_risk: Some(sdof.lock_in_risk),
+        },
+        hivoss_rs: None,
+        gesm: None,
+        mgesm: None,
+        lock_in: Some(lock_in::assess(
+            bridge,
+            mode,
+            density,
+            constants.lock_in_coefficient_n_s_m,
+        )),
+        warnings,
+    }
 }
 
 /// The requested design codes' checks of `mode`; `None` when none is asked for.
@@ -361,6 +465,9 @@ pub fn chart(input: &AssessInput, range: ChartRange) -> ChartReport {
         .iter()
         .enumerate()
         .map(|(index, mode)| {
+            if mode.direction == Direction::Lateral {
+                return lateral_chart_mode(input, index, mode, &frequencies, &mut warnings);
+            }
             let densities = input
                 .loads
                 .iter()
@@ -382,12 +489,14 @@ pub fn chart(input: &AssessInput, range: ChartRange) -> ChartReport {
                             ..mode.clone()
                         };
                         let r = model.compute(&swept);
+                        let a = |m: Option<f64>| m.unwrap_or(0.0); // always Some for a vertical mode
                         row.hivoss_sdof_m_s2.push(r.hivoss_sdof.a_max_m_s2);
                         row.hivoss_sdof_without_psi_m_s2
                             .push(r.hivoss_sdof.a_max_without_psi_m_s2);
-                        row.hivoss_rs_m_s2.push(r.hivoss_rs.a_max_m_s2);
-                        row.gesm_m_s2.push(r.gesm.a_max_m_s2);
-                        row.mgesm_m_s2.push(r.mgesm.a_max_m_s2);
+                        row.hivoss_rs_m_s2
+                            .push(a(r.hivoss_rs.map(|m| m.a_max_m_s2)));
+                        row.gesm_m_s2.push(a(r.gesm.map(|m| m.a_max_m_s2)));
+                        row.mgesm_m_s2.push(a(r.mgesm.map(|m| m.a_max_m_s2)));
                     }
                     row
                 })
@@ -397,6 +506,7 @@ pub fn chart(input: &AssessInput, range: ChartRange) -> ChartReport {
                 modal_mass_kg: mode.modal_mass_kg,
                 damping_ratio: mode.damping_ratio,
                 shape: mode.shape.label(),
+                direction: mode.direction,
                 densities,
             }
         })
@@ -405,5 +515,62 @@ pub fn chart(input: &AssessInput, range: ChartRange) -> ChartReport {
         frequency_hz: frequencies,
         modes,
         warnings: distinct(warnings.iter()),
+    }
+}
+
+/// A lateral mode's chart: the HiVOSS lateral SDOF swept over `frequencies`;
+/// the vertical-only methods left out (empty), with a warning.
+fn lateral_chart_mode(
+    input: &AssessInput,
+    index: usize,
+    mode: &Mode,
+    frequencies: &[f64],
+    warnings: &mut Vec<String>,
+) -> ChartMode {
+    warnings.push(format!(
+        "Mode {index} is lateral: the chart has the HiVOSS lateral SDOF only          (GESM, M-GESM and the HiVOSS response spectra have vertical constants)"
+    ));
+    let bridge = &input.bridge;
+    let densities = input
+        .loads
+        .iter()
+        .map(|&load| {
+            let density = load.density_ped_m2;
+            let sweep: Vec<_> = frequencies
+                .iter()
+                .map(|&f| {
+                    hivoss_lateral::lateral_sdof(
+                        f,
+                        density,
+                        bridge.pedestrians(density),
+                        mode.damping_ratio,
+                        bridge.deck_area_m2(),
+                        bridge.width_m,
+                        mode.shape.abs_integral_m(bridge.length_m),
+                        mode.modal_mass_kg,
+                    )
+                })
+                .collect();
+            ChartDensity {
+                density_ped_m2: density,
+                traffic_class: load.traffic_class,
+                hivoss_sdof_m_s2: sweep.iter().map(|s| s.a_max_m_s2).collect(),
+                hivoss_sdof_without_psi_m_s2: sweep
+                    .iter()
+                    .map(|s| s.a_max_without_psi_m_s2)
+                    .collect(),
+                hivoss_rs_m_s2: Vec::new(),
+                gesm_m_s2: Vec::new(),
+                mgesm_m_s2: Vec::new(),
+            }
+        })
+        .collect();
+    ChartMode {
+        index,
+        modal_mass_kg: mode.modal_mass_kg,
+        damping_ratio: mode.damping_ratio,
+        shape: mode.shape.label(),
+        direction: mode.direction,
+        densities,
     }
 }

@@ -1,10 +1,39 @@
-//! The structure: a footbridge deck (span, width) and its vertical modes, each
-//! with frequency, modal mass, damping ratio and mode shape. Plain validated
-//! data; the input parser (`input`) builds it and checks ranges.
+//! The structure: a footbridge deck (span, width, optionally its mass per
+//! metre) and its modes, each vertical or lateral, with frequency, modal mass,
+//! damping ratio and mode shape. Plain validated data; the input parser
+//! (`input`) builds it and checks ranges.
 
+use serde::Serialize;
 use std::f64::consts::PI;
 
-/// A vertical mode shape φ(x) on 0 ≤ x ≤ L, normalised to max |φ| = 1.
+/// The direction a mode moves the deck in: vertical (the paper's methods and
+/// the vertical code checks) or lateral (the lateral checks and lock-in,
+/// `docs/lateral.md`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Direction {
+    #[default]
+    Vertical,
+    Lateral,
+}
+
+impl Direction {
+    /// The direction named `text` ("vertical" or "lateral").
+    pub fn parse(text: &str) -> Option<Self> {
+        match text {
+            "vertical" => Some(Direction::Vertical),
+            "lateral" => Some(Direction::Lateral),
+            _ => None,
+        }
+    }
+
+    /// Whether this is the default direction (reports leave it out then).
+    pub fn is_vertical(&self) -> bool {
+        *self == Direction::Vertical
+    }
+}
+
+/// A mode shape φ(x) on 0 ≤ x ≤ L, normalised to max |φ| = 1.
 /// The modal mass belongs to this normalisation.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModeShape {
@@ -73,6 +102,12 @@ impl ModeShape {
         }
     }
 
+    /// ∫₀ᴸ φ² dx \[m\] = ⟨φ²⟩·L: L/2 for any sine mode; exact for the
+    /// piecewise-linear interpolant of a sampled shape.
+    pub fn square_integral_m(&self, length_m: f64) -> f64 {
+        self.mean_square() * length_m
+    }
+
     /// Abscissae [m] where φ is not smooth (the stations of a sampled shape),
     /// for placing quadrature panels. Empty for a sine.
     pub fn kinks_m(&self, length_m: f64) -> Vec<f64> {
@@ -104,13 +139,15 @@ fn abs_linear_segment(a: f64, b: f64) -> f64 {
     }
 }
 
-/// One vertical mode of the deck.
+/// One mode of the deck.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mode {
     pub frequency_hz: f64,
     pub modal_mass_kg: f64,
     pub damping_ratio: f64,
     pub shape: ModeShape,
+    /// Vertical (the default) or lateral.
+    pub direction: Direction,
 }
 
 impl Mode {
@@ -126,6 +163,9 @@ pub struct Footbridge {
     pub length_m: f64,
     pub width_m: f64,
     pub modes: Vec<Mode>,
+    /// The deck's mass per metre \[kg/m\], when given (the UK NA lateral
+    /// check's m_bridge, NA.2.44.7); `None`: derived from a sine mode as 2M/L.
+    pub mass_per_m_kg: Option<f64>,
 }
 
 impl Footbridge {
@@ -178,6 +218,7 @@ mod tests {
             length_m: 60.0,
             width_m: 2.7,
             modes: vec![],
+            mass_per_m_kg: None,
         };
         // 0.3 · 2.7 · 60 = 48.6
         assert!((bridge.pedestrians(0.3) - 48.6).abs() < 1e-12);

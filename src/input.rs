@@ -2,12 +2,12 @@
 //! naming the field and the allowed range. Every number is checked for
 //! presence, finiteness and range here, so the physics never sees bad data.
 
-use crate::bridge::{Footbridge, Mode, ModeShape};
+use crate::bridge::{Direction, Footbridge, Mode, ModeShape};
 use crate::error::{Error, Range};
 use crate::guidelines::classes::TrafficClass;
 use crate::guidelines::setra::{ComfortLevel, SetraClass, SetraRequest};
 use crate::guidelines::uk_na::{UkNaClass, UkNaRequest};
-use crate::guidelines::DesignCodes;
+use crate::guidelines::{lock_in, uk_na_lateral, DesignCodes};
 use crate::pedestrian::JAM_DENSITY_PED_M2;
 use serde::Deserialize;
 
@@ -28,6 +28,9 @@ pub struct Constants {
     pub separation_m: f64,
     /// N in Eq 21: crossings that make the observation time T (10).
     pub peak_crossings: f64,
+    /// k: a walker's lateral force per unit deck velocity, lateral modes'
+    /// lock-in (Dallard et al. 2001) \[N·s/m\] (300).
+    pub lock_in_coefficient_n_s_m: f64,
 }
 
 impl Default for Constants {
@@ -36,6 +39,7 @@ impl Default for Constants {
             force_amplitude_n: 280.0,
             separation_m: 4.0,
             peak_crossings: 10.0,
+            lock_in_coefficient_n_s_m: lock_in::DEFAULT_COEFFICIENT_N_S_M,
         }
     }
 }
@@ -66,6 +70,7 @@ struct RawInput {
     force_amplitude_n: Option<f64>,
     separation_m: Option<f64>,
     peak_crossings: Option<f64>,
+    lock_in_coefficient_n_s_m: Option<f64>,
     codes: Option<RawCodes>,
 }
 
@@ -98,6 +103,7 @@ struct RawUkNa {
 struct RawBridge {
     length_m: Option<f64>,
     width_m: Option<f64>,
+    mass_per_m_kg: Option<f64>,
     modes: Option<Vec<RawMode>>,
 }
 
@@ -108,6 +114,7 @@ struct RawMode {
     modal_mass_kg: Option<f64>,
     damping_ratio: Option<f64>,
     shape: Option<RawShape>,
+    direction: Option<String>,
 }
 
 #[derive(Deserialize)]
@@ -128,6 +135,10 @@ pub const DENSITY_RANGE: Range = Range::open(0.0, JAM_DENSITY_PED_M2, "ped/m²")
 const FORCE_RANGE: Range = Range::open_closed(0.0, 5000.0, "N");
 const SEPARATION_RANGE: Range = Range::open_closed(0.0, 100.0, "m");
 const CROSSINGS_RANGE: Range = Range::open_closed(0.0, 1000.0, "");
+/// k of lock-in (Dallard et al. 2001 measured about 300 N·s/m).
+pub const LOCK_IN_COEFFICIENT_RANGE: Range = Range::open_closed(0.0, 2000.0, "N·s/m");
+/// The deck's mass per metre (the UK NA lateral check's m_bridge).
+pub const MASS_PER_M_RANGE: Range = Range::closed(1.0, 1e7, "kg/m");
 /// UK NA comfort factors (NA.2.44.6): k₁ site usage, k₂ route redundancy, k₃ height, k₄ exposure.
 pub const UK_NA_K1_RANGE: Range = Range::closed(0.6, 1.6, "");
 pub const UK_NA_K2_RANGE: Range = Range::closed(0.7, 1.3, "");
@@ -183,6 +194,10 @@ fn validate(raw: RawInput) -> Result<AssessInput, Error> {
             None => Constants::default().peak_crossings,
             v => CROSSINGS_RANGE.check("peak_crossings", v)?,
         },
+        lock_in_coefficient_n_s_m: match raw.lock_in_coefficient_n_s_m {
+            None => Constants::default().lock_in_coefficient_n_s_m,
+            v => LOCK_IN_COEFFICIENT_RANGE.check("lock_in_coefficient_n_s_m", v)?,
+        },
     };
     let loads = validate_loads(
         raw.densities_ped_m2,
@@ -190,12 +205,37 @@ fn validate(raw: RawInput) -> Result<AssessInput, Error> {
         bridge.deck_area_m2(),
     )?;
     let codes = validate_codes(raw.codes)?;
+    check_lateral_bridge_mass(&bridge, &codes)?;
     Ok(AssessInput {
         bridge,
         loads,
         constants,
         codes,
     })
+}
+
+/// The UK NA lateral check (NA.2.44.7) needs the deck's mass per metre: a
+/// sine mode gives it as 2M/L, a sampled lateral mode needs
+/// `bridge.mass_per_m_kg` when the check applies to it.
+fn check_lateral_bridge_mass(bridge: &Footbridge, codes: &DesignCodes) -> Result<(), Error> {
+    let (Some(uk_na), None) = (codes.uk_na, bridge.mass_per_m_kg) else {
+        return Ok(());
+    };
+    let needing = bridge.modes.iter().position(|mode| {
+        mode.direction == Direction::Lateral
+            && matches!(mode.shape, ModeShape::Sampled { .. })
+            && uk_na_lateral::needs_bridge_mass(mode, uk_na.class)
+    });
+    match needing {
+        None => Ok(()),
+        Some(i) => Err(Error::input(
+            "bridge.mass_per_m_kg",
+            format!(
+                "required: bridge.modes[{i}] is a sampled lateral mode and the UK NA lateral check \
+                 (NA.2.44.7) needs the deck's mass per metre [kg/m] (2M/L is derived for sine modes only)"
+            ),
+        )),
+    }
 }
 
 /// `codes`: the design codes asked for, each validated by name (absent: none).
@@ -278,8 +318,15 @@ fn validate_bridge(raw: Option<RawBridge>) -> Result<Footbridge, Error> {
         raw.ok_or_else(|| Error::input("bridge", "required: { length_m, width_m, modes: [...] }"))?;
     let length_m = LENGTH_RANGE.check("bridge.length_m", raw.length_m)?;
     let width_m = WIDTH_RANGE.check("bridge.width_m", raw.width_m)?;
+    let mass_per_m_kg = raw
+        .mass_per_m_kg
+        .map(|m| MASS_PER_M_RANGE.check("bridge.mass_per_m_kg", Some(m)))
+        .transpose()?;
     let raw_modes = raw.modes.ok_or_else(|| {
-        Error::input("bridge.modes", "required: a list of 1 to 20 vertical modes")
+        Error::input(
+            "bridge.modes",
+            "required: a list of 1 to 20 modes (vertical or lateral)",
+        )
     })?;
     if raw_modes.is_empty() || raw_modes.len() > MAX_MODES {
         return Err(Error::input(
@@ -293,6 +340,7 @@ fn validate_bridge(raw: Option<RawBridge>) -> Result<Footbridge, Error> {
         .map(|(i, m)| validate_mode(&format!("bridge.modes[{i}]"), m))
         .collect::<Result<Vec<_>, _>>()?;
     Ok(Footbridge {
+        mass_per_m_kg,
         length_m,
         width_m,
         modes,
@@ -300,7 +348,17 @@ fn validate_bridge(raw: Option<RawBridge>) -> Result<Footbridge, Error> {
 }
 
 fn validate_mode(at: &str, raw: RawMode) -> Result<Mode, Error> {
+    let direction = match raw.direction.as_deref() {
+        None => Direction::Vertical,
+        Some(text) => Direction::parse(text).ok_or_else(|| {
+            Error::input(
+                format!("{at}.direction"),
+                format!("\"{text}\" is not a mode direction: allowed \"vertical\", \"lateral\""),
+            )
+        })?,
+    };
     Ok(Mode {
+        direction,
         frequency_hz: FREQUENCY_RANGE.check(&format!("{at}.frequency_hz"), raw.frequency_hz)?,
         modal_mass_kg: MASS_RANGE.check(&format!("{at}.modal_mass_kg"), raw.modal_mass_kg)?,
         damping_ratio: DAMPING_RANGE.check(&format!("{at}.damping_ratio"), raw.damping_ratio)?,

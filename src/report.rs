@@ -1,8 +1,10 @@
 //! The assessment report: what `assess` and `chart` return, serialised with
 //! the field names the CLI, the page and the tests share.
 
+use crate::bridge::Direction;
 use crate::error::Error;
 use crate::guidelines::classes::{ComfortClass, TrafficClass};
+use crate::guidelines::lock_in::LockInResult;
 use crate::guidelines::setra::SetraResult;
 use crate::guidelines::uk_na::UkNaResult;
 use serde::Serialize;
@@ -22,6 +24,9 @@ pub struct ModeReport {
     pub modal_mass_kg: f64,
     pub damping_ratio: f64,
     pub shape: String,
+    /// `lateral` for a lateral mode; left out for a vertical one (the default).
+    #[serde(skip_serializing_if = "Direction::is_vertical")]
+    pub direction: Direction,
     pub results: Vec<DensityResult>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spectra: Option<ModeSpectra>,
@@ -33,10 +38,10 @@ pub struct ModeReport {
 /// Each requested design code's check of one mode, with its verdict.
 #[derive(Debug, Clone, Serialize)]
 pub struct ModeCodes {
-    /// Sétra 2006, vertical.
+    /// Sétra 2006, vertical or lateral as the mode is.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub setra: Option<SetraResult>,
-    /// UK NA to BS EN 1991-2, NA.2.44, vertical.
+    /// UK NA to BS EN 1991-2, NA.2.44: vertical, or NA.2.44.7 for a lateral mode.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub uk_na: Option<UkNaResult>,
 }
@@ -50,10 +55,20 @@ pub struct DensityResult {
     pub pedestrians: f64,
     /// v_m of Eq 11 [m/s].
     pub mean_speed_m_s: f64,
+    /// HiVOSS SDOF: vertical, or lateral (35 N, the lateral ψ and classes) for a lateral mode.
     pub hivoss_sdof: SdofResult,
-    pub hivoss_rs: ResponseSpectraResult,
-    pub gesm: GesmResult,
-    pub mgesm: MgesmResult,
+    /// Vertical modes only (Table 1 is vertical): absent for a lateral mode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hivoss_rs: Option<ResponseSpectraResult>,
+    /// Vertical modes only (the coherence is vertical): absent for a lateral mode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gesm: Option<GesmResult>,
+    /// Vertical modes only (Table 4 is vertical): absent for a lateral mode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mgesm: Option<MgesmResult>,
+    /// Lateral modes only: lock-in after Dallard et al. (2001).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lock_in: Option<LockInResult>,
     pub warnings: Vec<String>,
 }
 
@@ -64,7 +79,11 @@ pub struct SdofResult {
     pub a_max_without_psi_m_s2: f64,
     pub psi: f64,
     pub equivalent_pedestrians_per_m2: f64,
+    /// The vertical comfort class, or the lateral one for a lateral mode.
     pub comfort_class: ComfortClass,
+    /// Lateral modes only: a_max > 0.1 m/s², whatever the class.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lock_in_risk: Option<bool>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -139,6 +158,9 @@ pub struct ChartMode {
     pub modal_mass_kg: f64,
     pub damping_ratio: f64,
     pub shape: String,
+    /// `lateral` for a lateral mode; left out for a vertical one.
+    #[serde(skip_serializing_if = "Direction::is_vertical")]
+    pub direction: Direction,
     pub densities: Vec<ChartDensity>,
 }
 
@@ -149,8 +171,12 @@ pub struct ChartDensity {
     pub traffic_class: Option<TrafficClass>,
     pub hivoss_sdof_m_s2: Vec<f64>,
     pub hivoss_sdof_without_psi_m_s2: Vec<f64>,
+    /// Empty (and left out) for a lateral mode, as the next two.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub hivoss_rs_m_s2: Vec<f64>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub gesm_m_s2: Vec<f64>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub mgesm_m_s2: Vec<f64>,
 }
 

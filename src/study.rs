@@ -300,6 +300,12 @@ pub fn summarize_response(results: &[JobResult]) -> Vec<ResponseSummary> {
             let Some(spectral) = report.modes.first().and_then(|m| m.results.get(d)) else {
                 continue;
             };
+            // the study's bridges are vertical: every spectral method is there
+            let (Some(mgesm), Some(gesm), Some(rs)) =
+                (&spectral.mgesm, &spectral.gesm, &spectral.hivoss_rs)
+            else {
+                continue;
+            };
             if peaks.is_empty() {
                 continue;
             }
@@ -310,11 +316,11 @@ pub fn summarize_response(results: &[JobResult]) -> Vec<ResponseSummary> {
                 runs: peaks.len(),
                 time_domain_a_max_mean_m_s2: mean,
                 time_domain_a_max_standard_error_m_s2: se,
-                mgesm_a_max_m_s2: spectral.mgesm.a_max_m_s2,
-                gesm_a_max_m_s2: spectral.gesm.a_max_m_s2,
+                mgesm_a_max_m_s2: mgesm.a_max_m_s2,
+                gesm_a_max_m_s2: gesm.a_max_m_s2,
                 hivoss_sdof_a_max_m_s2: spectral.hivoss_sdof.a_max_m_s2,
                 hivoss_sdof_without_psi_m_s2: spectral.hivoss_sdof.a_max_without_psi_m_s2,
-                hivoss_rs_a_max_m_s2: spectral.hivoss_rs.a_max_m_s2,
+                hivoss_rs_a_max_m_s2: rs.a_max_m_s2,
             });
         }
     }

@@ -13,10 +13,12 @@ pub const CASES: [(usize, f64); 4] = [(50, 120.0), (200, 120.0), (800, 120.0), (
 /// The De Gasperi deck with `modes` modes: mode k at (k+1)·2.17 Hz, k+1 half-waves.
 pub fn de_gasperi(modes: usize) -> Footbridge {
     Footbridge {
+        mass_per_m_kg: None,
         length_m: 60.0,
         width_m: 2.7,
         modes: (0..modes)
             .map(|k| Mode {
+                direction: footbridge_crowd::bridge::Direction::Vertical,
                 frequency_hz: 2.17 * (k + 1) as f64,
                 modal_mass_kg: 51_000.0,
                 damping_ratio: 0.005,

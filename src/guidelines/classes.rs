@@ -1,6 +1,7 @@
-//! HiVOSS comfort classes (vertical acceleration limits) and traffic classes
-//! (design densities), and both as data for a boundary to hand out
-//! ([`reference_classes`]: the page labels and colours its classes from it).
+//! HiVOSS comfort classes (vertical and lateral acceleration limits) and
+//! traffic classes (design densities), and all of them as data for a boundary
+//! to hand out ([`reference_classes`]: the page labels and colours its classes
+//! from it).
 
 use serde::{Deserialize, Serialize};
 
@@ -16,6 +17,10 @@ pub enum ComfortClass {
 
 /// Upper acceleration limits of CL1, CL2, CL3 [m/s²].
 pub const COMFORT_LIMITS_M_S2: [f64; 3] = [0.5, 1.0, 2.5];
+
+/// Upper lateral acceleration limits of CL1, CL2, CL3 [m/s²] (HiVOSS, lateral
+/// comfort classes): CL1 ≤ 0.1, CL2 ≤ 0.3, CL3 ≤ 0.8, CL4 above.
+pub const LATERAL_COMFORT_LIMITS_M_S2: [f64; 3] = [0.1, 0.3, 0.8];
 
 impl ComfortClass {
     /// Every comfort class, best first.
@@ -38,10 +43,30 @@ impl ComfortClass {
 
     /// The class a peak vertical acceleration `a_max_m_s2` [m/s²] falls in.
     pub fn of_acceleration(a_max_m_s2: f64) -> Self {
+        Self::of_limits(&COMFORT_LIMITS_M_S2, a_max_m_s2)
+    }
+
+    /// The upper lateral acceleration limit of the class [m/s²]; `None` for CL4.
+    pub fn lateral_upper_limit_m_s2(self) -> Option<f64> {
+        match self {
+            ComfortClass::CL1 => Some(LATERAL_COMFORT_LIMITS_M_S2[0]),
+            ComfortClass::CL2 => Some(LATERAL_COMFORT_LIMITS_M_S2[1]),
+            ComfortClass::CL3 => Some(LATERAL_COMFORT_LIMITS_M_S2[2]),
+            ComfortClass::CL4 => None,
+        }
+    }
+
+    /// The class a peak lateral acceleration `a_max_m_s2` [m/s²] falls in
+    /// (HiVOSS lateral limits, inclusive: 0.1, 0.3, 0.8).
+    pub fn of_lateral_acceleration(a_max_m_s2: f64) -> Self {
+        Self::of_limits(&LATERAL_COMFORT_LIMITS_M_S2, a_max_m_s2)
+    }
+
+    fn of_limits(limits: &[f64; 3], a_max_m_s2: f64) -> Self {
         match a_max_m_s2 {
-            a if a <= COMFORT_LIMITS_M_S2[0] => ComfortClass::CL1,
-            a if a <= COMFORT_LIMITS_M_S2[1] => ComfortClass::CL2,
-            a if a <= COMFORT_LIMITS_M_S2[2] => ComfortClass::CL3,
+            a if a <= limits[0] => ComfortClass::CL1,
+            a if a <= limits[1] => ComfortClass::CL2,
+            a if a <= limits[2] => ComfortClass::CL3,
             _ => ComfortClass::CL4,
         }
     }
@@ -121,6 +146,8 @@ pub struct TrafficClassLoad {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ReferenceClasses {
     pub comfort_classes: Vec<ComfortClassLimit>,
+    /// The same classes with their lateral limits.
+    pub lateral_comfort_classes: Vec<ComfortClassLimit>,
     pub traffic_classes: Vec<TrafficClassLoad>,
 }
 
@@ -134,6 +161,13 @@ pub fn reference_classes() -> ReferenceClasses {
             .map(|name| ComfortClassLimit {
                 name,
                 upper_m_s2: name.upper_limit_m_s2(),
+            })
+            .collect(),
+        lateral_comfort_classes: ComfortClass::ALL
+            .into_iter()
+            .map(|name| ComfortClassLimit {
+                name,
+                upper_m_s2: name.lateral_upper_limit_m_s2(),
             })
             .collect(),
         traffic_classes: TrafficClass::ALL
@@ -177,6 +211,12 @@ mod tests {
                     {"name": "CL3", "upper_m_s2": 2.5},
                     {"name": "CL4"},
                 ],
+                "lateral_comfort_classes": [
+                    {"name": "CL1", "upper_m_s2": 0.1},
+                    {"name": "CL2", "upper_m_s2": 0.3},
+                    {"name": "CL3", "upper_m_s2": 0.8},
+                    {"name": "CL4"},
+                ],
                 "traffic_classes": [
                     {"name": "TC1", "pedestrians": 15},
                     {"name": "TC2", "density_ped_m2": 0.2},
@@ -196,5 +236,42 @@ mod tests {
                 assert!(ComfortClass::of_acceleration(upper * (1.0 + 1e-12)) > limit.name);
             }
         }
+        for limit in reference_classes().lateral_comfort_classes {
+            if let Some(upper) = limit.upper_m_s2 {
+                assert_eq!(ComfortClass::of_lateral_acceleration(upper), limit.name);
+                assert!(ComfortClass::of_lateral_acceleration(upper * (1.0 + 1e-12)) > limit.name);
+            }
+        }
+    }
+
+    #[test]
+    fn lateral_class_boundaries_are_inclusive() {
+        // HiVOSS lateral: CL1 ≤ 0.1, CL2 ≤ 0.3, CL3 ≤ 0.8, CL4 above
+        assert_eq!(
+            ComfortClass::of_lateral_acceleration(0.1),
+            ComfortClass::CL1
+        );
+        assert_eq!(
+            ComfortClass::of_lateral_acceleration(0.100_001),
+            ComfortClass::CL2
+        );
+        assert_eq!(
+            ComfortClass::of_lateral_acceleration(0.3),
+            ComfortClass::CL2
+        );
+        assert_eq!(
+            ComfortClass::of_lateral_acceleration(0.8),
+            ComfortClass::CL3
+        );
+        assert_eq!(
+            ComfortClass::of_lateral_acceleration(0.81),
+            ComfortClass::CL4
+        );
+        // 0.4 m/s² is CL1 vertically, CL3 laterally
+        assert_eq!(ComfortClass::of_acceleration(0.4), ComfortClass::CL1);
+        assert_eq!(
+            ComfortClass::of_lateral_acceleration(0.4),
+            ComfortClass::CL3
+        );
     }
 }

@@ -3,13 +3,18 @@
 //! traffic classes used to judge every method's result; and the design codes
 //! an engineer signs off against, each with its verdict in words: Sétra 2006
 //! ([`setra`]) and the UK National Annex to BS EN 1991-2, NA.2.44 ([`uk_na`]),
-//! vertical modes.
+//! vertical and lateral modes; for lateral modes also the HiVOSS lateral SDOF
+//! ([`hivoss_lateral`]) and lock-in after Dallard et al. 2001 ([`lock_in`]).
 
 pub mod classes;
+pub mod hivoss_lateral;
 pub mod hivoss_rs;
 pub mod hivoss_sdof;
+pub mod lock_in;
 pub mod setra;
+pub mod setra_lateral;
 pub mod uk_na;
+pub mod uk_na_lateral;
 pub mod verdict;
 
 /// The design codes an assessment asks for (the input's `codes`); none by default.

@@ -10,10 +10,10 @@
 //! codes"): the loaded deck carries 70 kg per pedestrian; ψ is read at the
 //! loaded frequency; a mode's frequency range is the riskier of its empty and
 //! loaded frequencies; a frequency on a range boundary takes the riskier range.
-//! Vertical modes only (lateral modes are not here).
+//! A lateral mode goes to the lateral check ([`super::setra_lateral`]).
 
 use super::verdict::{significant, Verdict, VerdictResult};
-use crate::bridge::{Footbridge, Mode};
+use crate::bridge::{Direction, Footbridge, Mode};
 use crate::numeric::interpolate::piecewise_linear_zero_outside;
 use serde::Serialize;
 
@@ -105,7 +105,8 @@ impl ComfortLevel {
         .unwrap_or(ComfortLevel::Unacceptable)
     }
 
-    fn name(self) -> &'static str {
+    /// The level's name as the report writes it.
+    pub fn name(self) -> &'static str {
         match self {
             ComfortLevel::Maximum => "maximum",
             ComfortLevel::Mean => "mean",
@@ -285,11 +286,19 @@ pub struct SetraResult {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub loaded_frequency_hz: Option<f64>,
     pub cases: Vec<CaseResult>,
+    /// The lateral lock-in limit (lateral modes only: 0.10 m/s², Sétra 2006 §2.2).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lock_in_limit_m_s2: Option<f64>,
     pub verdict: Verdict,
 }
 
-/// The Sétra 2006 vertical check of `mode` of `bridge` for `request`.
+/// The Sétra 2006 check of `mode` of `bridge` for `request`: the vertical
+/// check below, or the lateral one ([`super::setra_lateral::assess_mode`]) for
+/// a lateral mode.
 pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &SetraRequest) -> SetraResult {
+    if mode.direction == Direction::Lateral {
+        return super::setra_lateral::assess_mode(bridge, mode, request);
+    }
     let class = request.class;
     let empty_range = frequency_range(mode.frequency_hz);
     let mut result = SetraResult {
@@ -299,6 +308,7 @@ pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &SetraRequest) -> 
         density_ped_m2: None,
         loaded_frequency_hz: None,
         cases: Vec::new(),
+        lock_in_limit_m_s2: None,
         verdict: Verdict::new(
             VerdictResult::NotRequired,
             "class IV (seldom used footbridge): Sétra 2006 §2.1 requires no dynamic calculation",
@@ -391,12 +401,14 @@ mod tests {
     /// M = 1456·38.85/2 = 28 282.8 kg for the half-sine.
     fn warren_truss() -> (Footbridge, Mode) {
         let mode = Mode {
+            direction: crate::bridge::Direction::Vertical,
             frequency_hz: 2.16,
             modal_mass_kg: 28_283.0,
             damping_ratio: 0.006,
             shape: ModeShape::Sine { half_waves: 1 },
         };
         let bridge = Footbridge {
+            mass_per_m_kg: None,
             length_m: 38.85,
             width_m: 2.5,
             modes: vec![mode.clone()],

@@ -19,10 +19,11 @@
 //! Which modes: the annex's vertical check applies to vertical modes of 8 Hz
 //! and below ([`VERTICAL_CHECK_UP_TO_HZ`], NA.2.44.4, the frequency span of
 //! Figure NA.8's load); a mode above is `not_required`.
-//! Vertical modes only (the lateral check of NA.2.44.7 is not here).
+//! A lateral mode goes to the lateral stability check of NA.2.44.7
+//! ([`super::uk_na_lateral`]); the vertical checks are `not_required` for it.
 
 use super::verdict::{significant, Verdict, VerdictResult};
-use crate::bridge::{Footbridge, Mode, ModeShape};
+use crate::bridge::{Direction, Footbridge, Mode, ModeShape};
 use crate::dynamics::sdof::{ExactSdof, SdofState};
 use crate::numeric::interpolate::{bracket, mix, piecewise_linear_zero_outside};
 use serde::{Deserialize, Serialize};
@@ -154,7 +155,7 @@ struct Figures {
 }
 
 /// The shipped copy of `codes/uk-na-figures.json` (see the module doc).
-const FIGURES_JSON: &str = include_str!("uk-na-figures.json");
+pub(super) const FIGURES_JSON: &str = include_str!("uk-na-figures.json");
 
 #[derive(Deserialize)]
 struct FiguresFile {
@@ -445,29 +446,46 @@ pub struct CrowdResult {
     pub a_max_m_s2: f64,
 }
 
-/// The UK NA check of one vertical mode.
+/// The UK NA check of one mode.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct UkNaResult {
     pub class: UkNaClass,
     pub effective_span_m: f64,
     pub lambda: f64,
     pub log_decrement: f64,
-    pub k_walking: f64,
-    pub k_jogging: f64,
+    /// k(f_v) of walking (vertical modes only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub k_walking: Option<f64>,
+    /// k(f_v) of jogging (vertical modes only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub k_jogging: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub walking_group: Option<GroupResult>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub jogging_group: Option<GroupResult>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub crowd: Option<CrowdResult>,
-    pub a_limit_m_s2: f64,
+    /// The comfort limit (vertical modes only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub a_limit_m_s2: Option<f64>,
+    /// Lateral modes: the vertical checks (NA.2.44.4-NA.2.44.6), `not_required`, and why.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vertical_checks: Option<Verdict>,
+    /// Lateral modes: the stability check of NA.2.44.7 (Figure NA.11), when made.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lateral_stability: Option<super::uk_na_lateral::LateralStability>,
     pub verdict: Verdict,
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub warnings: Vec<String>,
 }
 
-/// The UK NA (NA.2.44) vertical check of `mode` of `bridge` for `request`.
+/// The UK NA (NA.2.44) check of `mode` of `bridge` for `request`: the
+/// vertical check below, or the lateral stability check of NA.2.44.7
+/// ([`super::uk_na_lateral::assess_mode`]) for a lateral mode.
 pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &UkNaRequest) -> UkNaResult {
+    if mode.direction == Direction::Lateral {
+        return super::uk_na_lateral::assess_mode(bridge, mode, request);
+    }
     let class = request.class;
     let effective_span = effective_span_m(&mode.shape, bridge.length_m);
     let delta = log_decrement(mode.damping_ratio);
@@ -480,17 +498,20 @@ pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &UkNaRequest) -> U
             significant(a_limit)
         ));
     }
+    let (walking_k, jogging_k) = (k_walking(mode.frequency_hz), k_jogging(mode.frequency_hz));
     let mut result = UkNaResult {
         class,
         effective_span_m: effective_span,
         lambda: lambda(effective_span, bridge.length_m),
         log_decrement: delta,
-        k_walking: k_walking(mode.frequency_hz),
-        k_jogging: k_jogging(mode.frequency_hz),
+        k_walking: Some(walking_k),
+        k_jogging: Some(jogging_k),
         walking_group: None,
         jogging_group: None,
         crowd: None,
-        a_limit_m_s2: a_limit,
+        a_limit_m_s2: Some(a_limit),
+        vertical_checks: None,
+        lateral_stability: None,
         verdict: Verdict::new(VerdictResult::NotRequired, ""),
         warnings,
     };
@@ -537,9 +558,9 @@ pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &UkNaRequest) -> U
             a_max_m_s2: group_peak_acceleration_m_s2(bridge, mode, activity.speed_m_s, force),
         }
     };
-    result.walking_group = Some(group(WALKING, result.k_walking, class.walkers()));
+    result.walking_group = Some(group(WALKING, walking_k, class.walkers()));
     if class.joggers() > 0 {
-        result.jogging_group = Some(group(JOGGING, result.k_jogging, class.joggers()));
+        result.jogging_group = Some(group(JOGGING, jogging_k, class.joggers()));
     }
     let density = class.crowd_density_ped_m2();
     if density > 0.0 {
@@ -549,7 +570,7 @@ pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &UkNaRequest) -> U
         let load = crowd_load_n_m2(
             WALKING.force_amplitude_n,
             area,
-            result.k_walking,
+            walking_k,
             crowd_gamma,
             pedestrians,
             result.lambda,
@@ -609,12 +630,14 @@ mod tests {
     /// The open checker's validation bridge: L 30 m, b 2.5 m, 15 000 kg, 2.0 Hz, ξ 0.5 %.
     fn thirty_metre() -> (Footbridge, Mode) {
         let mode = Mode {
+            direction: crate::bridge::Direction::Vertical,
             frequency_hz: 2.0,
             modal_mass_kg: 15_000.0,
             damping_ratio: 0.005,
             shape: ModeShape::Sine { half_waves: 1 },
         };
         let bridge = Footbridge {
+            mass_per_m_kg: None,
             length_m: 30.0,
             width_m: 2.5,
             modes: vec![mode.clone()],
@@ -804,12 +827,14 @@ mod tests {
             .map(|i| (2.0 * PI * i as f64 / 20.0).sin())
             .collect();
         let sampled = Mode {
+            direction: crate::bridge::Direction::Vertical,
             frequency_hz: 3.1,
             modal_mass_kg: 40_000.0,
             damping_ratio: 0.012,
             shape: ModeShape::sampled_normalised(&values),
         };
         let wide = Footbridge {
+            mass_per_m_kg: None,
             length_m: 55.0,
             width_m: 3.0,
             modes: vec![sampled.clone()],
@@ -828,12 +853,14 @@ mod tests {
         // hundreds of seconds follows the load's envelope, peaking just below
         // the steady resonant F/(2ξM) = 500/(2·0.02·15 000) = 0.8333 m/s².
         let mode = Mode {
+            direction: crate::bridge::Direction::Vertical,
             frequency_hz: 2.0,
             modal_mass_kg: 15_000.0,
             damping_ratio: 0.02,
             shape: ModeShape::Sine { half_waves: 1 },
         };
         let bridge = Footbridge {
+            mass_per_m_kg: None,
             length_m: 300.0,
             width_m: 2.5,
             modes: vec![mode.clone()],

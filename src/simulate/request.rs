@@ -2,6 +2,7 @@
 //! keys (`traffic`, `runs`, `seed`, `duration_s`), parsed and validated with
 //! errors that name the field.
 
+use crate::bridge::Direction;
 use crate::error::{Error, Range};
 use crate::input::{parse_assess_value, AssessInput};
 use serde::Serialize;
@@ -87,6 +88,12 @@ pub fn parse_simulate_value(mut value: serde_json::Value) -> Result<SimulateInpu
         },
     };
     for (i, mode) in assess.bridge.modes.iter().enumerate() {
+        if mode.direction == Direction::Lateral {
+            return Err(Error::input(
+                format!("bridge.modes[{i}].direction"),
+                "\"lateral\": the time domain (simulate) is vertical only; assess the lateral mode with `assess` (HiVOSS lateral, lock-in, the codes' lateral checks)",
+            ));
+        }
         SIMULATED_FREQUENCY_RANGE.check(
             &format!("bridge.modes[{i}].frequency_hz"),
             Some(mode.frequency_hz),

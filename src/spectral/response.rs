@@ -134,6 +134,7 @@ pub(crate) mod tests {
     /// De Gasperi's first mode (paper Section 4.1), shared by the spectral tests.
     pub(crate) fn de_gasperi() -> Mode {
         Mode {
+            direction: crate::bridge::Direction::Vertical,
             frequency_hz: 2.17,
             modal_mass_kg: 51_000.0,
             damping_ratio: 0.005,

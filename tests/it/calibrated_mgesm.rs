@@ -18,7 +18,7 @@ fn with_table4_statistics_it_is_the_plain_mgesm() {
         let report = assess(&input, AssessOptions::default());
         for (mode, reported) in input.bridge.modes.iter().zip(&report.modes) {
             for result in &reported.results {
-                let m = &result.mgesm;
+                let m = result.mgesm.as_ref().unwrap();
                 let pdf = GaussianStepPdf {
                     mean_hz: m.mean_step_hz,
                     std_hz: m.std_step_hz,

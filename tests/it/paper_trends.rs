@@ -21,14 +21,14 @@ fn strictly_increasing(v: &[f64]) -> bool {
 #[test]
 fn de_gasperi_mgesm_falls_with_density() {
     // Section 4.1: "M-GESM provide a decreasing trend of maximum dynamic response on increasing density"
-    let v = a_max(DE_GASPERI, |r| r.mgesm.a_max_m_s2);
+    let v = a_max(DE_GASPERI, |r| r.mgesm.as_ref().unwrap().a_max_m_s2);
     assert!(strictly_decreasing(&v), "{v:?}");
 }
 
 #[test]
 fn ideal_bridge_mgesm_peaks_at_1_1() {
     // Section 4.2: "the dynamic response is maximum for the pedestrian density ρ = 1.1"
-    let v = a_max(IDEAL, |r| r.mgesm.a_max_m_s2);
+    let v = a_max(IDEAL, |r| r.mgesm.as_ref().unwrap().a_max_m_s2);
     let peak = v.iter().cloned().fold(f64::MIN, f64::max);
     assert_eq!(peak, v[2], "{v:?}");
 }
@@ -47,7 +47,7 @@ fn hivoss_sdof_rises_with_density_on_both_bridges() {
 fn gesm_exceeds_mgesm_at_high_density_on_ideal_bridge() {
     let report = assess(&input(IDEAL), AssessOptions::default());
     let last = report.modes[0].results.last().unwrap();
-    assert!(last.gesm.a_max_m_s2 > last.mgesm.a_max_m_s2);
+    assert!(last.gesm.as_ref().unwrap().a_max_m_s2 > last.mgesm.as_ref().unwrap().a_max_m_s2);
 }
 
 #[test]
@@ -55,7 +55,7 @@ fn hivoss_sdof_overestimates_mgesm_on_de_gasperi() {
     // Section 4.1: "accelerations are greatly overestimated" by the SDOF method
     let report = assess(&input(DE_GASPERI), AssessOptions::default());
     for r in &report.modes[0].results {
-        assert!(r.hivoss_sdof.a_max_m_s2 > 3.0 * r.mgesm.a_max_m_s2);
+        assert!(r.hivoss_sdof.a_max_m_s2 > 3.0 * r.mgesm.as_ref().unwrap().a_max_m_s2);
     }
 }
 
@@ -63,7 +63,7 @@ fn hivoss_sdof_overestimates_mgesm_on_de_gasperi() {
 fn response_spectra_check_value() {
     // docs/design-readings.md reading 8: ideal footbridge at ρ = 0.3 gives a_max ≈ 0.525 m/s²
     let report = assess(&input(IDEAL), AssessOptions::default());
-    let rs = &report.modes[0].results[0].hivoss_rs;
+    let rs = report.modes[0].results[0].hivoss_rs.as_ref().unwrap();
     assert!((rs.a_max_m_s2 - 0.525).abs() < 1e-3, "{}", rs.a_max_m_s2);
     assert_eq!(rs.comfort_class, ComfortClass::CL2);
 }
@@ -88,18 +88,27 @@ fn mgesm_uses_table4_for_the_deck_width() {
     let means: Vec<f64> = report.modes[0]
         .results
         .iter()
-        .map(|r| r.mgesm.mean_step_hz)
+        .map(|r| r.mgesm.as_ref().unwrap().mean_step_hz)
         .collect();
     assert_eq!(means, vec![1.7894, 1.6732, 1.5822, 1.4831]);
     // Eq 15 variance (αG)²Np/4 = 78400·48.6/4 = 952 560 N²
-    assert!((report.modes[0].results[0].mgesm.modal_force_variance_n2 - 952_560.0).abs() < 1e-6);
+    assert!(
+        (report.modes[0].results[0]
+            .mgesm
+            .as_ref()
+            .unwrap()
+            .modal_force_variance_n2
+            - 952_560.0)
+            .abs()
+            < 1e-6
+    );
 }
 
 #[test]
 fn gesm_mean_step_from_eq10_and_eq11() {
     // ρ = 0.3: v_m = 1.336738 m/s, n_m = 1.911532 Hz (hand values in pedestrian.rs)
     let report = assess(&input(DE_GASPERI), AssessOptions::default());
-    let g = &report.modes[0].results[0].gesm;
+    let g = report.modes[0].results[0].gesm.as_ref().unwrap();
     assert!((g.mean_step_hz - 1.911532).abs() < 2e-5);
     assert_eq!(g.std_step_hz, 0.18);
 }
@@ -120,10 +129,19 @@ fn sampled_sine_agrees_with_analytic_sine() {
     let b = assess(&input(&sampled), AssessOptions::default());
     for (x, y) in a.modes[0].results.iter().zip(&b.modes[0].results) {
         for (p, q) in [
-            (x.gesm.a_max_m_s2, y.gesm.a_max_m_s2),
-            (x.mgesm.a_max_m_s2, y.mgesm.a_max_m_s2),
+            (
+                x.gesm.as_ref().unwrap().a_max_m_s2,
+                y.gesm.as_ref().unwrap().a_max_m_s2,
+            ),
+            (
+                x.mgesm.as_ref().unwrap().a_max_m_s2,
+                y.mgesm.as_ref().unwrap().a_max_m_s2,
+            ),
             (x.hivoss_sdof.a_max_m_s2, y.hivoss_sdof.a_max_m_s2),
-            (x.gesm.admittance_m2, y.gesm.admittance_m2),
+            (
+                x.gesm.as_ref().unwrap().admittance_m2,
+                y.gesm.as_ref().unwrap().admittance_m2,
+            ),
         ] {
             assert!((p / q - 1.0).abs() < 1e-3, "{p} vs {q}");
         }
@@ -170,7 +188,7 @@ fn two_half_wave_mode_has_no_full_coherence_gain() {
          "shape": {"sine_half_waves": 2}}]}, "densities_ped_m2": [2.5]}"#;
     let two = assess(&input(text), AssessOptions::default());
     assert!(
-        two.modes[0].results[0].gesm.admittance_m2
-            < 0.2 * one.modes[0].results[0].gesm.admittance_m2
+        two.modes[0].results[0].gesm.as_ref().unwrap().admittance_m2
+            < 0.2 * one.modes[0].results[0].gesm.as_ref().unwrap().admittance_m2
     );
 }

@@ -47,6 +47,7 @@ fn adaptive_simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
 
 fn mode(frequency_hz: f64, modal_mass_kg: f64, damping_ratio: f64) -> Mode {
     Mode {
+        direction: footbridge_crowd::bridge::Direction::Vertical,
         frequency_hz,
         modal_mass_kg,
         damping_ratio,

@@ -13,11 +13,13 @@ use std::f64::consts::PI;
 
 fn bridge(shapes: &[ModeShape]) -> Footbridge {
     Footbridge {
+        mass_per_m_kg: None,
         length_m: 60.0,
         width_m: 2.7,
         modes: shapes
             .iter()
             .map(|shape| Mode {
+                direction: footbridge_crowd::bridge::Direction::Vertical,
                 frequency_hz: 2.17,
                 modal_mass_kg: 51_000.0,
                 damping_ratio: 0.005,

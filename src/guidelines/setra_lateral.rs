@@ -1,0 +1,383 @@
+//! Sétra/AFGC 2006 lateral check of a lateral mode (the guide's §2, its
+//! lateral values): the same five stages as the vertical check
+//! ([`super::setra`]: class, comfort level, frequency range, load case of
+//! Table 2.5, steady resonant response), with the lateral frequency ranges,
+//! the lateral forces (35 N first harmonic, 7 N second), the lateral ψ, the
+//! lateral comfort levels, and the lock-in limit: a lateral acceleration above
+//! 0.10 m/s² fails the check whatever comfort level is required.
+//!
+//! The readings of the vertical check hold (`DESIGN.md`): 70 kg per
+//! pedestrian on the loaded deck, ψ at the loaded frequency, the range the
+//! riskier of the empty and loaded frequencies', a boundary in the riskier
+//! range.
+
+use super::setra::{
+    equivalent_pedestrians_dense, equivalent_pedestrians_sparse, load_n_m2, loaded_frequency_hz,
+    loaded_modal_mass_kg, peak_acceleration_m_s2, required_load_case, CaseResult, ComfortLevel,
+    LoadCase, SetraClass, SetraRequest, SetraResult,
+};
+use super::verdict::{significant, Verdict, VerdictResult};
+use crate::bridge::{Footbridge, Mode};
+use crate::numeric::interpolate::piecewise_linear_zero_outside;
+
+/// First-harmonic lateral force of one pedestrian \[N\] (Sétra 2006 §2.4, Cases 1 and 2, lateral).
+pub const LATERAL_FIRST_HARMONIC_FORCE_N: f64 = 35.0;
+
+/// Second-harmonic lateral force of one pedestrian \[N\] (Sétra 2006 §2.4, Case 3, lateral).
+pub const LATERAL_SECOND_HARMONIC_FORCE_N: f64 = 7.0;
+
+/// Above this lateral acceleration the crowd may lock in \[m/s²\] (Sétra 2006
+/// §2.2): the check fails whatever comfort level is required.
+pub const LOCK_IN_LIMIT_M_S2: f64 = 0.10;
+
+/// Lateral frequency range of `frequency_hz` (Sétra 2006 §2.3, Stage 3,
+/// lateral): 1 = 0.5-1.1 Hz (maximum risk), 2 = 0.3-0.5 and 1.1-1.3 Hz
+/// (medium), 3 = 1.3-2.5 Hz (low), 4 = below 0.3 or above 2.5 Hz
+/// (negligible). A boundary takes the riskier (lower-numbered) range.
+pub fn lateral_frequency_range(frequency_hz: f64) -> u8 {
+    if (0.5..=1.1).contains(&frequency_hz) {
+        1
+    } else if (0.3..=1.3).contains(&frequency_hz) {
+        2
+    } else if frequency_hz > 1.3 && frequency_hz <= 2.5 {
+        3
+    } else {
+        4
+    }
+}
+
+/// Sétra's lateral ψ for the first harmonic [-] (§2.4, lateral): 0 below
+/// 0.3 Hz, rising linearly to 1 at 0.5 Hz, 1 to 1.1 Hz, falling linearly to
+/// 0 at 1.3 Hz, 0 above. Not HiVOSS's lateral ψ
+/// ([`super::hivoss_lateral::lateral_reduction_coefficient`]).
+pub fn psi_lateral_first_harmonic(frequency_hz: f64) -> f64 {
+    const CORNERS: [(f64, f64); 4] = [(0.3, 0.0), (0.5, 1.0), (1.1, 1.0), (1.3, 0.0)];
+    piecewise_linear_zero_outside(&CORNERS, frequency_hz)
+}
+
+/// Sétra's lateral ψ for the second harmonic [-] (§2.4, lateral): 0 below
+/// 1.3 Hz, rising linearly to 1 at 1.7 Hz, 1 to 2.1 Hz, falling linearly to
+/// 0 at 2.5 Hz, 0 above.
+pub fn psi_lateral_second_harmonic(frequency_hz: f64) -> f64 {
+    const CORNERS: [(f64, f64); 4] = [(1.3, 0.0), (1.7, 1.0), (2.1, 1.0), (2.5, 0.0)];
+    piecewise_linear_zero_outside(&CORNERS, frequency_hz)
+}
+
+impl ComfortLevel {
+    /// The level's upper limit of lateral peak acceleration [m/s²] (§2.2,
+    /// lateral): maximum 0.15, mean 0.3, minimum 0.8; ∞ for unacceptable.
+    pub fn lateral_limit_m_s2(self) -> f64 {
+        match self {
+            ComfortLevel::Maximum => 0.15,
+            ComfortLevel::Mean => 0.3,
+            ComfortLevel::Minimum => 0.8,
+            ComfortLevel::Unacceptable => f64::INFINITY,
+        }
+    }
+
+    /// The level a lateral peak acceleration `a_max_m_s2` [m/s²] reaches (§2.2, limits inclusive).
+    pub fn of_lateral_acceleration(a_max_m_s2: f64) -> Self {
+        [
+            ComfortLevel::Maximum,
+            ComfortLevel::Mean,
+            ComfortLevel::Minimum,
+        ]
+        .into_iter()
+        .find(|level| a_max_m_s2 <= level.lateral_limit_m_s2())
+        .unwrap_or(ComfortLevel::Unacceptable)
+    }
+}
+
+/// The Sétra 2006 lateral check of lateral `mode` of `bridge` for `request`.
+pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &SetraRequest) -> SetraResult {
+    let class = request.class;
+    let empty_range = lateral_frequency_range(mode.frequency_hz);
+    let mut result = SetraResult {
+        class,
+        required_comfort: request.required_comfort,
+        frequency_range: empty_range,
+        density_ped_m2: None,
+        loaded_frequency_hz: None,
+        cases: Vec::new(),
+        lock_in_limit_m_s2: Some(LOCK_IN_LIMIT_M_S2),
+        verdict: Verdict::new(
+            VerdictResult::NotRequired,
+            "class IV (seldom used footbridge): Sétra 2006 §2.1 requires no dynamic calculation",
+        ),
+    };
+    let Some(density) = class.density_ped_m2() else {
+        return result;
+    };
+    let loaded_mass = loaded_modal_mass_kg(bridge, mode, density);
+    let loaded_frequency = loaded_frequency_hz(mode.frequency_hz, mode.modal_mass_kg, loaded_mass);
+    let range = empty_range.min(lateral_frequency_range(loaded_frequency));
+    result.frequency_range = range;
+    result.density_ped_m2 = Some(density);
+    result.loaded_frequency_hz = Some(loaded_frequency);
+
+    let Some(case) = required_load_case(class, range) else {
+        let why = if range == 4 {
+            "negligible risk of resonance"
+        } else {
+            "class III is checked in range 1 only"
+        };
+        result.verdict = Verdict::new(
+            VerdictResult::NotRequired,
+            format!(
+                "lateral frequency range {range} ({} Hz empty, {} Hz loaded at {density} ped/m²): {why}; Sétra 2006 Table 2.5 requires no calculation",
+                significant(mode.frequency_hz),
+                significant(loaded_frequency)
+            ),
+        );
+        return result;
+    };
+
+    let pedestrians = bridge.pedestrians(density);
+    let equivalent = match (case, class) {
+        (LoadCase::One, _) | (LoadCase::Three, SetraClass::II) => {
+            equivalent_pedestrians_sparse(mode.damping_ratio, pedestrians)
+        }
+        _ => equivalent_pedestrians_dense(pedestrians),
+    };
+    let (force, psi) = match case {
+        LoadCase::Three => (
+            LATERAL_SECOND_HARMONIC_FORCE_N,
+            psi_lateral_second_harmonic(loaded_frequency),
+        ),
+        _ => (
+            LATERAL_FIRST_HARMONIC_FORCE_N,
+            psi_lateral_first_harmonic(loaded_frequency),
+        ),
+    };
+    let load = load_n_m2(density, force, equivalent, pedestrians, psi);
+    let a_max = peak_acceleration_m_s2(
+        load,
+        bridge.width_m,
+        mode.shape.abs_integral_m(bridge.length_m),
+        mode.damping_ratio,
+        loaded_mass,
+    );
+    result.cases.push(CaseResult {
+        case: case.number(),
+        harmonic: case.harmonic(),
+        density_ped_m2: density,
+        pedestrians,
+        equivalent_pedestrians: equivalent,
+        loaded_frequency_hz: loaded_frequency,
+        loaded_modal_mass_kg: loaded_mass,
+        psi,
+        load_n_m2: load,
+        a_max_m_s2: a_max,
+        comfort: ComfortLevel::of_lateral_acceleration(a_max),
+    });
+    result.verdict = lateral_verdict(case.number(), a_max, request.required_comfort);
+    result
+}
+
+/// Pass when `a_max_m_s2` is within both the required level's lateral limit
+/// and the lock-in limit; otherwise fail, naming the limit exceeded (the
+/// lock-in limit first: it binds whatever the level).
+fn lateral_verdict(case: u8, a_max_m_s2: f64, required: ComfortLevel) -> Verdict {
+    let level_limit = required.lateral_limit_m_s2();
+    let a = significant(a_max_m_s2);
+    let comfort = format!("{} comfort required", required.name());
+    if a_max_m_s2 > LOCK_IN_LIMIT_M_S2 {
+        Verdict::new(
+            VerdictResult::Fail,
+            format!(
+                "Case {case}: {a} m/s² > lock-in limit {} m/s² (lateral; fails whatever the comfort level)",
+                significant(LOCK_IN_LIMIT_M_S2)
+            ),
+        )
+    } else if a_max_m_s2 > level_limit {
+        Verdict::new(
+            VerdictResult::Fail,
+            format!(
+                "Case {case}: {a} m/s² > {} m/s² (lateral, {comfort})",
+                significant(level_limit)
+            ),
+        )
+    } else {
+        Verdict::new(
+            VerdictResult::Pass,
+            format!(
+                "Case {case}: {a} m/s² ≤ {} m/s² (lateral, {comfort}) and ≤ lock-in limit {} m/s²",
+                significant(level_limit),
+                significant(LOCK_IN_LIMIT_M_S2)
+            ),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bridge::{Direction, ModeShape};
+
+    fn close(a: f64, b: f64, tolerance: f64) -> bool {
+        (a - b).abs() <= tolerance
+    }
+
+    #[test]
+    fn lateral_psi_corners() {
+        assert_eq!(psi_lateral_first_harmonic(0.29), 0.0);
+        assert_eq!(psi_lateral_first_harmonic(0.3), 0.0);
+        // (0.4 − 0.3)/0.2 = 0.5
+        assert!(close(psi_lateral_first_harmonic(0.4), 0.5, 1e-12));
+        assert_eq!(psi_lateral_first_harmonic(0.5), 1.0);
+        assert_eq!(psi_lateral_first_harmonic(1.1), 1.0);
+        // 1 − (1.25 − 1.1)/0.2 = 0.25
+        assert!(close(psi_lateral_first_harmonic(1.25), 0.25, 1e-12));
+        assert_eq!(psi_lateral_first_harmonic(1.3), 0.0);
+        assert_eq!(psi_lateral_second_harmonic(1.3), 0.0);
+        // (1.5 − 1.3)/0.4 = 0.5; 1 − (2.4 − 2.1)/0.4 = 0.25
+        assert!(close(psi_lateral_second_harmonic(1.5), 0.5, 1e-12));
+        assert_eq!(psi_lateral_second_harmonic(1.7), 1.0);
+        assert_eq!(psi_lateral_second_harmonic(2.1), 1.0);
+        assert!(close(psi_lateral_second_harmonic(2.4), 0.25, 1e-12));
+        assert_eq!(psi_lateral_second_harmonic(2.5), 0.0);
+        assert_eq!(psi_lateral_second_harmonic(2.6), 0.0);
+    }
+
+    #[test]
+    fn lateral_ranges_and_boundaries() {
+        assert_eq!(lateral_frequency_range(0.29), 4);
+        assert_eq!(lateral_frequency_range(0.3), 2);
+        assert_eq!(lateral_frequency_range(0.5), 1);
+        assert_eq!(lateral_frequency_range(1.1), 1);
+        assert_eq!(lateral_frequency_range(1.2), 2);
+        assert_eq!(lateral_frequency_range(1.3), 2);
+        assert_eq!(lateral_frequency_range(1.31), 3);
+        assert_eq!(lateral_frequency_range(2.5), 3);
+        assert_eq!(lateral_frequency_range(2.51), 4);
+    }
+
+    #[test]
+    fn lateral_comfort_levels() {
+        assert_eq!(
+            ComfortLevel::of_lateral_acceleration(0.15),
+            ComfortLevel::Maximum
+        );
+        assert_eq!(
+            ComfortLevel::of_lateral_acceleration(0.2),
+            ComfortLevel::Mean
+        );
+        assert_eq!(
+            ComfortLevel::of_lateral_acceleration(0.8),
+            ComfortLevel::Minimum
+        );
+        assert_eq!(
+            ComfortLevel::of_lateral_acceleration(0.81),
+            ComfortLevel::Unacceptable
+        );
+    }
+
+    /// L 100 m, B 3 m, 0.9 Hz, 60 000 kg, ξ 0.8 %, half-sine, lateral.
+    fn deck() -> (Footbridge, Mode) {
+        let mode = Mode {
+            frequency_hz: 0.9,
+            modal_mass_kg: 60_000.0,
+            damping_ratio: 0.008,
+            shape: ModeShape::Sine { half_waves: 1 },
+            direction: Direction::Lateral,
+        };
+        let bridge = Footbridge {
+            length_m: 100.0,
+            width_m: 3.0,
+            modes: vec![mode.clone()],
+            mass_per_m_kg: None,
+        };
+        (bridge, mode)
+    }
+
+    #[test]
+    fn class_ii_case_1_by_hand_fails_on_lock_in() {
+        let (bridge, mode) = deck();
+        let request = SetraRequest {
+            class: SetraClass::II,
+            required_comfort: ComfortLevel::Minimum,
+        };
+        let r = assess_mode(&bridge, &mode, &request);
+        // d 0.8: N = 240; M_loaded = 60 000 + 0.8·70·3·50 = 68 400 kg;
+        // f = 0.9·√(60 000/68 400) = 0.9·0.936586 = 0.842927 Hz: range 1, ψ = 1
+        assert_eq!(r.frequency_range, 1);
+        let c = &r.cases[0];
+        assert_eq!(c.case, 1);
+        assert!(close(c.loaded_modal_mass_kg, 68_400.0, 1e-9));
+        assert!(close(c.loaded_frequency_hz, 0.842927, 1e-6));
+        assert_eq!(c.psi, 1.0);
+        // N_eq = 10.8·√(0.008·240) = 10.8·1.385641 = 14.964919; p = 0.8·35·14.964919/240 = 1.745907 N/m²
+        assert!(close(c.equivalent_pedestrians, 14.964919, 1e-6));
+        assert!(close(c.load_n_m2, 1.745907, 1e-6));
+        // a = 1.745907·3·(200/π)/(2·0.008·68 400) = 333.4437/1094.4 = 0.304682 m/s²
+        assert!(close(c.a_max_m_s2, 0.304682, 1e-6), "{}", c.a_max_m_s2);
+        assert_eq!(c.comfort, ComfortLevel::Minimum);
+        // within the minimum level's 0.8, above the lock-in limit 0.10: fail
+        assert_eq!(r.verdict.result, VerdictResult::Fail);
+        assert_eq!(
+            r.verdict.reason,
+            "Case 1: 0.305 m/s² > lock-in limit 0.1 m/s² (lateral; fails whatever the comfort level)"
+        );
+        assert_eq!(r.lock_in_limit_m_s2, Some(0.10));
+    }
+
+    #[test]
+    fn a_heavy_deck_passes_and_case_3_uses_the_second_harmonic() {
+        let (bridge, mode) = deck();
+        // ten times the mass: a = 0.0305 m/s² (about; the loaded frequency changes too)
+        let heavy = Mode {
+            modal_mass_kg: 600_000.0,
+            ..mode.clone()
+        };
+        let request = SetraRequest {
+            class: SetraClass::II,
+            required_comfort: ComfortLevel::Maximum,
+        };
+        let r = assess_mode(&bridge, &heavy, &request);
+        assert_eq!(
+            r.verdict.result,
+            VerdictResult::Pass,
+            "{}",
+            r.verdict.reason
+        );
+        assert!(r
+            .verdict
+            .reason
+            .contains("≤ 0.15 m/s² (lateral, maximum comfort required)"));
+        // 1.8 Hz: range 3 empty; loaded 1.8·0.936586 = 1.6859 Hz still range 3 → Case 3,
+        // 7 N, ψ₂(1.6859) = (1.6859 − 1.3)/0.4 = 0.96465
+        let stiff = Mode {
+            frequency_hz: 1.8,
+            ..mode.clone()
+        };
+        let r = assess_mode(&bridge, &stiff, &request);
+        assert_eq!(r.frequency_range, 3);
+        let c = &r.cases[0];
+        assert_eq!((c.case, c.harmonic), (3, 2));
+        let f = 1.8 * (60_000.0_f64 / 68_400.0).sqrt();
+        assert!(close(c.psi, (f - 1.3) / 0.4, 1e-12));
+        // p = 0.8·7·14.964919/240·ψ
+        assert!(close(
+            c.load_n_m2,
+            0.8 * 7.0 * 14.964919 / 240.0 * c.psi,
+            1e-6
+        ));
+        // class III outside range 1 and range 4: not required
+        let iii = SetraRequest {
+            class: SetraClass::III,
+            required_comfort: ComfortLevel::Mean,
+        };
+        assert_eq!(
+            assess_mode(&bridge, &stiff, &iii).verdict.result,
+            VerdictResult::NotRequired
+        );
+        let high = Mode {
+            frequency_hz: 3.0,
+            ..mode.clone()
+        };
+        let r = assess_mode(&bridge, &high, &request);
+        assert_eq!(r.frequency_range, 4);
+        assert_eq!(r.verdict.result, VerdictResult::NotRequired);
+        assert!(r.verdict.reason.starts_with("lateral frequency range 4"));
+    }
+}

@@ -1,0 +1,376 @@
+//! UK National Annex to BS EN 1991-2 (NA+A1:2020), clause NA.2.44.7: the
+//! lateral stability of a lateral mode under a crowd. The pedestrian mass
+//! damping parameter D = m_bridge·ξ / m_pedestrians, m_pedestrians =
+//! ρ·b·70 kg/m with the class's crowd density (Table NA.7, not capped), is
+//! compared with the boundary D_crit(f) of Figure NA.11: below it the mode is
+//! unstable (lock-in). The check applies to lateral modes of 1.5 Hz and below
+//! (NA.2.44.7; 1.5 Hz itself is checked, the conservative reading). The
+//! figure's test data cover 0.5-1.1 Hz: outside them the curve is an
+//! extrapolation and the verdict says so. Figure NA.11 is a graph in the
+//! annex; its numbers are the digitisation shipped in `uk-na-figures.json`
+//! (`lateral_stability_boundary`, 0.2-1.8 Hz, reading accuracy about 0.02),
+//! interpolated linearly; below 0.2 Hz the check is `incomplete`.
+//!
+//! m_bridge is the deck's mass per metre (`bridge.mass_per_m_kg`); without
+//! it, a sine mode gives it as 2M/L (the modal mass of a uniform deck for φ
+//! normalised to 1, M = m·L/2), with a warning that says so. A sampled shape
+//! needs it given (the input parser asks for it).
+
+use super::uk_na::{
+    effective_span_m, lambda, log_decrement, UkNaClass, UkNaRequest, UkNaResult, FIGURES_JSON,
+};
+use super::verdict::{significant, Verdict, VerdictResult};
+use crate::bridge::{Footbridge, Mode, ModeShape};
+use crate::numeric::interpolate::piecewise_linear_zero_outside;
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+
+/// Lateral modes at or below this frequency need the stability check \[Hz\] (NA.2.44.7).
+pub const LATERAL_CHECK_UP_TO_HZ: f64 = 1.5;
+
+/// Mass of one pedestrian \[kg\] in m_pedestrians (NA.2.44.7).
+pub const PEDESTRIAN_MASS_KG: f64 = 70.0;
+
+/// The frequencies Figure NA.11's test data cover \[Hz\]; outside, the curve is an extrapolation.
+pub const TEST_DATA_FROM_HZ: f64 = 0.5;
+pub const TEST_DATA_TO_HZ: f64 = 1.1;
+
+#[derive(Deserialize)]
+struct FiguresFile {
+    lateral_stability_boundary: BoundaryFile,
+}
+
+#[derive(Deserialize)]
+struct BoundaryFile {
+    frequency_hz: Vec<f64>,
+    d_crit: Vec<f64>,
+}
+
+/// Figure NA.11 as (f \[Hz\], D_crit) points, read once from the shipped JSON.
+fn boundary() -> &'static [(f64, f64)] {
+    static BOUNDARY: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
+    BOUNDARY.get_or_init(|| {
+        // the file is part of the build and its shape is unit-tested
+        let file: FiguresFile =
+            serde_json::from_str(FIGURES_JSON).expect("uk-na-figures.json parses");
+        let b = file.lateral_stability_boundary;
+        b.frequency_hz.into_iter().zip(b.d_crit).collect()
+    })
+}
+
+/// D_crit of Figure NA.11 at `frequency_hz` (digitised, linear between
+/// points); `None` outside the digitised 0.2-1.8 Hz.
+pub fn d_crit(frequency_hz: f64) -> Option<f64> {
+    let points = boundary();
+    let (first, last) = (points[0].0, points[points.len() - 1].0);
+    (first..=last)
+        .contains(&frequency_hz)
+        .then(|| piecewise_linear_zero_outside(points, frequency_hz))
+}
+
+/// m_pedestrians = ρ·b·70 \[kg/m\] (NA.2.44.7), ρ the class's crowd density
+/// (not capped), b the deck width.
+pub fn pedestrian_mass_per_m_kg(density_ped_m2: f64, width_m: f64) -> f64 {
+    density_ped_m2 * width_m * PEDESTRIAN_MASS_KG
+}
+
+/// The pedestrian mass damping parameter D = m_bridge·ξ / m_pedestrians [-] (NA.2.44.7).
+pub fn pedestrian_mass_damping_parameter(
+    mass_per_m_kg: f64,
+    damping_ratio: f64,
+    pedestrian_mass_per_m_kg: f64,
+) -> f64 {
+    mass_per_m_kg * damping_ratio / pedestrian_mass_per_m_kg
+}
+
+/// m_bridge \[kg/m\] and whether it was derived: the given
+/// `bridge.mass_per_m_kg`, else 2M/L for a sine mode; `None` for a sampled
+/// shape without it.
+pub fn bridge_mass_per_m_kg(bridge: &Footbridge, mode: &Mode) -> Option<(f64, bool)> {
+    match (bridge.mass_per_m_kg, &mode.shape) {
+        (Some(m), _) => Some((m, false)),
+        (None, ModeShape::Sine { .. }) => Some((2.0 * mode.modal_mass_kg / bridge.length_m, true)),
+        (None, ModeShape::Sampled { .. }) => None,
+    }
+}
+
+/// The NA.2.44.7 check's numbers.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LateralStability {
+    /// m_bridge \[kg/m\] (given, or 2M/L for a sine mode).
+    pub mass_per_m_kg: f64,
+    /// m_pedestrians = ρ·b·70 \[kg/m\].
+    pub pedestrian_mass_per_m_kg: f64,
+    /// D = m_bridge·ξ / m_pedestrians.
+    pub pedestrian_mass_damping_parameter: f64,
+    /// D_crit of Figure NA.11 at the mode's frequency.
+    pub d_crit: f64,
+    /// D ≥ D_crit.
+    pub stable: bool,
+    /// The frequency is outside the figure's 0.5-1.1 Hz test data.
+    pub extrapolated: bool,
+}
+
+/// Whether `request` needs m_bridge for lateral `mode`: its class has a crowd
+/// and the mode is at or below 1.5 Hz (what the input parser checks).
+pub fn needs_bridge_mass(mode: &Mode, class: UkNaClass) -> bool {
+    class.crowd_density_ped_m2() > 0.0 && mode.frequency_hz <= LATERAL_CHECK_UP_TO_HZ
+}
+
+/// The UK NA check of lateral `mode` of `bridge`: the vertical checks
+/// `not_required`, the stability check of NA.2.44.7 as the verdict.
+pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &UkNaRequest) -> UkNaResult {
+    let class = request.class;
+    let effective_span = effective_span_m(&mode.shape, bridge.length_m);
+    let mut result = UkNaResult {
+        class,
+        effective_span_m: effective_span,
+        lambda: lambda(effective_span, bridge.length_m),
+        log_decrement: log_decrement(mode.damping_ratio),
+        k_walking: None,
+        k_jogging: None,
+        walking_group: None,
+        jogging_group: None,
+        crowd: None,
+        a_limit_m_s2: None,
+        vertical_checks: Some(Verdict::new(
+            VerdictResult::NotRequired,
+            "lateral mode: the vertical checks of NA.2.44.4-NA.2.44.6 (groups, crowd, a_limit) apply to vertical modes",
+        )),
+        lateral_stability: None,
+        verdict: Verdict::new(VerdictResult::NotRequired, ""),
+        warnings: Vec::new(),
+    };
+    let f = mode.frequency_hz;
+    if f > LATERAL_CHECK_UP_TO_HZ {
+        result.verdict = Verdict::new(
+            VerdictResult::NotRequired,
+            format!(
+                "lateral mode at {} Hz is above 1.5 Hz: NA.2.44.7 checks lateral stability up to 1.5 Hz",
+                significant(f)
+            ),
+        );
+        return result;
+    }
+    let density = class.crowd_density_ped_m2();
+    if density == 0.0 {
+        result.verdict = Verdict::new(
+            VerdictResult::NotRequired,
+            "class A has no crowd (Table NA.7, 0 ped/m²): no lateral stability check (NA.2.44.7)",
+        );
+        return result;
+    }
+    let Some((mass_per_m, derived)) = bridge_mass_per_m_kg(bridge, mode) else {
+        result.verdict = Verdict::new(
+            VerdictResult::Incomplete,
+            "a sampled lateral mode needs bridge.mass_per_m_kg for D (NA.2.44.7)",
+        );
+        return result;
+    };
+    if derived {
+        result.warnings.push(format!(
+            "UK NA lateral (NA.2.44.7): m_bridge = 2M/L = {} kg/m, derived from the sine mode's modal mass (bridge.mass_per_m_kg not given)",
+            significant(mass_per_m)
+        ));
+    }
+    let Some(critical) = d_crit(f) else {
+        result.verdict = Verdict::new(
+            VerdictResult::Incomplete,
+            format!(
+                "{} Hz is below 0.2 Hz, the edge of Figure NA.11 as digitised: D_crit is not given there",
+                significant(f)
+            ),
+        );
+        return result;
+    };
+    let pedestrian_mass = pedestrian_mass_per_m_kg(density, bridge.width_m);
+    let d = pedestrian_mass_damping_parameter(mass_per_m, mode.damping_ratio, pedestrian_mass);
+    let stable = d >= critical;
+    let extrapolated = !(TEST_DATA_FROM_HZ..=TEST_DATA_TO_HZ).contains(&f);
+    result.lateral_stability = Some(LateralStability {
+        mass_per_m_kg: mass_per_m,
+        pedestrian_mass_per_m_kg: pedestrian_mass,
+        pedestrian_mass_damping_parameter: d,
+        d_crit: critical,
+        stable,
+        extrapolated,
+    });
+    let (result_word, sign, outcome) = if stable {
+        (VerdictResult::Pass, "≥", "stable")
+    } else {
+        (VerdictResult::Fail, "<", "unstable (lock-in)")
+    };
+    let mut reason = format!(
+        "lateral stability: D = {} {sign} D_crit {} at {} Hz (Figure NA.11): {outcome}",
+        significant(d),
+        significant(critical),
+        significant(f)
+    );
+    if extrapolated {
+        reason
+            .push_str("; outside the figure's 0.5-1.1 Hz test data the curve is an extrapolation");
+    }
+    result.verdict = Verdict::new(result_word, reason);
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bridge::Direction;
+
+    fn close(a: f64, b: f64, tolerance: f64) -> bool {
+        (a - b).abs() <= tolerance
+    }
+
+    fn request(class: UkNaClass) -> UkNaRequest {
+        UkNaRequest {
+            class,
+            k1: 1.0,
+            k2: 1.0,
+            k3: 1.0,
+            k4: 1.0,
+        }
+    }
+
+    /// L 50 m, b 2.5 m, a lateral half-sine at `f`, ξ 0.5 %, m 1 000 kg/m given.
+    fn deck(f: f64, mass_per_m: Option<f64>) -> (Footbridge, Mode) {
+        let mode = Mode {
+            frequency_hz: f,
+            modal_mass_kg: 25_000.0,
+            damping_ratio: 0.005,
+            shape: ModeShape::Sine { half_waves: 1 },
+            direction: Direction::Lateral,
+        };
+        let bridge = Footbridge {
+            length_m: 50.0,
+            width_m: 2.5,
+            modes: vec![mode.clone()],
+            mass_per_m_kg: mass_per_m,
+        };
+        (bridge, mode)
+    }
+
+    #[test]
+    fn figure_na_11_is_the_shipped_boundary() {
+        // table points: 0.2 Hz 1.6, 1.0 Hz 0.34, 1.8 Hz 0; between 0.9 (0.40) and 1.0 (0.34): 0.37
+        assert_eq!(d_crit(0.2), Some(1.6));
+        assert_eq!(d_crit(1.0), Some(0.34));
+        assert_eq!(d_crit(1.8), Some(0.0));
+        assert!(close(d_crit(0.95).unwrap(), 0.37, 1e-12));
+        assert_eq!(d_crit(0.1), None);
+        assert_eq!(d_crit(1.9), None);
+        // decreasing in f: a stiffer mode needs less damping
+        let points = boundary();
+        assert!(points
+            .windows(2)
+            .all(|w| w[1].1 <= w[0].1 && w[1].0 > w[0].0));
+    }
+
+    #[test]
+    fn hand_case_d_0_0357_class_c_is_unstable() {
+        // m 1 000 kg/m, ξ 0.5 %, class C (0.8 ped/m²), b 2.5 m:
+        // m_ped = 0.8·2.5·70 = 140 kg/m; D = 1000·0.005/140 = 0.035714
+        assert!(close(pedestrian_mass_per_m_kg(0.8, 2.5), 140.0, 1e-12));
+        assert!(close(
+            pedestrian_mass_damping_parameter(1000.0, 0.005, 140.0),
+            0.035714,
+            1e-6
+        ));
+        let (bridge, mode) = deck(1.0, Some(1000.0));
+        let r = assess_mode(&bridge, &mode, &request(UkNaClass::C));
+        let s = r.lateral_stability.unwrap();
+        assert!(close(
+            s.pedestrian_mass_damping_parameter,
+            5.0 / 140.0,
+            1e-12
+        ));
+        assert_eq!(s.mass_per_m_kg, 1000.0);
+        assert_eq!(s.pedestrian_mass_per_m_kg, 140.0);
+        // at 1.0 Hz D_crit = 0.34 > 0.0357: unstable, inside the test data
+        assert_eq!(s.d_crit, 0.34);
+        assert!(!s.stable);
+        assert!(!s.extrapolated);
+        assert_eq!(r.verdict.result, VerdictResult::Fail);
+        assert_eq!(
+            r.verdict.reason,
+            "lateral stability: D = 0.0357 < D_crit 0.34 at 1.0 Hz (Figure NA.11): unstable (lock-in)"
+        );
+        assert_eq!(
+            r.vertical_checks.unwrap().result,
+            VerdictResult::NotRequired
+        );
+        assert!(r.k_walking.is_none() && r.a_limit_m_s2.is_none() && r.crowd.is_none());
+        assert!(r.warnings.is_empty());
+    }
+
+    #[test]
+    fn heavy_deck_is_stable_and_class_d_is_not_capped() {
+        // m 10 000 kg/m: D = 10 000·0.005/140 = 0.357 ≥ 0.34: stable
+        let (bridge, mode) = deck(1.0, Some(10_000.0));
+        let r = assess_mode(&bridge, &mode, &request(UkNaClass::C));
+        assert_eq!(r.verdict.result, VerdictResult::Pass);
+        assert!(r.lateral_stability.unwrap().stable);
+        // class D: 1.5 ped/m² (not capped at 1.0): m_ped = 1.5·2.5·70 = 262.5 kg/m;
+        // D = 50/262.5 = 0.190476 < 0.34
+        let d = assess_mode(&bridge, &mode, &request(UkNaClass::D));
+        let s = d.lateral_stability.unwrap();
+        assert!(close(s.pedestrian_mass_per_m_kg, 262.5, 1e-12));
+        assert!(close(
+            s.pedestrian_mass_damping_parameter,
+            50.0 / 262.5,
+            1e-12
+        ));
+        assert_eq!(d.verdict.result, VerdictResult::Fail);
+    }
+
+    #[test]
+    fn sine_mass_derived_extrapolation_and_triggers() {
+        // no mass given: 2M/L = 2·25 000/50 = 1 000 kg/m, with a warning
+        let (bridge, mode) = deck(1.3, None);
+        let r = assess_mode(&bridge, &mode, &request(UkNaClass::C));
+        let s = r.lateral_stability.unwrap();
+        assert_eq!(s.mass_per_m_kg, 1000.0);
+        assert!(
+            r.warnings[0].contains("2M/L = 1000 kg/m"),
+            "{:?}",
+            r.warnings
+        );
+        // 1.3 Hz: D_crit 0.16, outside 0.5-1.1 Hz: extrapolated, said in the verdict
+        assert_eq!(s.d_crit, 0.16);
+        assert!(s.extrapolated);
+        assert!(r.verdict.reason.ends_with("the curve is an extrapolation"));
+        // 1.5 Hz is checked, 1.6 Hz is not required; class A has no crowd
+        assert!(assess_mode(
+            &deck(1.5, None).0,
+            &deck(1.5, None).1,
+            &request(UkNaClass::C)
+        )
+        .lateral_stability
+        .is_some());
+        let high = assess_mode(
+            &deck(1.6, None).0,
+            &deck(1.6, None).1,
+            &request(UkNaClass::C),
+        );
+        assert_eq!(high.verdict.result, VerdictResult::NotRequired);
+        let a = assess_mode(&bridge, &mode, &request(UkNaClass::A));
+        assert_eq!(a.verdict.result, VerdictResult::NotRequired);
+        // below the digitised figure: incomplete, never a guess
+        let slow = assess_mode(
+            &deck(0.15, None).0,
+            &deck(0.15, None).1,
+            &request(UkNaClass::C),
+        );
+        assert_eq!(slow.verdict.result, VerdictResult::Incomplete);
+        assert!(slow.lateral_stability.is_none());
+        // a sampled shape without the mass per metre
+        let sampled = Mode {
+            shape: ModeShape::sampled_normalised(&[0.0, 1.0, 0.0]),
+            ..mode.clone()
+        };
+        assert_eq!(bridge_mass_per_m_kg(&bridge, &sampled), None);
+        assert!(needs_bridge_mass(&sampled, UkNaClass::B));
+        assert!(!needs_bridge_mass(&sampled, UkNaClass::A));
+    }
+}
