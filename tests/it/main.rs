@@ -16,6 +16,7 @@ mod cli_study;
 mod codes;
 mod crowd_physics;
 mod crowd_table4;
+mod lateral;
 mod layering;
 mod native_fixtures;
 mod no_panic;
