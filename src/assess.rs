@@ -363,7 +363,7 @@ pub fn lateral_density_result(
         mode.modal_mass_kg,
     );
     let mut warnings = vec![format!(
-        "Mode {index} is lateral: GESM, M-GESM and the HiVOSS response spectra are left out          (their constants, the coherence of Eq 12, Table 4 and Table 1, are vertical)"
+        "Mode {index} is lateral: GESM, M-GESM and the HiVOSS response spectra are left out (their constants, the coherence of Eq 12, Table 4 and Table 1, are vertical)"
     )];
     if sdof.psi == 0.0 {
         warnings.push(format!(
@@ -528,7 +528,7 @@ fn lateral_chart_mode(
     warnings: &mut Vec<String>,
 ) -> ChartMode {
     warnings.push(format!(
-        "Mode {index} is lateral: the chart has the HiVOSS lateral SDOF only          (GESM, M-GESM and the HiVOSS response spectra have vertical constants)"
+        "Mode {index} is lateral: the chart has the HiVOSS lateral SDOF only (GESM, M-GESM and the HiVOSS response spectra have vertical constants)"
     ));
     let bridge = &input.bridge;
     let densities = input

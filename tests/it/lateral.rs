@@ -70,9 +70,11 @@ fn a_vertical_and_a_lateral_mode_give_both_results() {
         for method in ["hivoss_rs", "gesm", "mgesm"] {
             assert!(r.get(method).is_none(), "lateral has {method}");
         }
-        assert!(r["warnings"][0].as_str().unwrap().starts_with(
-            "Mode 1 is lateral: GESM, M-GESM and the HiVOSS response spectra are left out"
-        ));
+        assert_eq!(
+            r["warnings"][0],
+            "Mode 1 is lateral: GESM, M-GESM and the HiVOSS response spectra are left out \
+             (their constants, the coherence of Eq 12, Table 4 and Table 1, are vertical)"
+        );
     }
     // ρ 0.1: Np = 30, N′ = 10.8·√(0.008·30)/300 = 0.0176363; ψ(0.9) = 1;
     // a = 35·0.0176363·3·(200/π)/(2·0.008·60 000) = 0.1228022 m/s²: CL2, above 0.1: lock-in risk
