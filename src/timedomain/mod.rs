@@ -10,6 +10,7 @@
 
 pub mod engine;
 pub mod force;
+pub mod lateral;
 pub mod phase;
 pub mod walker;
 
