@@ -13,7 +13,8 @@ use super::request::SimulateInput;
 use super::run::{ModeRun, RunResult};
 use super::traffic::crowd::CrowdRunStats;
 use crate::assess::LoadModel;
-use crate::bridge::Mode;
+use crate::bridge::{Direction, Mode};
+use crate::guidelines::lock_in;
 use crate::signal::ensemble;
 use crate::signal::histogram::{BinSet, Histogram};
 use crate::signal::welch::WELCH_WINDOW_SAMPLES;
@@ -152,7 +153,8 @@ struct Density<'a> {
 }
 
 impl Density<'_> {
-    /// One mode's runs averaged, beside the M-GESM prediction.
+    /// One mode's runs averaged, beside the M-GESM prediction (a vertical
+    /// mode) or Dallard's critical number (a lateral one).
     fn mode_result(&self, mode: &Mode, runs: &[&ModeRun]) -> SimulatedDensity {
         let assess = &self.input.assess;
         let load = assess.loads[self.density_index];
@@ -161,6 +163,7 @@ impl Density<'_> {
         let mgesm_sigma = response::acceleration_variance_m2_s4(mode, &model.mgesm).sqrt();
         let (g, _) = peak::davenport_peak_factor(mode.frequency_hz, model.observation_time_s);
         let (modal_force_psd, acceleration_psd) = mean_spectra(runs);
+        let vertical = mode.direction == Direction::Vertical;
         SimulatedDensity {
             density_ped_m2: load.density_ped_m2,
             runs: runs.len(),
@@ -171,14 +174,26 @@ impl Density<'_> {
             acceleration: acceleration_stats(runs),
             modal_force_psd,
             acceleration_psd,
-            mgesm: SpectralReference {
+            mgesm: vertical.then(|| SpectralReference {
                 mean_step_hz: model.mgesm.step_pdf.mean_hz,
                 std_step_hz: model.mgesm.step_pdf.std_hz,
                 modal_force_variance_n2: model.mgesm.variance_n2(),
                 sigma_m_s2: mgesm_sigma,
                 a_max_m_s2: g * mgesm_sigma,
+            }),
+            lock_in: (!vertical).then(|| {
+                lock_in::assess(
+                    &assess.bridge,
+                    mode,
+                    load.density_ped_m2,
+                    assess.constants.lock_in_coefficient_n_s_m,
+                )
+            }),
+            calibrated_mgesm: if vertical {
+                calibrated_mgesm(mode, model.mgesm.scale_n2, g, self.histogram)
+            } else {
+                None
             },
-            calibrated_mgesm: calibrated_mgesm(mode, model.mgesm.scale_n2, g, self.histogram),
             crowd: self.crowd,
             warnings: self.warnings.to_vec(),
         }

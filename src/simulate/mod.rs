@@ -111,6 +111,7 @@ pub fn report_from_runs(input: &SimulateInput, runs: &[RunResult]) -> SimulateRe
             modal_mass_kg: mode.modal_mass_kg,
             damping_ratio: mode.damping_ratio,
             shape: mode.shape.label(),
+            direction: mode.direction,
             results: per_density
                 .iter()
                 .filter_map(|d| d.get(m).cloned())

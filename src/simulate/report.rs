@@ -84,7 +84,12 @@ pub struct SimulatedDensity {
     pub acceleration: AccelerationStats,
     pub modal_force_psd: ForcePsdReport,
     pub acceleration_psd: AccelerationPsdReport,
-    pub mgesm: SpectralReference,
+    /// Vertical modes only (M-GESM is vertical): absent for a lateral mode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mgesm: Option<SpectralReference>,
+    /// Lateral modes only: Dallard's critical number at this density, beside the simulation.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lock_in: Option<crate::guidelines::lock_in::LockInResult>,
     /// The M-GESM with the simulated step frequencies (their Gaussian fit, and
     /// their histogram) instead of Table 4; absent when no step frequency was recorded.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -102,6 +107,9 @@ pub struct SimulatedMode {
     pub modal_mass_kg: f64,
     pub damping_ratio: f64,
     pub shape: String,
+    /// `lateral` for a lateral mode; left out for a vertical one.
+    #[serde(skip_serializing_if = "crate::bridge::Direction::is_vertical")]
+    pub direction: crate::bridge::Direction,
     pub results: Vec<SimulatedDensity>,
 }
 

@@ -1,8 +1,8 @@
 //! The `simulate` request: the assessment input plus the Monte Carlo's own
-//! keys (`traffic`, `runs`, `seed`, `duration_s`), parsed and validated with
-//! errors that name the field.
+//! keys (`traffic`, `runs`, `seed`, `duration_s`, and for lateral modes
+//! `lateral_force_amplitude_n` and `lateral_feedback_n_s_m`), parsed and
+//! validated with errors that name the field.
 
-use crate::bridge::Direction;
 use crate::error::{Error, Range};
 use crate::input::{parse_assess_value, AssessInput};
 use serde::Serialize;
@@ -23,6 +23,28 @@ const DURATION_RANGE: Range = Range::closed(60.0, 3600.0, "s");
 pub const SIMULATED_FREQUENCY_RANGE: Range = Range::closed(0.1, 50.0, "Hz");
 /// Largest seed: every integer up to 2⁵³ is exact in JSON's doubles.
 pub const MAX_SEED: u64 = 1 << 53;
+/// A walker's lateral force amplitude (lateral modes) \[N\].
+pub const LATERAL_FORCE_RANGE: Range = Range::open_closed(0.0, 5000.0, "N");
+/// Dallard's k of the walkers' velocity feedback (lateral modes; 0: none) \[N·s/m\].
+pub const LATERAL_FEEDBACK_RANGE: Range = Range::closed(0.0, 2000.0, "N·s/m");
+
+/// How the time domain loads a lateral mode (`docs/lateral.md`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LateralLoading {
+    /// αG of each walker's lateral force \[N\] (35 unless given).
+    pub force_amplitude_n: f64,
+    /// k of the term −k·Σφ(xᵢ)²·q̇ \[N·s/m\] (0, off, unless given).
+    pub feedback_n_s_m: f64,
+}
+
+impl Default for LateralLoading {
+    fn default() -> Self {
+        LateralLoading {
+            force_amplitude_n: crate::timedomain::lateral::LATERAL_FORCE_AMPLITUDE_N,
+            feedback_n_s_m: 0.0,
+        }
+    }
+}
 
 /// Which traffic model makes the pedestrians.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -43,6 +65,8 @@ pub struct SimulateInput {
     pub seed: u64,
     /// Recorded duration of each run (after the spin-up) [s].
     pub duration_s: f64,
+    /// The lateral modes' loading (unused without one).
+    pub lateral: LateralLoading,
 }
 
 /// Parses and validates a `simulate` request from JSON text.
@@ -56,15 +80,18 @@ pub fn parse_simulate_json(text: &str) -> Result<SimulateInput, Error> {
 /// `traffic`, `runs`, `seed`, `duration_s` are taken out, the rest is the
 /// `assess` input (unknown keys are still errors).
 pub fn parse_simulate_value(mut value: serde_json::Value) -> Result<SimulateInput, Error> {
-    let (traffic, runs, seed, duration) = match value.as_object_mut() {
-        Some(map) => (
-            map.remove("traffic"),
-            map.remove("runs"),
-            map.remove("seed"),
-            map.remove("duration_s"),
-        ),
-        None => (None, None, None, None),
-    };
+    let (traffic, runs, seed, duration, lateral_force, lateral_feedback) =
+        match value.as_object_mut() {
+            Some(map) => (
+                map.remove("traffic"),
+                map.remove("runs"),
+                map.remove("seed"),
+                map.remove("duration_s"),
+                map.remove("lateral_force_amplitude_n"),
+                map.remove("lateral_feedback_n_s_m"),
+            ),
+            None => (None, None, None, None, None, None),
+        };
     let assess = parse_assess_value(value)?;
     let traffic = parse_traffic(traffic)?;
     let runs = match runs {
@@ -87,13 +114,27 @@ pub fn parse_simulate_value(mut value: serde_json::Value) -> Result<SimulateInpu
             }
         },
     };
+    let number =
+        |field: &str, value: Option<serde_json::Value>, range: Range, default: f64| match value {
+            None => Ok(default),
+            Some(v) => range.check(field, v.as_f64()),
+        };
+    let defaults = LateralLoading::default();
+    let lateral = LateralLoading {
+        force_amplitude_n: number(
+            "lateral_force_amplitude_n",
+            lateral_force,
+            LATERAL_FORCE_RANGE,
+            defaults.force_amplitude_n,
+        )?,
+        feedback_n_s_m: number(
+            "lateral_feedback_n_s_m",
+            lateral_feedback,
+            LATERAL_FEEDBACK_RANGE,
+            defaults.feedback_n_s_m,
+        )?,
+    };
     for (i, mode) in assess.bridge.modes.iter().enumerate() {
-        if mode.direction == Direction::Lateral {
-            return Err(Error::input(
-                format!("bridge.modes[{i}].direction"),
-                "\"lateral\": the time domain (simulate) is vertical only; assess the lateral mode with `assess` (HiVOSS lateral, lock-in, the codes' lateral checks)",
-            ));
-        }
         SIMULATED_FREQUENCY_RANGE.check(
             &format!("bridge.modes[{i}].frequency_hz"),
             Some(mode.frequency_hz),
@@ -105,6 +146,7 @@ pub fn parse_simulate_value(mut value: serde_json::Value) -> Result<SimulateInpu
         runs,
         seed,
         duration_s,
+        lateral,
     };
     for (i, schedule) in input.density_schedules().iter().enumerate() {
         let field = if input.assess.loads[i].traffic_class.is_some() {

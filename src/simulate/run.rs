@@ -6,11 +6,14 @@ use super::request::{SimulateInput, TrafficModel};
 use super::schedule::DensitySchedule;
 use super::streams::run_rng;
 use super::traffic::crowd::{self as crowd_traffic, CrowdRunStats};
+use crate::bridge::Direction;
+use crate::dynamics::sdof::SdofState;
 use crate::error::Error;
 use crate::signal::ensemble;
 use crate::signal::histogram::Histogram;
 use crate::signal::welch::{self, Welch, WELCH_WINDOW_SAMPLES};
-use crate::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording};
+use crate::timedomain::lateral::LateralEngine;
+use crate::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording, WalkerLoads};
 use crate::trajectory::CROWD_SAMPLE_INTERVAL_S;
 use serde::{Deserialize, Serialize};
 
@@ -124,9 +127,44 @@ pub fn run_scheduled(
         }
     };
     engine.run(&loads, window, &mut ws.engine, &mut ws.recording);
+    record_lateral_modes(input, engine, &loads, window, &mut ws.recording);
     let mut result = reduce_recording(input, window, density_index, run_index, ws);
     result.crowd = crowd_stats;
     Ok(result)
+}
+
+/// Replaces the recording of every lateral mode by the lateral engine's
+/// ([`LateralEngine`]: the walkers' lateral force at half their step
+/// frequency and, if asked for, Dallard's velocity feedback), over the same
+/// force steps as the vertical engine records.
+fn record_lateral_modes(
+    input: &SimulateInput,
+    engine: &Engine,
+    loads: &WalkerLoads,
+    window: RecordWindow,
+    recording: &mut Recording,
+) {
+    let bridge = &input.assess.bridge;
+    let substeps = engine.substeps();
+    let end = window.end_sample.min(loads.samples.saturating_sub(1));
+    let (from, to) = (window.start_sample.min(end) * substeps, end * substeps);
+    for (m, mode) in bridge.modes.iter().enumerate() {
+        if mode.direction != Direction::Lateral {
+            continue;
+        }
+        let lateral = LateralEngine::new(
+            bridge,
+            mode,
+            engine.sample_interval_s(),
+            input.lateral.force_amplitude_n,
+            input.lateral.feedback_n_s_m,
+        )
+        .run(loads, SdofState::default());
+        recording.modal_force_n[m].clear();
+        recording.modal_force_n[m].extend_from_slice(&lateral.modal_force_n[from..to]);
+        recording.acceleration_m_s2[m].clear();
+        recording.acceleration_m_s2[m].extend_from_slice(&lateral.acceleration_m_s2[from..to]);
+    }
 }
 
 /// Reduces a run's recording to its statistics and spectra.

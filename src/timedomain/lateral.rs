@@ -108,7 +108,7 @@ impl LateralEngine {
             .map(|w| w.initial_phase_cycles)
             .collect();
         let mut state = initial;
-        let mut step_map: Option<(f64, ExactSdof)> = None;
+        let mut step_map: Option<(f64, StepMap)> = None;
         let mut previous: Option<(f64, f64)> = None; // (force, Σφ²) at the last node
         for k in 0..nodes {
             let (c, s) = if k + 1 == nodes && k > 0 {
@@ -135,21 +135,14 @@ impl LateralEngine {
                 squares += phi * phi;
             }
             if let Some((force_before, squares_before)) = previous {
-                let mean_squares = 0.5 * (squares_before + squares);
-                let map = match step_map {
-                    Some((cached, map)) if cached == mean_squares => map,
-                    _ => {
-                        let map = ExactSdof::new(
-                            self.mode.frequency_hz,
-                            self.effective_damping_ratio(mean_squares),
-                            self.mode.modal_mass_kg,
-                            h,
-                        );
-                        step_map = Some((mean_squares, map));
-                        map
-                    }
-                };
-                map.step(&mut state, force_before, force);
+                let xi = self.effective_damping_ratio(0.5 * (squares_before + squares));
+                let cached = matches!(step_map, Some((c, _)) if c == xi);
+                if !cached {
+                    step_map = Some((xi, StepMap::new(&self.mode, xi, h)));
+                }
+                if let Some((_, map)) = &step_map {
+                    map.step(&mut state, force_before, force);
+                }
             }
             let xi = self.effective_damping_ratio(squares);
             let omega = self.mode.circular_frequency_rad_s();
@@ -178,6 +171,77 @@ impl LateralEngine {
             }
         }
         rec
+    }
+}
+
+/// The exact step of M·q̈ + 2ζωM·q̇ + ω²M·q = F(t), F linear over the step,
+/// for one damping ratio ζ of any sign.
+#[derive(Debug, Clone, Copy)]
+enum StepMap {
+    /// |ζ| < 1, in closed form: the particular solution of a linear force,
+    /// q_p = g + ġ·(τ − 2ζ/ω) with g = F/(Mω²), plus the free motion of the
+    /// rest, e^{−ζωτ}[cos ω_d τ + (A + ζω)·sin ω_d τ/ω_d], ω_d = ω√(1 − ζ²).
+    Underdamped {
+        omega: f64,
+        zeta: f64,
+        step_s: f64,
+        inverse_stiffness: f64,
+        /// e^{−ζωh}·cos ω_d h, e^{−ζωh}·sin ω_d h/ω_d.
+        decay_cos: f64,
+        decay_sin_over_wd: f64,
+    },
+    /// |ζ| ≥ 1 (a crowd far beyond N_L on a light mode): the matrix exponential.
+    General(ExactSdof),
+}
+
+impl StepMap {
+    fn new(mode: &Mode, zeta: f64, step_s: f64) -> Self {
+        if zeta.abs() >= 1.0 {
+            return StepMap::General(ExactSdof::new(
+                mode.frequency_hz,
+                zeta,
+                mode.modal_mass_kg,
+                step_s,
+            ));
+        }
+        let omega = mode.circular_frequency_rad_s();
+        let wd = omega * (1.0 - zeta * zeta).sqrt();
+        let decay = (-zeta * omega * step_s).exp();
+        StepMap::Underdamped {
+            omega,
+            zeta,
+            step_s,
+            inverse_stiffness: 1.0 / (mode.modal_mass_kg * omega * omega),
+            decay_cos: decay * (wd * step_s).cos(),
+            decay_sin_over_wd: decay * (wd * step_s).sin() / wd,
+        }
+    }
+
+    fn step(&self, state: &mut SdofState, force_start_n: f64, force_end_n: f64) {
+        match *self {
+            StepMap::General(map) => map.step(state, force_start_n, force_end_n),
+            StepMap::Underdamped {
+                omega,
+                zeta,
+                step_s,
+                inverse_stiffness,
+                decay_cos,
+                decay_sin_over_wd,
+            } => {
+                let g0 = force_start_n * inverse_stiffness;
+                let rate = (force_end_n * inverse_stiffness - g0) / step_s;
+                let lag = 2.0 * zeta * rate / omega;
+                // the free part at τ = 0: what the particular solution leaves
+                let u = state.displacement_m - (g0 - lag);
+                let w = state.velocity_m_s - rate;
+                let zw = zeta * omega;
+                let u1 = (decay_cos + zw * decay_sin_over_wd) * u + decay_sin_over_wd * w;
+                let w1 = -omega * omega * decay_sin_over_wd * u
+                    + (decay_cos - zw * decay_sin_over_wd) * w;
+                state.displacement_m = u1 + g0 + rate * step_s - lag;
+                state.velocity_m_s = w1 + rate;
+            }
+        }
     }
 }
 
@@ -235,6 +299,38 @@ mod tests {
                 })
                 .collect(),
         }
+    }
+
+    #[test]
+    fn the_closed_form_step_is_the_matrix_exponential() {
+        // growing, decaying and undamped, under a ramp of force, against the
+        // Van Loan exponential of ExactSdof (an independent computation)
+        let (_, mode) = deck();
+        for zeta in [-0.3, -0.01, 0.0, 0.007, 0.2, 0.9] {
+            let closed = StepMap::new(&mode, zeta, 0.01);
+            assert!(matches!(closed, StepMap::Underdamped { .. }));
+            let exponential = ExactSdof::new(F, zeta, M, 0.01);
+            let start = SdofState {
+                displacement_m: 0.003,
+                velocity_m_s: -0.02,
+            };
+            let (mut a, mut b) = (start, start);
+            for k in 0..500 {
+                let (f0, f1) = (40.0 * k as f64, 40.0 * (k + 1) as f64 - 7.0);
+                closed.step(&mut a, f0, f1);
+                exponential.step(&mut b, f0, f1);
+            }
+            let scale = b.displacement_m.abs().max(1e-3);
+            assert!(
+                (a.displacement_m - b.displacement_m).abs() < 1e-10 * scale,
+                "ζ {zeta}"
+            );
+            assert!((a.velocity_m_s - b.velocity_m_s).abs() < 1e-9 * scale * 2.0 * PI * F);
+        }
+        assert!(matches!(
+            StepMap::new(&mode, -1.5, 0.01),
+            StepMap::General(_)
+        ));
     }
 
     #[test]

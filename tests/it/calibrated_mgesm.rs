@@ -68,7 +68,7 @@ fn simulated_report_carries_both_variants_consistent_with_its_own_statistics() {
     );
     assert!((calibrated.gaussian.mean_step_hz - 1.5822).abs() < 0.01);
     assert!((calibrated.gaussian.std_step_hz / 0.0704 - 1.0).abs() < 0.1);
-    let ratio = calibrated.gaussian.sigma_m_s2 / result.mgesm.sigma_m_s2;
+    let ratio = calibrated.gaussian.sigma_m_s2 / result.mgesm.as_ref().unwrap().sigma_m_s2;
     assert!(
         (ratio - 1.0).abs() < 0.25,
         "Gaussian variant / M-GESM {ratio}"
@@ -79,7 +79,7 @@ fn simulated_report_carries_both_variants_consistent_with_its_own_statistics() {
         "histogram / Gaussian variant {ratio}"
     );
     // the same peak factor as the M-GESM
-    let g = result.mgesm.a_max_m_s2 / result.mgesm.sigma_m_s2;
+    let g = result.mgesm.as_ref().unwrap().a_max_m_s2 / result.mgesm.as_ref().unwrap().sigma_m_s2;
     assert!(
         (calibrated.histogram.a_max_m_s2 / calibrated.histogram.sigma_m_s2 / g - 1.0).abs() < 1e-12
     );

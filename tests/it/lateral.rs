@@ -258,10 +258,19 @@ fn lateral_errors_name_the_field() {
 }
 
 #[test]
-fn simulate_refuses_a_lateral_mode() {
-    let e = parse_simulate_json(&two_directions().to_string()).expect_err("lateral refused");
-    assert_eq!(e.field, "bridge.modes[1].direction");
-    assert!(e.message.contains("vertical only"), "{}", e.message);
+fn simulate_takes_a_lateral_mode_and_names_its_bad_fields() {
+    assert!(parse_simulate_json(&two_directions().to_string()).is_ok());
+    for (key, value) in [
+        ("lateral_feedback_n_s_m", json!(-1.0)),
+        ("lateral_feedback_n_s_m", json!(2500.0)),
+        ("lateral_force_amplitude_n", json!(0.0)),
+        ("lateral_force_amplitude_n", json!("35")),
+    ] {
+        let mut doc = two_directions();
+        doc[key] = value;
+        let e = parse_simulate_json(&doc.to_string()).expect_err("out of range");
+        assert_eq!(e.field, key);
+    }
 }
 
 proptest! {
@@ -297,4 +306,49 @@ proptest! {
         let c = to_checked_value(&chart(&input, ChartRange::new(0.2, 2.0, 10).unwrap()));
         prop_assert!(c.is_ok(), "{:?}", c.err());
     }
+}
+
+/// L 60 m, B 3 m, one lateral mode (0.9 Hz, 50 000 kg, ξ 0.7 %, half-sine):
+/// N_L = 8π·0.007·0.9·50 000/300 = 26.389; unrestricted traffic at the
+/// densities that put round(0.8·N_L) = 21 and round(1.25·N_L) = 33 walkers on
+/// the deck (21/180 and 33/180 ped/m²), walking at v_m and stepping at Table
+/// 4's frequencies; one 600-s run each, with and without Dallard's feedback.
+fn onset(feedback_n_s_m: f64) -> Value {
+    let doc = json!({
+        "bridge": {"length_m": 60.0, "width_m": 3.0, "modes": [
+            {"frequency_hz": 0.9, "modal_mass_kg": 50000.0, "damping_ratio": 0.007,
+             "direction": "lateral"}]},
+        "densities_ped_m2": [21.0 / 180.0, 33.0 / 180.0],
+        "traffic": {"model": "unrestricted"},
+        "runs": 1, "seed": 7, "duration_s": 600.0,
+        "lateral_feedback_n_s_m": feedback_n_s_m
+    });
+    let input = parse_simulate_json(&doc.to_string()).expect("valid simulate input");
+    let report = footbridge_crowd::simulate::simulate(&input, |_| {}).expect("runs");
+    to_checked_value(&report).expect("finite report")
+}
+
+#[test]
+fn simulate_shows_the_onset_of_lock_in() {
+    let n_l = 8.0 * PI * 0.007 * 0.9 * 50_000.0 / 300.0;
+    assert!((n_l - 26.389).abs() < 1e-3);
+    let with = onset(300.0);
+    let without = onset(0.0);
+    let a_max =
+        |v: &Value, d: usize| num(&v["modes"][0]["results"][d]["acceleration"]["a_max_mean_m_s2"]);
+    let mode = &with["modes"][0];
+    assert_eq!(mode["direction"], "lateral");
+    let below = &mode["results"][0];
+    assert!(below.get("mgesm").is_none() && below.get("calibrated_mgesm").is_none());
+    assert!((num(&below["lock_in"]["critical_pedestrians"]) - n_l).abs() < 1e-9);
+    assert_eq!(below["lock_in"]["stable"], true);
+    assert_eq!(mode["results"][1]["lock_in"]["stable"], false);
+    let below_ratio = a_max(&with, 0) / a_max(&without, 0);
+    let above_ratio = a_max(&with, 1) / a_max(&without, 1);
+    // below N_L the net damping stays positive, about (1 − 21/26.389)·ξ = 0.204·ξ on
+    // average, so the feedback amplifies at most ~1/0.204 = 4.9 times (measured 1.73);
+    // above it the mode grows as e^{σt}, σ = (33/26.389 − 1)·ξω = 0.0099 /s over the
+    // 645 s of spin-up and record, ~e^{6.4} (measured 156 times the run without feedback)
+    assert!(below_ratio < 4.9, "0.8 N_L: {below_ratio}");
+    assert!(above_ratio > 20.0, "1.25 N_L: {above_ratio}");
 }

@@ -112,7 +112,7 @@ fn acceleration_sigma_is_eq19() {
         let report = report(cell);
         for mode in &report.modes {
             let r = &mode.results[0];
-            let eq19 = r.mgesm.sigma_m_s2;
+            let eq19 = r.mgesm.as_ref().unwrap().sigma_m_s2;
             let a = &r.acceleration;
             let tolerance = 0.02 + 4.0 * a.sigma_rms_standard_error_m_s2 / eq19;
             let error = a.sigma_rms_m_s2 / eq19 - 1.0;
