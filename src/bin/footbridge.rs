@@ -34,7 +34,9 @@ FILE.json is the assessment input (see README); `-` reads it from stdin.
   simulate the time-domain Monte Carlo: FILE.json is the assess input plus
            { \"traffic\": { \"model\": \"unrestricted\" }, \"runs\": 20, \"seed\": 1, \"duration_s\": 600 }
            (those defaults); runs on every core (--threads N: N threads, the same
-           report); one progress line per run on stderr unless --quiet.
+           report); one progress line per run on stderr unless --quiet. A lateral
+           mode (\"direction\": \"lateral\") also takes \"lateral_force_amplitude_n\": 35
+           and \"lateral_feedback_n_s_m\": 0 (Dallard's k; docs/lateral.md).
   study    the paper's crowd study (Section 3): widths 1.5, 2.7, 4.5 m x densities
            0.3, 0.7, 1.1, 1.5 ped/m2, N runs per cell on every core; writes
            study.json, table4.csv, summary.md in DIR (with --shard I/N only
