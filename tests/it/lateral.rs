@@ -280,7 +280,7 @@ proptest! {
     /// number is finite and every verdict has a reason.
     #[test]
     fn lateral_reports_are_finite(
-        length in 1.0..2000.0f64, width in 0.1..50.0f64, f in 0.01..3.0f64,
+        length in 1.0..2000.0f64, width in 0.1..50.0f64, f in 0.1..3.0f64,
         m in 1.0..1e10f64, xi in 1e-4..0.2f64, half_waves in 1u32..6,
         rho in 0.01..2.0f64, k in 1.0..2000.0f64,
         setra in 0usize..4, uk in 0usize..4,

@@ -202,7 +202,12 @@ fn an_engine_importing_the_monte_carlo_is_caught() {
         std::fs::create_dir_all(target.parent().unwrap()).unwrap();
         std::fs::copy(file, &target).unwrap();
     }
-    let engine = copy.join("crowd/engine.rs");
+    // the crowd's engine module, a file or a folder's mod.rs
+    let engine = ["crowd/engine.rs", "crowd/engine/mod.rs"]
+        .iter()
+        .map(|p| copy.join(p))
+        .find(|p| p.exists())
+        .expect("the crowd engine's source");
     let text = std::fs::read_to_string(&engine).unwrap();
     std::fs::write(
         &engine,
