@@ -163,7 +163,9 @@ impl Draw<'_> {
             let pick = classes[self.rng.random_range(0..5)];
             // TC1 is 15 pedestrians whatever the deck: on a tiny deck that is a jam
             let area = length.as_f64().unwrap_or(1.0) * width.as_f64().unwrap_or(1.0);
-            if pick == "TC1" && !(15.0 / area < DENSITY_RANGE.max) {
+            let below_jam =
+                (15.0 / area).partial_cmp(&DENSITY_RANGE.max) == Some(std::cmp::Ordering::Less);
+            if pick == "TC1" && !below_jam {
                 self.valid = false;
             }
             map.insert("traffic_classes".into(), json!([pick]));
