@@ -49,7 +49,7 @@ pub struct LateralRecording {
     pub modal_force_n: Vec<f64>,
     /// Σ φ(xᵢ)² of the walkers on the deck [-].
     pub shape_square_sum: Vec<f64>,
-    /// q [m] at the antinode.
+    /// q \[m\] at the antinode.
     pub displacement_m: Vec<f64>,
     /// q̈ [m/s²] at the antinode.
     pub acceleration_m_s2: Vec<f64>,
