@@ -36,9 +36,17 @@ impl CrowdScenario {
     /// Validates the ranges the model supports (the error names the field).
     pub fn new(deck_length_m: f64, deck_width_m: f64, density_ped_m2: f64) -> Result<Self, Error> {
         let check = |field: &str, value: f64, range: Range| {
-            range.check(field, Some(value)).map_err(|e| {
-                Error::input(e.field, format!("{} (the crowd model's range)", e.message))
-            })
+            if range.contains(value) {
+                Ok(())
+            } else {
+                Err(Error::input(
+                    field,
+                    format!(
+                        "{value} is out of range for the crowd model: allowed {}",
+                        range.describe()
+                    ),
+                ))
+            }
         };
         check("bridge.length_m", deck_length_m, CROWD_LENGTH_RANGE)?;
         check("bridge.width_m", deck_width_m, CROWD_WIDTH_RANGE)?;
