@@ -17,6 +17,7 @@ pub mod input;
 pub mod numeric;
 pub mod parallel;
 pub mod pedestrian;
+pub mod remedies;
 pub mod report;
 pub mod signal;
 pub mod simulate;
