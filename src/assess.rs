@@ -11,6 +11,8 @@ use crate::pedestrian;
 use crate::report::*;
 use crate::spectral::{gesm, mgesm, peak, response, GaussianStepPdf, ModalForceSpectrum};
 
+mod remedies;
+
 /// Everything about one (mode shape, density) pair that does not depend on
 /// the mode's frequency, mass or damping: the loads of every method.
 #[derive(Debug, Clone)]
@@ -175,18 +177,22 @@ impl LoadModel {
             traffic_class: self.load.traffic_class,
             pedestrians: self.pedestrians,
             mean_speed_m_s: self.mean_speed_m_s,
+            pedestrian_mass: None,
             hivoss_sdof: SdofResult {
                 a_max_m_s2: sdof,
                 a_max_without_psi_m_s2: sdof_without_psi,
                 psi,
                 equivalent_pedestrians_per_m2: n_prime,
                 comfort_class: ComfortClass::of_acceleration(sdof),
+                required_damping: None,
+                with_tmd: None,
             },
             hivoss_rs: ResponseSpectraResult {
                 a_max_m_s2: rs,
                 sigma_m_s2: rs_sigma,
                 peak_factor: coefficients.peak_factor,
                 comfort_class: ComfortClass::of_acceleration(rs),
+                required_damping: None,
             },
             gesm: GesmResult {
                 a_max_m_s2: gesm_a,
@@ -198,6 +204,8 @@ impl LoadModel {
                 coherence_decay_per_m: self.gesm_decay_per_m,
                 modal_force_variance_n2: self.gesm.variance_n2(),
                 comfort_class: ComfortClass::of_acceleration(gesm_a),
+                required_damping: None,
+                with_tmd: None,
             },
             mgesm: MgesmResult {
                 a_max_m_s2: mgesm_a,
@@ -207,7 +215,10 @@ impl LoadModel {
                 std_step_hz: self.mgesm.step_pdf.std_hz,
                 modal_force_variance_n2: self.mgesm.variance_n2(),
                 comfort_class: ComfortClass::of_acceleration(mgesm_a),
+                required_damping: None,
+                with_tmd: None,
             },
+            tmd_stroke: None,
             warnings: Vec::new(),
         }
     }
@@ -264,18 +275,26 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
                 });
                 let grid = response::plot_grid_hz(mode, lowest, highest);
                 ModeSpectra {
-                    densities: loads.iter().map(|l| l.spectra(mode, &grid)).collect(),
+                    densities: loads
+                        .iter()
+                        .map(|l| l.spectra(&remedies::analysed_mode(input, mode, l).0, &grid))
+                        .collect(),
                     frequency_hz: grid,
                 }
             });
+            let damper = remedies::design_damper(input, index, mode, &loads);
             ModeReport {
                 index,
                 frequency_hz: mode.frequency_hz,
                 modal_mass_kg: mode.modal_mass_kg,
                 damping_ratio: mode.damping_ratio,
                 shape: mode.shape.label(),
-                results: loads.iter().map(|l| l.evaluate(mode)).collect(),
+                results: loads
+                    .iter()
+                    .map(|l| remedies::evaluate(input, mode, l, damper.as_ref()))
+                    .collect(),
                 spectra,
+                tmd: damper.map(|d| d.report),
             }
         })
         .collect::<Vec<_>>();
@@ -284,7 +303,11 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
             .iter()
             .flat_map(|m| m.results.iter().flat_map(|r| r.warnings.iter())),
     );
-    Report { modes, warnings }
+    Report {
+        modes,
+        warnings,
+        target: input.remedies.target,
+    }
 }
 
 /// The range of a design chart's frequency sweep.

@@ -6,7 +6,10 @@ use crate::bridge::{Footbridge, Mode, ModeShape};
 use crate::error::{Error, Range};
 use crate::guidelines::classes::TrafficClass;
 use crate::pedestrian::JAM_DENSITY_PED_M2;
+use crate::remedies::Remedies;
 use serde::Deserialize;
+
+mod remedies;
 
 /// The paper's four densities, used when the input names none [ped/m²].
 pub const DEFAULT_DENSITIES_PED_M2: [f64; 4] = [0.3, 0.7, 1.1, 1.5];
@@ -50,6 +53,8 @@ pub struct AssessInput {
     pub bridge: Footbridge,
     pub loads: Vec<LoadCase>,
     pub constants: Constants,
+    /// Target, dampers and pedestrian mass (none unless the input asks).
+    pub remedies: Remedies,
 }
 
 #[derive(Deserialize)]
@@ -61,6 +66,9 @@ struct RawInput {
     force_amplitude_n: Option<f64>,
     separation_m: Option<f64>,
     peak_crossings: Option<f64>,
+    target: Option<remedies::RawTarget>,
+    pedestrian_mass: Option<String>,
+    pedestrian_mass_kg: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -78,6 +86,7 @@ struct RawMode {
     modal_mass_kg: Option<f64>,
     damping_ratio: Option<f64>,
     shape: Option<RawShape>,
+    tmd: Option<remedies::RawTmd>,
 }
 
 #[derive(Deserialize)]
@@ -133,7 +142,18 @@ fn path_error(e: serde_path_to_error::Error<serde_json::Error>) -> Error {
     }
 }
 
-fn validate(raw: RawInput) -> Result<AssessInput, Error> {
+fn validate(mut raw: RawInput) -> Result<AssessInput, Error> {
+    let raw_remedies = remedies::RawRemedies {
+        target: raw.target.take(),
+        pedestrian_mass: raw.pedestrian_mass.take(),
+        pedestrian_mass_kg: raw.pedestrian_mass_kg.take(),
+        dampers: raw
+            .bridge
+            .as_mut()
+            .and_then(|b| b.modes.as_mut())
+            .map(|modes| modes.iter_mut().map(|m| m.tmd.take()).collect())
+            .unwrap_or_default(),
+    };
     let bridge = validate_bridge(raw.bridge)?;
     let constants = Constants {
         force_amplitude_n: match raw.force_amplitude_n {
@@ -154,10 +174,12 @@ fn validate(raw: RawInput) -> Result<AssessInput, Error> {
         raw.traffic_classes,
         bridge.deck_area_m2(),
     )?;
+    let remedies = remedies::validate(raw_remedies, &bridge)?;
     Ok(AssessInput {
         bridge,
         loads,
         constants,
+        remedies,
     })
 }
 

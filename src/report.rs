@@ -3,6 +3,10 @@
 
 use crate::error::Error;
 use crate::guidelines::classes::{ComfortClass, TrafficClass};
+use crate::remedies::pedestrian_mass::PedestrianMassResult;
+use crate::remedies::required_damping::RequiredDamping;
+use crate::remedies::tmd::{DamperReport, SdofWithDamper, SpectralWithDamper, Stroke};
+use crate::remedies::Target;
 use serde::Serialize;
 
 /// `assess` output: per mode, per density, every method.
@@ -11,6 +15,9 @@ pub struct Report {
     pub modes: Vec<ModeReport>,
     /// Every distinct warning of the results, once.
     pub warnings: Vec<String>,
+    /// The target the required damping is solved for, when the input gives one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub target: Option<Target>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -23,6 +30,9 @@ pub struct ModeReport {
     pub results: Vec<DensityResult>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spectra: Option<ModeSpectra>,
+    /// The tuned mass damper on this mode, when the input sets one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tmd: Option<DamperReport>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -34,10 +44,16 @@ pub struct DensityResult {
     pub pedestrians: f64,
     /// v_m of Eq 11 [m/s].
     pub mean_speed_m_s: f64,
+    /// The crowd's modal mass and the loaded frequency, when the input has `pedestrian_mass`.
+    #[serde(flatten)]
+    pub pedestrian_mass: Option<PedestrianMassResult>,
     pub hivoss_sdof: SdofResult,
     pub hivoss_rs: ResponseSpectraResult,
     pub gesm: GesmResult,
     pub mgesm: MgesmResult,
+    /// The damper's stroke under the M-GESM force, when the mode has a damper.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tmd_stroke: Option<Stroke>,
     pub warnings: Vec<String>,
 }
 
@@ -49,6 +65,12 @@ pub struct SdofResult {
     pub psi: f64,
     pub equivalent_pedestrians_per_m2: f64,
     pub comfort_class: ComfortClass,
+    /// The damping that meets the target, when the input gives one.
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
+    /// With the mode's damper: its largest steady-state response and equivalent damping.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<SdofWithDamper>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -57,6 +79,9 @@ pub struct ResponseSpectraResult {
     pub sigma_m_s2: f64,
     pub peak_factor: f64,
     pub comfort_class: ComfortClass,
+    /// The damping that meets the target, when the input gives one.
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -72,6 +97,12 @@ pub struct GesmResult {
     pub coherence_decay_per_m: f64,
     pub modal_force_variance_n2: f64,
     pub comfort_class: ComfortClass,
+    /// The damping that meets the target, when the input gives one.
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
+    /// With the mode's damper, through the exact 2-DOF transfer function.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<SpectralWithDamper>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -83,6 +114,12 @@ pub struct MgesmResult {
     pub std_step_hz: f64,
     pub modal_force_variance_n2: f64,
     pub comfort_class: ComfortClass,
+    /// The damping that meets the target, when the input gives one.
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
+    /// With the mode's damper, through the exact 2-DOF transfer function.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<SpectralWithDamper>,
 }
 
 /// One-sided spectra of one mode on a shared frequency grid (`--spectra`).
@@ -150,8 +187,10 @@ pub fn distinct<'a>(items: impl Iterator<Item = &'a String>) -> Vec<String> {
 }
 
 /// Serialises `report` to a JSON value and refuses any non-finite number
-/// (serde_json writes NaN and ±∞ as null; no field of ours is ever null), so
-/// neither boundary can hand a user NaN or infinity.
+/// (serde_json writes NaN and ±∞ as null; no field of ours is ever null: an
+/// optional value, such as a required damping ratio that does not exist, is
+/// left out and its reason put beside it), so neither boundary can hand a
+/// user NaN or infinity.
 pub fn to_checked_value(report: &impl Serialize) -> Result<serde_json::Value, Error> {
     let value = serde_json::to_value(report)
         .map_err(|e| Error::internal("(report)", format!("could not serialise: {e}")))?;

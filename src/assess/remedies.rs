@@ -1,0 +1,230 @@
+//! The remedies applied to the assessment: each density's mode loaded with
+//! the crowd's mass where the input asks, the required damping of every
+//! method (the solver of [`crate::remedies::required_damping`] on closures
+//! that recompute the method at ξ), and a mode's tuned mass damper designed
+//! and checked by every method. Without remedies in the input nothing here
+//! changes a number or adds a field.
+
+use super::LoadModel;
+use crate::bridge::Mode;
+use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::{hivoss_rs, hivoss_sdof};
+use crate::input::AssessInput;
+use crate::remedies::pedestrian_mass::{self, PedestrianMassResult};
+use crate::remedies::required_damping::required_damping;
+use crate::remedies::tmd::{
+    self, DamperReport, SdofWithDamper, SpectralWithDamper, Stroke, TunedMassDamper, Tuning,
+};
+use crate::report::DensityResult;
+use crate::spectral::{peak, response, ModalForceSpectrum};
+
+/// The mode every method uses at `load`: `mode` loaded with the crowd's mass
+/// where the input's `pedestrian_mass` includes it, and what the report says
+/// of it (`None` when the input has no `pedestrian_mass`).
+pub(super) fn analysed_mode(
+    input: &AssessInput,
+    mode: &Mode,
+    load: &LoadModel,
+) -> (Mode, Option<PedestrianMassResult>) {
+    match &input.remedies.pedestrian_mass {
+        None => (mode.clone(), None),
+        Some(option) => {
+            let (used, result) = pedestrian_mass::loaded_mode(
+                &input.bridge,
+                mode,
+                load.load.density_ped_m2,
+                option,
+            );
+            (used, Some(result))
+        }
+    }
+}
+
+/// A mode's damper: the device and its report on the empty mode.
+pub(super) struct Damper {
+    pub device: TunedMassDamper,
+    pub report: DamperReport,
+}
+
+/// The damper the input sets on mode `index` (`mode`, assessed at `loads`),
+/// tuned as asked: Den Hartog's and Warburton's optimum for the empty mode's
+/// μ, or the crowd's (the largest M-GESM σ over the densities, each with its
+/// own loaded mode, made smallest).
+pub(super) fn design_damper(
+    input: &AssessInput,
+    index: usize,
+    mode: &Mode,
+    loads: &[LoadModel],
+) -> Option<Damper> {
+    let request = input.remedies.damper(index)?;
+    let shape_at = mode
+        .shape
+        .value(request.position_m, input.bridge.length_m);
+    let mu = tmd::effective_mass_ratio(request.mass_ratio, shape_at);
+    let tuning = match request.tuning {
+        Tuning::DenHartog => tmd::den_hartog(mu),
+        Tuning::Warburton => tmd::warburton(mu),
+        Tuning::Given(point) => point,
+        Tuning::Crowd => {
+            let used: Vec<Mode> = loads
+                .iter()
+                .map(|l| analysed_mode(input, mode, l).0)
+                .collect();
+            tmd::optimise(|point| {
+                let device = TunedMassDamper::new(mode, request, shape_at, point);
+                loads
+                    .iter()
+                    .zip(&used)
+                    .map(|(l, m)| device.on(m).acceleration_variance_m2_s4(&l.mgesm))
+                    .fold(0.0, f64::max)
+            })
+        }
+    };
+    let device = TunedMassDamper::new(mode, request, shape_at, tuning);
+    Some(Damper {
+        report: device.report(mode, &request.tuning),
+        device,
+    })
+}
+
+/// HiVOSS SDOF's a_max [m/s²] at `load` for `mode` with damping ratio `xi`
+/// (Eq 22-23, as [`LoadModel::compute`] has it).
+fn sdof_a_max(load: &LoadModel, mode: &Mode, xi: f64) -> f64 {
+    let n_prime = hivoss_sdof::equivalent_pedestrians_per_m2(
+        load.load.density_ped_m2,
+        load.pedestrians,
+        xi,
+        load.deck_area_m2,
+    );
+    hivoss_sdof::max_acceleration_m_s2(
+        load.force_amplitude_n,
+        n_prime,
+        1.0,
+        load.width_m,
+        load.shape_abs_integral_m,
+        xi,
+        mode.modal_mass_kg,
+    ) * hivoss_sdof::reduction_coefficient(mode.frequency_hz)
+}
+
+/// HiVOSS response spectra's a_max [m/s²] at `load` for `mode` with damping ratio `xi` (Eq 24-25).
+fn rs_a_max(load: &LoadModel, mode: &Mode, xi: f64) -> f64 {
+    let (coefficients, _) = hivoss_rs::coefficients(load.load.density_ped_m2);
+    hivoss_rs::acceleration_std_m_s2(
+        &coefficients,
+        mode.frequency_hz,
+        xi,
+        mode.modal_mass_kg,
+        load.pedestrians,
+    ) * coefficients.peak_factor
+}
+
+/// A spectral model's a_max [m/s²] under `force` for `mode` with damping ratio `xi` (Eq 19-21).
+fn spectral_a_max(load: &LoadModel, force: &ModalForceSpectrum, mode: &Mode, xi: f64) -> f64 {
+    let damped = Mode {
+        damping_ratio: xi,
+        ..mode.clone()
+    };
+    let (g, _) = peak::davenport_peak_factor(mode.frequency_hz, load.observation_time_s);
+    response::acceleration_variance_m2_s4(&damped, force).sqrt() * g
+}
+
+/// One density's result for `mode` at `load`, with everything the remedies
+/// add: the loaded mode, the required damping, the damper's effect.
+pub(super) fn evaluate(
+    input: &AssessInput,
+    mode: &Mode,
+    load: &LoadModel,
+    damper: Option<&Damper>,
+) -> DensityResult {
+    let (used, mass) = analysed_mode(input, mode, load);
+    let mut result = load.evaluate(&used);
+    result.pedestrian_mass = mass;
+    if let Some(target) = input.remedies.target {
+        let limit = target.a_limit_m_s2;
+        let xi = used.damping_ratio;
+        result.hivoss_sdof.required_damping = Some(required_damping(
+            |x| sdof_a_max(load, &used, x),
+            xi,
+            limit,
+        ));
+        result.hivoss_rs.required_damping = Some(required_damping(
+            |x| rs_a_max(load, &used, x),
+            xi,
+            limit,
+        ));
+        result.gesm.required_damping = Some(required_damping(
+            |x| spectral_a_max(load, &load.gesm, &used, x),
+            xi,
+            limit,
+        ));
+        result.mgesm.required_damping = Some(required_damping(
+            |x| spectral_a_max(load, &load.mgesm, &used, x),
+            xi,
+            limit,
+        ));
+    }
+    if let Some(damper) = damper {
+        let system = damper.device.on(&used);
+        let (g, _) = peak::davenport_peak_factor(used.frequency_hz, load.observation_time_s);
+        let spectral = |force: &ModalForceSpectrum| {
+            let sigma = system.acceleration_variance_m2_s4(force).sqrt();
+            SpectralWithDamper {
+                sigma_m_s2: sigma,
+                a_max_m_s2: g * sigma,
+                comfort_class: ComfortClass::of_acceleration(g * sigma),
+            }
+        };
+        result.gesm.with_tmd = Some(spectral(&load.gesm));
+        result.mgesm.with_tmd = Some(spectral(&load.mgesm));
+        let rms = system.stroke_variance_m2(&load.mgesm).sqrt();
+        result.tmd_stroke = Some(Stroke {
+            rms_m: rms,
+            peak_m: g * rms,
+        });
+        // HiVOSS SDOF: the harmonic load at the 2-DOF system's worst
+        // frequency, N′ at the equivalent damping ratio (docs/remedies.md)
+        let (peak_transfer, _) = system.peak_acceleration_transfer();
+        let equivalent = tmd::equivalent_damping_ratio(used.modal_mass_kg, peak_transfer);
+        let a = sdof_a_max(load, &used, equivalent);
+        result.hivoss_sdof.with_tmd = Some(SdofWithDamper {
+            a_max_m_s2: a,
+            equivalent_damping_ratio: equivalent,
+            comfort_class: ComfortClass::of_acceleration(a),
+        });
+    }
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::input::parse_assess_json;
+
+    #[test]
+    fn closures_at_the_given_damping_are_the_reported_values() {
+        // the solver's closures recompute exactly what `compute` reports
+        let input = parse_assess_json(
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [
+                {"frequency_hz": 1.9, "modal_mass_kg": 51000, "damping_ratio": 0.005}]},
+                "densities_ped_m2": [0.3, 1.0, 1.5]}"#,
+        )
+        .unwrap();
+        let mode = &input.bridge.modes[0];
+        for &case in &input.loads {
+            let load = LoadModel::new(&input.bridge, mode, case, &input.constants);
+            let r = load.compute(mode);
+            let xi = mode.damping_ratio;
+            assert_eq!(sdof_a_max(&load, mode, xi), r.hivoss_sdof.a_max_m_s2);
+            assert_eq!(rs_a_max(&load, mode, xi), r.hivoss_rs.a_max_m_s2);
+            assert_eq!(
+                spectral_a_max(&load, &load.gesm, mode, xi),
+                r.gesm.a_max_m_s2
+            );
+            assert_eq!(
+                spectral_a_max(&load, &load.mgesm, mode, xi),
+                r.mgesm.a_max_m_s2
+            );
+        }
+    }
+}

@@ -1,0 +1,292 @@
+//! Remedies end to end: an input with `target`, `tmd` and `pedestrian_mass`
+//! through `parse_assess_json` → `assess` → `report::to_checked_value`, the
+//! errors that name each new field, and relations between the reported
+//! numbers that hold by construction of the methods (not the code's own
+//! output pasted back).
+
+use footbridge_crowd::report::to_checked_value;
+use footbridge_crowd::{assess, parse_assess_json, AssessOptions};
+use proptest::prelude::*;
+use serde_json::Value;
+
+/// De Gasperi (L 60, B 2.7, 2.17 Hz, 51 000 kg, ξ 0.005) with `extra_mode`
+/// fields on its mode and `extra` top-level fields.
+fn de_gasperi(extra_mode: &str, extra: &str) -> String {
+    format!(
+        r#"{{"bridge": {{"length_m": 60, "width_m": 2.7, "modes": [
+            {{"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005{extra_mode}}}]}},
+            "densities_ped_m2": [0.3, 0.7, 1.1, 1.5]{extra}}}"#
+    )
+}
+
+fn report(text: &str) -> Value {
+    let input = parse_assess_json(text).expect("input parses");
+    to_checked_value(&assess(&input, AssessOptions::default())).expect("report is finite")
+}
+
+fn error_field(text: &str) -> String {
+    parse_assess_json(text).expect_err("input is refused").field
+}
+
+fn num(v: &Value) -> f64 {
+    v.as_f64().expect("a number")
+}
+
+const DEN_HARTOG: &str =
+    r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "den_hartog"}"#;
+
+#[test]
+fn everything_at_once_through_the_checked_report() {
+    let text = de_gasperi(
+        DEN_HARTOG,
+        r#", "target": {"comfort_class": "CL2"}, "pedestrian_mass": "include""#,
+    );
+    let r = report(&text);
+    assert_eq!(r["target"]["a_limit_m_s2"], 1.0);
+    assert_eq!(r["target"]["comfort_class"], "CL2");
+    let mode = &r["modes"][0];
+    let tmd = &mode["tmd"];
+    // m_T = 0.02 · 51 000 = 1020 kg; f_T = 2.17/1.02 = 2.127451 Hz; ζ = √(0.06/8.16)
+    assert_eq!(num(&tmd["mass_kg"]), 1020.0);
+    assert!((num(&tmd["frequency_hz"]) - 2.127_451).abs() < 1e-6);
+    assert!((num(&tmd["damping_ratio"]) - (0.06_f64 / 8.16).sqrt()).abs() < 1e-12);
+    assert_eq!(num(&tmd["effective_mass_ratio"]), 0.02);
+    for key in [
+        "position_m",
+        "frequency_ratio",
+        "stiffness_n_m",
+        "dashpot_n_s_m",
+        "peak_transfer_m_s2_per_n",
+    ] {
+        assert!(tmd[key].is_number(), "{key}");
+    }
+    for result in mode["results"].as_array().unwrap() {
+        let density = num(&result["density_ped_m2"]);
+        // ΔM = ρ·2.7·70·30 = 5670ρ kg, included everywhere
+        assert!((num(&result["pedestrian_modal_mass_kg"]) - 5670.0 * density).abs() < 1e-6);
+        assert_eq!(result["pedestrian_mass_included"], true);
+        let loaded = 2.17 * (51_000.0 / (51_000.0 + 5670.0 * density)).sqrt();
+        assert!((num(&result["loaded_frequency_hz"]) - loaded).abs() < 1e-9);
+        for method in ["hivoss_sdof", "hivoss_rs", "gesm", "mgesm"] {
+            let m = &result[method];
+            let a = num(&m["a_max_m_s2"]);
+            match (m.get("required_damping_ratio"), m.get("required_damping_reason")) {
+                (Some(xi), None) => {
+                    assert!(a > 1.0 && num(xi) > 0.005 && num(xi) <= 0.2, "{method}")
+                }
+                (None, Some(reason)) if a <= 1.0 => {
+                    assert_eq!(reason, "met at the given damping")
+                }
+                (None, Some(reason)) => assert_eq!(reason, "not reachable below ξ = 0.2"),
+                other => panic!("{method}: {other:?}"),
+            }
+        }
+        for method in ["gesm", "mgesm"] {
+            let with = &result[method]["with_tmd"];
+            // the same peak factor as without the damper
+            let g = num(&result[method]["peak_factor"]);
+            assert!((num(&with["a_max_m_s2"]) / (g * num(&with["sigma_m_s2"])) - 1.0).abs() < 1e-12);
+        }
+        assert!(result["hivoss_sdof"]["with_tmd"]["equivalent_damping_ratio"].is_number());
+        let stroke = &result["tmd_stroke"];
+        let g = num(&result["mgesm"]["peak_factor"]);
+        assert!((num(&stroke["peak_m"]) / (g * num(&stroke["rms_m"])) - 1.0).abs() < 1e-12);
+        assert!(result["hivoss_rs"].get("with_tmd").is_none());
+    }
+}
+
+#[test]
+fn required_damping_of_hivoss_sdof_is_the_closed_form() {
+    // below 1 ped/m², a ∝ ξ^-½: ξ_req = ξ (a/a_limit)² with the reported a
+    let r = report(&de_gasperi("", r#", "target": {"a_limit_m_s2": 0.7}"#));
+    for result in r["modes"][0]["results"].as_array().unwrap() {
+        let sdof = &result["hivoss_sdof"];
+        let a = num(&sdof["a_max_m_s2"]);
+        let xi = num(&sdof["required_damping_ratio"]);
+        let density = num(&result["density_ped_m2"]);
+        let closed = if density < 1.0 {
+            0.005 * (a / 0.7).powi(2)
+        } else {
+            0.005 * a / 0.7
+        };
+        assert!((xi / closed - 1.0).abs() < 1e-6, "ρ {density}: {xi} vs {closed}");
+    }
+}
+
+#[test]
+fn hivoss_sdof_with_the_damper_is_its_peak_transfer_in_dense_crowds() {
+    // from 1 ped/m² N′ does not depend on ξ, so a_with/a_bare = 2ξM·max|H_a|,
+    // the bare peak 1/(2ξM) replaced by the 2-DOF system's
+    let text = r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [
+        {"frequency_hz": 1.9, "modal_mass_kg": 51000, "damping_ratio": 0.005,
+         "tmd": {"mass_ratio": 0.03, "position_m": 30, "tuning": "warburton"}}]},
+        "densities_ped_m2": [1.0, 1.5]}"#;
+    let r = report(text);
+    let peak = num(&r["modes"][0]["tmd"]["peak_transfer_m_s2_per_n"]);
+    for result in r["modes"][0]["results"].as_array().unwrap() {
+        let bare = num(&result["hivoss_sdof"]["a_max_m_s2"]);
+        let with = num(&result["hivoss_sdof"]["with_tmd"]["a_max_m_s2"]);
+        assert!((with / bare / (2.0 * 0.005 * 51_000.0 * peak) - 1.0).abs() < 1e-12);
+        let equivalent = num(&result["hivoss_sdof"]["with_tmd"]["equivalent_damping_ratio"]);
+        assert!((equivalent - 1.0 / (2.0 * 51_000.0 * peak)).abs() < 1e-15);
+    }
+}
+
+fn largest_mgesm_sigma(tuning: &str) -> f64 {
+    let text = de_gasperi(
+        &format!(r#", "tmd": {{"mass_ratio": 0.02, "position_m": 30, "tuning": {tuning}}}"#),
+        r#", "pedestrian_mass": "auto""#,
+    );
+    let r = report(&text);
+    r["modes"][0]["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| num(&x["mgesm"]["with_tmd"]["sigma_m_s2"]))
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn the_crowd_tuning_beats_the_classical_ones_on_its_own_measure() {
+    let crowd = largest_mgesm_sigma(r#""crowd""#);
+    for other in [
+        r#""den_hartog""#,
+        r#""warburton""#,
+        r#"{"frequency_ratio": 0.75, "damping_ratio": 0.05}"#,
+        r#"{"frequency_ratio": 0.9, "damping_ratio": 0.1}"#,
+        r#"{"frequency_ratio": 0.72, "damping_ratio": 0.02}"#,
+    ] {
+        let sigma = largest_mgesm_sigma(other);
+        assert!(crowd <= sigma * (1.0 + 1e-9), "{other}: {sigma} < crowd {crowd}");
+    }
+    // deterministic: the same tuning twice
+    assert_eq!(crowd, largest_mgesm_sigma(r#""crowd""#));
+}
+
+#[test]
+fn without_remedies_nothing_new_appears() {
+    let r = report(&de_gasperi("", ""));
+    let text = r.to_string();
+    for key in [
+        "target",
+        "required_damping",
+        "with_tmd",
+        "\"tmd\"",
+        "tmd_stroke",
+        "pedestrian_modal_mass_kg",
+        "loaded_frequency_hz",
+        "pedestrian_mass_included",
+    ] {
+        assert!(!text.contains(key), "{key}");
+    }
+    // `exclude` keeps the numbers and reports the mass
+    let excluded = report(&de_gasperi("", r#", "pedestrian_mass": "exclude""#));
+    let (a, b) = (&r["modes"][0]["results"][3], &excluded["modes"][0]["results"][3]);
+    assert_eq!(a["mgesm"], b["mgesm"]);
+    assert_eq!(b["pedestrian_mass_included"], false);
+}
+
+#[test]
+fn errors_name_the_new_fields() {
+    let cases = [
+        (de_gasperi("", r#", "target": {"comfort_class": "CL4"}"#), "target.comfort_class"),
+        (de_gasperi("", r#", "target": {"comfort_class": 2}"#), "target.comfort_class"),
+        (de_gasperi("", r#", "target": {"a_limit_m_s2": 0}"#), "target.a_limit_m_s2"),
+        (de_gasperi("", r#", "target": {"a_limit_m_s2": 10.5}"#), "target.a_limit_m_s2"),
+        (de_gasperi("", r#", "target": {}"#), "target"),
+        (
+            de_gasperi("", r#", "target": {"comfort_class": "CL1", "a_limit_m_s2": 1}"#),
+            "target",
+        ),
+        (de_gasperi("", r#", "target": {"class": "CL1"}"#), "target.class"),
+        (
+            de_gasperi(r#", "tmd": {"mass_ratio": 0.5, "position_m": 30, "tuning": "crowd"}"#, ""),
+            "bridge.modes[0].tmd.mass_ratio",
+        ),
+        (
+            de_gasperi(r#", "tmd": {"position_m": 30, "tuning": "crowd"}"#, ""),
+            "bridge.modes[0].tmd.mass_ratio",
+        ),
+        (
+            de_gasperi(r#", "tmd": {"mass_ratio": 0.02, "position_m": 61, "tuning": "crowd"}"#, ""),
+            "bridge.modes[0].tmd.position_m",
+        ),
+        (
+            // at the support φ = 0: a damper there does nothing
+            de_gasperi(r#", "tmd": {"mass_ratio": 0.02, "position_m": 0, "tuning": "crowd"}"#, ""),
+            "bridge.modes[0].tmd.position_m",
+        ),
+        (
+            de_gasperi(r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "best"}"#, ""),
+            "bridge.modes[0].tmd.tuning",
+        ),
+        (
+            de_gasperi(r#", "tmd": {"mass_ratio": 0.02, "position_m": 30}"#, ""),
+            "bridge.modes[0].tmd.tuning",
+        ),
+        (
+            de_gasperi(
+                r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": {"frequency_ratio": 2.5, "damping_ratio": 0.1}}"#,
+                "",
+            ),
+            "bridge.modes[0].tmd.tuning.frequency_ratio",
+        ),
+        (
+            de_gasperi(
+                r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": {"frequency_ratio": 0.9, "damping_ratio": 1}}"#,
+                "",
+            ),
+            "bridge.modes[0].tmd.tuning.damping_ratio",
+        ),
+        (
+            de_gasperi(
+                r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": {"frequency_ratio": 0.9, "zeta": 0.1}}"#,
+                "",
+            ),
+            "bridge.modes[0].tmd.tuning.zeta",
+        ),
+        (
+            de_gasperi(r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "crowd", "stroke": 1}"#, ""),
+            "bridge.modes[0].tmd.stroke",
+        ),
+        (de_gasperi("", r#", "pedestrian_mass": "sometimes""#), "pedestrian_mass"),
+        (de_gasperi("", r#", "pedestrian_mass": true"#), "pedestrian_mass"),
+        (
+            de_gasperi("", r#", "pedestrian_mass": "include", "pedestrian_mass_kg": 250"#),
+            "pedestrian_mass_kg",
+        ),
+        (de_gasperi("", r#", "pedestrian_mass_kg": 80"#), "pedestrian_mass_kg"),
+    ];
+    for (text, field) in cases {
+        assert_eq!(error_field(&text), field, "{text}");
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(24))]
+
+    /// Any valid damper, target and pedestrian mass give a finite report.
+    #[test]
+    fn valid_remedies_give_finite_reports(
+        mass_ratio in 1e-4..0.2_f64,
+        position in 0.1..0.9_f64,
+        frequency_ratio in 0.05..2.0_f64,
+        damping_ratio in 1e-4..0.99_f64,
+        xi in 1e-4..0.2_f64,
+        frequency in 0.5..6.0_f64,
+        limit in 0.01..10.0_f64,
+        density in 0.05..2.0_f64,
+    ) {
+        let text = format!(
+            r#"{{"bridge": {{"length_m": 40, "width_m": 3, "modes": [
+                {{"frequency_hz": {frequency}, "modal_mass_kg": 20000, "damping_ratio": {xi},
+                  "tmd": {{"mass_ratio": {mass_ratio}, "position_m": {}, "tuning":
+                    {{"frequency_ratio": {frequency_ratio}, "damping_ratio": {damping_ratio}}}}}}}]}},
+                "densities_ped_m2": [{density}], "target": {{"a_limit_m_s2": {limit}}},
+                "pedestrian_mass": "include"}}"#,
+            40.0 * position
+        );
+        let input = parse_assess_json(&text).expect("valid input");
+        prop_assert!(to_checked_value(&assess(&input, AssessOptions::default())).is_ok());
+    }
+}
