@@ -23,6 +23,38 @@ mod native {
                 )
             })
         });
+        // remedies: a Den Hartog damper, the crowd's tuning, a target
+        let with = |mode_extra: &str, extra: &str| {
+            let text = DE_GASPERI
+                .replace(
+                    "\"shape\": { \"sine_half_waves\": 1 }",
+                    &format!("\"shape\": {{ \"sine_half_waves\": 1 }}{mode_extra}"),
+                )
+                .replace(
+                    "\"densities_ped_m2\": [0.3, 0.7, 1.1, 1.5]",
+                    &format!("\"densities_ped_m2\": [0.3, 0.7, 1.1, 1.5]{extra}"),
+                );
+            parse_assess_json(&text).expect("remedies example parses")
+        };
+        let tmd = |tuning: &str| {
+            format!(r#", "tmd": {{"mass_ratio": 0.02, "position_m": 30, "tuning": "{tuning}"}}"#)
+        };
+        let den_hartog = with(&tmd("den_hartog"), "");
+        assert!(den_hartog.remedies.damper(0).is_some());
+        c.bench_function("remedies: de-gasperi + Den Hartog TMD", |b| {
+            b.iter(|| assess(black_box(&den_hartog), AssessOptions::default()))
+        });
+        let crowd = with(&tmd("crowd"), r#", "pedestrian_mass": "auto""#);
+        c.bench_function(
+            "remedies: de-gasperi + crowd-tuned TMD, pedestrian mass",
+            |b| b.iter(|| assess(black_box(&crowd), AssessOptions::default())),
+        );
+        let target = with("", r#", "target": {"comfort_class": "CL1"}"#);
+        assert!(target.remedies.target.is_some());
+        c.bench_function(
+            "remedies: de-gasperi + target CL1 (required damping)",
+            |b| b.iter(|| assess(black_box(&target), AssessOptions::default())),
+        );
         let range = ChartRange::new(1.0, 5.0, 400).expect("valid range");
         c.bench_function("chart 400 points x 4 densities", |b| {
             b.iter(|| chart(black_box(&input), range))

@@ -70,7 +70,10 @@ fn everything_at_once_through_the_checked_report() {
         for method in ["hivoss_sdof", "hivoss_rs", "gesm", "mgesm"] {
             let m = &result[method];
             let a = num(&m["a_max_m_s2"]);
-            match (m.get("required_damping_ratio"), m.get("required_damping_reason")) {
+            match (
+                m.get("required_damping_ratio"),
+                m.get("required_damping_reason"),
+            ) {
                 (Some(xi), None) => {
                     assert!(a > 1.0 && num(xi) > 0.005 && num(xi) <= 0.2, "{method}")
                 }
@@ -85,7 +88,9 @@ fn everything_at_once_through_the_checked_report() {
             let with = &result[method]["with_tmd"];
             // the same peak factor as without the damper
             let g = num(&result[method]["peak_factor"]);
-            assert!((num(&with["a_max_m_s2"]) / (g * num(&with["sigma_m_s2"])) - 1.0).abs() < 1e-12);
+            assert!(
+                (num(&with["a_max_m_s2"]) / (g * num(&with["sigma_m_s2"])) - 1.0).abs() < 1e-12
+            );
         }
         assert!(result["hivoss_sdof"]["with_tmd"]["equivalent_damping_ratio"].is_number());
         let stroke = &result["tmd_stroke"];
@@ -109,7 +114,10 @@ fn required_damping_of_hivoss_sdof_is_the_closed_form() {
         } else {
             0.005 * a / 0.7
         };
-        assert!((xi / closed - 1.0).abs() < 1e-6, "ρ {density}: {xi} vs {closed}");
+        assert!(
+            (xi / closed - 1.0).abs() < 1e-6,
+            "ρ {density}: {xi} vs {closed}"
+        );
     }
 }
 
@@ -157,7 +165,10 @@ fn the_crowd_tuning_beats_the_classical_ones_on_its_own_measure() {
         r#"{"frequency_ratio": 0.72, "damping_ratio": 0.02}"#,
     ] {
         let sigma = largest_mgesm_sigma(other);
-        assert!(crowd <= sigma * (1.0 + 1e-9), "{other}: {sigma} < crowd {crowd}");
+        assert!(
+            crowd <= sigma * (1.0 + 1e-9),
+            "{other}: {sigma} < crowd {crowd}"
+        );
     }
     // deterministic: the same tuning twice
     assert_eq!(crowd, largest_mgesm_sigma(r#""crowd""#));
@@ -181,7 +192,10 @@ fn without_remedies_nothing_new_appears() {
     }
     // `exclude` keeps the numbers and reports the mass
     let excluded = report(&de_gasperi("", r#", "pedestrian_mass": "exclude""#));
-    let (a, b) = (&r["modes"][0]["results"][3], &excluded["modes"][0]["results"][3]);
+    let (a, b) = (
+        &r["modes"][0]["results"][3],
+        &excluded["modes"][0]["results"][3],
+    );
     assert_eq!(a["mgesm"], b["mgesm"]);
     assert_eq!(b["pedestrian_mass_included"], false);
 }
@@ -189,18 +203,39 @@ fn without_remedies_nothing_new_appears() {
 #[test]
 fn errors_name_the_new_fields() {
     let cases = [
-        (de_gasperi("", r#", "target": {"comfort_class": "CL4"}"#), "target.comfort_class"),
-        (de_gasperi("", r#", "target": {"comfort_class": 2}"#), "target.comfort_class"),
-        (de_gasperi("", r#", "target": {"a_limit_m_s2": 0}"#), "target.a_limit_m_s2"),
-        (de_gasperi("", r#", "target": {"a_limit_m_s2": 10.5}"#), "target.a_limit_m_s2"),
+        (
+            de_gasperi("", r#", "target": {"comfort_class": "CL4"}"#),
+            "target.comfort_class",
+        ),
+        (
+            de_gasperi("", r#", "target": {"comfort_class": 2}"#),
+            "target.comfort_class",
+        ),
+        (
+            de_gasperi("", r#", "target": {"a_limit_m_s2": 0}"#),
+            "target.a_limit_m_s2",
+        ),
+        (
+            de_gasperi("", r#", "target": {"a_limit_m_s2": 10.5}"#),
+            "target.a_limit_m_s2",
+        ),
         (de_gasperi("", r#", "target": {}"#), "target"),
         (
-            de_gasperi("", r#", "target": {"comfort_class": "CL1", "a_limit_m_s2": 1}"#),
+            de_gasperi(
+                "",
+                r#", "target": {"comfort_class": "CL1", "a_limit_m_s2": 1}"#,
+            ),
             "target",
         ),
-        (de_gasperi("", r#", "target": {"class": "CL1"}"#), "target.class"),
         (
-            de_gasperi(r#", "tmd": {"mass_ratio": 0.5, "position_m": 30, "tuning": "crowd"}"#, ""),
+            de_gasperi("", r#", "target": {"class": "CL1"}"#),
+            "target.class",
+        ),
+        (
+            de_gasperi(
+                r#", "tmd": {"mass_ratio": 0.5, "position_m": 30, "tuning": "crowd"}"#,
+                "",
+            ),
             "bridge.modes[0].tmd.mass_ratio",
         ),
         (
@@ -208,16 +243,25 @@ fn errors_name_the_new_fields() {
             "bridge.modes[0].tmd.mass_ratio",
         ),
         (
-            de_gasperi(r#", "tmd": {"mass_ratio": 0.02, "position_m": 61, "tuning": "crowd"}"#, ""),
+            de_gasperi(
+                r#", "tmd": {"mass_ratio": 0.02, "position_m": 61, "tuning": "crowd"}"#,
+                "",
+            ),
             "bridge.modes[0].tmd.position_m",
         ),
         (
             // at the support φ = 0: a damper there does nothing
-            de_gasperi(r#", "tmd": {"mass_ratio": 0.02, "position_m": 0, "tuning": "crowd"}"#, ""),
+            de_gasperi(
+                r#", "tmd": {"mass_ratio": 0.02, "position_m": 0, "tuning": "crowd"}"#,
+                "",
+            ),
             "bridge.modes[0].tmd.position_m",
         ),
         (
-            de_gasperi(r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "best"}"#, ""),
+            de_gasperi(
+                r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "best"}"#,
+                "",
+            ),
             "bridge.modes[0].tmd.tuning",
         ),
         (
@@ -246,16 +290,31 @@ fn errors_name_the_new_fields() {
             "bridge.modes[0].tmd.tuning.zeta",
         ),
         (
-            de_gasperi(r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "crowd", "stroke": 1}"#, ""),
+            de_gasperi(
+                r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "crowd", "stroke": 1}"#,
+                "",
+            ),
             "bridge.modes[0].tmd.stroke",
         ),
-        (de_gasperi("", r#", "pedestrian_mass": "sometimes""#), "pedestrian_mass"),
-        (de_gasperi("", r#", "pedestrian_mass": true"#), "pedestrian_mass"),
         (
-            de_gasperi("", r#", "pedestrian_mass": "include", "pedestrian_mass_kg": 250"#),
+            de_gasperi("", r#", "pedestrian_mass": "sometimes""#),
+            "pedestrian_mass",
+        ),
+        (
+            de_gasperi("", r#", "pedestrian_mass": true"#),
+            "pedestrian_mass",
+        ),
+        (
+            de_gasperi(
+                "",
+                r#", "pedestrian_mass": "include", "pedestrian_mass_kg": 250"#,
+            ),
             "pedestrian_mass_kg",
         ),
-        (de_gasperi("", r#", "pedestrian_mass_kg": 80"#), "pedestrian_mass_kg"),
+        (
+            de_gasperi("", r#", "pedestrian_mass_kg": 80"#),
+            "pedestrian_mass_kg",
+        ),
     ];
     for (text, field) in cases {
         assert_eq!(error_field(&text), field, "{text}");

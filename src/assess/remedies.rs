@@ -29,12 +29,8 @@ pub(super) fn analysed_mode(
     match &input.remedies.pedestrian_mass {
         None => (mode.clone(), None),
         Some(option) => {
-            let (used, result) = pedestrian_mass::loaded_mode(
-                &input.bridge,
-                mode,
-                load.load.density_ped_m2,
-                option,
-            );
+            let (used, result) =
+                pedestrian_mass::loaded_mode(&input.bridge, mode, load.load.density_ped_m2, option);
             (used, Some(result))
         }
     }
@@ -57,9 +53,7 @@ pub(super) fn design_damper(
     loads: &[LoadModel],
 ) -> Option<Damper> {
     let request = input.remedies.damper(index)?;
-    let shape_at = mode
-        .shape
-        .value(request.position_m, input.bridge.length_m);
+    let shape_at = mode.shape.value(request.position_m, input.bridge.length_m);
     let mu = tmd::effective_mass_ratio(request.mass_ratio, shape_at);
     let tuning = match request.tuning {
         Tuning::DenHartog => tmd::den_hartog(mu),
@@ -87,7 +81,7 @@ pub(super) fn design_damper(
     })
 }
 
-/// HiVOSS SDOF's a_max [m/s²] at `load` for `mode` with damping ratio `xi`
+/// HiVOSS SDOF's a_max \[m/s²\] at `load` for `mode` with damping ratio `xi`
 /// (Eq 22-23, as [`LoadModel::compute`] has it).
 fn sdof_a_max(load: &LoadModel, mode: &Mode, xi: f64) -> f64 {
     let n_prime = hivoss_sdof::equivalent_pedestrians_per_m2(
@@ -107,7 +101,7 @@ fn sdof_a_max(load: &LoadModel, mode: &Mode, xi: f64) -> f64 {
     ) * hivoss_sdof::reduction_coefficient(mode.frequency_hz)
 }
 
-/// HiVOSS response spectra's a_max [m/s²] at `load` for `mode` with damping ratio `xi` (Eq 24-25).
+/// HiVOSS response spectra's a_max \[m/s²\] at `load` for `mode` with damping ratio `xi` (Eq 24-25).
 fn rs_a_max(load: &LoadModel, mode: &Mode, xi: f64) -> f64 {
     let (coefficients, _) = hivoss_rs::coefficients(load.load.density_ped_m2);
     hivoss_rs::acceleration_std_m_s2(
@@ -119,7 +113,7 @@ fn rs_a_max(load: &LoadModel, mode: &Mode, xi: f64) -> f64 {
     ) * coefficients.peak_factor
 }
 
-/// A spectral model's a_max [m/s²] under `force` for `mode` with damping ratio `xi` (Eq 19-21).
+/// A spectral model's a_max \[m/s²\] under `force` for `mode` with damping ratio `xi` (Eq 19-21).
 fn spectral_a_max(load: &LoadModel, force: &ModalForceSpectrum, mode: &Mode, xi: f64) -> f64 {
     let damped = Mode {
         damping_ratio: xi,
@@ -143,16 +137,10 @@ pub(super) fn evaluate(
     if let Some(target) = input.remedies.target {
         let limit = target.a_limit_m_s2;
         let xi = used.damping_ratio;
-        result.hivoss_sdof.required_damping = Some(required_damping(
-            |x| sdof_a_max(load, &used, x),
-            xi,
-            limit,
-        ));
-        result.hivoss_rs.required_damping = Some(required_damping(
-            |x| rs_a_max(load, &used, x),
-            xi,
-            limit,
-        ));
+        result.hivoss_sdof.required_damping =
+            Some(required_damping(|x| sdof_a_max(load, &used, x), xi, limit));
+        result.hivoss_rs.required_damping =
+            Some(required_damping(|x| rs_a_max(load, &used, x), xi, limit));
         result.gesm.required_damping = Some(required_damping(
             |x| spectral_a_max(load, &load.gesm, &used, x),
             xi,

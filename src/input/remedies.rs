@@ -21,7 +21,7 @@ pub(super) struct RawTarget {
     a_limit_m_s2: Option<f64>,
 }
 
-/// `bridge.modes[i].tmd`.
+/// `bridge.modes\[i\].tmd`.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(super) struct RawTmd {
@@ -57,33 +57,32 @@ pub(super) struct RawRemedies {
 /// Checks the remedies against the validated `bridge`.
 pub(super) fn validate(raw: RawRemedies, bridge: &Footbridge) -> Result<Remedies, Error> {
     let target = raw.target.map(validate_target).transpose()?;
-    let pedestrian_mass = match (raw.pedestrian_mass, raw.pedestrian_mass_kg) {
-        (None, None) => None,
-        (None, Some(_)) => {
-            return Err(Error::input(
+    let pedestrian_mass =
+        match (raw.pedestrian_mass, raw.pedestrian_mass_kg) {
+            (None, None) => None,
+            (None, Some(_)) => return Err(Error::input(
                 "pedestrian_mass_kg",
                 "given without pedestrian_mass: add \"pedestrian_mass\": \"include\" or \"auto\"",
-            ))
-        }
-        (Some(rule), mass) => {
-            let rule = PedestrianMassRule::parse(&rule).ok_or_else(|| {
-                Error::input(
-                    "pedestrian_mass",
-                    format!(
+            )),
+            (Some(rule), mass) => {
+                let rule = PedestrianMassRule::parse(&rule).ok_or_else(|| {
+                    Error::input(
+                        "pedestrian_mass",
+                        format!(
                         "\"{rule}\" is not an option: allowed \"exclude\", \"include\", \"auto\""
                     ),
-                )
-            })?;
-            let mass_per_pedestrian_kg = match mass {
-                None => PEDESTRIAN_MASS_KG,
-                m => PEDESTRIAN_MASS_RANGE.check("pedestrian_mass_kg", m)?,
-            };
-            Some(PedestrianMass {
-                rule,
-                mass_per_pedestrian_kg,
-            })
-        }
-    };
+                    )
+                })?;
+                let mass_per_pedestrian_kg = match mass {
+                    None => PEDESTRIAN_MASS_KG,
+                    m => PEDESTRIAN_MASS_RANGE.check("pedestrian_mass_kg", m)?,
+                };
+                Some(PedestrianMass {
+                    rule,
+                    mass_per_pedestrian_kg,
+                })
+            }
+        };
     let dampers = raw
         .dampers
         .into_iter()
@@ -136,7 +135,8 @@ fn validate_tmd(
 ) -> Result<DamperRequest, Error> {
     let mass_ratio = TMD_MASS_RATIO_RANGE.check(&format!("{at}.mass_ratio"), raw.mass_ratio)?;
     let position_field = format!("{at}.position_m");
-    let position_m = Range::closed(0.0, bridge.length_m, "m").check(&position_field, raw.position_m)?;
+    let position_m =
+        Range::closed(0.0, bridge.length_m, "m").check(&position_field, raw.position_m)?;
     let shape = bridge.modes[mode_index]
         .shape
         .value(position_m, bridge.length_m);

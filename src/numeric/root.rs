@@ -6,12 +6,7 @@
 /// The root of `f` in [`lo`, `hi`], where `f(lo)` and `f(hi)` have opposite
 /// signs (or one is zero), to within `tolerance` in the argument. `None`
 /// when the ends do not bracket a root or `f` is not finite there.
-pub fn illinois(
-    mut f: impl FnMut(f64) -> f64,
-    lo: f64,
-    hi: f64,
-    tolerance: f64,
-) -> Option<f64> {
+pub fn illinois(mut f: impl FnMut(f64) -> f64, lo: f64, hi: f64, tolerance: f64) -> Option<f64> {
     let (mut a, mut b) = (lo, hi);
     let (mut fa, mut fb) = (f(a), f(b));
     if !(fa.is_finite() && fb.is_finite()) || fa * fb > 0.0 {

@@ -12,7 +12,7 @@
 use crate::bridge::{Footbridge, Mode};
 use serde::Serialize;
 
-/// Mass of one pedestrian [kg] in every code and in this option.
+/// Mass of one pedestrian \[kg\] in every code and in this option.
 pub const PEDESTRIAN_MASS_KG: f64 = 70.0;
 /// HiVOSS's rule: the crowd's mass counts where ΔM exceeds this fraction of M.
 pub const AUTO_FRACTION: f64 = 0.05;
@@ -38,7 +38,7 @@ impl PedestrianMassRule {
     }
 
     /// Whether the crowd's modal mass `added_kg` is added to a mode of
-    /// modal mass `modal_mass_kg` [kg].
+    /// modal mass `modal_mass_kg` \[kg\].
     pub fn includes(self, added_kg: f64, modal_mass_kg: f64) -> bool {
         match self {
             PedestrianMassRule::Exclude => false,
@@ -52,13 +52,13 @@ impl PedestrianMassRule {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PedestrianMass {
     pub rule: PedestrianMassRule,
-    /// m_p [kg].
+    /// m_p \[kg\].
     pub mass_per_pedestrian_kg: f64,
 }
 
-/// ΔM = ρ·B·m_p·∫₀ᴸφ²dx [kg]: the crowd's modal mass (`density_ped_m2` ρ
-/// [ped/m²], `width_m` B [m], `mass_per_pedestrian_kg` m_p [kg],
-/// `shape_square_integral_m` ∫φ²dx [m], L/2 for a sine mode).
+/// ΔM = ρ·B·m_p·∫₀ᴸφ²dx \[kg\]: the crowd's modal mass (`density_ped_m2` ρ
+/// \[ped/m²\], `width_m` B \[m\], `mass_per_pedestrian_kg` m_p \[kg\],
+/// `shape_square_integral_m` ∫φ²dx \[m\], L/2 for a sine mode).
 pub fn modal_mass_kg(
     density_ped_m2: f64,
     width_m: f64,
@@ -68,7 +68,7 @@ pub fn modal_mass_kg(
     density_ped_m2 * width_m * mass_per_pedestrian_kg * shape_square_integral_m
 }
 
-/// f·√(M/(M + ΔM)) [Hz]: the frequency of a mode of `frequency_hz` and
+/// f·√(M/(M + ΔM)) \[Hz\]: the frequency of a mode of `frequency_hz` and
 /// `modal_mass_kg` carrying `added_kg` more modal mass (stiffness unchanged).
 pub fn loaded_frequency_hz(frequency_hz: f64, modal_mass_kg: f64, added_kg: f64) -> f64 {
     frequency_hz * (modal_mass_kg / (modal_mass_kg + added_kg)).sqrt()
@@ -77,9 +77,9 @@ pub fn loaded_frequency_hz(frequency_hz: f64, modal_mass_kg: f64, added_kg: f64)
 /// What the report says of the pedestrians' mass at one density.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct PedestrianMassResult {
-    /// ΔM [kg].
+    /// ΔM \[kg\].
     pub pedestrian_modal_mass_kg: f64,
-    /// f·√(M/(M + ΔM)) [Hz], whether or not the methods used it.
+    /// f·√(M/(M + ΔM)) \[Hz\], whether or not the methods used it.
     pub loaded_frequency_hz: f64,
     /// Whether every method used the loaded mode.
     pub pedestrian_mass_included: bool,

@@ -1,4 +1,4 @@
-//! The damping a mode needs: the smallest damping ratio ξ in [1e-4, 0.2]
+//! The damping a mode needs: the smallest damping ratio ξ in \[1e-4, 0.2\]
 //! whose peak acceleration meets a target, found by a bracketing root finder
 //! on the method itself (a closure that recomputes the method's a_max at ξ),
 //! never by a closed-form shortcut. Every method here has a_max decreasing
@@ -9,7 +9,7 @@
 use crate::numeric::root::illinois;
 use serde::Serialize;
 
-/// The damping ratios searched [-]: the input's own range.
+/// The damping ratios searched \[-\]: the input's own range.
 pub const SEARCH_RANGE: (f64, f64) = (1e-4, 0.2);
 /// Why no ratio is reported: the target is met already.
 pub const MET_AT_GIVEN: &str = "met at the given damping";
@@ -37,8 +37,8 @@ impl RequiredDamping {
     }
 }
 
-/// The smallest ξ in [`given_damping_ratio`, 0.2] with `a_max_at(ξ)` [m/s²]
-/// ≤ `a_limit_m_s2` [m/s²], for a method whose a_max decreases with ξ.
+/// The smallest ξ in \[ξ_given, 0.2\] (ξ_given = `given_damping_ratio`) with `a_max_at(ξ)` \[m/s²\]
+/// ≤ `a_limit_m_s2` \[m/s²\], for a method whose a_max decreases with ξ.
 ///
 /// Solved for u = ln ξ on ln a_max(e^u) − ln a_limit = 0 (nearly linear for
 /// the power laws of the guideline methods, so regula falsi converges in a
@@ -94,7 +94,9 @@ mod tests {
         let closed = xi * (a(xi) / target).powi(2);
         // 1.2095 m/s² at 0.5 %: ξ_req = 0.005 · (1.2095/0.5)² ≈ 0.02926
         assert!((closed - 0.02926).abs() < 1e-4);
-        let got = required_damping(&a, xi, target).required_damping_ratio.unwrap();
+        let got = required_damping(&a, xi, target)
+            .required_damping_ratio
+            .unwrap();
         assert!((got / closed - 1.0).abs() < 1e-6, "{got} vs {closed}");
     }
 
@@ -104,7 +106,9 @@ mod tests {
         let a = sdof(1.5);
         let (xi, target) = (0.005, 1.0);
         let closed = xi * a(xi) / target;
-        let got = required_damping(&a, xi, target).required_damping_ratio.unwrap();
+        let got = required_damping(&a, xi, target)
+            .required_damping_ratio
+            .unwrap();
         assert!((got / closed - 1.0).abs() < 1e-6, "{got} vs {closed}");
     }
 

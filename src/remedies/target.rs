@@ -5,7 +5,7 @@
 use crate::guidelines::classes::{ComfortClass, COMFORT_LIMITS_M_S2};
 use serde::Serialize;
 
-/// A peak-acceleration limit [m/s²], and the comfort class it came from.
+/// A peak-acceleration limit \[m/s²\], and the comfort class it came from.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Target {
     pub a_limit_m_s2: f64,
@@ -14,7 +14,7 @@ pub struct Target {
 }
 
 impl Target {
-    /// The upper limit of `class` [m/s²]; `None` for CL4, which has none.
+    /// The upper limit of `class` \[m/s²\]; `None` for CL4, which has none.
     pub fn of_comfort_class(class: ComfortClass) -> Option<Target> {
         let limit = match class {
             ComfortClass::CL1 => COMFORT_LIMITS_M_S2[0],
@@ -36,7 +36,7 @@ impl Target {
         }
     }
 
-    /// Whether a peak acceleration `a_max_m_s2` [m/s²] meets the target (≤, as
+    /// Whether a peak acceleration `a_max_m_s2` \[m/s²\] meets the target (≤, as
     /// the comfort classes' limits are inclusive).
     pub fn is_met_by(&self, a_max_m_s2: f64) -> bool {
         a_max_m_s2 <= self.a_limit_m_s2
@@ -50,11 +50,15 @@ mod tests {
     #[test]
     fn comfort_class_limits() {
         assert_eq!(
-            Target::of_comfort_class(ComfortClass::CL2).unwrap().a_limit_m_s2,
+            Target::of_comfort_class(ComfortClass::CL2)
+                .unwrap()
+                .a_limit_m_s2,
             1.0
         );
         assert_eq!(
-            Target::of_comfort_class(ComfortClass::CL1).unwrap().a_limit_m_s2,
+            Target::of_comfort_class(ComfortClass::CL1)
+                .unwrap()
+                .a_limit_m_s2,
             0.5
         );
         assert!(Target::of_comfort_class(ComfortClass::CL4).is_none());

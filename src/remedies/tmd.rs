@@ -52,14 +52,14 @@ pub struct TuningPoint {
 /// A tuned mass damper requested on a mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct DamperRequest {
-    /// m_T/M [-], M the mode's modal mass.
+    /// m_T/M \[-\], M the mode's modal mass.
     pub mass_ratio: f64,
-    /// x_T [m] from the start of the deck.
+    /// x_T \[m\] from the start of the deck.
     pub position_m: f64,
     pub tuning: Tuning,
 }
 
-/// μ = m_T·φ(x_T)²/M [-]: the effective mass ratio of a damper of
+/// μ = m_T·φ(x_T)²/M \[-\]: the effective mass ratio of a damper of
 /// `mass_ratio` m_T/M placed where the mode shape is `shape_at_damper`.
 pub fn effective_mass_ratio(mass_ratio: f64, shape_at_damper: f64) -> f64 {
     mass_ratio * shape_at_damper * shape_at_damper
@@ -94,7 +94,7 @@ pub const MAX_FREQUENCY_RATIO: f64 = 2.0;
 /// with the damper, e.g. the largest M-GESM σ): a deterministic coarse grid
 /// of 13 frequency ratios (0.70-1.30) × 8 damping ratios (0.005-0.5,
 /// log-spaced), then Nelder–Mead in (ln r, ln ζ) from the best grid point
-/// to 1e-7 in both. Ratios outside (0, 2] × (0, 1) are refused (+∞).
+/// to 1e-6 in both (relative in r and ζ). Ratios outside (0, 2] × (0, 1) are refused (+∞).
 pub fn optimise(mut objective: impl FnMut(TuningPoint) -> f64) -> TuningPoint {
     let mut value = |p: [f64; 2]| {
         let (r, zeta) = (p[0].exp(), p[1].exp());
@@ -118,14 +118,14 @@ pub fn optimise(mut objective: impl FnMut(TuningPoint) -> f64) -> TuningPoint {
             }
         }
     }
-    let (p, _) = nelder_mead(&mut value, best.0, [0.02, 0.2], 1e-7, 600);
+    let (p, _) = nelder_mead(&mut value, best.0, [0.02, 0.2], 1e-6, 600);
     TuningPoint {
         frequency_ratio: p[0].exp(),
         damping_ratio: p[1].exp(),
     }
 }
 
-/// ξ_eq = 1/(2·M·max|H_a|) [-]: the damping ratio of a bare mode of modal
+/// ξ_eq = 1/(2·M·max|H_a|) \[-\]: the damping ratio of a bare mode of modal
 /// mass `modal_mass_kg` whose resonant peak equals the 2-DOF system's
 /// largest |H_a| `peak_transfer_m_s2_per_n` (structural damping included).
 /// An approximation: the two peaks of the 2-DOF system are replaced by one
@@ -138,15 +138,15 @@ pub fn equivalent_damping_ratio(modal_mass_kg: f64, peak_transfer_m_s2_per_n: f6
 /// damping, which stay fixed whatever the crowd on the deck.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TunedMassDamper {
-    /// m_T [kg].
+    /// m_T \[kg\].
     pub mass_kg: f64,
-    /// x_T [m].
+    /// x_T \[m\].
     pub position_m: f64,
-    /// φ(x_T) [-].
+    /// φ(x_T) \[-\].
     pub shape_at_damper: f64,
-    /// f_T [Hz].
+    /// f_T \[Hz\].
     pub frequency_hz: f64,
-    /// ζ [-].
+    /// ζ \[-\].
     pub damping_ratio: f64,
 }
 
@@ -181,13 +181,13 @@ impl TunedMassDamper {
         )
     }
 
-    /// k_T = m_T·ω_T² [N/m].
+    /// k_T = m_T·ω_T² \[N/m\].
     pub fn stiffness_n_m(&self) -> f64 {
         let omega = 2.0 * PI * self.frequency_hz;
         self.mass_kg * omega * omega
     }
 
-    /// c_T = 2·ζ·m_T·ω_T [N·s/m].
+    /// c_T = 2·ζ·m_T·ω_T \[N·s/m\].
     pub fn dashpot_n_s_m(&self) -> f64 {
         2.0 * self.damping_ratio * self.mass_kg * 2.0 * PI * self.frequency_hz
     }
@@ -211,7 +211,7 @@ impl TunedMassDamper {
     }
 }
 
-/// `modes[i].tmd` in the report: the designed damper on the empty mode.
+/// `modes\[i\].tmd` in the report: the designed damper on the empty mode.
 #[derive(Debug, Clone, Serialize)]
 pub struct DamperReport {
     /// "den_hartog", "warburton", "crowd" or "given".
@@ -227,11 +227,11 @@ pub struct DamperReport {
     pub damping_ratio: f64,
     pub stiffness_n_m: f64,
     pub dashpot_n_s_m: f64,
-    /// The largest |H_a| over frequency of structure + damper [(m/s²)/N].
+    /// The largest |H_a| over frequency of structure + damper \[(m/s²)/N\].
     pub peak_transfer_m_s2_per_n: f64,
 }
 
-/// `results[j].gesm.with_tmd`, `results[j].mgesm.with_tmd`.
+/// `results\[j\].gesm.with_tmd`, `results\[j\].mgesm.with_tmd`.
 #[derive(Debug, Clone, Serialize)]
 pub struct SpectralWithDamper {
     pub sigma_m_s2: f64,
@@ -239,7 +239,7 @@ pub struct SpectralWithDamper {
     pub comfort_class: ComfortClass,
 }
 
-/// `results[j].hivoss_sdof.with_tmd`.
+/// `results\[j\].hivoss_sdof.with_tmd`.
 #[derive(Debug, Clone, Serialize)]
 pub struct SdofWithDamper {
     pub a_max_m_s2: f64,
@@ -248,7 +248,7 @@ pub struct SdofWithDamper {
     pub comfort_class: ComfortClass,
 }
 
-/// `results[j].tmd_stroke`: the damper's displacement relative to the deck
+/// `results\[j\].tmd_stroke`: the damper's displacement relative to the deck
 /// under the M-GESM force.
 #[derive(Debug, Clone, Serialize)]
 pub struct Stroke {
@@ -277,7 +277,7 @@ mod tests {
 
     /// ∫₀^∞ |X/X_st|² dg of an undamped unit structure with the damper: the
     /// displacement variance under a unit white-noise force, up to a constant.
-    /// Panels of 0.005 over [0, 3] (the peaks are ≥ 0.02 wide) and the tail
+    /// Panels of 0.005 over \[0, 3\] (the peaks are ≥ 0.02 wide) and the tail
     /// through g = 3/t.
     fn white_noise_variance(mu: f64, p: TuningPoint) -> f64 {
         let mode = Mode {

@@ -9,7 +9,7 @@
 //! frequency, ζ = c/(2·m_T·ω_T)). With g = f/f₁ and r = f_T/f₁ the
 //! structure's acceleration per unit modal force is
 //!
-//! H_a(g) = −(g²/M)·D / [(1 − g² + 2iξg)·D − μg²(r² + 2iζrg)],
+//! H_a(g) = −(g²/M)·D / \[(1 − g² + 2iξg)·D − μg²(r² + 2iζrg)\],
 //! D = r² − g² + 2iζrg,
 //!
 //! which is −ω² times Eq 17 as μ → 0. Spectra are one-sided in hertz, as in
@@ -23,23 +23,23 @@ use nalgebra::{Complex, Matrix4};
 /// A mode (f₁, M, ξ) with a damper (μ, r, ζ) at a point where φ = φ_T.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TwoDof {
-    /// f₁ [Hz].
+    /// f₁ \[Hz\].
     pub frequency_hz: f64,
-    /// M [kg].
+    /// M \[kg\].
     pub modal_mass_kg: f64,
-    /// ξ [-].
+    /// ξ \[-\].
     pub damping_ratio: f64,
-    /// μ = m_T·φ_T²/M [-].
+    /// μ = m_T·φ_T²/M \[-\].
     pub mass_ratio: f64,
-    /// r = f_T/f₁ [-].
+    /// r = f_T/f₁ \[-\].
     pub frequency_ratio: f64,
-    /// ζ = c/(2·m_T·ω_T) [-].
+    /// ζ = c/(2·m_T·ω_T) \[-\].
     pub damper_damping_ratio: f64,
-    /// φ_T [-]: the mode shape at the damper (scales its stroke).
+    /// φ_T \[-\]: the mode shape at the damper (scales its stroke).
     pub shape_at_damper: f64,
 }
 
-/// A resonance of the coupled system: its natural frequency [Hz] and damping ratio [-].
+/// A resonance of the coupled system: its natural frequency \[Hz\] and damping ratio \[-\].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Pole {
     pub frequency_hz: f64,
@@ -81,7 +81,7 @@ impl TwoDof {
         (damper, denominator)
     }
 
-    /// H_a(f) [(m/s²)/N]: the structure's (antinode's) acceleration per unit
+    /// H_a(f) \[(m/s²)/N\]: the structure's (antinode's) acceleration per unit
     /// modal force at `frequency_hz` (the module's equation).
     #[inline]
     pub fn acceleration_transfer(&self, frequency_hz: f64) -> Complex<f64> {
@@ -90,7 +90,7 @@ impl TwoDof {
         -damper / denominator * (g * g / self.modal_mass_kg)
     }
 
-    /// |X/X_st|(f) [-]: the structure's displacement over its static
+    /// |X/X_st|(f) \[-\]: the structure's displacement over its static
     /// displacement F/(M ω₁²), D / denominator (Den Hartog's amplification).
     pub fn displacement_amplification(&self, frequency_hz: f64) -> f64 {
         let g = frequency_hz / self.frequency_hz;
@@ -98,7 +98,7 @@ impl TwoDof {
         (damper / denominator).norm()
     }
 
-    /// H_s(f) [m/N]: the damper's displacement relative to the deck beneath
+    /// H_s(f) \[m/N\]: the damper's displacement relative to the deck beneath
     /// it per unit modal force, φ_T·g² / (M ω₁² · denominator).
     #[inline]
     pub fn stroke_transfer(&self, frequency_hz: f64) -> Complex<f64> {
@@ -141,7 +141,7 @@ impl TwoDof {
         poles
     }
 
-    /// The largest |H_a| over frequency [(m/s²)/N] and where it is [Hz]:
+    /// The largest |H_a| over frequency \[(m/s²)/N\] and where it is \[Hz\]:
     /// 400 samples across ±6 half-widths of every pole, then golden-section
     /// refinement between the best sample's neighbours.
     pub fn peak_acceleration_transfer(&self) -> (f64, f64) {
@@ -149,7 +149,10 @@ impl TwoDof {
         let mut best = (self.frequency_hz, magnitude(self.frequency_hz));
         for pole in self.poles() {
             let half = 6.0 * pole.damping_ratio.clamp(1e-4, 0.5) * pole.frequency_hz;
-            let (lo, hi) = ((pole.frequency_hz - half).max(1e-6), pole.frequency_hz + half);
+            let (lo, hi) = (
+                (pole.frequency_hz - half).max(1e-6),
+                pole.frequency_hz + half,
+            );
             let samples = 400;
             let step = (hi - lo) / samples as f64;
             let (i_best, value) = (0..=samples)
@@ -200,7 +203,7 @@ impl TwoDof {
         edges
     }
 
-    /// σ² [(m/s²)²] = ∫₀^∞ |H_a(f)|²·S_F(f) df: the structure's acceleration
+    /// σ² \[(m/s²)²\] = ∫₀^∞ |H_a(f)|²·S_F(f) df: the structure's acceleration
     /// variance under the one-sided modal force psd `force` (Eq 19 with H_a).
     pub fn acceleration_variance_m2_s4(&self, force: &ModalForceSpectrum) -> f64 {
         quadrature::composite(&self.panel_edges(force), |f| {
@@ -208,7 +211,7 @@ impl TwoDof {
         })
     }
 
-    /// σ_s² [m²] = ∫₀^∞ |H_s(f)|²·S_F(f) df: the variance of the damper's
+    /// σ_s² \[m²\] = ∫₀^∞ |H_s(f)|²·S_F(f) df: the variance of the damper's
     /// stroke (displacement relative to the deck) under `force`.
     pub fn stroke_variance_m2(&self, force: &ModalForceSpectrum) -> f64 {
         quadrature::composite(&self.panel_edges(force), |f| {
@@ -217,7 +220,7 @@ impl TwoDof {
     }
 }
 
-/// The maximum of a unimodal `f` on [a, b] by golden-section search: (x, f(x)).
+/// The maximum of a unimodal `f` on \[a, b\] by golden-section search: (x, f(x)).
 fn golden_maximum(f: impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
     let ratio = 0.5 * (5.0_f64.sqrt() - 1.0);
     let (mut a, mut b) = (a, b);
@@ -273,7 +276,7 @@ mod tests {
         )
     }
 
-    /// The largest of `f` on a uniform grid of `n` steps over [a, b] (brute force).
+    /// The largest of `f` on a uniform grid of `n` steps over \[a, b\] (brute force).
     fn scan_max(f: impl Fn(f64) -> f64, a: f64, b: f64, n: usize) -> f64 {
         (0..=n)
             .map(|i| f(a + (b - a) * i as f64 / n as f64))
@@ -331,7 +334,12 @@ mod tests {
         let (peak, at_hz) = system.peak_acceleration_transfer();
         assert!((peak / 6.66543e-4 - 1.0).abs() < 1e-5, "{peak}");
         assert!((at_hz / 2.0 - 1.04676).abs() < 1e-4, "{at_hz}");
-        let brute = scan_max(|f| system.acceleration_transfer(f).norm(), 1.0, 3.0, 200_000);
+        let brute = scan_max(
+            |f| system.acceleration_transfer(f).norm(),
+            1.0,
+            3.0,
+            200_000,
+        );
         assert!(peak >= brute * (1.0 - 1e-9));
         assert!((peak / (1.0 / 150.0) - 0.1).abs() < 0.001);
     }
