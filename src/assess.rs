@@ -235,6 +235,7 @@ impl LoadModel {
                 .iter()
                 .map(|&n| response::acceleration_psd(mode, force, n))
                 .collect(),
+            acceleration_psd_with_tmd_m2_s4_per_hz: None,
         };
         DensitySpectra {
             density_ped_m2: self.load.density_ped_m2,
@@ -264,6 +265,7 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
                 .iter()
                 .map(|&load| LoadModel::new(&input.bridge, mode, load, &input.constants))
                 .collect();
+            let damper = remedies::design_damper(input, index, mode, &loads);
             let spectra = options.spectra.then(|| {
                 let (lowest, highest) = loads.iter().fold((f64::MAX, 0.0_f64), |(lo, hi), l| {
                     let reach = |p: &GaussianStepPdf| {
@@ -277,12 +279,11 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
                 ModeSpectra {
                     densities: loads
                         .iter()
-                        .map(|l| l.spectra(&remedies::analysed_mode(input, mode, l).0, &grid))
+                        .map(|l| remedies::spectra(input, mode, l, damper.as_ref(), &grid))
                         .collect(),
                     frequency_hz: grid,
                 }
             });
-            let damper = remedies::design_damper(input, index, mode, &loads);
             ModeReport {
                 index,
                 frequency_hz: mode.frequency_hz,

@@ -144,6 +144,9 @@ pub struct MethodSpectra {
     pub modal_force_psd_n2_per_hz: Vec<f64>,
     /// S_a(n) at the antinode [(m/s²)²/Hz].
     pub acceleration_psd_m2_s4_per_hz: Vec<f64>,
+    /// S_a(n) with the mode's damper, |H_a|²·S_F (2-DOF), when it has one [(m/s²)²/Hz].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub acceleration_psd_with_tmd_m2_s4_per_hz: Option<Vec<f64>>,
 }
 
 /// `chart` output: a_max of every method against the swept natural frequency.

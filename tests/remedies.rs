@@ -349,3 +349,51 @@ proptest! {
         prop_assert!(to_checked_value(&assess(&input, AssessOptions::default())).is_ok());
     }
 }
+
+#[test]
+fn spectra_with_the_damper_integrate_to_its_variance() {
+    // the psd through the 2-DOF transfer function, integrated by the
+    // trapezoid rule on the report's own grid, is the reported σ² (to 1 %:
+    // the grid is 0.01 Hz and the damped peaks are ≈ 0.2 Hz wide)
+    let input = parse_assess_json(&de_gasperi(DEN_HARTOG, "")).unwrap();
+    let r = to_checked_value(&assess(&input, AssessOptions { spectra: true })).unwrap();
+    let mode = &r["modes"][0];
+    let grid: Vec<f64> = mode["spectra"]["frequency_hz"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(num)
+        .collect();
+    for (j, density) in mode["spectra"]["densities"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .enumerate()
+    {
+        for method in ["gesm", "mgesm"] {
+            let psd: Vec<f64> = density[method]["acceleration_psd_with_tmd_m2_s4_per_hz"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(num)
+                .collect();
+            let area: f64 = grid
+                .windows(2)
+                .zip(psd.windows(2))
+                .map(|(f, s)| 0.5 * (s[0] + s[1]) * (f[1] - f[0]))
+                .sum();
+            let sigma = num(&mode["results"][j][method]["with_tmd"]["sigma_m_s2"]);
+            assert!(
+                (area / (sigma * sigma) - 1.0).abs() < 0.01,
+                "{method} {j}: {area} vs {}",
+                sigma * sigma
+            );
+        }
+    }
+    // without a damper the field is absent
+    let bare = parse_assess_json(&de_gasperi("", "")).unwrap();
+    let text = to_checked_value(&assess(&bare, AssessOptions { spectra: true }))
+        .unwrap()
+        .to_string();
+    assert!(!text.contains("with_tmd"));
+}

@@ -15,7 +15,7 @@ use crate::remedies::required_damping::required_damping;
 use crate::remedies::tmd::{
     self, DamperReport, SdofWithDamper, SpectralWithDamper, Stroke, TunedMassDamper, Tuning,
 };
-use crate::report::DensityResult;
+use crate::report::{DensityResult, DensitySpectra};
 use crate::spectral::{peak, response, ModalForceSpectrum};
 
 /// The mode every method uses at `load`: `mode` loaded with the crowd's mass
@@ -79,6 +79,32 @@ pub(super) fn design_damper(
         report: device.report(mode, &request.tuning),
         device,
     })
+}
+
+/// The spectra of `load` on `grid_hz` for the mode the methods use, with
+/// the acceleration psd through the damper's 2-DOF transfer function beside
+/// the bare one when the mode has a damper.
+pub(super) fn spectra(
+    input: &AssessInput,
+    mode: &Mode,
+    load: &LoadModel,
+    damper: Option<&Damper>,
+    grid_hz: &[f64],
+) -> DensitySpectra {
+    let (used, _) = analysed_mode(input, mode, load);
+    let mut spectra = load.spectra(&used, grid_hz);
+    if let Some(damper) = damper {
+        let system = damper.device.on(&used);
+        let with = |force: &ModalForceSpectrum| {
+            grid_hz
+                .iter()
+                .map(|&n| system.acceleration_transfer(n).norm_sqr() * force.psd_n2_per_hz(n))
+                .collect()
+        };
+        spectra.gesm.acceleration_psd_with_tmd_m2_s4_per_hz = Some(with(&load.gesm));
+        spectra.mgesm.acceleration_psd_with_tmd_m2_s4_per_hz = Some(with(&load.mgesm));
+    }
+    spectra
 }
 
 /// HiVOSS SDOF's a_max \[m/s²\] at `load` for `mode` with damping ratio `xi`
