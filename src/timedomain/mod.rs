@@ -12,6 +12,7 @@ pub mod engine;
 pub mod force;
 pub mod phase;
 pub mod sdof;
+pub mod two_dof;
 pub mod walker;
 
 pub use engine::{Engine, EngineWorkspace, RecordWindow, Recording, FORCE_STEP_S};

@@ -1,0 +1,188 @@
+//! A mode with a tuned mass damper integrated exactly: the two-degree-of-
+//! freedom system of [`crate::remedies::two_dof`] (the damper as a mass μM
+//! at the antinode) under a modal force linear within each step, by the
+//! matrix exponential of the augmented first-order system, as
+//! [`crate::timedomain::sdof`] does for the bare mode. No period or damping
+//! error at any ξ or ζ; the only approximation is the piecewise-linear force.
+
+use crate::remedies::two_dof::TwoDof;
+use nalgebra::Matrix6;
+use std::f64::consts::PI;
+
+/// State of the structure and the damper in modal units:
+/// (q [m], q̇/ω₁ [m], w [m], ẇ/ω₁ [m]), w the equivalent damper's displacement.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TwoDofState(pub [f64; 4]);
+
+/// The exact one-step map of the 2-DOF equations, with g = F/(Mω₁²) and
+/// u = q̇/ω₁, v = ẇ/ω₁:
+/// q̇ = ω₁u, u̇ = ω₁[g − q − 2ξu − μ(2ζr(u − v) + r²(q − w))],
+/// ẇ = ω₁v, v̇ = ω₁[−2ζr(v − u) − r²(w − q)],
+/// y_{k+1} = Φ y_k + Γ₀ g_k + Γ₁ (g_{k+1} − g_k).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExactTwoDof {
+    transition: [[f64; 4]; 4],
+    from_force: [f64; 4],
+    from_force_change: [f64; 4],
+    omega_rad_s: f64,
+    system: TwoDof,
+    inverse_stiffness: f64,
+}
+
+impl ExactTwoDof {
+    /// The map of `system` for time step `step_s` [s].
+    pub fn new(system: &TwoDof, step_s: f64) -> Self {
+        let omega = 2.0 * PI * system.frequency_hz;
+        let (xi, mu) = (system.damping_ratio, system.mass_ratio);
+        let (r, zeta) = (system.frequency_ratio, system.damper_damping_ratio);
+        let a = omega * step_s;
+        #[rustfmt::skip]
+        let generator = Matrix6::new(
+            0.0,                    a,                                  0.0,               0.0,                    0.0, 0.0,
+            -a * (1.0 + mu * r * r), -a * (2.0 * xi + 2.0 * zeta * mu * r), a * mu * r * r,   a * 2.0 * zeta * mu * r, a,   0.0,
+            0.0,                    0.0,                                0.0,               a,                      0.0, 0.0,
+            a * r * r,              a * 2.0 * zeta * r,                 -a * r * r,        -a * 2.0 * zeta * r,    0.0, 0.0,
+            0.0,                    0.0,                                0.0,               0.0,                    0.0, 1.0,
+            0.0,                    0.0,                                0.0,               0.0,                    0.0, 0.0,
+        );
+        let e = generator.exp();
+        let mut transition = [[0.0; 4]; 4];
+        let mut from_force = [0.0; 4];
+        let mut from_force_change = [0.0; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                transition[i][j] = e[(i, j)];
+            }
+            from_force[i] = e[(i, 4)];
+            from_force_change[i] = e[(i, 5)];
+        }
+        ExactTwoDof {
+            transition,
+            from_force,
+            from_force_change,
+            omega_rad_s: omega,
+            system: *system,
+            inverse_stiffness: 1.0 / (system.modal_mass_kg * omega * omega),
+        }
+    }
+
+    /// Advances `state` one step under a modal force going linearly from
+    /// `force_start_n` to `force_end_n` [N].
+    #[inline]
+    pub fn step(&self, state: &mut TwoDofState, force_start_n: f64, force_end_n: f64) {
+        let g0 = force_start_n * self.inverse_stiffness;
+        let dg = force_end_n * self.inverse_stiffness - g0;
+        let y = state.0;
+        let mut next = [0.0; 4];
+        for (i, out) in next.iter_mut().enumerate() {
+            let row = &self.transition[i];
+            *out = row[0] * y[0]
+                + row[1] * y[1]
+                + row[2] * y[2]
+                + row[3] * y[3]
+                + self.from_force[i] * g0
+                + self.from_force_change[i] * dg;
+        }
+        state.0 = next;
+    }
+
+    /// q̈ [m/s²], the structure's (antinode's) acceleration at a node where
+    /// the modal force is `force_n`.
+    #[inline]
+    pub fn acceleration_m_s2(&self, state: &TwoDofState, force_n: f64) -> f64 {
+        let [q, u, w, v] = state.0;
+        let s = &self.system;
+        let (mu, r, zeta) = (s.mass_ratio, s.frequency_ratio, s.damper_damping_ratio);
+        let omega = self.omega_rad_s;
+        omega
+            * omega
+            * (force_n * self.inverse_stiffness
+                - q
+                - 2.0 * s.damping_ratio * u
+                - mu * (2.0 * zeta * r * (u - v) + r * r * (q - w)))
+    }
+
+    /// The damper's stroke [m]: its displacement relative to the deck
+    /// beneath it, φ(x_T)·(w − q).
+    #[inline]
+    pub fn stroke_m(&self, state: &TwoDofState) -> f64 {
+        self.system.shape_at_damper * (state.0[2] - state.0[0])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bridge::{Mode, ModeShape};
+    use crate::timedomain::sdof::{ExactSdof, SdofState};
+
+    fn mode() -> Mode {
+        Mode {
+            frequency_hz: 2.0,
+            modal_mass_kg: 15_000.0,
+            damping_ratio: 0.005,
+            shape: ModeShape::Sine { half_waves: 1 },
+        }
+    }
+
+    #[test]
+    fn vanishing_damper_is_the_exact_sdof() {
+        // μ → 0: the structure's motion is Eq 3's, step for step
+        let system = TwoDof::new(&mode(), 1e-14, 1.96, 0.086, 1.0);
+        let two = ExactTwoDof::new(&system, 0.01);
+        let one = ExactSdof::new(2.0, 0.005, 15_000.0, 0.01);
+        let (mut a, mut b) = (TwoDofState::default(), SdofState::default());
+        let force = |k: usize| 280.0 * (2.0 * PI * 1.97 * 0.01 * k as f64).sin();
+        let (mut worst, mut largest) = (0.0_f64, 0.0_f64);
+        for k in 1..=3000 {
+            two.step(&mut a, force(k - 1), force(k));
+            one.step(&mut b, force(k - 1), force(k));
+            let (x, y) = (
+                two.acceleration_m_s2(&a, force(k)),
+                one.acceleration_m_s2(&b, force(k)),
+            );
+            worst = worst.max((x - y).abs());
+            largest = largest.max(y.abs());
+        }
+        assert!(worst < 1e-9 * largest, "{worst} of {largest}");
+    }
+
+    #[test]
+    fn steady_state_amplitude_is_the_transfer_function() {
+        // Under F = F0 sin 2πft from rest, once the transient has died
+        // (coupled modes damped ≥ 3 %: e^{-ζωt} < 1e-9 after 150 s), the
+        // amplitude of q̈ is F0·|H_a(f)| and of the stroke F0·|H_s(f)| (the
+        // exact transfer functions of remedies::two_dof); h = 1 ms keeps the
+        // piecewise-linear force's sinc² factor below 1.3e-5 at 2 Hz
+        let system = TwoDof::new(&mode(), 0.02, 2.0 / 1.02, 0.0857, 0.8);
+        let h = 0.001;
+        let two = ExactTwoDof::new(&system, h);
+        for f in [1.85, 1.96, 2.09] {
+            let f0 = 1000.0;
+            let force = |k: usize| f0 * (2.0 * PI * f * h * k as f64).sin();
+            let mut state = TwoDofState::default();
+            let (mut acc_max, mut stroke_max) = (0.0_f64, 0.0_f64);
+            let steps = (200.0 / h) as usize;
+            for k in 1..=steps {
+                two.step(&mut state, force(k - 1), force(k));
+                if k as f64 * h > 190.0 {
+                    acc_max = acc_max.max(two.acceleration_m_s2(&state, force(k)).abs());
+                    stroke_max = stroke_max.max(two.stroke_m(&state).abs());
+                }
+            }
+            let x = PI * f * h;
+            let sinc2 = (x.sin() / x).powi(2);
+            let expected_acc = f0 * system.acceleration_transfer(f).norm() * sinc2;
+            let expected_stroke = f0 * system.stroke_transfer(f).norm() * sinc2;
+            // sampled maxima of a sine at 1 ms fall short by ≤ 1 − cos(πfh) ≈ 2e-5
+            assert!(
+                (acc_max / expected_acc - 1.0).abs() < 1e-4,
+                "{f}: {acc_max} vs {expected_acc}"
+            );
+            assert!(
+                (stroke_max / expected_stroke - 1.0).abs() < 1e-4,
+                "{f}: {stroke_max} vs {expected_stroke}"
+            );
+        }
+    }
+}
