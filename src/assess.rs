@@ -13,6 +13,8 @@ use crate::spectral::{gesm, mgesm, peak, response, GaussianStepPdf, ModalForceSp
 
 mod remedies;
 
+pub use remedies::Damper;
+
 /// Everything about one (mode shape, density) pair that does not depend on
 /// the mode's frequency, mass or damping: the loads of every method.
 #[derive(Debug, Clone)]
@@ -309,6 +311,26 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
         warnings,
         target: input.remedies.target,
     }
+}
+
+/// Each mode's tuned mass damper as [`assess`] designs it (`None` where the
+/// input sets none): what the time-domain simulation puts on the mode.
+pub fn dampers(input: &AssessInput) -> Vec<Option<Damper>> {
+    input
+        .bridge
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(index, mode)| {
+            input.remedies.damper(index)?;
+            let loads: Vec<LoadModel> = input
+                .loads
+                .iter()
+                .map(|&load| LoadModel::new(&input.bridge, mode, load, &input.constants))
+                .collect();
+            remedies::design_damper(input, index, mode, &loads)
+        })
+        .collect()
 }
 
 /// The range of a design chart's frequency sweep.

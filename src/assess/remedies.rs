@@ -36,8 +36,10 @@ pub(super) fn analysed_mode(
     }
 }
 
-/// A mode's damper: the device and its report on the empty mode.
-pub(super) struct Damper {
+/// A mode's damper as the assessment designs it: the device and its report
+/// on the empty mode.
+#[derive(Debug, Clone)]
+pub struct Damper {
     pub device: TunedMassDamper,
     pub report: DamperReport,
 }

@@ -7,12 +7,14 @@
 use super::calibration::calibrated_mgesm;
 use super::report::{
     AccelerationPsdReport, AccelerationStats, ForcePsdReport, HistogramReport, SimulatedDensity,
-    SpectralReference, StepFrequencyStats,
+    SimulatedStroke, SpectralReference, StepFrequencyStats,
 };
 use super::request::SimulateInput;
 use super::run::{ModeRun, RunResult};
 use super::traffic::crowd::CrowdRunStats;
-use crate::assess::LoadModel;
+use crate::assess::{Damper, LoadModel};
+use crate::guidelines::classes::ComfortClass;
+use crate::remedies::tmd::SpectralWithDamper;
 use crate::bridge::Mode;
 use crate::signal::ensemble;
 use crate::signal::histogram::{BinSet, Histogram};
@@ -41,6 +43,7 @@ pub fn aggregate(
             .collect::<Vec<_>>(),
     );
     let crowd = crowd_means(&ordered);
+    let dampers = crate::assess::dampers(&input.assess);
     let density = Density {
         input,
         density_index,
@@ -59,7 +62,7 @@ pub fn aggregate(
         .map(|(m, mode)| {
             let runs_of_mode: Vec<&ModeRun> =
                 ordered.iter().filter_map(|r| r.modes.get(m)).collect();
-            density.mode_result(mode, &runs_of_mode)
+            density.mode_result(mode, &runs_of_mode, dampers[m].as_ref())
         })
         .collect()
 }
@@ -153,7 +156,12 @@ struct Density<'a> {
 
 impl Density<'_> {
     /// One mode's runs averaged, beside the M-GESM prediction.
-    fn mode_result(&self, mode: &Mode, runs: &[&ModeRun]) -> SimulatedDensity {
+    fn mode_result(
+        &self,
+        mode: &Mode,
+        runs: &[&ModeRun],
+        damper: Option<&Damper>,
+    ) -> SimulatedDensity {
         let assess = &self.input.assess;
         let load = assess.loads[self.density_index];
         let force_variances = pick(runs, |r| r.modal_force_variance_n2);
@@ -161,6 +169,22 @@ impl Density<'_> {
         let mgesm_sigma = response::acceleration_variance_m2_s4(mode, &model.mgesm).sqrt();
         let (g, _) = peak::davenport_peak_factor(mode.frequency_hz, model.observation_time_s);
         let (modal_force_psd, acceleration_psd) = mean_spectra(runs);
+        // with a damper the runs are of the 2-DOF system: its Eq 19 beside them
+        let system = damper.map(|d| d.device.on(mode));
+        let with_tmd = system.map(|s| {
+            let sigma = s.acceleration_variance_m2_s4(&model.mgesm).sqrt();
+            SpectralWithDamper {
+                sigma_m_s2: sigma,
+                a_max_m_s2: g * sigma,
+                comfort_class: ComfortClass::of_acceleration(g * sigma),
+            }
+        });
+        let strokes: Vec<[f64; 2]> = runs.iter().filter_map(|r| r.stroke_m2_and_max_m).collect();
+        let tmd_stroke = system.map(|s| SimulatedStroke {
+            rms_m: ensemble::mean(&strokes.iter().map(|x| x[0]).collect::<Vec<_>>()).sqrt(),
+            max_mean_m: ensemble::mean(&strokes.iter().map(|x| x[1]).collect::<Vec<_>>()),
+            spectral_rms_m: s.stroke_variance_m2(&model.mgesm).sqrt(),
+        });
         SimulatedDensity {
             density_ped_m2: load.density_ped_m2,
             runs: runs.len(),
@@ -177,9 +201,11 @@ impl Density<'_> {
                 modal_force_variance_n2: model.mgesm.variance_n2(),
                 sigma_m_s2: mgesm_sigma,
                 a_max_m_s2: g * mgesm_sigma,
+                with_tmd,
             },
             calibrated_mgesm: calibrated_mgesm(mode, model.mgesm.scale_n2, g, self.histogram),
             crowd: self.crowd,
+            tmd_stroke,
             warnings: self.warnings.to_vec(),
         }
     }

@@ -34,7 +34,6 @@ pub use traffic::check_traffic;
 
 use crate::error::Error;
 use crate::signal::welch::WELCH_WINDOW_SAMPLES;
-use crate::timedomain::Engine;
 use crate::trajectory::CROWD_SAMPLE_INTERVAL_S;
 use report::SimulatedMode;
 
@@ -69,7 +68,7 @@ pub fn simulate_threaded(
 ) -> Result<SimulateReport, Error> {
     check_traffic(input)?;
     let schedules = input.density_schedules();
-    let engine = Engine::new(&input.assess.bridge, CROWD_SAMPLE_INTERVAL_S);
+    let engine = run::engine(input);
     let jobs: Vec<(usize, usize)> = (0..schedules.len())
         .flat_map(|d| (0..input.runs).map(move |r| (d, r)))
         .collect();
@@ -101,6 +100,7 @@ pub fn report_from_runs(input: &SimulateInput, runs: &[RunResult]) -> SimulateRe
         .map(|d| aggregate(input, d, runs))
         .collect();
     let bridge = &input.assess.bridge;
+    let mut dampers = crate::assess::dampers(&input.assess).into_iter();
     let modes = bridge
         .modes
         .iter()
@@ -111,6 +111,7 @@ pub fn report_from_runs(input: &SimulateInput, runs: &[RunResult]) -> SimulateRe
             modal_mass_kg: mode.modal_mass_kg,
             damping_ratio: mode.damping_ratio,
             shape: mode.shape.label(),
+            tmd: dampers.next().flatten().map(|d| d.report),
             results: per_density
                 .iter()
                 .filter_map(|d| d.get(m).cloned())

@@ -4,6 +4,7 @@
 use super::calibration::CalibratedMgesm;
 use super::request::TrafficModel;
 use super::traffic::crowd::CrowdRunStats;
+use crate::remedies::tmd::{DamperReport, SpectralWithDamper};
 use serde::Serialize;
 
 /// Step-frequency statistics over runs (paper Section 3.2, Figure 3).
@@ -70,6 +71,21 @@ pub struct SpectralReference {
     pub sigma_m_s2: f64,
     /// Eq 20-21 [m/s²].
     pub a_max_m_s2: f64,
+    /// With the mode's damper: the 2-DOF Eq 19 and its peak, what the
+    /// simulated `acceleration` (then with the damper) is to be compared with.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<SpectralWithDamper>,
+}
+
+/// The damper's stroke, simulated and predicted (M-GESM, 2-DOF).
+#[derive(Debug, Clone, Serialize)]
+pub struct SimulatedStroke {
+    /// √(mean over runs of the stroke's variance) [m].
+    pub rms_m: f64,
+    /// Mean over runs of max |stroke| [m].
+    pub max_mean_m: f64,
+    /// The 2-DOF spectral prediction of the rms [m].
+    pub spectral_rms_m: f64,
 }
 
 /// One mode at one density, averaged over runs.
@@ -92,6 +108,9 @@ pub struct SimulatedDensity {
     /// Crowd traffic only: run means of the crowd's own T_full statistics.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub crowd: Option<CrowdRunStats>,
+    /// The damper's stroke, when the mode has a damper.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tmd_stroke: Option<SimulatedStroke>,
     pub warnings: Vec<String>,
 }
 
@@ -102,6 +121,9 @@ pub struct SimulatedMode {
     pub modal_mass_kg: f64,
     pub damping_ratio: f64,
     pub shape: String,
+    /// The mode's tuned mass damper, as `assess` reports it, when it has one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tmd: Option<DamperReport>,
     pub results: Vec<SimulatedDensity>,
 }
 

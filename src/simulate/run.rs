@@ -29,6 +29,9 @@ pub struct ModeRun {
     pub modal_force_psd_n2_per_hz: Vec<f64>,
     /// Welch psd of the acceleration, same bins [(m/s²)²/Hz].
     pub acceleration_psd_m2_s4_per_hz: Vec<f64>,
+    /// The damper's stroke: its variance [m²] and max |stroke| [m], when the mode has a damper.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stroke_m2_and_max_m: Option<[f64; 2]>,
 }
 
 /// One run's results: what a worker hands back.
@@ -79,7 +82,7 @@ pub fn run_one(
         .into_iter()
         .nth(density_index)
         .ok_or_else(|| Error::input("density_index", "no such density"))?;
-    let engine = Engine::new(&input.assess.bridge, CROWD_SAMPLE_INTERVAL_S);
+    let engine = engine(input);
     run_scheduled(
         input,
         &engine,
@@ -88,6 +91,18 @@ pub fn run_one(
         run_index,
         workspace,
     )
+}
+
+/// The engine of `input`'s bridge, each mode with the tuned mass damper
+/// `assess` designs for it (the exact 2-DOF step), if any.
+pub fn engine(input: &SimulateInput) -> Engine {
+    let bridge = &input.assess.bridge;
+    let systems: Vec<_> = crate::assess::dampers(&input.assess)
+        .iter()
+        .zip(&bridge.modes)
+        .map(|(damper, mode)| damper.as_ref().map(|d| d.device.on(mode)))
+        .collect();
+    Engine::new(bridge, CROWD_SAMPLE_INTERVAL_S).with_dampers(&systems)
 }
 
 /// Runs number `run_index` of the density `schedule` (number `density_index`)
@@ -145,7 +160,8 @@ fn reduce_recording(
         .modal_force_n
         .iter()
         .zip(&recording.acceleration_m_s2)
-        .map(|(force, acceleration)| {
+        .zip(&recording.stroke_m)
+        .map(|((force, acceleration), stroke)| {
             ws.welch.psd_into(force, dt, &mut ws.psd);
             let (m0, m1) = welch::moments(&ws.psd, bin_hz);
             let force_psd = ws.psd[..band_bins].to_vec();
@@ -157,6 +173,8 @@ fn reduce_recording(
                 modal_force_psd_moments: [m0, m1],
                 modal_force_psd_n2_per_hz: force_psd,
                 acceleration_psd_m2_s4_per_hz: ws.psd[..band_bins].to_vec(),
+                stroke_m2_and_max_m: (!stroke.is_empty())
+                    .then(|| [ensemble::variance(stroke), ensemble::max_abs(stroke)]),
             }
         })
         .collect();

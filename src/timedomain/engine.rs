@@ -3,7 +3,8 @@
 //! φ at each pedestrian's position, zero off the deck) on a 0.01-s force
 //! step with positions and step frequencies interpolated linearly between
 //! trajectory samples, and each mode's principal coordinate integrated
-//! exactly for a force linear within each step (Eq 3, [`ExactSdof`]).
+//! exactly for a force linear within each step (Eq 3, [`ExactSdof`]); a mode
+//! with a tuned mass damper is the exact 2-DOF step ([`ExactTwoDof`]).
 //! Acceleration is reported at the antinode (max |φ| = 1, so p̈ itself).
 //!
 //! Deterministic: no randomness here (phases come with the loads), a fixed
@@ -12,6 +13,7 @@
 //! have grown to size; they are meant to be reused across runs.
 
 use crate::bridge::{Footbridge, ModeShape};
+use crate::remedies::two_dof::TwoDof;
 use crate::signal::histogram::{BinSet, Histogram};
 use crate::timedomain::force::{
     force_and_sine_modal_force_over_interval, force_over_interval, phase_advance_cycles,
@@ -19,6 +21,7 @@ use crate::timedomain::force::{
 };
 use crate::timedomain::phase::sin_cos_cycles;
 use crate::timedomain::sdof::{ExactSdof, SdofState};
+use crate::timedomain::two_dof::{ExactTwoDof, TwoDofState};
 use crate::timedomain::walker::WalkerLoads;
 
 /// The force time step T_s of paper Section 3.3 [s].
@@ -37,6 +40,8 @@ enum ShapePath {
 struct ModeEngine {
     shape: ShapePath,
     sdof: ExactSdof,
+    /// The mode with its tuned mass damper, when it has one (replaces `sdof`).
+    damper: Option<ExactTwoDof>,
 }
 
 /// The bridge as the engine sees it, for one trajectory sample interval.
@@ -65,6 +70,8 @@ pub struct Recording {
     pub modal_force_n: Vec<Vec<f64>>,
     /// p̈_j(t) at the antinode [m/s²], per mode.
     pub acceleration_m_s2: Vec<Vec<f64>>,
+    /// The damper's stroke [m], per mode (empty for a mode without damper).
+    pub stroke_m: Vec<Vec<f64>>,
     /// Instantaneous step frequencies of the pedestrians on the deck, one
     /// value per pedestrian per trajectory sample in the window.
     pub step_frequency_hz: Histogram,
@@ -76,6 +83,7 @@ impl Default for Recording {
             force_step_s: FORCE_STEP_S,
             modal_force_n: Vec::new(),
             acceleration_m_s2: Vec::new(),
+            stroke_m: Vec::new(),
             step_frequency_hz: Histogram::with_bins(BinSet::STEP_FREQUENCY_RESPONSE),
         }
     }
@@ -91,6 +99,7 @@ pub struct EngineWorkspace {
     shape: Vec<f64>,
     modal_force: Vec<f64>,
     states: Vec<SdofState>,
+    damper_states: Vec<TwoDofState>,
     previous_force: Vec<f64>,
 }
 
@@ -130,6 +139,7 @@ impl Engine {
                     mode.modal_mass_kg,
                     force_step_s,
                 ),
+                damper: None,
             })
             .collect();
         Engine {
@@ -139,6 +149,17 @@ impl Engine {
             substeps,
             force_step_s,
         }
+    }
+
+    /// The same engine with mode j's equation replaced by the exact 2-DOF
+    /// step of `dampers[j]` where it is `Some` (a system built on that mode).
+    pub fn with_dampers(mut self, dampers: &[Option<TwoDof>]) -> Self {
+        for (mode, damper) in self.modes.iter_mut().zip(dampers) {
+            mode.damper = damper
+                .as_ref()
+                .map(|system| ExactTwoDof::new(system, self.force_step_s));
+        }
+        self
     }
 
     pub fn force_step_s(&self) -> f64 {
@@ -181,6 +202,8 @@ impl Engine {
         ws.modal_force.resize(modes * substeps, 0.0);
         ws.states.clear();
         ws.states.resize(modes, SdofState::default());
+        ws.damper_states.clear();
+        ws.damper_states.resize(modes, TwoDofState::default());
         ws.previous_force.clear();
         ws.previous_force.resize(modes, 0.0);
 
@@ -191,6 +214,7 @@ impl Engine {
         recording.force_step_s = self.force_step_s;
         recording.modal_force_n.resize_with(modes, Vec::new);
         recording.acceleration_m_s2.resize_with(modes, Vec::new);
+        recording.stroke_m.resize_with(modes, Vec::new);
         for series in recording
             .modal_force_n
             .iter_mut()
@@ -198,6 +222,12 @@ impl Engine {
         {
             series.clear();
             series.reserve(record_to - record_from);
+        }
+        for (series, mode) in recording.stroke_m.iter_mut().zip(&self.modes) {
+            series.clear();
+            if mode.damper.is_some() {
+                series.reserve(record_to - record_from);
+            }
         }
         let histogram = &mut recording.step_frequency_hz;
         *histogram = Histogram::with_bins(BinSet::STEP_FREQUENCY_RESPONSE);
@@ -291,6 +321,24 @@ impl Engine {
                 let state = &mut ws.states[m];
                 let forces = &ws.modal_force[m * substeps..(m + 1) * substeps];
                 let mut previous = ws.previous_force[m];
+                if let Some(damper) = &mode.damper {
+                    let state = &mut ws.damper_states[m];
+                    for (s, &force) in forces.iter().enumerate() {
+                        let k = c * substeps + s;
+                        if k > 0 {
+                            damper.step(state, previous, force);
+                        }
+                        previous = force;
+                        if (record_from..record_to).contains(&k) {
+                            recording.modal_force_n[m].push(force);
+                            recording.acceleration_m_s2[m]
+                                .push(damper.acceleration_m_s2(state, force));
+                            recording.stroke_m[m].push(damper.stroke_m(state));
+                        }
+                    }
+                    ws.previous_force[m] = previous;
+                    continue;
+                }
                 for (s, &force) in forces.iter().enumerate() {
                     let k = c * substeps + s;
                     if k > 0 {

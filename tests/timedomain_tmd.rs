@@ -1,0 +1,81 @@
+//! The time-domain Monte Carlo with a tuned mass damper against the 2-DOF
+//! spectral prediction (issue 20, "Must show"), as the single-mode
+//! validation does it (`tests/timedomain_validation.rs`): unrestricted
+//! traffic on the paper's two bridges as two modes of one deck (De Gasperi
+//! 2.17 Hz, 51 000 kg; the ideal footbridge 1.65 Hz, 151 000 kg; L 60 m,
+//! B 2.7 m, ξ 0.005), each with a Den Hartog damper of μ 0.02 — the first at
+//! mid-span, the second at x = 24 m (φ = sin 0.4π = 0.951, so μ_eff 0.0181
+//! and a stroke scaled by φ) — at ρ 0.3 (49 pedestrians, cheap).
+//!
+//! The simulated acceleration is then the 2-DOF system's (the modal equation
+//! is the exact 2-DOF step); Eq 19 with the 2-DOF |H_a|² predicts its
+//! ensemble σ. Tolerance as in the single-mode validation: four standard
+//! errors of the runs' σ (reported by the simulation from the runs'
+//! variances) plus the known bias of the unrestricted model at ρ 0.3 on De
+//! Gasperi (+1.4 % without a damper: 49 pedestrians for 48.6 and its
+//! constant-speed traffic).
+
+use footbridge_crowd::simulate::{parse_simulate_json, simulate};
+
+const INPUT: &str = r#"{ "bridge": { "length_m": 60, "width_m": 2.7, "modes": [
+    { "frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005,
+      "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "den_hartog"} },
+    { "frequency_hz": 1.65, "modal_mass_kg": 151000, "damping_ratio": 0.005,
+      "tmd": {"mass_ratio": 0.02, "position_m": 24, "tuning": "den_hartog"} } ] },
+  "densities_ped_m2": [0.3],
+  "traffic": { "model": "unrestricted" }, "runs": 30, "seed": 1, "duration_s": 600 }"#;
+
+#[test]
+fn simulated_sigma_with_the_damper_is_the_2dof_eq_19() {
+    let input = parse_simulate_json(INPUT).expect("valid input");
+    let report = simulate(&input, |_| {}).expect("unrestricted runs");
+    let value = serde_json::to_value(&report).unwrap();
+    for (m, mode) in value["modes"].as_array().unwrap().iter().enumerate() {
+        let tmd = &mode["tmd"];
+        assert!(tmd["frequency_hz"].is_number(), "mode {m} reports its damper");
+        let result = &mode["results"][0];
+        let sim = result["acceleration"]["sigma_rms_m_s2"].as_f64().unwrap();
+        let se = result["acceleration"]["sigma_rms_standard_error_m_s2"]
+            .as_f64()
+            .unwrap();
+        let spectral = result["mgesm"]["with_tmd"]["sigma_m_s2"].as_f64().unwrap();
+        let bare = result["mgesm"]["sigma_m_s2"].as_f64().unwrap();
+        let tolerance = 4.0 * se / spectral + 0.015;
+        assert!(
+            (sim / spectral - 1.0).abs() < tolerance,
+            "mode {m}: simulated {sim} ± {se} against 2-DOF {spectral} (bare {bare})"
+        );
+        // the damper matters on the ideal bridge (bare σ 2.6 times larger), so
+        // agreement there is not the bare mode's by accident
+        if m == 1 {
+            assert!(bare > 2.0 * spectral);
+        }
+        // the stroke's rms against its 2-DOF integral: the simulation reports
+        // no standard error for it; its run-to-run scatter is the response's,
+        // so the same four standard errors and bias, doubled, bound it
+        let stroke = &result["tmd_stroke"];
+        let (rms, predicted) = (
+            stroke["rms_m"].as_f64().unwrap(),
+            stroke["spectral_rms_m"].as_f64().unwrap(),
+        );
+        assert!(
+            (rms / predicted - 1.0).abs() < 2.0 * tolerance,
+            "mode {m}: stroke {rms} against {predicted}"
+        );
+    }
+}
+
+#[test]
+fn pedestrian_mass_is_not_simulated_yet() {
+    let text = INPUT.replace(
+        r#""densities_ped_m2": [0.3],"#,
+        r#""densities_ped_m2": [0.3], "pedestrian_mass": "include","#,
+    );
+    let error = parse_simulate_json(&text).unwrap_err();
+    assert_eq!(error.field, "pedestrian_mass");
+    let excluded = INPUT.replace(
+        r#""densities_ped_m2": [0.3],"#,
+        r#""densities_ped_m2": [0.3], "pedestrian_mass": "exclude","#,
+    );
+    assert!(parse_simulate_json(&excluded).is_ok());
+}
