@@ -32,7 +32,10 @@ fn simulated_sigma_with_the_damper_is_the_2dof_eq_19() {
     let value = serde_json::to_value(&report).unwrap();
     for (m, mode) in value["modes"].as_array().unwrap().iter().enumerate() {
         let tmd = &mode["tmd"];
-        assert!(tmd["frequency_hz"].is_number(), "mode {m} reports its damper");
+        assert!(
+            tmd["frequency_hz"].is_number(),
+            "mode {m} reports its damper"
+        );
         let result = &mode["results"][0];
         let sim = result["acceleration"]["sigma_rms_m_s2"].as_f64().unwrap();
         let se = result["acceleration"]["sigma_rms_standard_error_m_s2"]

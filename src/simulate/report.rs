@@ -80,11 +80,11 @@ pub struct SpectralReference {
 /// The damper's stroke, simulated and predicted (M-GESM, 2-DOF).
 #[derive(Debug, Clone, Serialize)]
 pub struct SimulatedStroke {
-    /// √(mean over runs of the stroke's variance) [m].
+    /// √(mean over runs of the stroke's variance) \[m\].
     pub rms_m: f64,
-    /// Mean over runs of max |stroke| [m].
+    /// Mean over runs of max |stroke| \[m\].
     pub max_mean_m: f64,
-    /// The 2-DOF spectral prediction of the rms [m].
+    /// The 2-DOF spectral prediction of the rms \[m\].
     pub spectral_rms_m: f64,
 }
 

@@ -29,7 +29,7 @@ pub struct ModeRun {
     pub modal_force_psd_n2_per_hz: Vec<f64>,
     /// Welch psd of the acceleration, same bins [(m/s²)²/Hz].
     pub acceleration_psd_m2_s4_per_hz: Vec<f64>,
-    /// The damper's stroke: its variance [m²] and max |stroke| [m], when the mode has a damper.
+    /// The damper's stroke: its variance \[m²\] and max |stroke| \[m\], when the mode has a damper.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stroke_m2_and_max_m: Option<[f64; 2]>,
 }

@@ -70,7 +70,7 @@ pub struct Recording {
     pub modal_force_n: Vec<Vec<f64>>,
     /// p̈_j(t) at the antinode [m/s²], per mode.
     pub acceleration_m_s2: Vec<Vec<f64>>,
-    /// The damper's stroke [m], per mode (empty for a mode without damper).
+    /// The damper's stroke \[m\], per mode (empty for a mode without damper).
     pub stroke_m: Vec<Vec<f64>>,
     /// Instantaneous step frequencies of the pedestrians on the deck, one
     /// value per pedestrian per trajectory sample in the window.

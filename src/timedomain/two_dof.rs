@@ -10,14 +10,14 @@ use nalgebra::Matrix6;
 use std::f64::consts::PI;
 
 /// State of the structure and the damper in modal units:
-/// (q [m], q̇/ω₁ [m], w [m], ẇ/ω₁ [m]), w the equivalent damper's displacement.
+/// (q \[m\], q̇/ω₁ \[m\], w \[m\], ẇ/ω₁ \[m\]), w the equivalent damper's displacement.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct TwoDofState(pub [f64; 4]);
 
 /// The exact one-step map of the 2-DOF equations, with g = F/(Mω₁²) and
 /// u = q̇/ω₁, v = ẇ/ω₁:
-/// q̇ = ω₁u, u̇ = ω₁[g − q − 2ξu − μ(2ζr(u − v) + r²(q − w))],
-/// ẇ = ω₁v, v̇ = ω₁[−2ζr(v − u) − r²(w − q)],
+/// q̇ = ω₁u, u̇ = ω₁\[g − q − 2ξu − μ(2ζr(u − v) + r²(q − w))\],
+/// ẇ = ω₁v, v̇ = ω₁\[−2ζr(v − u) − r²(w − q)\],
 /// y_{k+1} = Φ y_k + Γ₀ g_k + Γ₁ (g_{k+1} − g_k).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ExactTwoDof {
@@ -30,7 +30,7 @@ pub struct ExactTwoDof {
 }
 
 impl ExactTwoDof {
-    /// The map of `system` for time step `step_s` [s].
+    /// The map of `system` for time step `step_s` \[s\].
     pub fn new(system: &TwoDof, step_s: f64) -> Self {
         let omega = 2.0 * PI * system.frequency_hz;
         let (xi, mu) = (system.damping_ratio, system.mass_ratio);
@@ -67,7 +67,7 @@ impl ExactTwoDof {
     }
 
     /// Advances `state` one step under a modal force going linearly from
-    /// `force_start_n` to `force_end_n` [N].
+    /// `force_start_n` to `force_end_n` \[N\].
     #[inline]
     pub fn step(&self, state: &mut TwoDofState, force_start_n: f64, force_end_n: f64) {
         let g0 = force_start_n * self.inverse_stiffness;
@@ -86,7 +86,7 @@ impl ExactTwoDof {
         state.0 = next;
     }
 
-    /// q̈ [m/s²], the structure's (antinode's) acceleration at a node where
+    /// q̈ \[m/s²\], the structure's (antinode's) acceleration at a node where
     /// the modal force is `force_n`.
     #[inline]
     pub fn acceleration_m_s2(&self, state: &TwoDofState, force_n: f64) -> f64 {
@@ -102,7 +102,7 @@ impl ExactTwoDof {
                 - mu * (2.0 * zeta * r * (u - v) + r * r * (q - w)))
     }
 
-    /// The damper's stroke [m]: its displacement relative to the deck
+    /// The damper's stroke \[m\]: its displacement relative to the deck
     /// beneath it, φ(x_T)·(w − q).
     #[inline]
     pub fn stroke_m(&self, state: &TwoDofState) -> f64 {
