@@ -4,6 +4,9 @@
 //! numbers that hold by construction of the methods (not the code's own
 //! output pasted back).
 
+// property tests need proptest, which is a native-only dev-dependency
+#![cfg(not(target_arch = "wasm32"))]
+
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::{assess, parse_assess_json, AssessOptions};
 use proptest::prelude::*;
