@@ -7,6 +7,9 @@
 // property tests need proptest, which is a native-only dev-dependency
 #![cfg(not(target_arch = "wasm32"))]
 
+#[path = "common/cli_runner.rs"]
+mod cli_runner;
+
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::{assess, parse_assess_json, AssessOptions};
 use proptest::prelude::*;
@@ -399,4 +402,27 @@ fn spectra_with_the_damper_integrate_to_its_variance() {
         .unwrap()
         .to_string();
     assert!(!text.contains("with_tmd"));
+}
+
+#[test]
+fn the_remedies_example_through_the_command_line() {
+    // examples/de-gasperi-remedies.json: the CLI's report is the core's
+    let out = cli_runner::footbridge(&["assess", "examples/de-gasperi-remedies.json"], None);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let cli: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/de-gasperi-remedies.json"
+    ))
+    .unwrap();
+    assert_eq!(cli, report(&text));
+    assert_eq!(cli["modes"][0]["tmd"]["tuning"], "den_hartog");
+    // auto: ΔM = 5670ρ kg against 5 % of 51 000 = 2550 kg: excluded at 0.3, included from 0.7
+    let included: Vec<bool> = cli["modes"][0]["results"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["pedestrian_mass_included"].as_bool().unwrap())
+        .collect();
+    assert_eq!(included, [false, true, true, true]);
 }
