@@ -9,13 +9,18 @@ CHROMIUM ?= /usr/bin/chromium
 CHROMEDRIVER ?= /usr/bin/chromedriver
 # cargo-installed tools and npm's binaryen (its wasm-opt handles table.fill; Debian's does not)
 export PATH := $(HOME)/.cargo/bin:$(CURDIR)/node_modules/.bin:$(PATH)
+# Where cargo puts what it builds: $(CARGO_TARGET_DIR) when set, else the target_directory of
+# `cargo metadata` (target/ unless cargo's configuration says otherwise); asked only when used
+TARGET_DIR = $(or $(CARGO_TARGET_DIR),$(shell $(CARGO) metadata --format-version 1 --no-deps \
+	| python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])'))
+FOOTBRIDGE = $(TARGET_DIR)/release/footbridge
 
 .PHONY: all serve site test test-native test-wasm test-wasm-node test-wasm-chrome test-wasm-worker test-e2e \
-	bench bench-web fixtures cli tools-wasm tools-chromium fmt lint clean
+	bench bench-wasm bench-web fixtures fuzz screenshot cli tools-wasm tools-chromium fmt lint clean
 
 all: cli
 
-## The native command line, release build: target/release/footbridge
+## The native command line, release build: $(TARGET_DIR)/release/footbridge (the e2e finds it there too)
 cli:
 	$(CARGO) build --release --bin footbridge
 
@@ -101,16 +106,34 @@ test-e2e: site cli tools-chromium
 
 ## Writes the native CLI's reports that tests/web.rs expects (tests/native_fixtures.rs checks them)
 fixtures: cli
-	target/release/footbridge assess examples/de-gasperi.json > tests/fixtures/native/de-gasperi.assess.json
-	target/release/footbridge assess examples/ideal-footbridge.json > tests/fixtures/native/ideal-footbridge.assess.json
-	target/release/footbridge chart examples/de-gasperi.json --from 1 --to 5 --points 41 \
+	"$(FOOTBRIDGE)" assess examples/de-gasperi.json > tests/fixtures/native/de-gasperi.assess.json
+	"$(FOOTBRIDGE)" assess examples/ideal-footbridge.json > tests/fixtures/native/ideal-footbridge.assess.json
+	"$(FOOTBRIDGE)" chart examples/de-gasperi.json --from 1 --to 5 --points 41 \
 		> tests/fixtures/native/de-gasperi.chart-1-5-41.json
 
-## Benchmarks (criterion); figures recorded in the README
+## Benchmarks (criterion and CPU-time tables); figures recorded in docs/benchmarks.md
 bench:
 	$(CARGO) bench --bench assess
 	$(CARGO) bench --bench timedomain
 	$(CARGO) bench --bench crowd
+
+## The engine and crowd benchmarks inside wasm32, in Node (the wasm-to-native ratios)
+bench-wasm: tools-wasm
+	CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+		$(CARGO) bench --target $(WASM_TARGET) --bench timedomain
+	CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
+		$(CARGO) test --release --target $(WASM_TARGET) --bench crowd -- --nocapture
+
+## The README's picture of the page: docs/screenshot.png
+screenshot: site tools-chromium
+	node e2e/screenshot.mjs
+
+## Random documents through parse, assess, checked JSON and simulate's parser (not a test:
+## ~10 min on 2 cores); FUZZ_DOCUMENTS and FUZZ_SEED choose how many and which
+FUZZ_DOCUMENTS ?= 1000000
+FUZZ_SEED ?= 1
+fuzz:
+	$(CARGO) run --release --example fuzz -- --documents $(FUZZ_DOCUMENTS) --seed $(FUZZ_SEED)
 
 ## Browser benchmarks on the served site (not a test): the calculator, then the Simulate panel's
 ## reduced Monte Carlo (~2 min); figures recorded in the README
@@ -123,6 +146,7 @@ fmt:
 
 lint: tools-wasm
 	$(CARGO) fmt --all -- --check
+	RUSTDOCFLAGS="-D warnings" $(CARGO) doc --no-deps
 	$(CARGO) clippy --all-targets --release -- -D warnings
 	$(CARGO) clippy --lib --tests --target $(WASM_TARGET) -- -D warnings
 	$(CARGO) clippy --lib --target $(WASM_TARGET) --no-default-features -- -D warnings

@@ -1,16 +1,16 @@
 // The served calculator driven like a user in Debian's headless Chromium:
 // a paper-example link, the table read off the page and checked against the
-// native command line (target/release/footbridge) to 3 significant digits, an
-// edit that changes table and URL, invalid input, CSV export, no console
+// native command line (footbridge, where cargo put it: cli.mjs) to 3 significant digits, an
+// edit that changes table and URL, the comfort legend and traffic-class choices
+// (the core's classes), invalid input, CSV export, no console
 // error, no request leaving 127.0.0.1, and a screenshot (e2e/artifacts/).
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { execFileSync } from "node:child_process";
 import { mkdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 import { ROOT, serveSite, startBrowser, watchPage } from "./serve.mjs";
+import { runCli } from "./cli.mjs";
 
-const CLI = join(ROOT, "target/release/footbridge");
 const ARTIFACTS = join(ROOT, "e2e/artifacts");
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 const METHOD_VALUES = {
@@ -28,7 +28,7 @@ let problems;
 
 /** The native CLI's report for an input document. */
 function cliAssess(input) {
-  return JSON.parse(execFileSync(CLI, ["assess", "-"], { input: JSON.stringify(input) }));
+  return runCli(["assess", "-"], JSON.stringify(input));
 }
 
 /** Every number of the results table as shown: { "mode|density|method": text }. */
@@ -90,6 +90,20 @@ test("a De Gasperi link shows the native CLI's numbers to 3 significant digits",
   assert.equal(await page.locator("#verdicts li").count(), 5, "one verdict per traffic class");
   assert.equal(await page.locator(".plots canvas").count() >= 5, true, "five plots drawn");
   await page.screenshot({ path: join(ARTIFACTS, "calculator.png"), fullPage: true });
+});
+
+test("the comfort legend and the traffic-class choices show the core's classes as they always read", async () => {
+  const legend = (await page.textContent("#comfort-legend")).replace(/\s+/g, " ").trim();
+  assert.equal(legend, "CL1 max. comfort ≤ 0.5 CL2 medium ≤ 1.0 CL3 minimum ≤ 2.5 CL4 unacceptable > 2.5 m/s²");
+  assert.deepEqual(await page.$$eval("#tc-list input", (boxes) => boxes.map((b) => b.value)), ["TC1", "TC2", "TC3", "TC4", "TC5"]);
+  assert.deepEqual(await page.$$eval("#tc-list label", (labels) => labels.map((l) => l.textContent.trim())), [
+    "TC1 very weak — 15 pedestrians",
+    "TC2 weak — 0.2 ped/m²",
+    "TC3 dense — 0.5 ped/m²",
+    "TC4 very dense — 1.0 ped/m²",
+    "TC5 exceptionally dense — 1.5 ped/m²",
+  ]);
+  assert.equal(await page.locator("#tc-list input:checked").count(), 5, "an example ticks every traffic class");
 });
 
 test("editing the frequency changes the table and the URL", async () => {

@@ -5,7 +5,7 @@
 use crate::bridge::{Footbridge, Mode};
 use crate::error::Error;
 use crate::guidelines::classes::ComfortClass;
-use crate::guidelines::{hivoss_rs, hivoss_sdof};
+use crate::guidelines::{hivoss_rs, hivoss_sdof, setra, uk_na, DesignCodes};
 use crate::input::{AssessInput, Constants, LoadCase, FREQUENCY_RANGE};
 use crate::pedestrian;
 use crate::report::*;
@@ -22,7 +22,7 @@ pub struct LoadModel {
     pub load: LoadCase,
     pub pedestrians: f64,
     pub mean_speed_m_s: f64,
-    /// T of Eq 21 [s].
+    /// T of Eq 21 \[s\].
     pub observation_time_s: f64,
     pub gesm: ModalForceSpectrum,
     pub gesm_admittance_m2: f64,
@@ -297,14 +297,21 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
                     .map(|l| remedies::evaluate(input, mode, l, damper.as_ref()))
                     .collect(),
                 spectra,
+                codes: mode_codes(&input.bridge, mode, &input.codes),
                 tmd: damper.map(|d| d.report),
             }
         })
         .collect::<Vec<_>>();
+    let code_warnings = modes.iter().flat_map(|m| {
+        m.codes
+            .iter()
+            .flat_map(|c| c.uk_na.iter().flat_map(|u| u.warnings.iter()))
+    });
     let warnings = distinct(
         modes
             .iter()
-            .flat_map(|m| m.results.iter().flat_map(|r| r.warnings.iter())),
+            .flat_map(|m| m.results.iter().flat_map(|r| r.warnings.iter()))
+            .chain(code_warnings),
     );
     Report {
         modes,
@@ -331,6 +338,18 @@ pub fn dampers(input: &AssessInput) -> Vec<Option<Damper>> {
             remedies::design_damper(input, index, mode, &loads)
         })
         .collect()
+}
+
+/// The requested design codes' checks of `mode`; `None` when none is asked for.
+fn mode_codes(bridge: &Footbridge, mode: &Mode, codes: &DesignCodes) -> Option<ModeCodes> {
+    codes.any().then(|| ModeCodes {
+        setra: codes
+            .setra
+            .map(|request| setra::assess_mode(bridge, mode, &request)),
+        uk_na: codes
+            .uk_na
+            .map(|request| uk_na::assess_mode(bridge, mode, &request)),
+    })
 }
 
 /// The range of a design chart's frequency sweep.
@@ -368,7 +387,7 @@ impl ChartRange {
         })
     }
 
-    /// The swept frequencies, evenly spaced, both ends included [Hz].
+    /// The swept frequencies, evenly spaced, both ends included \[Hz\].
     pub fn frequencies_hz(&self) -> Vec<f64> {
         let step = (self.to_hz - self.from_hz) / (self.points - 1) as f64;
         (0..self.points)

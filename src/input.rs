@@ -5,6 +5,9 @@
 use crate::bridge::{Footbridge, Mode, ModeShape};
 use crate::error::{Error, Range};
 use crate::guidelines::classes::TrafficClass;
+use crate::guidelines::setra::{ComfortLevel, SetraClass, SetraRequest};
+use crate::guidelines::uk_na::{UkNaClass, UkNaRequest};
+use crate::guidelines::DesignCodes;
 use crate::pedestrian::JAM_DENSITY_PED_M2;
 use crate::remedies::Remedies;
 use serde::Deserialize;
@@ -22,9 +25,9 @@ pub const MAX_SHAPE_SAMPLES: usize = 1001;
 /// Constants of the load models, with the paper's values as defaults.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Constants {
-    /// αG: amplitude of one pedestrian's first-harmonic force [N] (280).
+    /// αG: amplitude of one pedestrian's first-harmonic force \[N\] (280).
     pub force_amplitude_n: f64,
-    /// ε: separation distance of the GESM coherence (Eq 9, 12) [m] (4).
+    /// ε: separation distance of the GESM coherence (Eq 9, 12) \[m\] (4).
     pub separation_m: f64,
     /// N in Eq 21: crossings that make the observation time T (10).
     pub peak_crossings: f64,
@@ -53,6 +56,8 @@ pub struct AssessInput {
     pub bridge: Footbridge,
     pub loads: Vec<LoadCase>,
     pub constants: Constants,
+    /// The design codes to check every mode against (none unless `codes` is given).
+    pub codes: DesignCodes,
     /// Target, dampers and pedestrian mass (none unless the input asks).
     pub remedies: Remedies,
 }
@@ -66,9 +71,34 @@ struct RawInput {
     force_amplitude_n: Option<f64>,
     separation_m: Option<f64>,
     peak_crossings: Option<f64>,
+    codes: Option<RawCodes>,
     target: Option<remedies::RawTarget>,
     pedestrian_mass: Option<String>,
     pedestrian_mass_kg: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCodes {
+    setra: Option<RawSetra>,
+    uk_na: Option<RawUkNa>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSetra {
+    class: Option<String>,
+    required_comfort: Option<String>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawUkNa {
+    class: Option<String>,
+    k1: Option<f64>,
+    k2: Option<f64>,
+    k3: Option<f64>,
+    k4: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -96,17 +126,27 @@ struct RawShape {
     samples: Option<Vec<Option<f64>>>,
 }
 
-// Lower bounds beyond "positive" keep every result finite: a footbridge
-// shorter than 1 m, lighter than 1 kg or damped less than 0.01 % is not one.
+// Lower bounds beyond "positive" come from the physics and keep every result
+// finite: a footbridge shorter than 1 m, lighter than 1 kg or damped less
+// than 0.01 % is not one; a mode below 0.1 Hz (a period over 10 s) is no
+// footbridge mode a walker excites (the slowest lateral modes of long spans
+// are near 0.3 Hz); a pedestrian keeps more than 0.1 m from the next (ε of
+// the GESM's coherence, Eq 9 and 12; bodies are 0.3-0.5 m wide); a peak
+// factor observed over less than a hundredth of a crossing means nothing.
 pub const LENGTH_RANGE: Range = Range::closed(1.0, 2000.0, "m");
 pub const WIDTH_RANGE: Range = Range::closed(0.1, 50.0, "m");
-pub const FREQUENCY_RANGE: Range = Range::open_closed(0.0, 50.0, "Hz");
+pub const FREQUENCY_RANGE: Range = Range::closed(0.1, 50.0, "Hz");
 pub const MASS_RANGE: Range = Range::closed(1.0, 1e10, "kg");
 pub const DAMPING_RANGE: Range = Range::closed(1e-4, 0.2, "");
 pub const DENSITY_RANGE: Range = Range::open(0.0, JAM_DENSITY_PED_M2, "ped/m²");
-const FORCE_RANGE: Range = Range::open_closed(0.0, 5000.0, "N");
-const SEPARATION_RANGE: Range = Range::open_closed(0.0, 100.0, "m");
-const CROSSINGS_RANGE: Range = Range::open_closed(0.0, 1000.0, "");
+pub const FORCE_RANGE: Range = Range::open_closed(0.0, 5000.0, "N");
+pub const SEPARATION_RANGE: Range = Range::closed(0.1, 100.0, "m");
+pub const CROSSINGS_RANGE: Range = Range::closed(0.01, 1000.0, "");
+/// UK NA comfort factors (NA.2.44.6): k₁ site usage, k₂ route redundancy, k₃ height, k₄ exposure.
+pub const UK_NA_K1_RANGE: Range = Range::closed(0.6, 1.6, "");
+pub const UK_NA_K2_RANGE: Range = Range::closed(0.7, 1.3, "");
+pub const UK_NA_K3_RANGE: Range = Range::closed(0.7, 1.1, "");
+pub const UK_NA_K4_RANGE: Range = Range::closed(0.8, 1.2, "");
 
 /// Parses and validates an assessment request from JSON text.
 pub fn parse_assess_json(text: &str) -> Result<AssessInput, Error> {
@@ -174,12 +214,89 @@ fn validate(mut raw: RawInput) -> Result<AssessInput, Error> {
         raw.traffic_classes,
         bridge.deck_area_m2(),
     )?;
+    let codes = validate_codes(raw.codes)?;
     let remedies = remedies::validate(raw_remedies, &bridge)?;
     Ok(AssessInput {
         bridge,
         loads,
         constants,
+        codes,
         remedies,
+    })
+}
+
+/// `codes`: the design codes asked for, each validated by name (absent: none).
+fn validate_codes(raw: Option<RawCodes>) -> Result<DesignCodes, Error> {
+    let Some(raw) = raw else {
+        return Ok(DesignCodes::default());
+    };
+    Ok(DesignCodes {
+        setra: raw.setra.map(validate_setra).transpose()?,
+        uk_na: raw.uk_na.map(validate_uk_na).transpose()?,
+    })
+}
+
+/// `codes.setra`: the class (required) and the comfort level required (mean by default).
+fn validate_setra(raw: RawSetra) -> Result<SetraRequest, Error> {
+    const CLASSES: &str = "\"I\", \"II\", \"III\", \"IV\"";
+    let class = match raw.class.as_deref() {
+        None => {
+            return Err(Error::input(
+                "codes.setra.class",
+                format!("required: one of {CLASSES}"),
+            ))
+        }
+        Some(text) => SetraClass::parse(text).ok_or_else(|| {
+            Error::input(
+                "codes.setra.class",
+                format!("\"{text}\" is not a Sétra class: allowed {CLASSES}"),
+            )
+        })?,
+    };
+    let required_comfort = match raw.required_comfort.as_deref() {
+        None => ComfortLevel::Mean,
+        Some(text) => ComfortLevel::parse_required(text).ok_or_else(|| {
+            Error::input(
+                "codes.setra.required_comfort",
+                format!(
+                    "\"{text}\" is not a Sétra comfort level: allowed \"maximum\", \"mean\", \"minimum\""
+                ),
+            )
+        })?,
+    };
+    Ok(SetraRequest {
+        class,
+        required_comfort,
+    })
+}
+
+/// `codes.uk_na`: the class (required) and k₁-k₄ (1.0 each by default), each in its range.
+fn validate_uk_na(raw: RawUkNa) -> Result<UkNaRequest, Error> {
+    const CLASSES: &str = "\"A\", \"B\", \"C\", \"D\" (Table NA.7)";
+    let class = match raw.class.as_deref() {
+        None => {
+            return Err(Error::input(
+                "codes.uk_na.class",
+                format!("required: one of {CLASSES}"),
+            ))
+        }
+        Some(text) => UkNaClass::parse(text).ok_or_else(|| {
+            Error::input(
+                "codes.uk_na.class",
+                format!("\"{text}\" is not a UK NA bridge class: allowed {CLASSES}"),
+            )
+        })?,
+    };
+    let factor = |field: &str, range: Range, value: Option<f64>| match value {
+        None => Ok(1.0),
+        v => range.check(&format!("codes.uk_na.{field}"), v),
+    };
+    Ok(UkNaRequest {
+        class,
+        k1: factor("k1", UK_NA_K1_RANGE, raw.k1)?,
+        k2: factor("k2", UK_NA_K2_RANGE, raw.k2)?,
+        k3: factor("k3", UK_NA_K3_RANGE, raw.k3)?,
+        k4: factor("k4", UK_NA_K4_RANGE, raw.k4)?,
     })
 }
 

@@ -3,6 +3,8 @@
 
 use crate::error::Error;
 use crate::guidelines::classes::{ComfortClass, TrafficClass};
+use crate::guidelines::setra::SetraResult;
+use crate::guidelines::uk_na::UkNaResult;
 use crate::remedies::pedestrian_mass::PedestrianMassResult;
 use crate::remedies::required_damping::RequiredDamping;
 use crate::remedies::tmd::{DamperReport, SdofWithDamper, SpectralWithDamper, Stroke};
@@ -30,9 +32,23 @@ pub struct ModeReport {
     pub results: Vec<DensityResult>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spectra: Option<ModeSpectra>,
+    /// The design codes' checks of this mode, when the input asks for any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub codes: Option<ModeCodes>,
     /// The tuned mass damper on this mode, when the input sets one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tmd: Option<DamperReport>,
+}
+
+/// Each requested design code's check of one mode, with its verdict.
+#[derive(Debug, Clone, Serialize)]
+pub struct ModeCodes {
+    /// Sétra 2006, vertical.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub setra: Option<SetraResult>,
+    /// UK NA to BS EN 1991-2, NA.2.44, vertical.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub uk_na: Option<UkNaResult>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -91,7 +107,7 @@ pub struct GesmResult {
     pub peak_factor: f64,
     pub mean_step_hz: f64,
     pub std_step_hz: f64,
-    /// χ of Eq 14 [m²].
+    /// χ of Eq 14 \[m²\].
     pub admittance_m2: f64,
     /// C of Eq 12 [1/m].
     pub coherence_decay_per_m: f64,

@@ -13,31 +13,14 @@
 //! D = r² − g² + 2iζrg,
 //!
 //! which is −ω² times Eq 17 as μ → 0. Spectra are one-sided in hertz, as in
-//! [`crate::spectral::response`].
+//! [`crate::spectral::response`]. The system itself, [`TwoDof`], and its exact
+//! time step are in [`crate::dynamics::two_dof`].
 
-use crate::bridge::Mode;
 use crate::numeric::quadrature;
 use crate::spectral::ModalForceSpectrum;
 use nalgebra::{Complex, Matrix4};
 
-/// A mode (f₁, M, ξ) with a damper (μ, r, ζ) at a point where φ = φ_T.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TwoDof {
-    /// f₁ \[Hz\].
-    pub frequency_hz: f64,
-    /// M \[kg\].
-    pub modal_mass_kg: f64,
-    /// ξ \[-\].
-    pub damping_ratio: f64,
-    /// μ = m_T·φ_T²/M \[-\].
-    pub mass_ratio: f64,
-    /// r = f_T/f₁ \[-\].
-    pub frequency_ratio: f64,
-    /// ζ = c/(2·m_T·ω_T) \[-\].
-    pub damper_damping_ratio: f64,
-    /// φ_T \[-\]: the mode shape at the damper (scales its stroke).
-    pub shape_at_damper: f64,
-}
+pub use crate::dynamics::two_dof::TwoDof;
 
 /// A resonance of the coupled system: its natural frequency \[Hz\] and damping ratio \[-\].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -47,27 +30,6 @@ pub struct Pole {
 }
 
 impl TwoDof {
-    /// `mode` with a damper of effective mass ratio `mass_ratio`, frequency
-    /// `damper_frequency_hz` and damping ratio `damper_damping_ratio`, placed
-    /// where the mode shape is `shape_at_damper`.
-    pub fn new(
-        mode: &Mode,
-        mass_ratio: f64,
-        damper_frequency_hz: f64,
-        damper_damping_ratio: f64,
-        shape_at_damper: f64,
-    ) -> Self {
-        TwoDof {
-            frequency_hz: mode.frequency_hz,
-            modal_mass_kg: mode.modal_mass_kg,
-            damping_ratio: mode.damping_ratio,
-            mass_ratio,
-            frequency_ratio: damper_frequency_hz / mode.frequency_hz,
-            damper_damping_ratio,
-            shape_at_damper,
-        }
-    }
-
     /// D(g) = r² − g² + 2iζrg and the denominator
     /// (1 − g² + 2iξg)·D − μg²(r² + 2iζrg), both dimensionless.
     #[inline]
@@ -252,6 +214,7 @@ fn golden_maximum(f: impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::bridge::Mode;
     use crate::bridge::ModeShape;
     use crate::remedies::tmd;
     use crate::spectral::{response, GaussianStepPdf};

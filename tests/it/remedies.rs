@@ -4,12 +4,7 @@
 //! numbers that hold by construction of the methods (not the code's own
 //! output pasted back).
 
-// property tests need proptest, which is a native-only dev-dependency
-#![cfg(not(target_arch = "wasm32"))]
-
-#[path = "common/cli_runner.rs"]
-mod cli_runner;
-
+use crate::common::cli_runner;
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::{assess, parse_assess_json, AssessOptions};
 use proptest::prelude::*;
@@ -408,7 +403,11 @@ fn spectra_with_the_damper_integrate_to_its_variance() {
 fn the_remedies_example_through_the_command_line() {
     // examples/de-gasperi-remedies.json: the CLI's report is the core's
     let out = cli_runner::footbridge(&["assess", "examples/de-gasperi-remedies.json"], None);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let cli: Value = serde_json::from_slice(&out.stdout).unwrap();
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),

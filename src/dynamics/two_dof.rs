@@ -1,13 +1,56 @@
-//! A mode with a tuned mass damper integrated exactly: the two-degree-of-
-//! freedom system of [`crate::remedies::two_dof`] (the damper as a mass μM
-//! at the antinode) under a modal force linear within each step, by the
-//! matrix exponential of the augmented first-order system, as
-//! [`crate::timedomain::sdof`] does for the bare mode. No period or damping
-//! error at any ξ or ζ; the only approximation is the piecewise-linear force.
+//! A mode with a tuned mass damper, [`TwoDof`] (the damper acting on the
+//! modal co-ordinate as a mass μM at the antinode), and its exact time step
+//! under a modal force linear within each step, by the matrix exponential of
+//! the augmented first-order system, as [`crate::dynamics::sdof`] does for
+//! the bare mode. No period or damping error at any ξ or ζ; the only
+//! approximation is the piecewise-linear force. Its transfer functions and
+//! spectral response are in [`crate::remedies::two_dof`].
 
-use crate::remedies::two_dof::TwoDof;
+use crate::bridge::Mode;
 use nalgebra::Matrix6;
 use std::f64::consts::PI;
+
+/// A mode (f₁, M, ξ) with a damper (μ, r, ζ) at a point where φ = φ_T.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TwoDof {
+    /// f₁ \[Hz\].
+    pub frequency_hz: f64,
+    /// M \[kg\].
+    pub modal_mass_kg: f64,
+    /// ξ \[-\].
+    pub damping_ratio: f64,
+    /// μ = m_T·φ_T²/M \[-\].
+    pub mass_ratio: f64,
+    /// r = f_T/f₁ \[-\].
+    pub frequency_ratio: f64,
+    /// ζ = c/(2·m_T·ω_T) \[-\].
+    pub damper_damping_ratio: f64,
+    /// φ_T \[-\]: the mode shape at the damper (scales its stroke).
+    pub shape_at_damper: f64,
+}
+
+impl TwoDof {
+    /// `mode` with a damper of effective mass ratio `mass_ratio`, frequency
+    /// `damper_frequency_hz` and damping ratio `damper_damping_ratio`, placed
+    /// where the mode shape is `shape_at_damper`.
+    pub fn new(
+        mode: &Mode,
+        mass_ratio: f64,
+        damper_frequency_hz: f64,
+        damper_damping_ratio: f64,
+        shape_at_damper: f64,
+    ) -> Self {
+        TwoDof {
+            frequency_hz: mode.frequency_hz,
+            modal_mass_kg: mode.modal_mass_kg,
+            damping_ratio: mode.damping_ratio,
+            mass_ratio,
+            frequency_ratio: damper_frequency_hz / mode.frequency_hz,
+            damper_damping_ratio,
+            shape_at_damper,
+        }
+    }
+}
 
 /// State of the structure and the damper in modal units:
 /// (q \[m\], q̇/ω₁ \[m\], w \[m\], ẇ/ω₁ \[m\]), w the equivalent damper's displacement.
@@ -114,7 +157,28 @@ impl ExactTwoDof {
 mod tests {
     use super::*;
     use crate::bridge::{Mode, ModeShape};
-    use crate::timedomain::sdof::{ExactSdof, SdofState};
+    use crate::dynamics::sdof::{ExactSdof, SdofState};
+    use nalgebra::Complex;
+
+    /// |H_a| [(m/s²)/N] and |H_s| [m/N] of `s` at `f` [Hz], written out from
+    /// the two equations of motion in the frequency domain (independently of
+    /// the transfer functions the spectral methods use): with g = f/f₁,
+    /// D = r² − g² + 2iζrg, Δ = (1 − g² + 2iξg)D − μg²(r² + 2iζrg),
+    /// Q = D/(Mω₁²Δ), W − Q = g²/(Mω₁²Δ); acceleration −ω²Q, stroke φ_T(W − Q).
+    fn closed_form(s: &TwoDof, f: f64) -> (f64, f64) {
+        let g = f / s.frequency_hz;
+        let (r, z) = (s.frequency_ratio, s.damper_damping_ratio);
+        let d = Complex::new(r * r - g * g, 2.0 * z * r * g);
+        let delta = Complex::new(1.0 - g * g, 2.0 * s.damping_ratio * g) * d
+            - Complex::new(r * r, 2.0 * z * r * g) * (s.mass_ratio * g * g);
+        let k = s.modal_mass_kg * (2.0 * PI * s.frequency_hz).powi(2);
+        let q = d / (delta * k);
+        let omega = 2.0 * PI * f;
+        (
+            (q * omega * omega).norm(),
+            s.shape_at_damper * g * g / (delta * k).norm(),
+        )
+    }
 
     fn mode() -> Mode {
         Mode {
@@ -151,8 +215,8 @@ mod tests {
     fn steady_state_amplitude_is_the_transfer_function() {
         // Under F = F0 sin 2πft from rest, once the transient has died
         // (coupled modes damped ≥ 3 %: e^{-ζωt} < 1e-9 after 150 s), the
-        // amplitude of q̈ is F0·|H_a(f)| and of the stroke F0·|H_s(f)| (the
-        // exact transfer functions of remedies::two_dof); h = 1 ms keeps the
+        // amplitude of q̈ is F0·|H_a(f)| and of the stroke F0·|H_s(f)|
+        // (`closed_form`); h = 1 ms keeps the
         // piecewise-linear force's sinc² factor below 1.3e-5 at 2 Hz
         let system = TwoDof::new(&mode(), 0.02, 2.0 / 1.02, 0.0857, 0.8);
         let h = 0.001;
@@ -172,8 +236,9 @@ mod tests {
             }
             let x = PI * f * h;
             let sinc2 = (x.sin() / x).powi(2);
-            let expected_acc = f0 * system.acceleration_transfer(f).norm() * sinc2;
-            let expected_stroke = f0 * system.stroke_transfer(f).norm() * sinc2;
+            let (acc, stroke) = closed_form(&system, f);
+            let expected_acc = f0 * acc * sinc2;
+            let expected_stroke = f0 * stroke * sinc2;
             // sampled maxima of a sine at 1 ms fall short by ≤ 1 − cos(πfh) ≈ 2e-5
             assert!(
                 (acc_max / expected_acc - 1.0).abs() < 1e-4,

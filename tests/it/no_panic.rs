@@ -1,9 +1,6 @@
 //! No input makes the core panic or return a non-finite number: random JSON
 //! documents, and valid documents with every number replaced by random values.
 
-// property tests need proptest, which is a native-only dev-dependency
-#![cfg(not(target_arch = "wasm32"))]
-
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
 use proptest::prelude::*;
@@ -53,12 +50,18 @@ fn number() -> impl Strategy<Value = f64> {
     ]
 }
 
+/// A parsed input's report and chart hold only finite numbers.
+fn reports_are_finite(input: &footbridge_crowd::AssessInput) {
+    let report = assess(input, AssessOptions { spectra: true });
+    to_checked_value(&report).expect("every reported number is finite");
+    let range = ChartRange::new(1.0, 5.0, 5).unwrap();
+    to_checked_value(&chart(input, range)).expect("every chart number is finite");
+}
+
+/// Any document: an error value, or a report of finite numbers.
 fn assess_never_panics(text: &str) {
     if let Ok(input) = parse_assess_json(text) {
-        let report = assess(&input, AssessOptions { spectra: true });
-        to_checked_value(&report).expect("every reported number is finite");
-        let range = ChartRange::new(1.0, 5.0, 5).unwrap();
-        to_checked_value(&chart(&input, range)).expect("every chart number is finite");
+        reports_are_finite(&input);
     }
 }
 
@@ -89,14 +92,15 @@ proptest! {
 #[test]
 fn extreme_but_valid_inputs_stay_finite() {
     for (length, width, f, m, xi, rho) in [
-        (1.0, 0.1, 1e-6, 1.0, 1e-4, 1e-300),
+        (1.0, 0.1, 0.1, 1.0, 1e-4, 1e-300),
         (2000.0, 50.0, 50.0, 1e10, 0.2, 5.399_999),
         (1.0, 0.1, 50.0, 1.0, 1e-4, 5.3),
-        (2000.0, 50.0, 1e-300, 1e10, 0.2, 1e-9),
+        (2000.0, 50.0, 0.1, 1e10, 0.2, 1e-9),
     ] {
         let doc = json!({"bridge": {"length_m": length, "width_m": width, "modes": [
             {"frequency_hz": f, "modal_mass_kg": m, "damping_ratio": xi}]}, "densities_ped_m2": [rho]});
-        assess_never_panics(&doc.to_string());
+        let input = parse_assess_json(&doc.to_string()).expect("each edge is inside its range");
+        reports_are_finite(&input);
     }
 }
 
@@ -106,7 +110,7 @@ proptest! {
     /// Valid inputs anywhere in their ranges: every number of the report is finite.
     #[test]
     fn valid_inputs_give_finite_reports(
-        length in 1.0..2000.0f64, width in 0.1..50.0f64, f in 0.01..50.0f64,
+        length in 1.0..2000.0f64, width in 0.1..50.0f64, f in 0.1..50.0f64,
         m in 1.0..1e10f64, xi in 1e-4..0.2f64, rho in prop::collection::vec(1e-6..5.39f64, 1..4),
         k in 1u32..6,
     ) {
