@@ -5,7 +5,7 @@
 use crate::bridge::{Footbridge, Mode};
 use crate::error::Error;
 use crate::guidelines::classes::ComfortClass;
-use crate::guidelines::{hivoss_rs, hivoss_sdof, setra, uk_na, DesignCodes};
+use crate::guidelines::{hivoss_rs, hivoss_sdof, uk_na};
 use crate::input::{AssessInput, Constants, LoadCase, FREQUENCY_RANGE};
 use crate::pedestrian;
 use crate::report::*;
@@ -297,7 +297,7 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
                     .map(|l| remedies::evaluate(input, mode, l, damper.as_ref()))
                     .collect(),
                 spectra,
-                codes: mode_codes(&input.bridge, mode, &input.codes),
+                codes: mode_codes(input, mode, damper.as_ref()),
                 tmd: damper.map(|d| d.report),
             }
         })
@@ -340,12 +340,14 @@ pub fn dampers(input: &AssessInput) -> Vec<Option<Damper>> {
         .collect()
 }
 
-/// The requested design codes' checks of `mode`; `None` when none is asked for.
-fn mode_codes(bridge: &Footbridge, mode: &Mode, codes: &DesignCodes) -> Option<ModeCodes> {
+/// The requested design codes' checks of `mode` (with its `damper`, if any);
+/// `None` when none is asked for.
+fn mode_codes(input: &AssessInput, mode: &Mode, damper: Option<&Damper>) -> Option<ModeCodes> {
+    let (bridge, codes) = (&input.bridge, &input.codes);
     codes.any().then(|| ModeCodes {
         setra: codes
             .setra
-            .map(|request| setra::assess_mode(bridge, mode, &request)),
+            .map(|request| remedies::setra_check(input, mode, &request, damper)),
         uk_na: codes
             .uk_na
             .map(|request| uk_na::assess_mode(bridge, mode, &request)),

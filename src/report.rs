@@ -3,7 +3,7 @@
 
 use crate::error::Error;
 use crate::guidelines::classes::{ComfortClass, TrafficClass};
-use crate::guidelines::setra::SetraResult;
+use crate::guidelines::setra::{ComfortLevel, SetraResult};
 use crate::guidelines::uk_na::UkNaResult;
 use crate::remedies::pedestrian_mass::PedestrianMassResult;
 use crate::remedies::required_damping::RequiredDamping;
@@ -43,12 +43,37 @@ pub struct ModeReport {
 /// Each requested design code's check of one mode, with its verdict.
 #[derive(Debug, Clone, Serialize)]
 pub struct ModeCodes {
-    /// Sétra 2006, vertical.
+    /// Sétra 2006, vertical (with its required damping and the damper's
+    /// effect when the input asks for them).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub setra: Option<SetraResult>,
+    pub setra: Option<SetraCheck>,
     /// UK NA to BS EN 1991-2, NA.2.44, vertical.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub uk_na: Option<UkNaResult>,
+}
+
+/// The Sétra check, with what the remedies add to it: nothing unless the
+/// input has a `target` (the required damping) or a damper (`with_tmd`).
+#[derive(Debug, Clone, Serialize)]
+pub struct SetraCheck {
+    #[serde(flatten)]
+    pub check: SetraResult,
+    /// The damping that meets the target, when the input gives one and Sétra requires a case.
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
+    /// With the mode's damper: the case's largest 2-DOF steady-state response and equivalent damping.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<SetraWithDamper>,
+}
+
+/// `modes[i].codes.setra.with_tmd`.
+#[derive(Debug, Clone, Serialize)]
+pub struct SetraWithDamper {
+    pub a_max_m_s2: f64,
+    /// ξ_eq = 1/(2·M_loaded·max|H_a|), structure and damper together.
+    pub equivalent_damping_ratio: f64,
+    /// Sétra's comfort level of `a_max_m_s2`.
+    pub comfort: ComfortLevel,
 }
 
 #[derive(Debug, Clone, Serialize)]

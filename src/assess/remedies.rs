@@ -8,6 +8,7 @@
 use super::LoadModel;
 use crate::bridge::Mode;
 use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::setra::{self, ComfortLevel, SetraRequest};
 use crate::guidelines::{hivoss_rs, hivoss_sdof};
 use crate::input::AssessInput;
 use crate::remedies::pedestrian_mass::{self, PedestrianMassResult};
@@ -15,7 +16,7 @@ use crate::remedies::required_damping::required_damping;
 use crate::remedies::tmd::{
     self, DamperReport, SdofWithDamper, SpectralWithDamper, Stroke, TunedMassDamper, Tuning,
 };
-use crate::report::{DensityResult, DensitySpectra};
+use crate::report::{DensityResult, DensitySpectra, SetraCheck, SetraWithDamper};
 use crate::spectral::{peak, response, ModalForceSpectrum};
 
 /// The mode every method uses at `load`: `mode` loaded with the crowd's mass
@@ -107,6 +108,58 @@ pub(super) fn spectra(
         spectra.mgesm.acceleration_psd_with_tmd_m2_s4_per_hz = Some(with(&load.mgesm));
     }
     spectra
+}
+
+/// The Sétra 2006 check of `mode` for `request`, with the required damping
+/// of its case against the input's target (solved on the check itself: the
+/// case's a_max recomputed at trial ξ) and, with a damper, the case's a_max
+/// at the equivalent damping ratio of the 2-DOF system on the mode as Sétra
+/// loads it (M + 70 kg per pedestrian at the class's density), as HiVOSS
+/// SDOF has it. Nothing is added where Sétra requires no case.
+pub(super) fn setra_check(
+    input: &AssessInput,
+    mode: &Mode,
+    request: &SetraRequest,
+    damper: Option<&Damper>,
+) -> SetraCheck {
+    let bridge = &input.bridge;
+    let check = setra::assess_mode(bridge, mode, request);
+    let a_max_at = |xi: f64| {
+        let damped = Mode {
+            damping_ratio: xi,
+            ..mode.clone()
+        };
+        setra::assess_mode(bridge, &damped, request)
+            .cases
+            .first()
+            .map_or(0.0, |case| case.a_max_m_s2)
+    };
+    let has_case = !check.cases.is_empty();
+    let required_damping = input
+        .remedies
+        .target
+        .filter(|_| has_case)
+        .map(|target| required_damping(a_max_at, mode.damping_ratio, target.a_limit_m_s2));
+    let with_tmd = damper.zip(check.cases.first()).map(|(damper, case)| {
+        let loaded = Mode {
+            frequency_hz: case.loaded_frequency_hz,
+            modal_mass_kg: case.loaded_modal_mass_kg,
+            ..mode.clone()
+        };
+        let (peak_transfer, _) = damper.device.on(&loaded).peak_acceleration_transfer();
+        let equivalent = tmd::equivalent_damping_ratio(loaded.modal_mass_kg, peak_transfer);
+        let a = a_max_at(equivalent);
+        SetraWithDamper {
+            a_max_m_s2: a,
+            equivalent_damping_ratio: equivalent,
+            comfort: ComfortLevel::of_acceleration(a),
+        }
+    });
+    SetraCheck {
+        check,
+        required_damping,
+        with_tmd,
+    }
 }
 
 /// HiVOSS SDOF's a_max \[m/s²\] at `load` for `mode` with damping ratio `xi`

@@ -425,3 +425,44 @@ fn the_remedies_example_through_the_command_line() {
         .collect();
     assert_eq!(included, [false, true, true, true]);
 }
+
+#[test]
+fn setra_required_damping_and_damper_follow_its_case() {
+    // The Sétra guide's Warren-truss example (examples/setra-warren-truss.json:
+    // 38.85 × 2.5 m, 2.16 Hz, 28 283 kg, ξ 0.006), class I and II, with a
+    // target and a Den Hartog damper at mid-span. Case 1 (10.8√(ξN)
+    // pedestrians) has a ∝ ξ^-½, so ξ_req = ξ (a/a_t)² and a(ξ_eq) = a·√(ξ/ξ_eq);
+    // Case 2 (1.85√N) has a ∝ 1/ξ: ξ_req = ξ a/a_t and a(ξ_eq) = a·ξ/ξ_eq.
+    for class in ["I", "II"] {
+        let text = format!(
+            r#"{{"bridge": {{"length_m": 38.85, "width_m": 2.5, "modes": [
+                {{"frequency_hz": 2.16, "modal_mass_kg": 28283, "damping_ratio": 0.006,
+                  "tmd": {{"mass_ratio": 0.03, "position_m": 19.425, "tuning": "den_hartog"}}}}]}},
+                "codes": {{"setra": {{"class": "{class}"}}}},
+                "target": {{"a_limit_m_s2": 1.0}}}}"#
+        );
+        let r = report(&text);
+        let setra = &r["modes"][0]["codes"]["setra"];
+        let case = &setra["cases"][0];
+        let a = num(&case["a_max_m_s2"]);
+        let sparse = case["equivalent_pedestrians"].as_f64().unwrap()
+            < 1.85 * num(&case["pedestrians"]).sqrt() - 1e-9;
+        let (closed, with_ratio) = {
+            let xi_eq = num(&setra["with_tmd"]["equivalent_damping_ratio"]);
+            if sparse {
+                (0.006 * (a / 1.0).powi(2), (0.006 / xi_eq).sqrt())
+            } else {
+                (0.006 * a / 1.0, 0.006 / xi_eq)
+            }
+        };
+        match setra.get("required_damping_ratio") {
+            Some(xi) => assert!(
+                (num(xi) / closed - 1.0).abs() < 1e-6,
+                "{class}: {xi} vs {closed}"
+            ),
+            None => assert!(closed > 0.2, "{class}: {setra}"),
+        }
+        let with = num(&setra["with_tmd"]["a_max_m_s2"]);
+        assert!((with / (a * with_ratio) - 1.0).abs() < 1e-9, "{class}");
+    }
+}
