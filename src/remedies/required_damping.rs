@@ -72,7 +72,7 @@ pub fn required_damping(
 mod tests {
     use super::*;
     use crate::bridge::{Mode, ModeShape};
-    use crate::guidelines::{hivoss_rs, hivoss_sdof};
+    use crate::guidelines::{hivoss_rs, hivoss_sdof, setra};
     use crate::spectral::{response, GaussianStepPdf, ModalForceSpectrum};
     use std::f64::consts::PI;
 
@@ -145,6 +145,20 @@ mod tests {
     fn every_method_decreases_with_damping() {
         for density in [0.3, 0.7, 1.0, 1.5] {
             assert_decreasing("HiVOSS SDOF", sdof(density));
+        }
+        // Sétra 2006 Cases 1 and 2 (class II at 0.8 ped/m², class I at 1.0
+        // on the guide's Warren truss, 38.85 × 2.5 m, loaded mass 31 002.5 kg)
+        for (density, sparse) in [(0.8, true), (1.0, false)] {
+            assert_decreasing("Sétra", |xi| {
+                let n = density * 38.85 * 2.5;
+                let n_eq = if sparse {
+                    setra::equivalent_pedestrians_sparse(xi, n)
+                } else {
+                    setra::equivalent_pedestrians_dense(n)
+                };
+                let load = setra::load_n_m2(density, 280.0, n_eq, n, 1.0);
+                setra::peak_acceleration_m_s2(load, 2.5, 2.0 * 38.85 / PI, xi, 31_002.5)
+            });
         }
         for (density, frequency) in [(0.3, 1.65), (0.7, 2.17), (1.5, 1.3), (1.2, 2.3)] {
             let (c, _) = hivoss_rs::coefficients(density);
