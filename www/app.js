@@ -4,9 +4,10 @@
 import { loadCore, assessInput, chartInput } from "./core.js";
 import { EXAMPLES, exampleState } from "./examples.js";
 import { stateFromQuery, queryFromState, coreInput, trafficClassInput } from "./state.js";
-import { writeForm, readForm, markErrors } from "./form.js";
+import { writeForm, readForm, markErrors, labelCodeFields } from "./form.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
+import { renderCodes } from "./codes.js";
 import { formatNumber } from "./methods.js";
 import { showStatus, errorText, isInternal } from "./status.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
@@ -30,12 +31,30 @@ function fillSelect(select, labels, keep) {
 const plotsModule = () => import("./plots.js");
 const exportModule = () => import("./export.js");
 
+const chartOf = (input) => chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
+
+/** Adds to `chart` (swept without codes) the design codes' curves of mode `index`, once: they cost
+ * two group integrations a point (~0.5 ms in the page), so only the plotted mode's are computed,
+ * from the input with that mode alone (each mode's checks are its own). An error value, or null. */
+function addCodeCurves(chart, input, index) {
+  const mode = chart.modes[index];
+  if (!input.codes || !mode || mode.codes) return null;
+  const alone = chartOf({ ...input, bridge: { ...input.bridge, modes: [input.bridge.modes[index]] } });
+  if (alone.error) return alone;
+  mode.codes = alone.modes[0].codes;
+  chart.warnings = [...new Set([...chart.warnings, ...alone.warnings])];
+  return null;
+}
+
 async function drawPlots() {
   const current = shown;
   if (!current?.spectra) return;
   const { renderPlots } = await plotsModule();
   if (shown !== current) return; // a newer input came while uPlot loaded
-  renderPlots(current.spectra, current.chart, Number($("plot-mode").value || 0), Number($("chart-density").value || 0));
+  const modeIndex = Number($("plot-mode").value || 0);
+  const failed = addCodeCurves(current.chart, current.input, modeIndex);
+  if (failed) showStatus("status", "invalid", errorText(failed.error));
+  renderPlots(current.spectra, current.chart, modeIndex, Number($("chart-density").value || 0));
 }
 
 /** The spectra and the design chart, a moment after the table (they take milliseconds, not microseconds). */
@@ -43,8 +62,14 @@ function computePlots(input, generation) {
   setTimeout(() => {
     if (generation !== updates || !shown) return;
     const spectra = assessInput(input, { spectra: true });
-    const chart = chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
-    const failed = [spectra, chart].find((r) => r.error);
+    const chartStart = performance.now();
+    const methodsOnly = { ...input };
+    delete methodsOnly.codes; // the codes' curves: the plotted mode's only (addCodeCurves)
+    const chart = chartOf(methodsOnly);
+    const curves = chart.error ? null : addCodeCurves(chart, input, Number($("plot-mode").value || 0));
+    // for the browser benchmark and the e2e: how long the last design chart took in the core
+    (window.footbridgeTimings ??= {}).lastChartMs = performance.now() - chartStart;
+    const failed = [spectra, chart, curves ?? {}].find((r) => r.error);
     if (failed) {
       showStatus("status", "invalid", errorText(failed.error));
       return;
@@ -62,6 +87,7 @@ let updates = 0;
 const pageState = () => ({ ...readForm(), sim: readSimulationForm() });
 
 function update() {
+  const started = performance.now();
   updates += 1;
   const state = pageState();
   history.replaceState(null, "", queryFromState(state));
@@ -74,6 +100,8 @@ function update() {
     shown = null;
     $("results-table").replaceChildren();
     $("verdicts").replaceChildren();
+    $("code-verdicts").replaceChildren();
+    $("code-tables").replaceChildren();
     showResults(false);
     const detail = unplaced.map(errorText).join("; ");
     showStatus("status", "invalid", internal ? `No results: ${errorText(internal)}` : `No results: correct the marked fields.${detail ? " " + detail : ""}`);
@@ -89,10 +117,13 @@ function update() {
   renderTable($("results-table"), report);
   renderWarnings($("warnings-panel"), $("warnings"), report);
   renderVerdicts($("verdicts"), byTrafficClass);
+  renderCodes($("codes-panel"), $("code-verdicts"), $("code-tables"), report);
   fillSelect($("plot-mode"), report.modes.map((m) => `${m.index + 1} · ${formatNumber(m.frequency_hz)} Hz`), true);
   $("plot-mode-label").hidden = report.modes.length < 2;
   fillSelect($("chart-density"), report.modes[0].results.map((r) => `${r.traffic_class ? r.traffic_class + " · " : ""}${formatNumber(r.density_ped_m2)} ped/m²`), true);
   document.body.dataset.state = "ready";
+  // for the browser benchmark and the e2e: from reading the form to the results on screen
+  (window.footbridgeTimings ??= {}).lastResultMs = performance.now() - started;
   valid = true;
   refreshSimulation();
   computePlots(input, updates);
@@ -133,7 +164,8 @@ function wire() {
   const examples = $("examples");
   for (const [key, { label }] of Object.entries(EXAMPLES)) examples.append(new Option(label, key));
   examples.addEventListener("change", () => {
-    if (examples.value) load(exampleState(examples.value));
+    // an example is the paper's bridge; the design codes chosen stay
+    if (examples.value) load({ ...exampleState(examples.value), codes: readForm().codes });
     examples.value = "";
   });
   $("export-csv").addEventListener("click", async () => shown && (await exportModule()).exportCsv(shown.report));
@@ -155,12 +187,13 @@ async function main() {
   }
   const coreLoadedMs = performance.now();
   renderComfortLegend($("comfort-legend"));
+  labelCodeFields();
   wire();
   const state = stateFromQuery(location.search);
   load(state);
   if (state.sim.autorun) startSimulation(); // ?run=1: the link starts its simulation
   // for the browser benchmark: from navigation start to the first result on screen
-  window.footbridgeTimings = { coreLoadedMs, firstResultMs: performance.now() };
+  Object.assign((window.footbridgeTimings ??= {}), { coreLoadedMs, firstResultMs: performance.now() });
 }
 
 main();

@@ -3,7 +3,7 @@
 
 use super::calibration::CalibratedMgesm;
 use super::request::TrafficModel;
-use super::traffic::crowd::CrowdRunStats;
+use crate::crowd::OccupancyStats;
 use crate::remedies::tmd::{DamperReport, SpectralWithDamper};
 use serde::Serialize;
 
@@ -107,7 +107,7 @@ pub struct SimulatedDensity {
     pub calibrated_mgesm: Option<CalibratedMgesm>,
     /// Crowd traffic only: run means of the crowd's own T_full statistics.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub crowd: Option<CrowdRunStats>,
+    pub crowd: Option<OccupancyStats>,
     /// The damper's stroke, when the mode has a damper.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tmd_stroke: Option<SimulatedStroke>,
