@@ -1,8 +1,10 @@
 //! The assessment report: what `assess` and `chart` return, serialised with
 //! the field names the CLI, the page and the tests share.
 
+use crate::bridge::Direction;
 use crate::error::Error;
 use crate::guidelines::classes::{ComfortClass, TrafficClass};
+use crate::guidelines::lock_in::LockInResult;
 use crate::guidelines::setra::{ComfortLevel, SetraResult};
 use crate::guidelines::uk_na::UkNaResult;
 use crate::remedies::pedestrian_mass::PedestrianMassResult;
@@ -29,6 +31,9 @@ pub struct ModeReport {
     pub modal_mass_kg: f64,
     pub damping_ratio: f64,
     pub shape: String,
+    /// `lateral` for a lateral mode; left out for a vertical one (the default).
+    #[serde(skip_serializing_if = "Direction::is_vertical")]
+    pub direction: Direction,
     pub results: Vec<DensityResult>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub spectra: Option<ModeSpectra>,
@@ -43,11 +48,11 @@ pub struct ModeReport {
 /// Each requested design code's check of one mode, with its verdict.
 #[derive(Debug, Clone, Serialize)]
 pub struct ModeCodes {
-    /// Sétra 2006, vertical (with its required damping and the damper's
-    /// effect when the input asks for them).
+    /// Sétra 2006, vertical or lateral as the mode is (with its required
+    /// damping and the damper's effect when the input asks for them).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub setra: Option<SetraCheck>,
-    /// UK NA to BS EN 1991-2, NA.2.44, vertical.
+    /// UK NA to BS EN 1991-2, NA.2.44: vertical, or NA.2.44.7 for a lateral mode.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub uk_na: Option<UkNaResult>,
 }
@@ -88,10 +93,20 @@ pub struct DensityResult {
     /// The crowd's modal mass and the loaded frequency, when the input has `pedestrian_mass`.
     #[serde(flatten)]
     pub pedestrian_mass: Option<PedestrianMassResult>,
+    /// HiVOSS SDOF: vertical, or lateral (35 N, the lateral ψ and classes) for a lateral mode.
     pub hivoss_sdof: SdofResult,
-    pub hivoss_rs: ResponseSpectraResult,
-    pub gesm: GesmResult,
-    pub mgesm: MgesmResult,
+    /// Vertical modes only (Table 1 is vertical): absent for a lateral mode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hivoss_rs: Option<ResponseSpectraResult>,
+    /// Vertical modes only (the coherence is vertical): absent for a lateral mode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gesm: Option<GesmResult>,
+    /// Vertical modes only (Table 4 is vertical): absent for a lateral mode.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mgesm: Option<MgesmResult>,
+    /// Lateral modes only: lock-in after Dallard et al. (2001).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lock_in: Option<LockInResult>,
     /// The damper's stroke under the M-GESM force, when the mode has a damper.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tmd_stroke: Option<Stroke>,
@@ -105,7 +120,11 @@ pub struct SdofResult {
     pub a_max_without_psi_m_s2: f64,
     pub psi: f64,
     pub equivalent_pedestrians_per_m2: f64,
+    /// The vertical comfort class, or the lateral one for a lateral mode.
     pub comfort_class: ComfortClass,
+    /// Lateral modes only: a_max > 0.1 m/s², whatever the class.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lock_in_risk: Option<bool>,
     /// The damping that meets the target, when the input gives one.
     #[serde(flatten)]
     pub required_damping: Option<RequiredDamping>,
@@ -204,6 +223,9 @@ pub struct ChartMode {
     pub modal_mass_kg: f64,
     pub damping_ratio: f64,
     pub shape: String,
+    /// `lateral` for a lateral mode; left out for a vertical one.
+    #[serde(skip_serializing_if = "Direction::is_vertical")]
+    pub direction: Direction,
     pub densities: Vec<ChartDensity>,
     /// The design codes' curves, when the input asks for codes.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -231,8 +253,12 @@ pub struct ChartDensity {
     pub traffic_class: Option<TrafficClass>,
     pub hivoss_sdof_m_s2: Vec<f64>,
     pub hivoss_sdof_without_psi_m_s2: Vec<f64>,
+    /// Empty (and left out) for a lateral mode, as the next two.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub hivoss_rs_m_s2: Vec<f64>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub gesm_m_s2: Vec<f64>,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
     pub mgesm_m_s2: Vec<f64>,
 }
 

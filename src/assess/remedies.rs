@@ -6,7 +6,7 @@
 //! changes a number or adds a field.
 
 use super::LoadModel;
-use crate::bridge::Mode;
+use crate::bridge::{Direction, Mode};
 use crate::guidelines::classes::ComfortClass;
 use crate::guidelines::setra::{self, ComfortLevel, SetraRequest};
 use crate::guidelines::{hivoss_rs, hivoss_sdof};
@@ -134,7 +134,9 @@ pub(super) fn setra_check(
             .first()
             .map_or(0.0, |case| case.a_max_m_s2)
     };
-    let has_case = !check.cases.is_empty();
+    // the remedies are the vertical methods' (a lateral mode's check stays as it is)
+    let has_case = !check.cases.is_empty() && mode.direction == Direction::Vertical;
+    let damper = damper.filter(|_| has_case);
     let required_damping = input
         .remedies
         .target
@@ -220,18 +222,24 @@ pub(super) fn evaluate(
         let xi = used.damping_ratio;
         result.hivoss_sdof.required_damping =
             Some(required_damping(|x| sdof_a_max(load, &used, x), xi, limit));
-        result.hivoss_rs.required_damping =
-            Some(required_damping(|x| rs_a_max(load, &used, x), xi, limit));
-        result.gesm.required_damping = Some(required_damping(
-            |x| spectral_a_max(load, &load.gesm, &used, x),
-            xi,
-            limit,
-        ));
-        result.mgesm.required_damping = Some(required_damping(
-            |x| spectral_a_max(load, &load.mgesm, &used, x),
-            xi,
-            limit,
-        ));
+        // `LoadModel::evaluate` (a vertical mode) has every method
+        if let Some(rs) = result.hivoss_rs.as_mut() {
+            rs.required_damping = Some(required_damping(|x| rs_a_max(load, &used, x), xi, limit));
+        }
+        if let Some(gesm) = result.gesm.as_mut() {
+            gesm.required_damping = Some(required_damping(
+                |x| spectral_a_max(load, &load.gesm, &used, x),
+                xi,
+                limit,
+            ));
+        }
+        if let Some(mgesm) = result.mgesm.as_mut() {
+            mgesm.required_damping = Some(required_damping(
+                |x| spectral_a_max(load, &load.mgesm, &used, x),
+                xi,
+                limit,
+            ));
+        }
     }
     if let Some(damper) = damper {
         let system = damper.device.on(&used);
@@ -244,8 +252,12 @@ pub(super) fn evaluate(
                 comfort_class: ComfortClass::of_acceleration(g * sigma),
             }
         };
-        result.gesm.with_tmd = Some(spectral(&load.gesm));
-        result.mgesm.with_tmd = Some(spectral(&load.mgesm));
+        if let Some(gesm) = result.gesm.as_mut() {
+            gesm.with_tmd = Some(spectral(&load.gesm));
+        }
+        if let Some(mgesm) = result.mgesm.as_mut() {
+            mgesm.with_tmd = Some(spectral(&load.mgesm));
+        }
         let rms = system.stroke_variance_m2(&load.mgesm).sqrt();
         result.tmd_stroke = Some(Stroke {
             rms_m: rms,
@@ -285,14 +297,17 @@ mod tests {
             let r = load.compute(mode);
             let xi = mode.damping_ratio;
             assert_eq!(sdof_a_max(&load, mode, xi), r.hivoss_sdof.a_max_m_s2);
-            assert_eq!(rs_a_max(&load, mode, xi), r.hivoss_rs.a_max_m_s2);
+            assert_eq!(
+                rs_a_max(&load, mode, xi),
+                r.hivoss_rs.as_ref().unwrap().a_max_m_s2
+            );
             assert_eq!(
                 spectral_a_max(&load, &load.gesm, mode, xi),
-                r.gesm.a_max_m_s2
+                r.gesm.as_ref().unwrap().a_max_m_s2
             );
             assert_eq!(
                 spectral_a_max(&load, &load.mgesm, mode, xi),
-                r.mgesm.a_max_m_s2
+                r.mgesm.as_ref().unwrap().a_max_m_s2
             );
         }
     }

@@ -186,6 +186,7 @@ mod tests {
             modal_mass_kg: 15_000.0,
             damping_ratio: 0.005,
             shape: ModeShape::Sine { half_waves: 1 },
+            direction: crate::bridge::Direction::Vertical,
         }
     }
 

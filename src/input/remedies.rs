@@ -3,7 +3,7 @@
 //! field into [`Remedies`]. Unknown fields are refused, as everywhere in the
 //! input.
 
-use crate::bridge::Footbridge;
+use crate::bridge::{Direction, Footbridge};
 use crate::error::{Error, Range};
 use crate::guidelines::classes::ComfortClass;
 use crate::remedies::pedestrian_mass::PEDESTRIAN_MASS_KG;
@@ -133,6 +133,12 @@ fn validate_tmd(
     bridge: &Footbridge,
     mode_index: usize,
 ) -> Result<DamperRequest, Error> {
+    if bridge.modes[mode_index].direction == Direction::Lateral {
+        return Err(Error::input(
+            at,
+            "a tuned mass damper on a lateral mode is not modelled yet: only vertical modes take one",
+        ));
+    }
     let mass_ratio = TMD_MASS_RATIO_RANGE.check(&format!("{at}.mass_ratio"), raw.mass_ratio)?;
     let position_field = format!("{at}.position_m");
     let position_m =

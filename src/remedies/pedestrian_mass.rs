@@ -132,12 +132,14 @@ mod tests {
             modal_mass_kg: mass,
             damping_ratio: 0.005,
             shape: ModeShape::Sine { half_waves: 1 },
+            direction: crate::bridge::Direction::Vertical,
         };
         (
             Footbridge {
                 length_m,
                 width_m,
                 modes: vec![mode.clone()],
+                mass_per_m_kg: None,
             },
             mode,
         )

@@ -181,6 +181,7 @@ mod tests {
                     modal_mass_kg: 51_000.0,
                     damping_ratio: xi,
                     shape: ModeShape::Sine { half_waves: 1 },
+                    direction: crate::bridge::Direction::Vertical,
                 };
                 response::acceleration_variance_m2_s4(&mode, &force).sqrt()
             });
@@ -204,6 +205,7 @@ mod tests {
                 modal_mass_kg: 51_000.0,
                 damping_ratio: xi,
                 shape: ModeShape::Sine { half_waves: 1 },
+                direction: crate::bridge::Direction::Vertical,
             };
             4.0 * response::acceleration_variance_m2_s4(&mode, &force).sqrt()
         };

@@ -285,6 +285,7 @@ mod tests {
             modal_mass_kg: 1.0,
             damping_ratio: 0.0,
             shape: ModeShape::Sine { half_waves: 1 },
+            direction: crate::bridge::Direction::Vertical,
         };
         let system = TwoDof::new(&mode, mu, p.frequency_ratio, p.damping_ratio, 1.0);
         let body = quadrature::uniform(0.0, 3.0, 600, |g| {
@@ -328,6 +329,7 @@ mod tests {
             modal_mass_kg: 51_000.0,
             damping_ratio: 0.005,
             shape: ModeShape::Sine { half_waves: 1 },
+            direction: crate::bridge::Direction::Vertical,
         };
         let request = DamperRequest {
             mass_ratio: 0.02,

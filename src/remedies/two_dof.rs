@@ -225,6 +225,7 @@ mod tests {
             modal_mass_kg,
             damping_ratio,
             shape: ModeShape::Sine { half_waves: 1 },
+            direction: crate::bridge::Direction::Vertical,
         }
     }
 

@@ -12,9 +12,10 @@ use super::report::{
 use super::request::SimulateInput;
 use super::run::{ModeRun, RunResult};
 use crate::assess::{Damper, LoadModel};
-use crate::bridge::Mode;
+use crate::bridge::{Direction, Mode};
 use crate::crowd::OccupancyStats;
 use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::lock_in;
 use crate::remedies::tmd::SpectralWithDamper;
 use crate::signal::ensemble;
 use crate::signal::histogram::{BinSet, Histogram};
@@ -146,7 +147,9 @@ struct Density<'a> {
 }
 
 impl Density<'_> {
-    /// One mode's runs averaged, beside the M-GESM prediction.
+    /// One mode's runs averaged, beside the M-GESM prediction (a vertical
+    /// mode, with its damper's 2-DOF prediction when it has one) or
+    /// Dallard's critical number (a lateral one).
     fn mode_result(
         &self,
         mode: &Mode,
@@ -160,6 +163,7 @@ impl Density<'_> {
         let mgesm_sigma = response::acceleration_variance_m2_s4(mode, &model.mgesm).sqrt();
         let (g, _) = peak::davenport_peak_factor(mode.frequency_hz, model.observation_time_s);
         let (modal_force_psd, acceleration_psd) = mean_spectra(runs);
+        let vertical = mode.direction == Direction::Vertical;
         // with a damper the runs are of the 2-DOF system: its Eq 19 beside them
         let system = damper.map(|d| d.device.on(mode));
         let with_tmd = system.map(|s| {
@@ -186,15 +190,27 @@ impl Density<'_> {
             acceleration: acceleration_stats(runs),
             modal_force_psd,
             acceleration_psd,
-            mgesm: SpectralReference {
+            mgesm: vertical.then(|| SpectralReference {
                 mean_step_hz: model.mgesm.step_pdf.mean_hz,
                 std_step_hz: model.mgesm.step_pdf.std_hz,
                 modal_force_variance_n2: model.mgesm.variance_n2(),
                 sigma_m_s2: mgesm_sigma,
                 a_max_m_s2: g * mgesm_sigma,
                 with_tmd,
+            }),
+            lock_in: (!vertical).then(|| {
+                lock_in::assess(
+                    &assess.bridge,
+                    mode,
+                    load.density_ped_m2,
+                    assess.constants.lock_in_coefficient_n_s_m,
+                )
+            }),
+            calibrated_mgesm: if vertical {
+                calibrated_mgesm(mode, model.mgesm.scale_n2, g, self.histogram)
+            } else {
+                None
             },
-            calibrated_mgesm: calibrated_mgesm(mode, model.mgesm.scale_n2, g, self.histogram),
             crowd: self.crowd,
             tmd_stroke,
             warnings: self.warnings.to_vec(),

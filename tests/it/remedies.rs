@@ -298,6 +298,14 @@ fn errors_name_the_new_fields() {
             "bridge.modes[0].tmd.stroke",
         ),
         (
+            // a lateral mode takes no damper yet
+            de_gasperi(
+                r#", "direction": "lateral", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "den_hartog"}"#,
+                "",
+            ),
+            "bridge.modes[0].tmd",
+        ),
+        (
             de_gasperi("", r#", "pedestrian_mass": "sometimes""#),
             "pedestrian_mass",
         ),
