@@ -16,6 +16,10 @@ use crate::pedestrian;
 use crate::report::*;
 use crate::spectral::{gesm, mgesm, peak, response, GaussianStepPdf, ModalForceSpectrum};
 
+mod remedies;
+
+pub use remedies::Damper;
+
 /// Everything about one (mode shape, density) pair that does not depend on
 /// the mode's frequency, mass or damping: the loads of every method.
 #[derive(Debug, Clone)]
@@ -180,6 +184,7 @@ impl LoadModel {
             traffic_class: self.load.traffic_class,
             pedestrians: self.pedestrians,
             mean_speed_m_s: self.mean_speed_m_s,
+            pedestrian_mass: None,
             hivoss_sdof: SdofResult {
                 a_max_m_s2: sdof,
                 a_max_without_psi_m_s2: sdof_without_psi,
@@ -187,12 +192,15 @@ impl LoadModel {
                 equivalent_pedestrians_per_m2: n_prime,
                 comfort_class: ComfortClass::of_acceleration(sdof),
                 lock_in_risk: None,
+                required_damping: None,
+                with_tmd: None,
             },
             hivoss_rs: Some(ResponseSpectraResult {
                 a_max_m_s2: rs,
                 sigma_m_s2: rs_sigma,
                 peak_factor: coefficients.peak_factor,
                 comfort_class: ComfortClass::of_acceleration(rs),
+                required_damping: None,
             }),
             gesm: Some(GesmResult {
                 a_max_m_s2: gesm_a,
@@ -204,6 +212,8 @@ impl LoadModel {
                 coherence_decay_per_m: self.gesm_decay_per_m,
                 modal_force_variance_n2: self.gesm.variance_n2(),
                 comfort_class: ComfortClass::of_acceleration(gesm_a),
+                required_damping: None,
+                with_tmd: None,
             }),
             mgesm: Some(MgesmResult {
                 a_max_m_s2: mgesm_a,
@@ -213,8 +223,11 @@ impl LoadModel {
                 std_step_hz: self.mgesm.step_pdf.std_hz,
                 modal_force_variance_n2: self.mgesm.variance_n2(),
                 comfort_class: ComfortClass::of_acceleration(mgesm_a),
+                required_damping: None,
+                with_tmd: None,
             }),
             lock_in: None,
+            tmd_stroke: None,
             warnings: Vec::new(),
         }
     }
@@ -231,6 +244,7 @@ impl LoadModel {
                 .iter()
                 .map(|&n| response::acceleration_psd(mode, force, n))
                 .collect(),
+            acceleration_psd_with_tmd_m2_s4_per_hz: None,
         };
         DensitySpectra {
             density_ped_m2: self.load.density_ped_m2,
@@ -263,6 +277,7 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
                 .iter()
                 .map(|&load| LoadModel::new(&input.bridge, mode, load, &input.constants))
                 .collect();
+            let damper = remedies::design_damper(input, index, mode, &loads);
             let spectra = options.spectra.then(|| {
                 let (lowest, highest) = loads.iter().fold((f64::MAX, 0.0_f64), |(lo, hi), l| {
                     let reach = |p: &GaussianStepPdf| {
@@ -274,7 +289,10 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
                 });
                 let grid = response::plot_grid_hz(mode, lowest, highest);
                 ModeSpectra {
-                    densities: loads.iter().map(|l| l.spectra(mode, &grid)).collect(),
+                    densities: loads
+                        .iter()
+                        .map(|l| remedies::spectra(input, mode, l, damper.as_ref(), &grid))
+                        .collect(),
                     frequency_hz: grid,
                 }
             });
@@ -285,9 +303,13 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
                 damping_ratio: mode.damping_ratio,
                 shape: mode.shape.label(),
                 direction: mode.direction,
-                results: loads.iter().map(|l| l.evaluate(mode)).collect(),
+                results: loads
+                    .iter()
+                    .map(|l| remedies::evaluate(input, mode, l, damper.as_ref()))
+                    .collect(),
                 spectra,
-                codes: mode_codes(&input.bridge, mode, &input.codes),
+                codes: mode_codes(input, mode, damper.as_ref()),
+                tmd: damper.map(|d| d.report),
             }
         })
         .collect::<Vec<_>>();
@@ -302,7 +324,31 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
             .flat_map(|m| m.results.iter().flat_map(|r| r.warnings.iter()))
             .chain(code_warnings),
     );
-    Report { modes, warnings }
+    Report {
+        modes,
+        warnings,
+        target: input.remedies.target,
+    }
+}
+
+/// Each mode's tuned mass damper as [`assess`] designs it (`None` where the
+/// input sets none): what the time-domain simulation puts on the mode.
+pub fn dampers(input: &AssessInput) -> Vec<Option<Damper>> {
+    input
+        .bridge
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(index, mode)| {
+            input.remedies.damper(index)?;
+            let loads: Vec<LoadModel> = input
+                .loads
+                .iter()
+                .map(|&load| LoadModel::new(&input.bridge, mode, load, &input.constants))
+                .collect();
+            remedies::design_damper(input, index, mode, &loads)
+        })
+        .collect()
 }
 
 /// A lateral mode's report: per density the HiVOSS lateral SDOF and lock-in;
@@ -337,7 +383,8 @@ fn lateral_mode_report(
             })
             .collect(),
         spectra: None,
-        codes: mode_codes(&input.bridge, mode, &input.codes),
+        codes: mode_codes(input, mode, None),
+        tmd: None,
     }
 }
 
@@ -378,6 +425,7 @@ pub fn lateral_density_result(
         traffic_class: load.traffic_class,
         pedestrians,
         mean_speed_m_s: pedestrian::mean_speed_m_s(density),
+        pedestrian_mass: None,
         hivoss_sdof: SdofResult {
             a_max_m_s2: sdof.a_max_m_s2,
             a_max_without_psi_m_s2: sdof.a_max_without_psi_m_s2,
@@ -385,6 +433,8 @@ pub fn lateral_density_result(
             equivalent_pedestrians_per_m2: sdof.equivalent_pedestrians_per_m2,
             comfort_class: sdof.comfort_class,
             lock_in_risk: Some(sdof.lock_in_risk),
+            required_damping: None,
+            with_tmd: None,
         },
         hivoss_rs: None,
         gesm: None,
@@ -395,16 +445,19 @@ pub fn lateral_density_result(
             density,
             constants.lock_in_coefficient_n_s_m,
         )),
+        tmd_stroke: None,
         warnings,
     }
 }
 
-/// The requested design codes' checks of `mode`; `None` when none is asked for.
-fn mode_codes(bridge: &Footbridge, mode: &Mode, codes: &DesignCodes) -> Option<ModeCodes> {
+/// The requested design codes' checks of `mode` (with its `damper`, if any);
+/// `None` when none is asked for.
+fn mode_codes(input: &AssessInput, mode: &Mode, damper: Option<&Damper>) -> Option<ModeCodes> {
+    let (bridge, codes) = (&input.bridge, &input.codes);
     codes.any().then(|| ModeCodes {
         setra: codes
             .setra
-            .map(|request| setra::assess_mode(bridge, mode, &request)),
+            .map(|request| remedies::setra_check(input, mode, &request, damper)),
         uk_na: codes
             .uk_na
             .map(|request| uk_na::assess_mode(bridge, mode, &request)),

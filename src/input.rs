@@ -9,7 +9,10 @@ use crate::guidelines::setra::{self, ComfortLevel, SetraClass, SetraRequest};
 use crate::guidelines::uk_na::{self, UkNaClass, UkNaRequest};
 use crate::guidelines::{lock_in, uk_na_lateral, DesignCodes};
 use crate::pedestrian::JAM_DENSITY_PED_M2;
+use crate::remedies::Remedies;
 use serde::Deserialize;
+
+mod remedies;
 
 /// The paper's four densities, used when the input names none [ped/m²].
 pub const DEFAULT_DENSITIES_PED_M2: [f64; 4] = [0.3, 0.7, 1.1, 1.5];
@@ -59,6 +62,8 @@ pub struct AssessInput {
     pub constants: Constants,
     /// The design codes to check every mode against (none unless `codes` is given).
     pub codes: DesignCodes,
+    /// Target, dampers and pedestrian mass (none unless the input asks).
+    pub remedies: Remedies,
 }
 
 #[derive(Deserialize)]
@@ -72,6 +77,9 @@ struct RawInput {
     peak_crossings: Option<f64>,
     lock_in_coefficient_n_s_m: Option<f64>,
     codes: Option<RawCodes>,
+    target: Option<remedies::RawTarget>,
+    pedestrian_mass: Option<String>,
+    pedestrian_mass_kg: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -115,6 +123,7 @@ struct RawMode {
     damping_ratio: Option<f64>,
     shape: Option<RawShape>,
     direction: Option<String>,
+    tmd: Option<remedies::RawTmd>,
 }
 
 #[derive(Deserialize)]
@@ -184,7 +193,18 @@ fn path_error(e: serde_path_to_error::Error<serde_json::Error>) -> Error {
     }
 }
 
-fn validate(raw: RawInput) -> Result<AssessInput, Error> {
+fn validate(mut raw: RawInput) -> Result<AssessInput, Error> {
+    let raw_remedies = remedies::RawRemedies {
+        target: raw.target.take(),
+        pedestrian_mass: raw.pedestrian_mass.take(),
+        pedestrian_mass_kg: raw.pedestrian_mass_kg.take(),
+        dampers: raw
+            .bridge
+            .as_mut()
+            .and_then(|b| b.modes.as_mut())
+            .map(|modes| modes.iter_mut().map(|m| m.tmd.take()).collect())
+            .unwrap_or_default(),
+    };
     let bridge = validate_bridge(raw.bridge)?;
     let constants = Constants {
         force_amplitude_n: match raw.force_amplitude_n {
@@ -211,11 +231,13 @@ fn validate(raw: RawInput) -> Result<AssessInput, Error> {
     )?;
     let codes = validate_codes(raw.codes)?;
     check_lateral_bridge_mass(&bridge, &codes)?;
+    let remedies = remedies::validate(raw_remedies, &bridge)?;
     Ok(AssessInput {
         bridge,
         loads,
         constants,
         codes,
+        remedies,
     })
 }
 

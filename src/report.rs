@@ -5,8 +5,12 @@ use crate::bridge::Direction;
 use crate::error::Error;
 use crate::guidelines::classes::{ComfortClass, TrafficClass};
 use crate::guidelines::lock_in::LockInResult;
-use crate::guidelines::setra::SetraResult;
+use crate::guidelines::setra::{ComfortLevel, SetraResult};
 use crate::guidelines::uk_na::UkNaResult;
+use crate::remedies::pedestrian_mass::PedestrianMassResult;
+use crate::remedies::required_damping::RequiredDamping;
+use crate::remedies::tmd::{DamperReport, SdofWithDamper, SpectralWithDamper, Stroke};
+use crate::remedies::Target;
 use serde::Serialize;
 
 /// `assess` output: per mode, per density, every method.
@@ -15,6 +19,9 @@ pub struct Report {
     pub modes: Vec<ModeReport>,
     /// Every distinct warning of the results, once.
     pub warnings: Vec<String>,
+    /// The target the required damping is solved for, when the input gives one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub target: Option<Target>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -33,17 +40,45 @@ pub struct ModeReport {
     /// The design codes' checks of this mode, when the input asks for any.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub codes: Option<ModeCodes>,
+    /// The tuned mass damper on this mode, when the input sets one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tmd: Option<DamperReport>,
 }
 
 /// Each requested design code's check of one mode, with its verdict.
 #[derive(Debug, Clone, Serialize)]
 pub struct ModeCodes {
-    /// Sétra 2006, vertical or lateral as the mode is.
+    /// Sétra 2006, vertical or lateral as the mode is (with its required
+    /// damping and the damper's effect when the input asks for them).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub setra: Option<SetraResult>,
+    pub setra: Option<SetraCheck>,
     /// UK NA to BS EN 1991-2, NA.2.44: vertical, or NA.2.44.7 for a lateral mode.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub uk_na: Option<UkNaResult>,
+}
+
+/// The Sétra check, with what the remedies add to it: nothing unless the
+/// input has a `target` (the required damping) or a damper (`with_tmd`).
+#[derive(Debug, Clone, Serialize)]
+pub struct SetraCheck {
+    #[serde(flatten)]
+    pub check: SetraResult,
+    /// The damping that meets the target, when the input gives one and Sétra requires a case.
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
+    /// With the mode's damper: the case's largest 2-DOF steady-state response and equivalent damping.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<SetraWithDamper>,
+}
+
+/// `modes[i].codes.setra.with_tmd`.
+#[derive(Debug, Clone, Serialize)]
+pub struct SetraWithDamper {
+    pub a_max_m_s2: f64,
+    /// ξ_eq = 1/(2·M_loaded·max|H_a|), structure and damper together.
+    pub equivalent_damping_ratio: f64,
+    /// Sétra's comfort level of `a_max_m_s2`.
+    pub comfort: ComfortLevel,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -55,6 +90,9 @@ pub struct DensityResult {
     pub pedestrians: f64,
     /// v_m of Eq 11 [m/s].
     pub mean_speed_m_s: f64,
+    /// The crowd's modal mass and the loaded frequency, when the input has `pedestrian_mass`.
+    #[serde(flatten)]
+    pub pedestrian_mass: Option<PedestrianMassResult>,
     /// HiVOSS SDOF: vertical, or lateral (35 N, the lateral ψ and classes) for a lateral mode.
     pub hivoss_sdof: SdofResult,
     /// Vertical modes only (Table 1 is vertical): absent for a lateral mode.
@@ -69,6 +107,9 @@ pub struct DensityResult {
     /// Lateral modes only: lock-in after Dallard et al. (2001).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lock_in: Option<LockInResult>,
+    /// The damper's stroke under the M-GESM force, when the mode has a damper.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tmd_stroke: Option<Stroke>,
     pub warnings: Vec<String>,
 }
 
@@ -84,6 +125,12 @@ pub struct SdofResult {
     /// Lateral modes only: a_max > 0.1 m/s², whatever the class.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lock_in_risk: Option<bool>,
+    /// The damping that meets the target, when the input gives one.
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
+    /// With the mode's damper: its largest steady-state response and equivalent damping.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<SdofWithDamper>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -92,6 +139,9 @@ pub struct ResponseSpectraResult {
     pub sigma_m_s2: f64,
     pub peak_factor: f64,
     pub comfort_class: ComfortClass,
+    /// The damping that meets the target, when the input gives one.
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -107,6 +157,12 @@ pub struct GesmResult {
     pub coherence_decay_per_m: f64,
     pub modal_force_variance_n2: f64,
     pub comfort_class: ComfortClass,
+    /// The damping that meets the target, when the input gives one.
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
+    /// With the mode's damper, through the exact 2-DOF transfer function.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<SpectralWithDamper>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -118,6 +174,12 @@ pub struct MgesmResult {
     pub std_step_hz: f64,
     pub modal_force_variance_n2: f64,
     pub comfort_class: ComfortClass,
+    /// The damping that meets the target, when the input gives one.
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
+    /// With the mode's damper, through the exact 2-DOF transfer function.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<SpectralWithDamper>,
 }
 
 /// One-sided spectra of one mode on a shared frequency grid (`--spectra`).
@@ -142,6 +204,9 @@ pub struct MethodSpectra {
     pub modal_force_psd_n2_per_hz: Vec<f64>,
     /// S_a(n) at the antinode [(m/s²)²/Hz].
     pub acceleration_psd_m2_s4_per_hz: Vec<f64>,
+    /// S_a(n) with the mode's damper, |H_a|²·S_F (2-DOF), when it has one [(m/s²)²/Hz].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub acceleration_psd_with_tmd_m2_s4_per_hz: Option<Vec<f64>>,
 }
 
 /// `chart` output: a_max of every method against the swept natural frequency.
@@ -209,8 +274,10 @@ pub fn distinct<'a>(items: impl Iterator<Item = &'a String>) -> Vec<String> {
 }
 
 /// Serialises `report` to a JSON value and refuses any non-finite number
-/// (serde_json writes NaN and ±∞ as null; no field of ours is ever null), so
-/// neither boundary can hand a user NaN or infinity.
+/// (serde_json writes NaN and ±∞ as null; no field of ours is ever null: an
+/// optional value, such as a required damping ratio that does not exist, is
+/// left out and its reason put beside it), so neither boundary can hand a
+/// user NaN or infinity.
 pub fn to_checked_value(report: &impl Serialize) -> Result<serde_json::Value, Error> {
     let value = serde_json::to_value(report)
         .map_err(|e| Error::internal("(report)", format!("could not serialise: {e}")))?;

@@ -1,0 +1,314 @@
+//! The remedies applied to the assessment: each density's mode loaded with
+//! the crowd's mass where the input asks, the required damping of every
+//! method (the solver of [`crate::remedies::required_damping`] on closures
+//! that recompute the method at ξ), and a mode's tuned mass damper designed
+//! and checked by every method. Without remedies in the input nothing here
+//! changes a number or adds a field.
+
+use super::LoadModel;
+use crate::bridge::{Direction, Mode};
+use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::setra::{self, ComfortLevel, SetraRequest};
+use crate::guidelines::{hivoss_rs, hivoss_sdof};
+use crate::input::AssessInput;
+use crate::remedies::pedestrian_mass::{self, PedestrianMassResult};
+use crate::remedies::required_damping::required_damping;
+use crate::remedies::tmd::{
+    self, DamperReport, SdofWithDamper, SpectralWithDamper, Stroke, TunedMassDamper, Tuning,
+};
+use crate::report::{DensityResult, DensitySpectra, SetraCheck, SetraWithDamper};
+use crate::spectral::{peak, response, ModalForceSpectrum};
+
+/// The mode every method uses at `load`: `mode` loaded with the crowd's mass
+/// where the input's `pedestrian_mass` includes it, and what the report says
+/// of it (`None` when the input has no `pedestrian_mass`).
+pub(super) fn analysed_mode(
+    input: &AssessInput,
+    mode: &Mode,
+    load: &LoadModel,
+) -> (Mode, Option<PedestrianMassResult>) {
+    match &input.remedies.pedestrian_mass {
+        None => (mode.clone(), None),
+        Some(option) => {
+            let (used, result) =
+                pedestrian_mass::loaded_mode(&input.bridge, mode, load.load.density_ped_m2, option);
+            (used, Some(result))
+        }
+    }
+}
+
+/// A mode's damper as the assessment designs it: the device and its report
+/// on the empty mode.
+#[derive(Debug, Clone)]
+pub struct Damper {
+    pub device: TunedMassDamper,
+    pub report: DamperReport,
+}
+
+/// The damper the input sets on mode `index` (`mode`, assessed at `loads`),
+/// tuned as asked: Den Hartog's and Warburton's optimum for the empty mode's
+/// μ, or the crowd's (the largest M-GESM σ over the densities, each with its
+/// own loaded mode, made smallest).
+pub(super) fn design_damper(
+    input: &AssessInput,
+    index: usize,
+    mode: &Mode,
+    loads: &[LoadModel],
+) -> Option<Damper> {
+    let request = input.remedies.damper(index)?;
+    let shape_at = mode.shape.value(request.position_m, input.bridge.length_m);
+    let mu = tmd::effective_mass_ratio(request.mass_ratio, shape_at);
+    let tuning = match request.tuning {
+        Tuning::DenHartog => tmd::den_hartog(mu),
+        Tuning::Warburton => tmd::warburton(mu),
+        Tuning::Given(point) => point,
+        Tuning::Crowd => {
+            let used: Vec<Mode> = loads
+                .iter()
+                .map(|l| analysed_mode(input, mode, l).0)
+                .collect();
+            tmd::optimise(|point| {
+                let device = TunedMassDamper::new(mode, request, shape_at, point);
+                loads
+                    .iter()
+                    .zip(&used)
+                    .map(|(l, m)| device.on(m).acceleration_variance_m2_s4(&l.mgesm))
+                    .fold(0.0, f64::max)
+            })
+        }
+    };
+    let device = TunedMassDamper::new(mode, request, shape_at, tuning);
+    Some(Damper {
+        report: device.report(mode, &request.tuning),
+        device,
+    })
+}
+
+/// The spectra of `load` on `grid_hz` for the mode the methods use, with
+/// the acceleration psd through the damper's 2-DOF transfer function beside
+/// the bare one when the mode has a damper.
+pub(super) fn spectra(
+    input: &AssessInput,
+    mode: &Mode,
+    load: &LoadModel,
+    damper: Option<&Damper>,
+    grid_hz: &[f64],
+) -> DensitySpectra {
+    let (used, _) = analysed_mode(input, mode, load);
+    let mut spectra = load.spectra(&used, grid_hz);
+    if let Some(damper) = damper {
+        let system = damper.device.on(&used);
+        let with = |force: &ModalForceSpectrum| {
+            grid_hz
+                .iter()
+                .map(|&n| system.acceleration_transfer(n).norm_sqr() * force.psd_n2_per_hz(n))
+                .collect()
+        };
+        spectra.gesm.acceleration_psd_with_tmd_m2_s4_per_hz = Some(with(&load.gesm));
+        spectra.mgesm.acceleration_psd_with_tmd_m2_s4_per_hz = Some(with(&load.mgesm));
+    }
+    spectra
+}
+
+/// The Sétra 2006 check of `mode` for `request`, with the required damping
+/// of its case against the input's target (solved on the check itself: the
+/// case's a_max recomputed at trial ξ) and, with a damper, the case's a_max
+/// at the equivalent damping ratio of the 2-DOF system on the mode as Sétra
+/// loads it (M + 70 kg per pedestrian at the class's density), as HiVOSS
+/// SDOF has it. Nothing is added where Sétra requires no case.
+pub(super) fn setra_check(
+    input: &AssessInput,
+    mode: &Mode,
+    request: &SetraRequest,
+    damper: Option<&Damper>,
+) -> SetraCheck {
+    let bridge = &input.bridge;
+    let check = setra::assess_mode(bridge, mode, request);
+    let a_max_at = |xi: f64| {
+        let damped = Mode {
+            damping_ratio: xi,
+            ..mode.clone()
+        };
+        setra::assess_mode(bridge, &damped, request)
+            .cases
+            .first()
+            .map_or(0.0, |case| case.a_max_m_s2)
+    };
+    // the remedies are the vertical methods' (a lateral mode's check stays as it is)
+    let has_case = !check.cases.is_empty() && mode.direction == Direction::Vertical;
+    let damper = damper.filter(|_| has_case);
+    let required_damping = input
+        .remedies
+        .target
+        .filter(|_| has_case)
+        .map(|target| required_damping(a_max_at, mode.damping_ratio, target.a_limit_m_s2));
+    let with_tmd = damper.zip(check.cases.first()).map(|(damper, case)| {
+        let loaded = Mode {
+            frequency_hz: case.loaded_frequency_hz,
+            modal_mass_kg: case.loaded_modal_mass_kg,
+            ..mode.clone()
+        };
+        let (peak_transfer, _) = damper.device.on(&loaded).peak_acceleration_transfer();
+        let equivalent = tmd::equivalent_damping_ratio(loaded.modal_mass_kg, peak_transfer);
+        let a = a_max_at(equivalent);
+        SetraWithDamper {
+            a_max_m_s2: a,
+            equivalent_damping_ratio: equivalent,
+            comfort: ComfortLevel::of_acceleration(a),
+        }
+    });
+    SetraCheck {
+        check,
+        required_damping,
+        with_tmd,
+    }
+}
+
+/// HiVOSS SDOF's a_max \[m/s²\] at `load` for `mode` with damping ratio `xi`
+/// (Eq 22-23, as [`LoadModel::compute`] has it).
+fn sdof_a_max(load: &LoadModel, mode: &Mode, xi: f64) -> f64 {
+    let n_prime = hivoss_sdof::equivalent_pedestrians_per_m2(
+        load.load.density_ped_m2,
+        load.pedestrians,
+        xi,
+        load.deck_area_m2,
+    );
+    hivoss_sdof::max_acceleration_m_s2(
+        load.force_amplitude_n,
+        n_prime,
+        1.0,
+        load.width_m,
+        load.shape_abs_integral_m,
+        xi,
+        mode.modal_mass_kg,
+    ) * hivoss_sdof::reduction_coefficient(mode.frequency_hz)
+}
+
+/// HiVOSS response spectra's a_max \[m/s²\] at `load` for `mode` with damping ratio `xi` (Eq 24-25).
+fn rs_a_max(load: &LoadModel, mode: &Mode, xi: f64) -> f64 {
+    let (coefficients, _) = hivoss_rs::coefficients(load.load.density_ped_m2);
+    hivoss_rs::acceleration_std_m_s2(
+        &coefficients,
+        mode.frequency_hz,
+        xi,
+        mode.modal_mass_kg,
+        load.pedestrians,
+    ) * coefficients.peak_factor
+}
+
+/// A spectral model's a_max \[m/s²\] under `force` for `mode` with damping ratio `xi` (Eq 19-21).
+fn spectral_a_max(load: &LoadModel, force: &ModalForceSpectrum, mode: &Mode, xi: f64) -> f64 {
+    let damped = Mode {
+        damping_ratio: xi,
+        ..mode.clone()
+    };
+    let (g, _) = peak::davenport_peak_factor(mode.frequency_hz, load.observation_time_s);
+    response::acceleration_variance_m2_s4(&damped, force).sqrt() * g
+}
+
+/// One density's result for `mode` at `load`, with everything the remedies
+/// add: the loaded mode, the required damping, the damper's effect.
+pub(super) fn evaluate(
+    input: &AssessInput,
+    mode: &Mode,
+    load: &LoadModel,
+    damper: Option<&Damper>,
+) -> DensityResult {
+    let (used, mass) = analysed_mode(input, mode, load);
+    let mut result = load.evaluate(&used);
+    result.pedestrian_mass = mass;
+    if let Some(target) = input.remedies.target {
+        let limit = target.a_limit_m_s2;
+        let xi = used.damping_ratio;
+        result.hivoss_sdof.required_damping =
+            Some(required_damping(|x| sdof_a_max(load, &used, x), xi, limit));
+        // `LoadModel::evaluate` (a vertical mode) has every method
+        if let Some(rs) = result.hivoss_rs.as_mut() {
+            rs.required_damping = Some(required_damping(|x| rs_a_max(load, &used, x), xi, limit));
+        }
+        if let Some(gesm) = result.gesm.as_mut() {
+            gesm.required_damping = Some(required_damping(
+                |x| spectral_a_max(load, &load.gesm, &used, x),
+                xi,
+                limit,
+            ));
+        }
+        if let Some(mgesm) = result.mgesm.as_mut() {
+            mgesm.required_damping = Some(required_damping(
+                |x| spectral_a_max(load, &load.mgesm, &used, x),
+                xi,
+                limit,
+            ));
+        }
+    }
+    if let Some(damper) = damper {
+        let system = damper.device.on(&used);
+        let (g, _) = peak::davenport_peak_factor(used.frequency_hz, load.observation_time_s);
+        let spectral = |force: &ModalForceSpectrum| {
+            let sigma = system.acceleration_variance_m2_s4(force).sqrt();
+            SpectralWithDamper {
+                sigma_m_s2: sigma,
+                a_max_m_s2: g * sigma,
+                comfort_class: ComfortClass::of_acceleration(g * sigma),
+            }
+        };
+        if let Some(gesm) = result.gesm.as_mut() {
+            gesm.with_tmd = Some(spectral(&load.gesm));
+        }
+        if let Some(mgesm) = result.mgesm.as_mut() {
+            mgesm.with_tmd = Some(spectral(&load.mgesm));
+        }
+        let rms = system.stroke_variance_m2(&load.mgesm).sqrt();
+        result.tmd_stroke = Some(Stroke {
+            rms_m: rms,
+            peak_m: g * rms,
+        });
+        // HiVOSS SDOF: the harmonic load at the 2-DOF system's worst
+        // frequency, N′ at the equivalent damping ratio (docs/remedies.md)
+        let (peak_transfer, _) = system.peak_acceleration_transfer();
+        let equivalent = tmd::equivalent_damping_ratio(used.modal_mass_kg, peak_transfer);
+        let a = sdof_a_max(load, &used, equivalent);
+        result.hivoss_sdof.with_tmd = Some(SdofWithDamper {
+            a_max_m_s2: a,
+            equivalent_damping_ratio: equivalent,
+            comfort_class: ComfortClass::of_acceleration(a),
+        });
+    }
+    result
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::input::parse_assess_json;
+
+    #[test]
+    fn closures_at_the_given_damping_are_the_reported_values() {
+        // the solver's closures recompute exactly what `compute` reports
+        let input = parse_assess_json(
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [
+                {"frequency_hz": 1.9, "modal_mass_kg": 51000, "damping_ratio": 0.005}]},
+                "densities_ped_m2": [0.3, 1.0, 1.5]}"#,
+        )
+        .unwrap();
+        let mode = &input.bridge.modes[0];
+        for &case in &input.loads {
+            let load = LoadModel::new(&input.bridge, mode, case, &input.constants);
+            let r = load.compute(mode);
+            let xi = mode.damping_ratio;
+            assert_eq!(sdof_a_max(&load, mode, xi), r.hivoss_sdof.a_max_m_s2);
+            assert_eq!(
+                rs_a_max(&load, mode, xi),
+                r.hivoss_rs.as_ref().unwrap().a_max_m_s2
+            );
+            assert_eq!(
+                spectral_a_max(&load, &load.gesm, mode, xi),
+                r.gesm.as_ref().unwrap().a_max_m_s2
+            );
+            assert_eq!(
+                spectral_a_max(&load, &load.mgesm, mode, xi),
+                r.mgesm.as_ref().unwrap().a_max_m_s2
+            );
+        }
+    }
+}
