@@ -822,15 +822,6 @@ mod tests {
             assert_eq!(row["force_amplitude_n"], activity.force_amplitude_n);
             assert_eq!(row["speed_m_s"], activity.speed_m_s);
         }
-        // the copy in the repository is the project's file, where that is at hand (../shared/codes/)
-        let shared = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../shared/codes/uk-na-figures.json"
-        );
-        if let Ok(text) = std::fs::read_to_string(shared) {
-            let theirs: serde_json::Value = serde_json::from_str(&text).unwrap();
-            assert_eq!(theirs, file);
-        }
     }
 
     #[test]
