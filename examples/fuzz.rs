@@ -2,7 +2,9 @@
 //! JSON, and through the `simulate` request's parsing, as a fuzzer would
 //! draw them: numbers log-uniform inside the ranges the input allows
 //! (`footbridge_crowd::input`'s `Range`s, not copies), at their edges, just
-//! outside them, and specials (0, negatives, huge, null, strings). It
+//! outside them, and specials (0, negatives, huge, null, strings), over every
+//! key of the input (modes vertical or lateral, design codes, dampers,
+//! targets, the pedestrians' mass). It
 //! reports panics, valid inputs refused (a document valid by construction
 //! that fails to parse, or whose report holds a non-finite number) and the
 //! slowest document. Not part of `make test`; figures in docs/testing.md.
@@ -10,10 +12,14 @@
 //!     cargo run --release --example fuzz -- [--documents N] [--seed S] [--threads T]
 
 use footbridge_crowd::error::Range;
+use footbridge_crowd::input::remedies::{
+    PEDESTRIAN_MASS_RANGE, TARGET_LIMIT_RANGE, TMD_DAMPING_RATIO_RANGE, TMD_FREQUENCY_RATIO_RANGE,
+    TMD_MASS_RATIO_RANGE,
+};
 use footbridge_crowd::input::{
     parse_assess_value, CROSSINGS_RANGE, DAMPING_RANGE, DENSITY_RANGE, FORCE_RANGE,
-    FREQUENCY_RANGE, LENGTH_RANGE, MASS_RANGE, SEPARATION_RANGE, UK_NA_K1_RANGE, UK_NA_K2_RANGE,
-    UK_NA_K3_RANGE, UK_NA_K4_RANGE, WIDTH_RANGE,
+    FREQUENCY_RANGE, LENGTH_RANGE, LOCK_IN_COEFFICIENT_RANGE, MASS_PER_M_RANGE, MASS_RANGE,
+    SEPARATION_RANGE, UK_NA_K1_RANGE, UK_NA_K2_RANGE, UK_NA_K3_RANGE, UK_NA_K4_RANGE, WIDTH_RANGE,
 };
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::simulate::parse_simulate_value;
@@ -113,13 +119,69 @@ impl Draw<'_> {
         json!({ "samples": values })
     }
 
-    fn mode(&mut self) -> Value {
-        json!({
+    /// A mode; `lateral` says it is lateral (its checks differ), `sine` whether
+    /// its shape is a sine of one half-wave (where a damper may go anywhere
+    /// between 0.2 L and 0.8 L).
+    fn mode(&mut self, length: &Value) -> (Value, bool, bool) {
+        let shape = self.shape();
+        let mut mode = json!({
             "frequency_hz": self.number(&FREQUENCY_RANGE),
             "modal_mass_kg": self.number(&MASS_RANGE),
             "damping_ratio": self.number(&DAMPING_RANGE),
-            "shape": self.shape(),
-        })
+            "shape": shape,
+        });
+        let sine = mode["shape"]["sine_half_waves"] == json!(1);
+        let lateral = self.chance(0.15);
+        if lateral {
+            mode["direction"] = json!("lateral");
+        } else if self.chance(0.01) {
+            self.valid = false;
+            mode["direction"] = json!("sideways");
+        }
+        if !lateral && self.chance(0.1) {
+            mode["tmd"] = self.tmd(length, sine);
+        }
+        (mode, lateral, sine)
+    }
+
+    /// A tuned mass damper; valid by construction only on a one-half-wave
+    /// sine between 0.2 L and 0.8 L (nearer a node a damper does nothing).
+    fn tmd(&mut self, length: &Value, sine: bool) -> Value {
+        let span = length.as_f64().unwrap_or(1.0);
+        let at = self.rng.random_range(0.0..1.0f64);
+        if !(sine && (0.2..=0.8).contains(&at)) {
+            self.valid = false;
+        }
+        let tuning = match self.rng.random_range(0..50) {
+            0 => json!("crowd"),
+            1..=20 => json!("den_hartog"),
+            21..=40 => json!("warburton"),
+            _ => json!({ "frequency_ratio": self.number(&TMD_FREQUENCY_RATIO_RANGE),
+                         "damping_ratio": self.number(&TMD_DAMPING_RATIO_RANGE) }),
+        };
+        json!({ "mass_ratio": self.number(&TMD_MASS_RATIO_RANGE), "position_m": at * span,
+                "tuning": tuning })
+    }
+
+    /// The remedies' top-level keys: a target and the pedestrians' mass.
+    fn remedies(&mut self, map: &mut serde_json::Map<String, Value>) {
+        if self.chance(0.15) {
+            let target = if self.chance(0.5) {
+                let class = ["CL1", "CL2", "CL3"][self.rng.random_range(0..3)];
+                json!({ "comfort_class": class })
+            } else {
+                json!({ "a_limit_m_s2": self.number(&TARGET_LIMIT_RANGE) })
+            };
+            map.insert("target".into(), target);
+        }
+        if self.chance(0.15) {
+            let choice = ["exclude", "include", "auto"][self.rng.random_range(0..3)];
+            map.insert("pedestrian_mass".into(), json!(choice));
+            if self.chance(0.3) {
+                let mass = self.number(&PEDESTRIAN_MASS_RANGE);
+                map.insert("pedestrian_mass_kg".into(), mass);
+            }
+        }
     }
 
     fn codes(&mut self) -> Value {
@@ -148,11 +210,23 @@ impl Draw<'_> {
     fn document(&mut self) -> Value {
         let length = self.number(&LENGTH_RANGE);
         let width = self.number(&WIDTH_RANGE);
-        let modes: Vec<Value> = (0..self.rng.random_range(1..=2))
-            .map(|_| self.mode())
+        let drawn: Vec<(Value, bool, bool)> = (0..self.rng.random_range(1..=2))
+            .map(|_| self.mode(&length))
             .collect();
+        // a sampled lateral mode needs the deck's mass per metre for the UK NA's D
+        let sampled_lateral = drawn.iter().any(|(_, lateral, sine)| *lateral && !*sine);
+        let modes: Vec<Value> = drawn.into_iter().map(|(mode, _, _)| mode).collect();
         let mut doc = json!({ "bridge": { "length_m": length, "width_m": width, "modes": modes } });
+        if self.chance(0.2) {
+            doc["bridge"]["mass_per_m_kg"] = self.number(&MASS_PER_M_RANGE);
+        }
+        let has_mass_per_m = doc["bridge"].get("mass_per_m_kg").is_some();
         let map = doc.as_object_mut().expect("an object");
+        if self.chance(0.1) {
+            let k = self.number(&LOCK_IN_COEFFICIENT_RANGE);
+            map.insert("lock_in_coefficient_n_s_m".into(), k);
+        }
+        self.remedies(map);
         if self.chance(0.8) {
             let densities: Vec<Value> = (0..self.rng.random_range(1..=4))
                 .map(|_| self.number(&DENSITY_RANGE))
@@ -182,6 +256,9 @@ impl Draw<'_> {
         }
         if self.chance(0.3) {
             let codes = self.codes();
+            if codes.get("uk_na").is_some() && sampled_lateral && !has_mass_per_m {
+                self.valid = false;
+            }
             map.insert("codes".into(), codes);
         }
         doc

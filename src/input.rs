@@ -12,7 +12,7 @@ use crate::pedestrian::JAM_DENSITY_PED_M2;
 use crate::remedies::Remedies;
 use serde::Deserialize;
 
-mod remedies;
+pub mod remedies;
 
 /// The paper's four densities, used when the input names none [ped/m²].
 pub const DEFAULT_DENSITIES_PED_M2: [f64; 4] = [0.3, 0.7, 1.1, 1.5];
@@ -149,8 +149,9 @@ pub const DENSITY_RANGE: Range = Range::open(0.0, JAM_DENSITY_PED_M2, "ped/m²")
 pub const FORCE_RANGE: Range = Range::open_closed(0.0, 5000.0, "N");
 pub const SEPARATION_RANGE: Range = Range::closed(0.1, 100.0, "m");
 pub const CROSSINGS_RANGE: Range = Range::closed(0.01, 1000.0, "");
-/// k of lock-in (Dallard et al. 2001 measured about 300 N·s/m).
-pub const LOCK_IN_COEFFICIENT_RANGE: Range = Range::open_closed(0.0, 2000.0, "N·s/m");
+/// k of lock-in (Dallard et al. 2001 measured about 300 N·s/m; below 1 N·s/m
+/// a walker adds no damping worth the name, and N_L overflows).
+pub const LOCK_IN_COEFFICIENT_RANGE: Range = Range::closed(1.0, 2000.0, "N·s/m");
 /// The deck's mass per metre (the UK NA lateral check's m_bridge).
 pub const MASS_PER_M_RANGE: Range = Range::closed(1.0, 1e7, "kg/m");
 /// UK NA comfort factors (NA.2.44.6): k₁ site usage, k₂ route redundancy, k₃ height, k₄ exposure.

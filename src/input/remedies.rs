@@ -39,9 +39,12 @@ struct RawTuningPoint {
 }
 
 pub const TARGET_LIMIT_RANGE: Range = Range::open_closed(0.0, 10.0, "m/s²");
-pub const TMD_MASS_RATIO_RANGE: Range = Range::open_closed(0.0, 0.2, "");
-pub const TMD_FREQUENCY_RATIO_RANGE: Range = Range::open_closed(0.0, MAX_FREQUENCY_RATIO, "");
-pub const TMD_DAMPING_RATIO_RANGE: Range = Range::open(0.0, 1.0, "");
+/// A damper below 0.1 % of the modal mass does nothing; above 20 % it is a second structure.
+pub const TMD_MASS_RATIO_RANGE: Range = Range::closed(0.001, 0.2, "");
+/// A damper tuned below half or above twice the mode's frequency is not tuned to it.
+pub const TMD_FREQUENCY_RATIO_RANGE: Range = Range::closed(0.5, MAX_FREQUENCY_RATIO, "");
+/// Relative to the damper's own frequency; optimal tunings lie between 0.02 and 0.3.
+pub const TMD_DAMPING_RATIO_RANGE: Range = Range::closed(0.001, 0.9, "");
 pub const PEDESTRIAN_MASS_RANGE: Range = Range::open_closed(0.0, 200.0, "kg");
 /// Smallest |φ(x_T)| a damper may sit at: nearer a node it does nothing.
 pub const MIN_SHAPE_AT_DAMPER: f64 = 0.05;
