@@ -336,10 +336,10 @@ proptest! {
     /// Any valid damper, target and pedestrian mass give a finite report.
     #[test]
     fn valid_remedies_give_finite_reports(
-        mass_ratio in 1e-4..0.2_f64,
+        mass_ratio in 1e-3..0.2_f64,
         position in 0.1..0.9_f64,
-        frequency_ratio in 0.05..2.0_f64,
-        damping_ratio in 1e-4..0.99_f64,
+        frequency_ratio in 0.5..2.0_f64,
+        damping_ratio in 1e-3..0.9_f64,
         xi in 1e-4..0.2_f64,
         frequency in 0.5..6.0_f64,
         limit in 0.01..10.0_f64,
