@@ -8,6 +8,7 @@ import { writeForm, readForm, markErrors, labelCodeFields } from "./form.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
 import { renderCodes } from "./codes.js";
+import { renderLateral } from "./lateral.js";
 import { formatNumber } from "./methods.js";
 import { showStatus, errorText, isInternal } from "./status.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
@@ -102,6 +103,8 @@ function update() {
     $("verdicts").replaceChildren();
     $("code-verdicts").replaceChildren();
     $("code-tables").replaceChildren();
+    $("lateral-table").replaceChildren();
+    $("lateral-code-tables").replaceChildren();
     showResults(false);
     const detail = unplaced.map(errorText).join("; ");
     showStatus("status", "invalid", internal ? `No results: ${errorText(internal)}` : `No results: correct the marked fields.${detail ? " " + detail : ""}`);
@@ -118,7 +121,8 @@ function update() {
   renderWarnings($("warnings-panel"), $("warnings"), report);
   renderVerdicts($("verdicts"), byTrafficClass);
   renderCodes($("codes-panel"), $("code-verdicts"), $("code-tables"), report);
-  fillSelect($("plot-mode"), report.modes.map((m) => `${m.index + 1} · ${formatNumber(m.frequency_hz)} Hz`), true);
+  renderLateral($("lateral-panel"), $("lateral-table"), $("lateral-legend"), $("lateral-code-tables"), report);
+  fillSelect($("plot-mode"), report.modes.map((m) => `${m.index + 1} · ${formatNumber(m.frequency_hz)} Hz${m.direction === "lateral" ? " lateral" : ""}`), true);
   $("plot-mode-label").hidden = report.modes.length < 2;
   fillSelect($("chart-density"), report.modes[0].results.map((r) => `${r.traffic_class ? r.traffic_class + " · " : ""}${formatNumber(r.density_ped_m2)} ped/m²`), true);
   document.body.dataset.state = "ready";

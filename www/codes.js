@@ -4,7 +4,7 @@
 // the CSV columns and the design chart's curves. Shape only: every number is
 // the core's, every limit and name too (code_options).
 import { codeOptions } from "./core.js";
-import { classNumber, formatNumber } from "./methods.js";
+import { classNumber, formatNumber, isLateral } from "./methods.js";
 import { el } from "./results.js";
 
 /** How the page words and colours a verdict: the comfort classes' colours (pass as CL1, fail as
@@ -179,7 +179,9 @@ export function renderCodes(panel, verdicts, tables, report) {
     const modes = report.modes.filter((m) => m.codes?.[code]);
     if (modes.length === 0) continue;
     for (const mode of modes) lines.push(verdictLine(code, mode.codes[code], mode));
-    content.push(...(code === "setra" ? [setraTable(modes)] : ukNaTables(modes)));
+    // the lateral modes' checks are tabled in the lateral panel (lateral.js)
+    const vertical = modes.filter((m) => !isLateral(m));
+    if (vertical.length) content.push(...(code === "setra" ? [setraTable(vertical)] : ukNaTables(vertical)));
   }
   verdicts.replaceChildren(...lines);
   tables.replaceChildren(...content.map((t) => {
@@ -202,6 +204,7 @@ export function codeCsvColumns(report) {
       ["setra_frequency_range", (c) => c.setra?.frequency_range],
       ...["case", "harmonic", "density_ped_m2", "pedestrians", "equivalent_pedestrians", "loaded_frequency_hz", "loaded_modal_mass_kg", "psi", "load_n_m2", "a_max_m_s2", "comfort"]
         .map((key) => [`setra_${key}`, (c) => setraCase(c)?.[key]]),
+      ...(report.modes.some(isLateral) ? [["setra_lock_in_limit_m_s2", (c) => c.setra?.lock_in_limit_m_s2]] : []),
       ["setra_result", (c) => c.setra?.verdict.result],
       ["setra_reason", (c) => c.setra?.verdict.reason],
     );
@@ -216,6 +219,10 @@ export function codeCsvColumns(report) {
         [`uk_na_${load}_a_max_m_s2`, (c) => c.uk_na?.[load]?.a_max_m_s2],
       ]),
       ["uk_na_a_limit_m_s2", (c) => c.uk_na?.a_limit_m_s2],
+      ...(report.modes.some(isLateral)
+        ? ["mass_per_m_kg", "pedestrian_mass_per_m_kg", "pedestrian_mass_damping_parameter", "d_crit", "stable", "extrapolated"]
+          .map((key) => [`uk_na_lateral_${key}`, (c) => c.uk_na?.lateral_stability?.[key]])
+        : []),
       ["uk_na_result", (c) => c.uk_na?.verdict.result],
       ["uk_na_reason", (c) => c.uk_na?.verdict.reason],
     );
@@ -232,17 +239,19 @@ export function chartCodeSeries(report, chart, modeIndex) {
   const points = chart.frequency_hz.length;
   const series = [];
   if (curves.setra_m_s2 && codes.setra) {
-    const limit = setraLimit(codes.setra);
+    // a lateral mode's binding limit is the lock-in limit (below every lateral comfort level)
+    const lockIn = codes.setra.lock_in_limit_m_s2;
+    const limit = lockIn === undefined ? setraLimit(codes.setra) : { name: "lock-in", upper_m_s2: lockIn };
     series.push(
       { label: `Sétra ${codes.setra.class}`, stroke: "#6c3483", width: 2.5, data: curves.setra_m_s2 },
       { label: `Sétra ${limit.name} limit`, stroke: "#6c3483", width: 1, dash: [2, 3], data: Array(points).fill(limit.upper_m_s2) },
     );
   }
   if (curves.uk_na_m_s2 && codes.uk_na) {
-    series.push(
-      { label: `UK NA ${codes.uk_na.class}`, stroke: "#17202a", width: 2.5, dash: [10, 4], data: curves.uk_na_m_s2 },
-      { label: "UK NA a_limit", stroke: "#17202a", width: 1, dash: [2, 3], data: Array(points).fill(codes.uk_na.a_limit_m_s2) },
-    );
+    series.push({ label: `UK NA ${codes.uk_na.class}`, stroke: "#17202a", width: 2.5, dash: [10, 4], data: curves.uk_na_m_s2 });
+    if (codes.uk_na.a_limit_m_s2 !== undefined) {
+      series.push({ label: "UK NA a_limit", stroke: "#17202a", width: 1, dash: [2, 3], data: Array(points).fill(codes.uk_na.a_limit_m_s2) });
+    }
   }
   return series;
 }

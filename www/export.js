@@ -1,9 +1,10 @@
 // Export of the report shown: CSV (one row per mode and density, full
-// precision; each mode's design-code checks, when asked for, in columns of
+// precision; lateral modes' HiVOSS lateral and lock-in in columns of their own; each mode's design-code checks, when asked for, in columns of
 // their own, repeated on the mode's rows) and JSON (the input and the core's
 // report as it came, codes included; the Simulate panel's JSON export is this one too).
-import { METHODS } from "./methods.js";
+import { METHODS, methodValue } from "./methods.js";
 import { codeCsvColumns } from "./codes.js";
+import { lateralCsvColumns } from "./lateral.js";
 
 /** Offers `text` as a file download. */
 export function download(filename, type, text) {
@@ -27,16 +28,20 @@ export function csvText(rows) {
 /** The table as CSV text. */
 export function reportCsv(report) {
   const codes = codeCsvColumns(report);
+  const lateral = lateralCsvColumns(report);
   const header = [
     "mode", "frequency_hz", "modal_mass_kg", "damping_ratio", "density_ped_m2", "traffic_class", "pedestrians",
     ...METHODS.flatMap((m) => (m.comfort ? [`${m.key}_a_max_m_s2`, `${m.key}_comfort_class`] : [`${m.key}_a_max_m_s2`])),
+    ...lateral.map(([name]) => name),
     "warnings",
     ...codes.map(([name]) => name),
   ];
   const rows = report.modes.flatMap((mode) =>
     mode.results.map((r) => [
       mode.index + 1, mode.frequency_hz, mode.modal_mass_kg, mode.damping_ratio, r.density_ped_m2, r.traffic_class ?? "", r.pedestrians,
-      ...METHODS.flatMap((m) => (m.comfort ? [m.value(r), m.comfort(r)] : [m.value(r)])),
+      // a method the report has not (GESM, M-GESM, HiVOSS RS of a lateral mode): empty fields
+      ...METHODS.flatMap((m) => (m.comfort ? [methodValue(m, r) ?? "", methodValue(m, r) === undefined ? "" : m.comfort(r)] : [methodValue(m, r) ?? ""])),
+      ...lateral.map(([, value]) => value(mode, r)),
       r.warnings.join(" | "),
       ...codes.map(([, value]) => value(mode)),
     ]),

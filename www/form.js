@@ -3,7 +3,7 @@
 import { referenceClasses, codeOptions } from "./core.js";
 import { classNumber } from "./methods.js";
 import { fieldPath } from "./validation.js";
-import { codeDefaults } from "./state.js";
+import { codeDefaults, DIRECTIONS, LOCK_IN_DEFAULT, hasLateral } from "./state.js";
 
 /** How the page names the HiVOSS traffic classes; what each puts on the deck is the core's. */
 const TC_NAMES = { TC1: "very weak", TC2: "weak", TC3: "dense", TC4: "very dense", TC5: "exceptionally dense" };
@@ -36,6 +36,20 @@ function fieldBlock(name, label, unit, value) {
   return block;
 }
 
+/** A mode's direction: a labelled select (Vertical / Lateral; a letter from a link that is neither
+ * gets an option of its own, so the core sees it and names what is wrong). */
+function directionBlock(index, value) {
+  const name = `dir${index}`;
+  const block = document.createElement("div");
+  block.className = "field";
+  block.dataset.field = name;
+  block.innerHTML = `<label for="${name}">Direction</label><select id="${name}" name="${name}"></select>
+    <p class="field-error" role="alert"></p>`;
+  const choices = Object.entries(DIRECTIONS).map(([letter, word]) => [letter, word[0].toUpperCase() + word.slice(1)]);
+  fillChoices($("select", block), choices, value || "v");
+  return block;
+}
+
 function modeRow(mode, index, count) {
   const row = document.createElement("div");
   row.className = "mode";
@@ -55,6 +69,8 @@ function modeRow(mode, index, count) {
   const grid = document.createElement("div");
   grid.className = "mode-grid";
   for (const { key, label, unit } of MODE_FIELDS) grid.append(fieldBlock(`${key}${index}`, label, unit, mode[key]));
+  grid.append(directionBlock(index, mode.dir));
+  row.classList.toggle("lateral", mode.dir === "l");
   row.append(grid);
   return row;
 }
@@ -65,6 +81,9 @@ export function writeForm(state) {
   $("#B").value = state.B;
   const modes = $("#modes");
   modes.replaceChildren(...state.modes.map((m, i) => modeRow(m, i, state.modes.length)));
+  $("#mpm").value = state.mpm ?? "";
+  $("#klock").value = state.klock ?? LOCK_IN_DEFAULT;
+  showLateralFields(state);
   $("#rho").value = state.rho;
   for (const radio of document.querySelectorAll('input[name="crowd"]')) radio.checked = radio.value === state.crowd;
   const tcList = $("#tc-list");
@@ -141,6 +160,12 @@ export function labelCodeFields() {
   }
 }
 
+/** The deck's mass per metre and the lock-in k show while a mode is lateral (they are the lateral checks'). */
+function showLateralFields(state) {
+  $("#lateral-fields").hidden = !hasLateral(state);
+  for (const [i, m] of state.modes.entries()) document.querySelector(`#modes .mode[data-mode="${i}"]`)?.classList.toggle("lateral", m.dir === "l");
+}
+
 function showCrowdChoice(crowd) {
   $("#rho-field").hidden = crowd !== "rho";
   $("#tc-field").hidden = crowd !== "tc";
@@ -149,13 +174,16 @@ function showCrowdChoice(crowd) {
 /** The page state as the form holds it now. */
 export function readForm() {
   const modes = [...document.querySelectorAll("#modes .mode")].map((row, i) =>
-    Object.fromEntries(MODE_FIELDS.map(({ key }) => [key, $(`#${key}${i}`, row).value])),
+    Object.fromEntries([...MODE_FIELDS.map(({ key }) => [key, $(`#${key}${i}`, row).value]), ["dir", $(`#dir${i}`, row).value]]),
   );
   const crowd = $('input[name="crowd"]:checked').value;
   showCrowdChoice(crowd);
+  showLateralFields({ modes });
   return {
     L: $("#L").value,
     B: $("#B").value,
+    mpm: $("#mpm").value,
+    klock: $("#klock").value,
     modes,
     crowd,
     rho: $("#rho").value,
@@ -169,6 +197,7 @@ function formFieldOf(coreField) {
   const path = fieldPath(coreField);
   if (path[0] === "densities_ped_m2") return "rho";
   if (path[0] === "traffic_classes") return "tc";
+  if (path[0] === "lock_in_coefficient_n_s_m") return "klock";
   if (path[0] === "codes") {
     if (path[1] === "setra") return { class: "setra", required_comfort: "setra_comfort" }[path[2]] ?? null;
     if (path[1] === "uk_na") return path[2] === "class" ? "ukna" : /^k[1-4]$/.test(path[2]) ? `ukna_${path[2]}` : null;
@@ -177,8 +206,9 @@ function formFieldOf(coreField) {
   if (path[0] !== "bridge") return null;
   if (path[1] === "length_m") return "L";
   if (path[1] === "width_m") return "B";
+  if (path[1] === "mass_per_m_kg") return "mpm";
   if (path[1] === "modes" && typeof path[2] === "number") {
-    const key = { frequency_hz: "f", modal_mass_kg: "M", damping_ratio: "xi", shape: "k" }[path[3]];
+    const key = { frequency_hz: "f", modal_mass_kg: "M", damping_ratio: "xi", shape: "k", direction: "dir" }[path[3]];
     return key ? `${key}${path[2]}` : null;
   }
   return null;

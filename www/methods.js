@@ -16,6 +16,16 @@ export const METHODS = [
     value: (r) => r.mgesm.a_max_m_s2, comfort: (r) => r.mgesm.comfort_class, chart: "mgesm_m_s2" },
 ];
 
+/** Whether the report has `method` for a density result (GESM, M-GESM and the HiVOSS response
+ * spectra are absent for a lateral mode). */
+export const hasMethod = (method, result) => result[method.key === "hivoss_sdof_without_psi" ? "hivoss_sdof" : method.key] !== undefined;
+
+/** A method's value, or undefined where the report has none. */
+export const methodValue = (method, result) => (hasMethod(method, result) ? method.value(result) : undefined);
+
+/** Whether a report's mode is lateral (the core writes `direction` for lateral modes only). */
+export const isLateral = (mode) => mode.direction === "lateral";
+
 /** Which methods a core warning is about, from the warning's prefix. */
 export function methodsWarned(warning) {
   if (warning.startsWith("HiVOSS SDOF")) return ["hivoss_sdof", "hivoss_sdof_without_psi"];
@@ -33,10 +43,11 @@ const COMFORT_FILLS = {
 };
 
 /** The HiVOSS comfort classes, best first, as bands [from, to] of a_max [m/s²] (the core's limits;
- * the last one open above), with the plots' background fill. */
-export function comfortBands() {
+ * the last one open above), with the plots' background fill; `lateral`: the lateral classes' limits. */
+export function comfortBands(lateral = false) {
   let from = 0;
-  return referenceClasses().comfort_classes.map(({ name, upper_m_s2 }) => {
+  const classes = referenceClasses();
+  return (lateral ? classes.lateral_comfort_classes : classes.comfort_classes).map(({ name, upper_m_s2 }) => {
     const band = { cl: name, from, to: upper_m_s2 ?? Infinity, fill: COMFORT_FILLS[name] };
     from = band.to;
     return band;

@@ -2,22 +2,27 @@
 // the design chart (both over comfort-class bands), and per density the modal
 // force psd, the acceleration psd and the step-frequency pdf.
 import uPlot from "./vendor/uPlot.esm.js";
-import { METHODS, comfortBands, formatNumber } from "./methods.js";
+import { METHODS, comfortBands, formatNumber, hasMethod, isLateral } from "./methods.js";
 import { chartCodeSeries } from "./codes.js";
 
 const DENSITY_COLORS = ["#1f5fa8", "#c0392b", "#1e8449", "#8e44ad", "#e67e22", "#16a085", "#7f8c8d", "#d35400"];
 export const densityColor = (i) => DENSITY_COLORS[i % DENSITY_COLORS.length];
 const plots = new Map();
 
-/** uPlot hook: the HiVOSS comfort classes as coloured bands behind the curves. */
-function drawComfortBands(u) {
+/** The HiVOSS lateral lock-in trigger [m/s²] the a_max plot of a lateral mode marks (a line on the
+ * plot: the report flags each density itself, `hivoss_sdof.lock_in_risk`). */
+const LOCK_IN_TRIGGER_M_S2 = 0.1;
+const LOCK_IN_COLOR = "#8e1b10";
+
+/** uPlot hook: the HiVOSS comfort classes as coloured bands behind the curves (`lateral`: the lateral limits). */
+function drawComfortBands(u, lateral) {
   const { ctx, bbox } = u;
   const [yMin, yMax] = [u.scales.y.min, u.scales.y.max];
   ctx.save();
   ctx.beginPath();
   ctx.rect(bbox.left, bbox.top, bbox.width, bbox.height);
   ctx.clip();
-  for (const band of comfortBands()) {
+  for (const band of comfortBands(lateral)) {
     const lo = Math.max(band.from, yMin);
     const hi = Math.min(band.to, yMax);
     if (hi <= lo) continue;
@@ -43,14 +48,18 @@ function tick(v) {
 const axisValues = (u, splits) => splits.map(tick);
 
 /** (Re)draws plot `id` with uPlot; shared with the Simulate panel's plots (simulate/simplots.js). */
-export function draw(id, { xLabel, yLabel, series, data, bands = false, points = false }) {
+export function draw(id, { xLabel, yLabel, series, data, bands = false, points = false, lateral = false, markX = null }) {
   const target = document.getElementById(id);
   plots.get(id)?.destroy();
   const width = Math.max(280, target.clientWidth || 460);
   const options = {
     width,
     height: Math.round(Math.min(300, width * 0.6)),
-    scales: { x: { time: false }, y: { range: (u, min, max) => [0, max > 0 ? max * 1.08 : 1] } },
+    scales: {
+      // a marked x (the critical density) stays on the plot
+      x: markX === null ? { time: false } : { time: false, range: (u, min, max) => [Math.min(min, markX.x * 0.95), Math.max(max, markX.x * 1.05)] },
+      y: { range: (u, min, max) => [0, max > 0 ? max * 1.08 : 1] },
+    },
     axes: [
       { label: xLabel, values: axisValues, size: 40 },
       { label: yLabel, values: axisValues, size: 58, labelSize: 22 },
@@ -61,27 +70,77 @@ export function draw(id, { xLabel, yLabel, series, data, bands = false, points =
       { label: xLabel },
       ...series.map((s) => ({ width: 2, points: { show: points, size: 6 }, ...s })),
     ],
-    hooks: bands ? { drawClear: [drawComfortBands] } : {},
+    hooks: { ...(bands ? { drawClear: [(u) => drawComfortBands(u, lateral)] } : {}), ...(markX ? { draw: [(u) => drawMarkX(u, markX)] } : {}) },
   };
   plots.set(id, new uPlot(options, data, target));
 }
 
-/** a_max against density, every method (sorted by density: uPlot wants ascending x). */
+/** uPlot hook: a vertical line at `x` with its label (the critical density of a lateral mode). */
+function drawMarkX(u, { x, label, color }) {
+  const { ctx, bbox } = u;
+  if (x < u.scales.x.min || x > u.scales.x.max) return;
+  const px = u.valToPos(x, "x", true);
+  ctx.save();
+  ctx.strokeStyle = color;
+  ctx.lineWidth = 1.5 * devicePixelRatio;
+  ctx.setLineDash([4 * devicePixelRatio, 3 * devicePixelRatio]);
+  ctx.beginPath();
+  ctx.moveTo(px, bbox.top);
+  ctx.lineTo(px, bbox.top + bbox.height);
+  ctx.stroke();
+  ctx.fillStyle = color;
+  ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
+  ctx.fillText(label, px + 4 * devicePixelRatio, bbox.top + 26 * devicePixelRatio);
+  ctx.restore();
+}
+
+/** The methods the report has for a mode (a lateral mode: the HiVOSS SDOF only). */
+const methodsOf = (mode) => METHODS.filter((m) => mode.results.every((r) => hasMethod(m, r)));
+
+/** a_max against density, every method (sorted by density: uPlot wants ascending x); a lateral
+ * mode's over the lateral classes, with the lock-in trigger (a level) and the critical density (a
+ * vertical line), both told in the caption too (`#plot-amax-note`). */
 function drawAmaxByDensity(mode) {
   const results = [...mode.results].sort((a, b) => a.density_ped_m2 - b.density_ped_m2);
+  const methods = methodsOf(mode);
+  const lateral = isLateral(mode);
+  const critical = lateral ? results[0]?.lock_in?.critical_density_ped_m2 : undefined;
+  const density = results.map((r) => r.density_ped_m2);
+  const series = methods.map((m) => ({ label: lateral ? `${m.short} lateral` : m.short, stroke: m.color, dash: m.dash }));
+  const data = [density, ...methods.map((m) => results.map((r) => m.value(r)))];
+  if (lateral) {
+    series.push({ label: `lock-in trigger ${formatNumber(LOCK_IN_TRIGGER_M_S2)} m/s²`, stroke: LOCK_IN_COLOR, width: 1.5, dash: [2, 3], points: { show: false } });
+    data.push(density.map(() => LOCK_IN_TRIGGER_M_S2));
+  }
+  const note = document.getElementById("plot-amax-note");
+  if (note) {
+    note.textContent = lateral
+      ? `(lateral mode ${mode.index + 1}: dotted, the lock-in trigger ${formatNumber(LOCK_IN_TRIGGER_M_S2)} m/s²; dashed vertical, the critical density ρ_L = ${formatNumber(critical)} ped/m²)`
+      : "";
+  }
   draw("plot-amax", {
     xLabel: "ρ [ped/m²]",
     yLabel: "a_max [m/s²]",
     bands: true,
     points: true,
-    series: METHODS.map((m) => ({ label: m.short, stroke: m.color, dash: m.dash })),
-    data: [results.map((r) => r.density_ped_m2), ...METHODS.map((m) => results.map((r) => m.value(r)))],
+    lateral,
+    markX: Number.isFinite(critical) ? { x: critical, label: `ρ_L ${formatNumber(critical)}`, color: LOCK_IN_COLOR } : null,
+    series,
+    data,
   });
 }
 
 /** GESM (solid) and M-GESM (dashed) of one spectrum kind, one colour per density. */
 function drawSpectra(id, mode, yLabel, series) {
   const spectra = mode.spectra;
+  if (!spectra) {
+    // a lateral mode: GESM and M-GESM are left out (their constants are vertical)
+    plots.get(id)?.destroy();
+    plots.delete(id);
+    const target = document.getElementById(id);
+    target.replaceChildren(Object.assign(document.createElement("p"), { className: "muted", textContent: "No spectra for a lateral mode (GESM and M-GESM are vertical)." }));
+    return;
+  }
   const lines = [];
   const data = [spectra.frequency_hz];
   spectra.densities.forEach((d, i) => {
@@ -98,15 +157,17 @@ function drawSpectra(id, mode, yLabel, series) {
 function drawDesignChart(report, chart, modeIndex, densityIndex) {
   const density = chart.modes[modeIndex].densities[densityIndex];
   const codes = chartCodeSeries(report, chart, modeIndex);
+  const methods = METHODS.filter((m) => density[m.chart] !== undefined);
   draw("plot-design", {
     xLabel: "natural frequency n [Hz]",
     yLabel: "a_max [m/s²]",
     bands: true,
+    lateral: isLateral(report.modes[modeIndex]),
     series: [
-      ...METHODS.map((m) => ({ label: m.short, stroke: m.color, dash: m.dash })),
+      ...methods.map((m) => ({ label: m.short, stroke: m.color, dash: m.dash })),
       ...codes.map(({ data, ...series }) => series),
     ],
-    data: [chart.frequency_hz, ...METHODS.map((m) => density[m.chart]), ...codes.map((c) => c.data)],
+    data: [chart.frequency_hz, ...methods.map((m) => density[m.chart]), ...codes.map((c) => c.data)],
   });
 }
 

@@ -1,6 +1,6 @@
 // The results table (every mode and density, every method, comfort classes
 // coloured, warnings beside the numbers), the verdicts and the warning list.
-import { METHODS, COMFORT_NAMES, COMFORT_LEGEND_NAMES, comfortBands, comfortRank, classNumber, formatNumber, methodsWarned } from "./methods.js";
+import { METHODS, COMFORT_NAMES, COMFORT_LEGEND_NAMES, comfortBands, comfortRank, classNumber, formatNumber, methodsWarned, hasMethod, isLateral } from "./methods.js";
 
 export const el = (tag, className, text) => {
   const node = document.createElement(tag);
@@ -9,13 +9,13 @@ export const el = (tag, className, text) => {
   return node;
 };
 
-function comfortBadge(cl) {
+export function comfortBadge(cl, lateral = false) {
   const badge = el("span", `cl ${cl}`, cl);
-  badge.title = COMFORT_NAMES[cl];
+  badge.title = `${COMFORT_NAMES[cl]}${lateral ? " (lateral limits)" : ""}`;
   return badge;
 }
 
-function densityLabel(result) {
+export function densityLabel(result) {
   const rho = formatNumber(result.density_ped_m2);
   return result.traffic_class ? `${result.traffic_class} · ${rho}` : rho;
 }
@@ -33,9 +33,16 @@ export function modeRows(body, report, fill) {
   }
 }
 
-/** Renders the report's table; `notes` numbers the distinct warnings. */
+/** Renders the report's table of the vertical modes (the lateral ones have their own,
+ * lateral.js); `notes` numbers the distinct warnings. */
 export function renderTable(container, report) {
   const notes = report.warnings;
+  const vertical = report.modes.filter((m) => !isLateral(m));
+  if (vertical.length === 0) {
+    container.replaceChildren(el("p", "muted", "No vertical mode: every mode is lateral (see the lateral table)."));
+    return;
+  }
+  report = { ...report, modes: vertical };
   const table = el("table", "results-table");
   const head = table.createTHead().insertRow();
   const headers = ["Mode", "ρ [ped/m²]", "Np", ...METHODS.map((m) => `${m.short} [m/s²]`)];
@@ -81,10 +88,11 @@ export function renderWarnings(panel, list, report) {
   list.replaceChildren(...report.warnings.map((w, i) => el("li", "", `⚠${i + 1} ${w}`)));
 }
 
-/** The comfort-class legend: each class with its limit, from the core. */
-export function renderComfortLegend(container) {
+/** The comfort-class legend: each class with its limit, from the core (`lateral`: the lateral limits). */
+export function renderComfortLegend(container, lateral = false) {
   container.replaceChildren(
-    ...comfortBands().flatMap((band) => [
+    ...(lateral ? [document.createTextNode("Lateral: ")] : []),
+    ...comfortBands(lateral).flatMap((band) => [
       el("span", `cl ${band.cl}`, band.cl),
       document.createTextNode(
         ` ${COMFORT_LEGEND_NAMES[band.cl]} ${band.to === Infinity ? `> ${classNumber(band.from)} m/s²` : `≤ ${classNumber(band.to)}`} `,
@@ -98,15 +106,16 @@ export function renderVerdicts(list, tcReport) {
   const items = [];
   for (const mode of tcReport.modes) {
     for (const result of mode.results) {
-      const classed = METHODS.filter((m) => m.comfort).map((m) => ({ m, cl: m.comfort(result) }));
+      const classed = METHODS.filter((m) => m.comfort && hasMethod(m, result)).map((m) => ({ m, cl: m.comfort(result) }));
       const worst = classed.reduce((a, b) => (comfortRank(b.cl) > comfortRank(a.cl) ? b : a));
       const li = el("li", `verdict ${worst.cl}`);
-      const where = tcReport.modes.length > 1 ? ` · mode ${mode.index + 1}` : "";
+      const where = `${tcReport.modes.length > 1 ? ` · mode ${mode.index + 1}` : ""}${isLateral(mode) ? " (lateral)" : ""}`;
       li.append(el("strong", "", `${result.traffic_class}${where}`), el("span", "muted", ` ρ ${formatNumber(result.density_ped_m2)} ped/m²: `));
       classed.forEach(({ m, cl }, i) => {
-        li.append(document.createTextNode(`${i ? " · " : ""}${m.short} `), comfortBadge(cl));
+        li.append(document.createTextNode(`${i ? " · " : ""}${m.short} `), comfortBadge(cl, isLateral(mode)));
       });
-      li.append(document.createTextNode(` — at worst ${COMFORT_NAMES[worst.cl]} (${worst.m.label}, ${formatNumber(worst.m.value(result))} m/s²)`));
+      const lockIn = isLateral(mode) && result.hivoss_sdof.lock_in_risk ? ", lock-in risk" : "";
+      li.append(document.createTextNode(` — at worst ${COMFORT_NAMES[worst.cl]} (${worst.m.label}, ${formatNumber(worst.m.value(result))} m/s²${lockIn})`));
       items.push(li);
     }
   }

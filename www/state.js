@@ -1,12 +1,21 @@
 // The page state: the fields as typed (strings), to and from the URL
 // (?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7 or &tc=TC1,TC3, the design
 // codes' &setra=II&setra_comfort=mean&ukna=C&k1=1&k2=1&k3=1&k4=1, and the
-// simulation's &traffic=crowd&runs=10&seed=1&dur=600&run=1), and the core's
+// simulation's &traffic=crowd&runs=10&seed=1&dur=600&run=1; lateral modes: &dir=v,l per mode,
+// absent = every mode vertical, the deck's mass per metre &mpm= and the lock-in k &klock=), and the core's
 // input documents built from it. Only shape, no physics.
 import { exampleState, DEFAULT_EXAMPLE } from "./examples.js";
 import { trafficClassNames, codeOptions } from "./core.js";
 
 const MODE_KEYS = ["f", "M", "xi", "k"];
+
+/** A mode's direction: the URL's letter (`dir=v,l`) → the core's word; another letter passes as typed (the core names it). */
+export const DIRECTIONS = { v: "vertical", l: "lateral" };
+/** The lock-in k the page shows when the link has none (the core's default, Dallard et al. 2001). */
+export const LOCK_IN_DEFAULT = "300";
+
+/** Whether a page state has a lateral mode (the lateral fields show then). */
+export const hasLateral = (state) => state.modes.some((m) => m.dir === "l");
 
 /** The Simulate panel's defaults (the reduced Monte Carlo of the paper: 10 runs, crowd model). */
 export const SIMULATION_DEFAULTS = { traffic: "crowd", runs: "10", seed: "1", duration: "600" };
@@ -43,6 +52,11 @@ export function stateFromQuery(search) {
       Object.fromEntries(MODE_KEYS.map((key) => [key, columns[key][i] ?? (key === "k" ? "1" : fallback[key])])),
     );
   }
+  const dirs = params.has("dir") ? list(params.get("dir")) : [];
+  while (dirs.length > state.modes.length) state.modes.push({ ...state.modes.at(-1) });
+  state.modes.forEach((m, i) => (m.dir = dirs[i] || "v"));
+  state.mpm = params.get("mpm") ?? "";
+  state.klock = params.get("klock") ?? LOCK_IN_DEFAULT;
   if (params.has("tc")) {
     state.crowd = "tc";
     state.tc = list(params.get("tc")).filter(Boolean);
@@ -64,6 +78,7 @@ export function queryFromState(state) {
     ["L", state.L],
     ["B", state.B],
     ...MODE_KEYS.map((key) => [key, state.modes.map((m) => m[key].trim()).join(",")]),
+    ...lateralParams(state),
     state.crowd === "tc" ? ["tc", state.tc.join(",")] : ["rho", list(state.rho).filter(Boolean).join(",")],
     ...codeParams(state.codes),
     ...Object.entries(SIMULATION_KEYS)
@@ -71,6 +86,16 @@ export function queryFromState(state) {
       .map(([key, param]) => [param, state.sim[key].trim()]),
   ];
   return "?" + parts.map(([key, value]) => `${key}=${encodeURIComponent(value).replaceAll("%2C", ",")}`).join("&");
+}
+
+/** The URL parameters of the lateral modes: `dir` when a mode is not vertical, `mpm` when given,
+ * `klock` when not the default (so a link of vertical modes is as before). */
+function lateralParams(state) {
+  const dirs = state.modes.map((m) => (m.dir ?? "v").trim() || "v");
+  const params = dirs.some((d) => d !== "v") ? [["dir", dirs.join(",")]] : [];
+  if ((state.mpm ?? "").trim()) params.push(["mpm", state.mpm.trim()]);
+  if (state.klock !== undefined && state.klock.trim() !== LOCK_IN_DEFAULT) params.push(["klock", state.klock.trim()]);
+  return params;
 }
 
 /** The URL parameters of the design codes: each code's fields while it is on. */
@@ -92,6 +117,14 @@ function withoutUndefined(object) {
   return Object.fromEntries(Object.entries(object).filter(([, v]) => v !== undefined));
 }
 
+/** A mode's `direction` for the core: nothing for vertical (the document as before), "lateral", or an
+ * unknown letter as typed (the core names it). */
+function direction(letter) {
+  const key = (letter ?? "v").trim() || "v";
+  if (key === "v") return undefined;
+  return DIRECTIONS[key] ?? key;
+}
+
 /** The core's input document (the CLI's JSON shape) for this state. */
 export function coreInput(state) {
   const modes = state.modes.map((m) => {
@@ -101,10 +134,16 @@ export function coreInput(state) {
       modal_mass_kg: typed(m.M),
       damping_ratio: typed(m.xi),
       shape: k === undefined ? undefined : { sine_half_waves: k },
+      direction: direction(m.dir),
     });
   });
-  const bridge = withoutUndefined({ length_m: typed(state.L), width_m: typed(state.B), modes });
+  const lateral = modes.some((m) => m.direction !== undefined);
+  const bridge = withoutUndefined({
+    length_m: typed(state.L), width_m: typed(state.B), mass_per_m_kg: lateral ? typed(state.mpm) : undefined, modes,
+  });
   const input = state.crowd === "tc" ? { bridge, traffic_classes: [...state.tc] } : { bridge, densities_ped_m2: list(state.rho).filter(Boolean).map(typed) };
+  const klock = lateral ? typed(state.klock) : undefined;
+  if (klock !== undefined) input.lock_in_coefficient_n_s_m = klock;
   const codes = codesInput(state.codes);
   return codes ? { ...input, codes } : input;
 }
@@ -122,7 +161,8 @@ function codesInput(codes) {
 
 /** The same bridge at every HiVOSS traffic class (for the verdicts). */
 export function trafficClassInput(input) {
-  return { bridge: input.bridge, traffic_classes: trafficClassNames() };
+  const lockIn = input.lock_in_coefficient_n_s_m;
+  return { bridge: input.bridge, traffic_classes: trafficClassNames(), ...(lockIn === undefined ? {} : { lock_in_coefficient_n_s_m: lockIn }) };
 }
 
 /** The core's `simulate` document: the assessment input (without the design codes, which the

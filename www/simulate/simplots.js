@@ -6,7 +6,7 @@
 // drawn in its own task so no main-thread task grows long while workers run.
 import uPlot from "../vendor/uPlot.esm.js";
 import { draw, densityColor } from "../plots.js";
-import { METHODS, formatNumber } from "../methods.js";
+import { METHODS, formatNumber, hasMethod, methodValue } from "../methods.js";
 
 const rhoLabel = (rho) => `ρ ${formatNumber(rho)}`;
 const DASHED = [6, 4];
@@ -29,9 +29,9 @@ function drawStepPdf(mode, assessment) {
     series.push(
       { label: `simulated ${rhoLabel(r.density_ped_m2)}`, stroke: color, width: 1.5 },
       { label: `Gaussian fit ${rhoLabel(r.density_ped_m2)}`, stroke: color, dash: DASHED },
-      { label: `M-GESM ${rhoLabel(r.density_ped_m2)}`, stroke: color, dash: DOTTED, width: 1.5 },
+      ...(h.mgesm_per_hz ? [{ label: `M-GESM ${rhoLabel(r.density_ped_m2)}`, stroke: color, dash: DOTTED, width: 1.5 }] : []),
     );
-    tables.push([h.bin_centre_hz, h.density_per_hz, h.gaussian_fit_per_hz, h.mgesm_per_hz]);
+    tables.push([h.bin_centre_hz, h.density_per_hz, h.gaussian_fit_per_hz, ...(h.mgesm_per_hz ? [h.mgesm_per_hz] : [])]);
   }
   draw("sim-plot-pdf", { xLabel: "n [Hz]", yLabel: "p_N [1/Hz]", series, data: joined(tables) });
 }
@@ -47,6 +47,7 @@ function within([x, y], from, to) {
  * reaches 5 Hz but holds nothing beyond the first harmonic). */
 function drawPsd(id, mode, modeIndex, assessment, simulated, spectral, methods, yLabel) {
   const spectra = assessment.modes[modeIndex].spectra;
+  if (!spectra) return; // a lateral mode: no spectral model (GESM, M-GESM are vertical)
   const [from, to] = [spectra.frequency_hz[0], spectra.frequency_hz.at(-1)];
   const series = [];
   const tables = [];
@@ -67,7 +68,8 @@ function drawPsd(id, mode, modeIndex, assessment, simulated, spectral, methods, 
 function drawAmax(mode, modeIndex, assessment) {
   const results = [...mode.results].sort((a, b) => a.density_ped_m2 - b.density_ped_m2);
   const spectral = (r) => assessment.modes[modeIndex].results[spectralIndex(assessment, r.density_ped_m2)];
-  const methods = METHODS.filter((m) => m.key !== "hivoss_sdof_without_psi");
+  // the methods the assessment has for this mode (a lateral mode: the HiVOSS SDOF only)
+  const methods = METHODS.filter((m) => m.key !== "hivoss_sdof_without_psi" && results.every((r) => hasMethod(m, spectral(r) ?? {})));
   draw("sim-plot-amax", {
     xLabel: "ρ [ped/m²]",
     yLabel: "a_max [m/s²]",
@@ -86,7 +88,7 @@ function drawAmax(mode, modeIndex, assessment) {
       results.map((r) => r.acceleration.a_max_p95_m_s2),
       results.map((r) => r.calibrated_mgesm?.gaussian.a_max_m_s2 ?? null),
       results.map((r) => r.calibrated_mgesm?.histogram.a_max_m_s2 ?? null),
-      ...methods.map((m) => results.map((r) => m.value(spectral(r)))),
+      ...methods.map((m) => results.map((r) => methodValue(m, spectral(r)) ?? null)),
     ],
   });
 }

@@ -1,0 +1,225 @@
+// A vertical and a lateral mode in one request, set like a user in Debian's headless Chromium:
+// the deck of examples/lateral-and-vertical.json with both codes on, "+ Add mode", the new mode's
+// frequency typed and "Lateral" chosen, the deck's mass per metre typed; both tables read off the
+// page and checked against `footbridge assess` of the same input to 3 significant digits (the
+// vertical table has the vertical mode only; the lateral table the HiVOSS lateral SDOF with its
+// lateral class and lock-in flag, Dallard's N_L and critical density, stable / UNSTABLE; the codes'
+// lateral tables Sétra lateral and the UK NA D against D_crit); the URL round trip of dir=, mpm=;
+// the a_max plot's lock-in marks; CSV export; no console error. Screenshot in e2e/artifacts/.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { mkdirSync, readFileSync } from "node:fs";
+import { join } from "node:path";
+import { ROOT, serveSite, startBrowser, watchPage } from "./serve.mjs";
+import { runCli } from "./cli.mjs";
+
+const ARTIFACTS = join(ROOT, "e2e/artifacts");
+const VERTICAL_URL = "?L=100&B=3&f=2&M=60000&xi=0.008&rho=0.1,0.5,1.5&setra=II&setra_comfort=minimum&ukna=C";
+const METHOD_VALUES = {
+  hivoss_sdof: (r) => r.hivoss_sdof.a_max_m_s2,
+  hivoss_sdof_without_psi: (r) => r.hivoss_sdof.a_max_without_psi_m_s2,
+  hivoss_rs: (r) => r.hivoss_rs.a_max_m_s2,
+  gesm: (r) => r.gesm.a_max_m_s2,
+  mgesm: (r) => r.mgesm.a_max_m_s2,
+};
+
+let site;
+let browser;
+let page;
+let problems;
+
+/** The CLI's input: examples/lateral-and-vertical.json with the page's shapes (a sine, k = 1) and the UK NA factors (1). */
+function expectedInput() {
+  const input = JSON.parse(readFileSync(join(ROOT, "examples/lateral-and-vertical.json"), "utf8"));
+  for (const mode of input.bridge.modes) mode.shape = { sine_half_waves: 1 };
+  input.codes.uk_na = { class: "C", k1: 1, k2: 1, k3: 1, k4: 1 };
+  return input;
+}
+
+function assertThreeDigits(shown, expected, what) {
+  const value = Number.parseFloat(shown);
+  assert.ok(Number.isFinite(value), `${what}: "${shown}" is a number`);
+  if (expected === 0) return assert.equal(value, 0, what);
+  const halfUnit = 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(expected))) - 2);
+  assert.ok(Math.abs(value - expected) <= halfUnit, `${what}: page ${shown}, CLI ${expected}`);
+}
+
+/** Both tables and the lateral code tables as shown. */
+function readPage() {
+  return page.evaluate(() => {
+    const rows = (selector) =>
+      [...document.querySelectorAll(selector)].map((row) => ({
+        mode: Number(row.dataset.mode),
+        density: row.dataset.density === undefined ? undefined : Number(row.dataset.density),
+        methods: Object.fromEntries([...row.querySelectorAll("td[data-method]")].map((td) => [td.dataset.method, {
+          shown: td.querySelector(".value").textContent, comfort: td.querySelector(".cl")?.textContent ?? null,
+        }])),
+        cells: Object.fromEntries([...row.querySelectorAll("td[data-key]")].map((td) => [td.dataset.key, {
+          shown: td.querySelector(".value")?.textContent ?? td.textContent, value: td.dataset.value,
+          comfort: td.querySelector(".cl")?.textContent ?? null,
+        }])),
+      }));
+    return {
+      vertical: rows("#results-table tbody tr"),
+      lateral: rows("#lateral-table tbody tr"),
+      codeTables: [...document.querySelectorAll("#lateral-code-tables table")].map((t) => ({
+        caption: t.caption.textContent,
+        rows: [...t.tBodies[0].rows].map((row) => ({
+          mode: Number(row.dataset.mode),
+          cells: Object.fromEntries([...row.querySelectorAll("td[data-key]")].map((td) => [td.dataset.key, { shown: td.querySelector(".value")?.textContent ?? td.textContent, value: td.dataset.value }])),
+        })),
+      })),
+      legend: document.querySelector("#lateral-legend").textContent.replace(/\s+/g, " ").trim(),
+    };
+  });
+}
+
+function assertPageMatches(shown, report) {
+  const [vertical, lateral] = report.modes;
+  assert.equal(vertical.direction, undefined);
+  assert.equal(lateral.direction, "lateral");
+  // the vertical table: the vertical mode only, every method
+  assert.deepEqual(shown.vertical.map((r) => r.mode), vertical.results.map(() => 0), "the vertical table has the vertical mode only");
+  for (const [i, row] of shown.vertical.entries()) {
+    const result = vertical.results[i];
+    assert.equal(row.density, result.density_ped_m2);
+    assert.deepEqual(Object.keys(row.methods).sort(), Object.keys(METHOD_VALUES).sort(), "every vertical method, no blank column");
+    for (const [method, value] of Object.entries(METHOD_VALUES)) {
+      assertThreeDigits(row.methods[method].shown, value(result), `vertical ρ ${result.density_ped_m2} ${method}`);
+      if (method !== "hivoss_sdof_without_psi") assert.equal(row.methods[method].comfort, result[method].comfort_class);
+    }
+  }
+  // the lateral table
+  assert.deepEqual(shown.lateral.map((r) => r.mode), lateral.results.map(() => 1), "the lateral table has the lateral mode");
+  for (const [i, row] of shown.lateral.entries()) {
+    const result = lateral.results[i];
+    const what = `lateral ρ ${result.density_ped_m2}`;
+    assert.equal(row.density, result.density_ped_m2);
+    assert.equal(result.hivoss_rs, undefined);
+    assertThreeDigits(row.cells.pedestrians.shown, result.pedestrians, `${what} Np`);
+    assertThreeDigits(row.cells.a_max_m_s2.shown, result.hivoss_sdof.a_max_m_s2, `${what} HiVOSS lateral a_max`);
+    assert.equal(row.cells.a_max_m_s2.comfort, result.hivoss_sdof.comfort_class, `${what} lateral class`);
+    assertThreeDigits(row.cells.psi.shown, result.hivoss_sdof.psi, `${what} ψ`);
+    assert.equal(row.cells.lock_in_risk.value, String(result.hivoss_sdof.lock_in_risk), `${what} lock-in risk`);
+    assert.equal(row.cells.lock_in_risk.shown, result.hivoss_sdof.lock_in_risk ? "lock-in risk" : "no");
+    assertThreeDigits(row.cells.critical_pedestrians.shown, result.lock_in.critical_pedestrians, `${what} N_L`);
+    assertThreeDigits(row.cells.critical_density_ped_m2.shown, result.lock_in.critical_density_ped_m2, `${what} critical density`);
+    assert.equal(row.cells.stable.value, String(result.lock_in.stable), `${what} stable`);
+    assert.equal(row.cells.stable.shown, result.lock_in.stable ? "stable" : "UNSTABLE");
+  }
+  assert.ok(lateral.results.some((r) => !r.lock_in.stable) && lateral.results.some((r) => r.hivoss_sdof.lock_in_risk), "the case shows UNSTABLE and the risk flag");
+  // the codes' lateral checks
+  const [setra, ukNa] = shown.codeTables;
+  assert.match(setra.caption, /Sétra 2006, lateral/);
+  const s = lateral.codes.setra;
+  const c = s.cases[0];
+  const sr = setra.rows[0].cells;
+  assertThreeDigits(sr.a_max_m_s2.shown, c.a_max_m_s2, "Sétra lateral a_max");
+  assertThreeDigits(sr.psi.shown, c.psi, "Sétra lateral ψ");
+  assertThreeDigits(sr.loaded_frequency_hz.shown, c.loaded_frequency_hz, "Sétra lateral loaded frequency");
+  assertThreeDigits(sr.lock_in_limit_m_s2.shown, s.lock_in_limit_m_s2, "Sétra lock-in limit");
+  assert.equal(sr.frequency_range.value, String(s.frequency_range));
+  assert.equal(sr.verdict.value, s.verdict.result);
+  assert.ok(sr.verdict.shown.includes(s.verdict.reason), "Sétra reason, the core's");
+  assert.match(ukNa.caption, /NA\.2\.44\.7/);
+  const u = lateral.codes.uk_na.lateral_stability;
+  const ur = ukNa.rows[0].cells;
+  for (const key of ["mass_per_m_kg", "pedestrian_mass_per_m_kg", "pedestrian_mass_damping_parameter", "d_crit"]) assertThreeDigits(ur[key].shown, u[key], `UK NA ${key}`);
+  assert.equal(ur.stable.value, String(u.stable));
+  assert.equal(ur.stable.shown, u.stable ? "stable" : "UNSTABLE");
+  assert.equal(ur.verdict.value, lateral.codes.uk_na.verdict.result);
+  assert.ok(ur.verdict.shown.includes(lateral.codes.uk_na.verdict.reason), "UK NA reason, the core's");
+}
+
+before(async () => {
+  site = await serveSite();
+  browser = await startBrowser();
+  page = await browser.context.newPage();
+  problems = watchPage(page);
+  mkdirSync(ARTIFACTS, { recursive: true });
+});
+
+after(async () => {
+  await browser?.close();
+  site?.stop();
+});
+
+let lateralUrl;
+
+test("a vertical and a lateral mode set like a user give both tables, the CLI's numbers to 3 digits", async () => {
+  await page.goto(site.url + VERTICAL_URL);
+  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  assert.equal(await page.locator("#lateral-panel").isHidden(), true, "no lateral panel for vertical modes");
+  assert.equal(await page.locator("#lateral-fields").isHidden(), true, "no lateral fields for vertical modes");
+  assert.equal(new URL(page.url()).searchParams.has("dir"), false, "vertical modes: no dir= in the link");
+  await page.click("#add-mode");
+  await page.waitForSelector("#dir1");
+  await page.fill("#f1", "0.9");
+  await page.getByLabel("Direction").nth(1).selectOption({ label: "Lateral" });
+  await page.waitForSelector("#lateral-fields:not([hidden])");
+  await page.getByLabel(/Deck mass per metre/).fill("1200");
+  await page.waitForFunction(() => {
+    const q = new URL(location.href).searchParams;
+    return q.get("dir") === "v,l" && q.get("mpm") === "1200" && q.get("f") === "2,0.9" && document.body.dataset.state === "ready";
+  });
+  await page.waitForSelector("#lateral-panel:not([hidden]) #lateral-table tbody tr");
+  await page.waitForFunction(() => document.querySelectorAll("#lateral-code-tables table").length === 2);
+  const report = runCli(["assess", "-"], JSON.stringify(expectedInput()));
+  const shown = await readPage();
+  assertPageMatches(shown, report);
+  assert.equal(shown.legend, "Lateral: CL1 max. comfort ≤ 0.1 CL2 medium ≤ 0.3 CL3 minimum ≤ 0.8 CL4 unacceptable > 0.8 m/s²", "the core's lateral classes");
+  lateralUrl = page.url();
+  await page.screenshot({ path: join(ARTIFACTS, "lateral.png"), fullPage: true });
+});
+
+test("the link round-trips dir= and mpm=: the same form and tables", async () => {
+  await page.goto(lateralUrl);
+  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  assert.equal(await page.inputValue("#dir0"), "v");
+  assert.equal(await page.inputValue("#dir1"), "l");
+  assert.equal(await page.inputValue("#mpm"), "1200");
+  assert.equal(await page.inputValue("#klock"), "300");
+  assert.equal(new URL(page.url()).search, new URL(lateralUrl).search);
+  assertPageMatches(await readPage(), runCli(["assess", "-"], JSON.stringify(expectedInput())));
+});
+
+test("the a_max plot of the lateral mode marks the lock-in trigger and the critical density", async () => {
+  await page.waitForFunction(() => Number(document.body.dataset.plots) >= 1);
+  await page.selectOption("#plot-mode", "1");
+  await page.waitForFunction(() => document.querySelector("#plot-amax-note").textContent.includes("critical density"));
+  const note = await page.textContent("#plot-amax-note");
+  const report = runCli(["assess", "-"], JSON.stringify(expectedInput()));
+  const critical = report.modes[1].results[0].lock_in.critical_density_ped_m2;
+  assert.ok(note.includes(`ρ_L = ${Number(critical.toPrecision(4))} ped/m²`), note);
+  assert.ok(note.includes("lock-in trigger 0.1 m/s²"), note);
+  const legend = await page.$$eval("#plot-amax .u-legend .u-label", (labels) => labels.map((l) => l.textContent));
+  assert.ok(legend.some((l) => l.startsWith("lock-in trigger")), legend.join(" | "));
+  assert.ok(!legend.some((l) => /GESM|RS/.test(l)), "no vertical-only method for a lateral mode");
+  await page.selectOption("#plot-mode", "0");
+  await page.waitForFunction(() => document.querySelector("#plot-amax-note").textContent === "");
+});
+
+test("CSV export has the lateral columns; the vertical-only methods are empty for the lateral mode", async () => {
+  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
+  const path = join(ARTIFACTS, "lateral-report.csv");
+  await download.saveAs(path);
+  const [header, ...rows] = readFileSync(path, "utf8").trim().split("\n");
+  const columns = header.split(",");
+  const report = runCli(["assess", "-"], JSON.stringify(expectedInput()));
+  const at = (row, name) => row.split(",")[columns.indexOf(name)];
+  assert.equal(rows.length, 6);
+  const lateralRow = rows[3];
+  assert.equal(at(lateralRow, "direction"), "lateral");
+  assert.equal(at(rows[0], "direction"), "vertical");
+  assert.equal(at(lateralRow, "gesm_a_max_m_s2"), "");
+  const r = report.modes[1].results[0];
+  assertThreeDigits(at(lateralRow, "hivoss_sdof_a_max_m_s2"), r.hivoss_sdof.a_max_m_s2, "CSV lateral a_max");
+  assertThreeDigits(at(lateralRow, "lock_in_critical_pedestrians"), r.lock_in.critical_pedestrians, "CSV N_L");
+  assert.equal(at(lateralRow, "lock_in_stable"), String(r.lock_in.stable));
+  assertThreeDigits(at(lateralRow, "uk_na_lateral_pedestrian_mass_damping_parameter"), report.modes[1].codes.uk_na.lateral_stability.pedestrian_mass_damping_parameter, "CSV D");
+});
+
+test("no console error and no request leaving 127.0.0.1", () => {
+  assert.deepEqual(problems.consoleErrors, []);
+  assert.deepEqual(problems.offHostRequests, []);
+});
