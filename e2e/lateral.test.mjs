@@ -36,6 +36,27 @@ function expectedInput() {
   return input;
 }
 
+/** The fields of CSV text, quoted fields (the codes' reasons hold commas) read whole. */
+function csvRows(text) {
+  const rows = [[]];
+  let field = "";
+  let quoted = false;
+  for (let i = 0; i < text.length; i += 1) {
+    const ch = text[i];
+    if (quoted) {
+      if (ch === '"' && text[i + 1] === '"') (field += '"'), (i += 1);
+      else if (ch === '"') quoted = false;
+      else field += ch;
+    } else if (ch === '"') quoted = true;
+    else if (ch === ",") rows.at(-1).push(field), (field = "");
+    else if (ch === "\n") rows.at(-1).push(field), (field = ""), rows.push([]);
+    else field += ch;
+  }
+  if (rows.at(-1).length === 0 && field === "") rows.pop();
+  else rows.at(-1).push(field);
+  return rows;
+}
+
 function assertThreeDigits(shown, expected, what) {
   const value = Number.parseFloat(shown);
   assert.ok(Number.isFinite(value), `${what}: "${shown}" is a number`);
@@ -203,10 +224,9 @@ test("CSV export has the lateral columns; the vertical-only methods are empty fo
   const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
   const path = join(ARTIFACTS, "lateral-report.csv");
   await download.saveAs(path);
-  const [header, ...rows] = readFileSync(path, "utf8").trim().split("\n");
-  const columns = header.split(",");
+  const [columns, ...rows] = csvRows(readFileSync(path, "utf8"));
   const report = runCli(["assess", "-"], JSON.stringify(expectedInput()));
-  const at = (row, name) => row.split(",")[columns.indexOf(name)];
+  const at = (row, name) => row[columns.indexOf(name)];
   assert.equal(rows.length, 6);
   const lateralRow = rows[3];
   assert.equal(at(lateralRow, "direction"), "lateral");
