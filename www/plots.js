@@ -90,6 +90,8 @@ function drawMarkX(u, { x, label, color }) {
   ctx.stroke();
   ctx.fillStyle = color;
   ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
+  ctx.textAlign = "left";
+  ctx.textBaseline = "alphabetic";
   ctx.fillText(label, px + 4 * devicePixelRatio, bbox.top + 26 * devicePixelRatio);
   ctx.restore();
 }
