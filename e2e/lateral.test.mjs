@@ -5,7 +5,8 @@
 // vertical table has the vertical mode only; the lateral table the HiVOSS lateral SDOF with its
 // lateral class and lock-in flag, Dallard's N_L and critical density, stable / UNSTABLE; the codes'
 // lateral tables Sétra lateral and the UK NA D against D_crit); the URL round trip of dir=, mpm=;
-// the a_max plot's lock-in marks; CSV export; no console error. Screenshot in e2e/artifacts/.
+// the a_max plot's lock-in marks; CSV export; an out-of-range k and an unknown direction marked with
+// the core's messages; no console error. Screenshot in e2e/artifacts/.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { mkdirSync, readFileSync } from "node:fs";
@@ -237,6 +238,23 @@ test("CSV export has the lateral columns; the vertical-only methods are empty fo
   assertThreeDigits(at(lateralRow, "lock_in_critical_pedestrians"), r.lock_in.critical_pedestrians, "CSV N_L");
   assert.equal(at(lateralRow, "lock_in_stable"), String(r.lock_in.stable));
   assertThreeDigits(at(lateralRow, "uk_na_lateral_pedestrian_mass_damping_parameter"), report.modes[1].codes.uk_na.lateral_stability.pedestrian_mass_damping_parameter, "CSV D");
+});
+
+test("a lock-in k out of range and a direction the page does not offer are marked with the core's messages", async () => {
+  await page.goto(lateralUrl);
+  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  await page.getByLabel(/Lock-in coefficient k/).fill("2500");
+  await page.waitForFunction(() => document.body.dataset.state === "invalid");
+  assert.equal(new URL(page.url()).searchParams.get("klock"), "2500");
+  assert.match(await page.locator('.field[data-field="klock"] .field-error').textContent(), /2500 is out of range: allowed \[1, 2000\] N·s\/m/);
+  assert.equal(await page.getAttribute("#klock", "aria-invalid"), "true");
+  await page.getByLabel(/Lock-in coefficient k/).fill("300");
+  await page.waitForFunction(() => document.body.dataset.state === "ready" && !new URL(location.href).searchParams.has("klock"));
+
+  await page.goto(lateralUrl.replace("dir=v,l", "dir=v,x"));
+  await page.waitForFunction(() => document.body.dataset.state === "invalid");
+  assert.equal(await page.inputValue("#dir1"), "x");
+  assert.match(await page.locator('.field[data-field="dir1"] .field-error').textContent(), /"x" is not a mode direction/);
 });
 
 test("no console error and no request leaving 127.0.0.1", () => {
