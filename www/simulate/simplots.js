@@ -47,8 +47,10 @@ function within([x, y], from, to) {
  * reaches 5 Hz but holds nothing beyond the first harmonic). */
 function drawPsd(id, mode, modeIndex, assessment, simulated, spectral, methods, yLabel) {
   const spectra = assessment.modes[modeIndex].spectra;
-  if (!spectra) return; // a lateral mode: no spectral model (GESM, M-GESM are vertical)
-  const [from, to] = [spectra.frequency_hz[0], spectra.frequency_hz.at(-1)];
+  // a lateral mode: no spectral model (GESM, M-GESM are vertical), the simulated psd alone up to
+  // 2.5 Hz (the lateral force is at half the step frequency)
+  if (!spectra) methods = [];
+  const [from, to] = spectra ? [spectra.frequency_hz[0], spectra.frequency_hz.at(-1)] : [0, 2.5];
   const series = [];
   const tables = [];
   for (const r of mode.results) {
@@ -74,6 +76,7 @@ function drawAmax(mode, modeIndex, assessment) {
     xLabel: "ρ [ped/m²]",
     yLabel: "a_max [m/s²]",
     bands: true,
+    lateral: mode.direction === "lateral", // the lateral comfort classes behind a lateral mode
     points: true,
     series: [
       { label: "simulated mean", stroke: "#111", width: 2.5 },
