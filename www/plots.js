@@ -4,14 +4,15 @@
 import uPlot from "./vendor/uPlot.esm.js";
 import { METHODS, comfortBands, formatNumber, hasMethod, isLateral } from "./methods.js";
 import { chartCodeSeries } from "./codes.js";
+import { referenceClasses } from "./core.js";
 
 const DENSITY_COLORS = ["#1f5fa8", "#c0392b", "#1e8449", "#8e44ad", "#e67e22", "#16a085", "#7f8c8d", "#d35400"];
 export const densityColor = (i) => DENSITY_COLORS[i % DENSITY_COLORS.length];
 const plots = new Map();
 
-/** The HiVOSS lateral lock-in trigger [m/s²] the a_max plot of a lateral mode marks (a line on the
- * plot: the report flags each density itself, `hivoss_sdof.lock_in_risk`). */
-const LOCK_IN_TRIGGER_M_S2 = 0.1;
+/** The HiVOSS lateral lock-in trigger [m/s²] the a_max plot of a lateral mode marks, as the core
+ * hands it out (the report flags each density itself, `hivoss_sdof.lock_in_risk`). */
+const lockInTrigger = () => referenceClasses().lateral_lock_in_trigger_m_s2;
 const LOCK_IN_COLOR = "#8e1b10";
 
 /** uPlot hook: the HiVOSS comfort classes as coloured bands behind the curves (`lateral`: the lateral limits). */
@@ -111,13 +112,13 @@ function drawAmaxByDensity(mode) {
   const series = methods.map((m) => ({ label: lateral ? `${m.short} lateral` : m.short, stroke: m.color, dash: m.dash }));
   const data = [density, ...methods.map((m) => results.map((r) => m.value(r)))];
   if (lateral) {
-    series.push({ label: `lock-in trigger ${formatNumber(LOCK_IN_TRIGGER_M_S2)} m/s²`, stroke: LOCK_IN_COLOR, width: 1.5, dash: [2, 3], points: { show: false } });
-    data.push(density.map(() => LOCK_IN_TRIGGER_M_S2));
+    series.push({ label: `lock-in trigger ${formatNumber(lockInTrigger())} m/s²`, stroke: LOCK_IN_COLOR, width: 1.5, dash: [2, 3], points: { show: false } });
+    data.push(density.map(() => lockInTrigger()));
   }
   const note = document.getElementById("plot-amax-note");
   if (note) {
     note.textContent = lateral
-      ? `(lateral mode ${mode.index + 1}: dotted, the lock-in trigger ${formatNumber(LOCK_IN_TRIGGER_M_S2)} m/s²; dashed vertical, the critical density ρ_L = ${formatNumber(critical)} ped/m²)`
+      ? `(lateral mode ${mode.index + 1}: dotted, the lock-in trigger ${formatNumber(lockInTrigger())} m/s²; dashed vertical, the critical density ρ_L = ${formatNumber(critical)} ped/m²)`
       : "";
   }
   draw("plot-amax", {

@@ -148,6 +148,8 @@ pub struct ReferenceClasses {
     pub comfort_classes: Vec<ComfortClassLimit>,
     /// The same classes with their lateral limits.
     pub lateral_comfort_classes: Vec<ComfortClassLimit>,
+    /// The lateral acceleration above which HiVOSS flags a lock-in risk \[m/s²\].
+    pub lateral_lock_in_trigger_m_s2: f64,
     pub traffic_classes: Vec<TrafficClassLoad>,
 }
 
@@ -170,6 +172,7 @@ pub fn reference_classes() -> ReferenceClasses {
                 upper_m_s2: name.lateral_upper_limit_m_s2(),
             })
             .collect(),
+        lateral_lock_in_trigger_m_s2: super::hivoss_lateral::LOCK_IN_TRIGGER_M_S2,
         traffic_classes: TrafficClass::ALL
             .into_iter()
             .map(|name| TrafficClassLoad {
@@ -217,6 +220,7 @@ mod tests {
                     {"name": "CL3", "upper_m_s2": 0.8},
                     {"name": "CL4"},
                 ],
+                "lateral_lock_in_trigger_m_s2": 0.1,
                 "traffic_classes": [
                     {"name": "TC1", "pedestrians": 15},
                     {"name": "TC2", "density_ped_m2": 0.2},
