@@ -1,5 +1,6 @@
 //! Benchmarks of the analytic core: one `assess` of the paper's De Gasperi
-//! example (alone and with both design codes) and a 400-point design chart.
+//! example (alone, with both design codes, with a 1 001-station sampled shape)
+//! and a 400-point design chart.
 //! Results are recorded in the README.
 
 // criterion does not build for wasm32 (`clippy --target wasm32-unknown-unknown`): there
@@ -67,6 +68,18 @@ mod native {
             "remedies: de-gasperi + target CL1 (required damping)",
             |b| b.iter(|| assess(black_box(&target), AssessOptions::default())),
         );
+        // an FE-style shape: 1 001 stations of sin(πx/L) (GESM's χ, Eq 14, per density)
+        let samples: Vec<String> = (0..1001)
+            .map(|i| format!("{}", (std::f64::consts::PI * i as f64 / 1000.0).sin()))
+            .collect();
+        let sampled = parse_assess_json(&DE_GASPERI.replace(
+            "\"shape\": { \"sine_half_waves\": 1 }",
+            &format!("\"shape\": {{ \"samples\": [{}] }}", samples.join(", ")),
+        ))
+        .expect("sampled example parses");
+        c.bench_function("assess de-gasperi with a 1001-station sampled sine", |b| {
+            b.iter(|| assess(black_box(&sampled), AssessOptions::default()))
+        });
         let range = ChartRange::new(1.0, 5.0, 400).expect("valid range");
         c.bench_function("chart 400 points x 4 densities", |b| {
             b.iter(|| chart(black_box(&input), range))
