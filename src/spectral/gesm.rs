@@ -228,7 +228,7 @@ fn exp_weighted_cubic_integral(c: &[f64; 4], s0: f64, kappa: f64) -> f64 {
 /// \[m\], e^{−C(r−ε)} beyond, C = `decay_per_m` \[1/m\]). On lag interval j,
 /// r = (j+s)h and dr = h ds, so χ = 2h² Σ_j ∫₀¹ Coh((j+s)h) p_j(s) ds: the
 /// near part (s < ε/h − j) is a polynomial integral, the tail one
-/// [`exp_weighted_cubic_integral`] scaled by e^{−C(r₀−ε)} at its start r₀.
+/// `exp_weighted_cubic_integral` scaled by e^{−C(r₀−ε)} at its start r₀.
 /// C = 0 gives (∫φ dx)², C = +∞ the integral over |x − x'| < ε.
 pub fn admittance_sampled_m2(
     values: &[f64],
