@@ -13,11 +13,14 @@ for example in examples/*.json; do
   # the assessment document: the example less the simulation's own fields
   python3 -c 'import json, sys
 doc = json.load(open(sys.argv[1]))
-for key in ("traffic", "runs", "seed", "duration_s"): doc.pop(key, None)
+for key in ("traffic", "runs", "seed", "duration_s", "lateral_force_amplitude_n",
+            "lateral_feedback_n_s_m"): doc.pop(key, None)
 print(json.dumps(doc))' "$example" > "$out/$name.assess.input.json"
-  "$bin" assess "$out/$name.assess.input.json" > "$out/$name.assess.json"
-  "$bin" assess "$out/$name.assess.input.json" --spectra > "$out/$name.spectra.json"
-  "$bin" chart "$out/$name.assess.input.json" --from 1 --to 5 --points 41 > "$out/$name.chart.json"
+  # an input refused is compared by its error line
+  "$bin" assess "$out/$name.assess.input.json" > "$out/$name.assess.json" 2>&1 || true
+  "$bin" assess "$out/$name.assess.input.json" --spectra > "$out/$name.spectra.json" 2>&1 || true
+  "$bin" chart "$out/$name.assess.input.json" --from 1 --to 5 --points 41 \
+    > "$out/$name.chart.json" 2>&1 || true
   for traffic in given crowd; do
     python3 - "$example" "$traffic" > "$out/$name.simulate-$traffic.input.json" <<'PY'
 import json, sys
@@ -29,7 +32,7 @@ if sys.argv[2] == "crowd":
 print(json.dumps(doc))
 PY
     "$bin" simulate "$out/$name.simulate-$traffic.input.json" --quiet \
-      > "$out/$name.simulate-$traffic.json"
+      > "$out/$name.simulate-$traffic.json" 2>&1 || true
   done
 done
 echo "snapshot of $(ls "$out" | wc -l) files in $out"
