@@ -6,20 +6,12 @@
 // error, no request leaving 127.0.0.1, and a screenshot (e2e/artifacts/).
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync, readFileSync } from "node:fs";
+import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ROOT, serveSite, startBrowser, watchPage } from "./serve.mjs";
-import { runCli } from "./cli.mjs";
+import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
+import { METHOD_VALUES, runCli } from "./cli.mjs";
 
-const ARTIFACTS = join(ROOT, "e2e/artifacts");
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
-const METHOD_VALUES = {
-  hivoss_sdof: (r) => r.hivoss_sdof.a_max_m_s2,
-  hivoss_sdof_without_psi: (r) => r.hivoss_sdof.a_max_without_psi_m_s2,
-  hivoss_rs: (r) => r.hivoss_rs.a_max_m_s2,
-  gesm: (r) => r.gesm.a_max_m_s2,
-  mgesm: (r) => r.mgesm.a_max_m_s2,
-};
 
 let site;
 let browser;
@@ -69,18 +61,14 @@ function assertTableMatches(cells, report) {
 const settle = (generation) =>
   page.waitForFunction((g) => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) >= g, generation);
 
+let opened;
+
 before(async () => {
-  site = await serveSite();
-  browser = await startBrowser();
-  page = await browser.context.newPage();
-  problems = watchPage(page);
-  mkdirSync(ARTIFACTS, { recursive: true });
+  opened = await openSitePage();
+  ({ site, browser, page, problems } = opened);
 });
 
-after(async () => {
-  await browser?.close();
-  site?.stop();
-});
+after(async () => opened?.close());
 
 test("a De Gasperi link shows the native CLI's numbers to 3 significant digits", async () => {
   await page.goto(site.url + DE_GASPERI_URL);

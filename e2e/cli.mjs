@@ -35,3 +35,12 @@ export function cliPath() {
 export function runCli(args, input) {
   return JSON.parse(execFileSync(cliPath(), args, { input, maxBuffer: 256 * 1024 * 1024 }));
 }
+
+/** A result's a_max of each method the page's results table shows, by the table's method keys. */
+export const METHOD_VALUES = {
+  hivoss_sdof: (r) => r.hivoss_sdof.a_max_m_s2,
+  hivoss_sdof_without_psi: (r) => r.hivoss_sdof.a_max_without_psi_m_s2,
+  hivoss_rs: (r) => r.hivoss_rs.a_max_m_s2,
+  gesm: (r) => r.gesm.a_max_m_s2,
+  mgesm: (r) => r.mgesm.a_max_m_s2,
+};

@@ -9,12 +9,11 @@
 // no console error. Screenshots go to e2e/artifacts/.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync, readFileSync } from "node:fs";
+import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ROOT, serveSite, startBrowser, watchPage } from "./serve.mjs";
+import { ARTIFACTS, ROOT, openSitePage, watchPage } from "./serve.mjs";
 import { runCli } from "./cli.mjs";
 
-const ARTIFACTS = join(ROOT, "e2e/artifacts");
 // the Sétra guide's example (L 38.85 m, B 2.5 m, 2.16 Hz, 28 283 kg, ξ 0.6 %), as examples/setra-warren-truss.json
 const WARREN_URL = "?L=38.85&B=2.5&f=2.16&M=28283&xi=0.006&rho=0.5,0.8,1";
 const K1_ROW = "0.8 — school, stadium or high-usage primary route";
@@ -146,18 +145,14 @@ function contrast(a, b) {
 
 const settled = () => page.waitForFunction(() => document.body.dataset.state === "ready");
 
+let opened;
+
 before(async () => {
-  site = await serveSite();
-  browser = await startBrowser();
-  page = await browser.context.newPage();
-  problems = watchPage(page);
-  mkdirSync(ARTIFACTS, { recursive: true });
+  opened = await openSitePage();
+  ({ site, browser, page, problems } = opened);
 });
 
-after(async () => {
-  await browser?.close();
-  site?.stop();
-});
+after(async () => opened?.close());
 
 test("choosing Sétra II and UK NA C (k₁ by name) shows the CLI's verdicts and numbers to 3 significant digits", async () => {
   await page.goto(site.url + WARREN_URL);

@@ -9,20 +9,12 @@
 // the core's messages; no console error. Screenshot in e2e/artifacts/.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync, readFileSync } from "node:fs";
+import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ROOT, serveSite, startBrowser, watchPage } from "./serve.mjs";
-import { runCli } from "./cli.mjs";
+import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
+import { METHOD_VALUES, runCli } from "./cli.mjs";
 
-const ARTIFACTS = join(ROOT, "e2e/artifacts");
 const VERTICAL_URL = "?L=100&B=3&f=2&M=60000&xi=0.008&rho=0.1,0.5,1.5&setra=II&setra_comfort=minimum&ukna=C";
-const METHOD_VALUES = {
-  hivoss_sdof: (r) => r.hivoss_sdof.a_max_m_s2,
-  hivoss_sdof_without_psi: (r) => r.hivoss_sdof.a_max_without_psi_m_s2,
-  hivoss_rs: (r) => r.hivoss_rs.a_max_m_s2,
-  gesm: (r) => r.gesm.a_max_m_s2,
-  mgesm: (r) => r.mgesm.a_max_m_s2,
-};
 
 let site;
 let browser;
@@ -153,18 +145,14 @@ function assertPageMatches(shown, report) {
   assert.ok(ur.verdict.shown.includes(lateral.codes.uk_na.verdict.reason), "UK NA reason, the core's");
 }
 
+let opened;
+
 before(async () => {
-  site = await serveSite();
-  browser = await startBrowser();
-  page = await browser.context.newPage();
-  problems = watchPage(page);
-  mkdirSync(ARTIFACTS, { recursive: true });
+  opened = await openSitePage();
+  ({ site, browser, page, problems } = opened);
 });
 
-after(async () => {
-  await browser?.close();
-  site?.stop();
-});
+after(async () => opened?.close());
 
 let lateralUrl;
 

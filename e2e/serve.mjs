@@ -2,13 +2,15 @@
 // 127.0.0.1, here on a free port) and start Debian's Chromium headless with
 // playwright-core, a fresh profile, no background networking.
 import { spawn } from "node:child_process";
-import { mkdtempSync, rmSync } from "node:fs";
+import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
 
 export const ROOT = join(dirname(fileURLToPath(import.meta.url)), "..");
+/** Where the tests leave screenshots, downloads and PDFs. */
+export const ARTIFACTS = join(ROOT, "e2e", "artifacts");
 const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
 const CHROMIUM_ARGS = [
   "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -66,4 +68,25 @@ export function watchPage(page) {
     if (!local) problems.offHostRequests.push(request.url());
   });
   return problems;
+}
+
+/**
+ * What a test file's tests share: site/ served, one page in a fresh Chromium watched for console
+ * errors and requests off 127.0.0.1 (`problems`), the artifacts folder made; `close` ends both.
+ */
+export async function openSitePage() {
+  const site = await serveSite();
+  const browser = await startBrowser();
+  const page = await browser.context.newPage();
+  mkdirSync(ARTIFACTS, { recursive: true });
+  return {
+    site,
+    browser,
+    page,
+    problems: watchPage(page),
+    close: async () => {
+      await browser.close();
+      site.stop();
+    },
+  };
 }

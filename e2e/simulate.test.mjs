@@ -8,12 +8,11 @@
 // is cancelled: the workers are gone, the finished runs stay, the page works.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync, readFileSync } from "node:fs";
+import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ROOT, serveSite, startBrowser, watchPage } from "./serve.mjs";
+import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
 import { runCli } from "./cli.mjs";
 
-const ARTIFACTS = join(ROOT, "e2e/artifacts");
 const INPUT_FILE = join(ROOT, "tests/fixtures/crowd_short.input.json");
 // the same document as the fixture file, as calculator and panel settings
 const SHORT_URL = "?L=30&B=2&f=1.8&M=20000&xi=0.01&k=1&rho=0.4,0.8&traffic=crowd&runs=2&seed=3";
@@ -68,19 +67,15 @@ function worstDifference(a, b, path = "") {
   return { worst: 0, at: path };
 }
 
+let opened;
+
 before(async () => {
-  site = await serveSite();
-  browser = await startBrowser();
-  page = await browser.context.newPage();
-  problems = watchPage(page);
+  opened = await openSitePage();
+  ({ site, browser, page, problems } = opened);
   await page.addInitScript(instrument);
-  mkdirSync(ARTIFACTS, { recursive: true });
 });
 
-after(async () => {
-  await browser?.close();
-  site?.stop();
-});
+after(async () => opened?.close());
 
 test("a short crowd simulation runs in workers, shows progress and plots, never blocks the page, and equals the CLI", async (t) => {
   await page.goto(site.url + SHORT_URL);

@@ -5,7 +5,7 @@
 // the core's, every limit and name too (code_options).
 import { codeOptions } from "./core.js";
 import { classNumber, formatNumber, isLateral } from "./methods.js";
-import { el } from "./results.js";
+import { el, headedTable, numberCell } from "./results.js";
 
 /** How the page words and colours a verdict: the comfort classes' colours (pass as CL1, fail as
  * CL4, incomplete with CL3's border), the badge text white on a colour of at least 4.5:1. */
@@ -42,30 +42,6 @@ function verdictLine(code, result, mode) {
   return li;
 }
 
-/** A table with a caption, a header row (text and title per column) and a body. */
-function table(caption, columns) {
-  const node = el("table", "results-table code-table");
-  node.createCaption().textContent = caption;
-  const head = node.createTHead().insertRow();
-  for (const { label, title } of columns) {
-    const th = el("th", "", label);
-    th.scope = "col";
-    if (title) th.title = title;
-    head.append(th);
-  }
-  return { node, body: node.createTBody() };
-}
-
-/** A cell holding a number of the core (`data-key`, `data-value` for the tests; four digits shown). */
-function numberCell(row, key, value) {
-  const cell = row.insertCell();
-  cell.className = "num";
-  cell.dataset.key = key;
-  cell.dataset.value = value;
-  cell.textContent = formatNumber(value);
-  return cell;
-}
-
 function textCell(row, key, text) {
   const cell = row.insertCell();
   cell.dataset.key = key;
@@ -83,7 +59,7 @@ const SETRA_COLUMNS = [
 ];
 
 function setraTable(modes) {
-  const { node, body } = table("Sétra 2006 (vertical): every load case Table 2.5 requires", SETRA_COLUMNS);
+  const { node, body } = headedTable("results-table code-table", "Sétra 2006 (vertical): every load case Table 2.5 requires", SETRA_COLUMNS);
   for (const mode of modes) {
     const setra = mode.codes.setra;
     const limit = setraLimit(setra);
@@ -134,8 +110,8 @@ const UK_NA_LOADS = [
 ];
 
 function ukNaTables(modes) {
-  const perMode = table("UK NA to BS EN 1991-2, NA.2.44 (vertical): each mode", UK_NA_MODE_COLUMNS);
-  const loads = table("UK NA, NA.2.44.4-5: the walking group, the jogging group and the crowd", UK_NA_LOAD_COLUMNS);
+  const perMode = headedTable("results-table code-table", "UK NA to BS EN 1991-2, NA.2.44 (vertical): each mode", UK_NA_MODE_COLUMNS);
+  const loads = headedTable("results-table code-table", "UK NA, NA.2.44.4-5: the walking group, the jogging group and the crowd", UK_NA_LOAD_COLUMNS);
   for (const mode of modes) {
     const u = mode.codes.uk_na;
     const row = perMode.body.insertRow();

@@ -4,33 +4,10 @@
 // lateral checks (Sétra lateral, UK NA NA.2.44.7 D against D_crit). Shape only: every number,
 // class and verdict is the core's.
 import { formatNumber, isLateral } from "./methods.js";
-import { el, comfortBadge, densityLabel, modeRows, renderComfortLegend } from "./results.js";
+import { el, comfortBadge, densityLabel, headedTable, modeRows, numberCell, renderComfortLegend } from "./results.js";
 
 /** The report's lateral modes. */
 export const lateralModes = (report) => report.modes.filter(isLateral);
-
-function headed(caption, columns) {
-  const node = el("table", caption ? "results-table lateral-table code-table" : "results-table lateral-table");
-  if (caption) node.createCaption().textContent = caption;
-  const head = node.createTHead().insertRow();
-  for (const [label, title] of columns) {
-    const th = el("th", "", label);
-    th.scope = "col";
-    if (title) th.title = title;
-    head.append(th);
-  }
-  return { node, body: node.createTBody() };
-}
-
-/** A cell with a number of the core (`data-key`, `data-value` for the tests; four digits shown). */
-function numberCell(row, key, value) {
-  const cell = row.insertCell();
-  cell.className = "num";
-  cell.dataset.key = key;
-  if (value !== undefined) cell.dataset.value = value;
-  cell.append(el("span", "value", formatNumber(value)));
-  return cell;
-}
 
 function flagCell(row, key, flag, yes, no) {
   const cell = row.insertCell();
@@ -41,17 +18,17 @@ function flagCell(row, key, flag, yes, no) {
 }
 
 const LATERAL_COLUMNS = [
-  ["Mode"], ["ρ [ped/m²]"], ["Np", "pedestrians on the deck, ρ·B·L"],
-  ["HiVOSS lateral a_max [m/s²]", "HiVOSS SDOF with the lateral load (35 N) and ψ; the class on the lateral limits"],
-  ["ψ", "HiVOSS lateral reduction coefficient"],
-  ["Lock-in risk", "HiVOSS lateral lock-in trigger: a_max above 0.1 m/s², whatever the comfort class"],
-  ["N_L", "Dallard et al. (2001): the critical number of pedestrians 4πξfML/(k∫φ²dx)"],
-  ["ρ_L [ped/m²]", "the critical density N_L/(B·L)"],
-  ["Stability", "stable while ρ·B·L < N_L (net damping positive)"],
+  { label: "Mode" }, { label: "ρ [ped/m²]" }, { label: "Np", title: "pedestrians on the deck, ρ·B·L" },
+  { label: "HiVOSS lateral a_max [m/s²]", title: "HiVOSS SDOF with the lateral load (35 N) and ψ; the class on the lateral limits" },
+  { label: "ψ", title: "HiVOSS lateral reduction coefficient" },
+  { label: "Lock-in risk", title: "HiVOSS lateral lock-in trigger: a_max above 0.1 m/s², whatever the comfort class" },
+  { label: "N_L", title: "Dallard et al. (2001): the critical number of pedestrians 4πξfML/(k∫φ²dx)" },
+  { label: "ρ_L [ped/m²]", title: "the critical density N_L/(B·L)" },
+  { label: "Stability", title: "stable while ρ·B·L < N_L (net damping positive)" },
 ];
 
 function lateralTable(report) {
-  const { node, body } = headed("", LATERAL_COLUMNS);
+  const { node, body } = headedTable("results-table lateral-table", "", LATERAL_COLUMNS);
   modeRows(body, { modes: lateralModes(report) }, (row, mode, result, first) => {
     const modeCell = row.insertCell();
     if (first) modeCell.append(el("strong", "", `${mode.index + 1}`), el("span", "mode-info", ` ${formatNumber(mode.frequency_hz)} Hz, lateral`));
@@ -86,10 +63,10 @@ function verdictCell(row, verdict) {
 const governingCase = (setra) => setra.cases.reduce((a, b) => (a && a.a_max_m_s2 >= b.a_max_m_s2 ? a : b), undefined);
 
 function setraLateralTable(modes) {
-  const { node, body } = headed("Sétra 2006, lateral: the case Table 2.5 requires, against the lock-in limit", [
-    ["Mode"], ["Class"], ["Range", "Sétra lateral frequency range (1 maximum risk … 4 negligible)"], ["Case"], ["Harmonic"],
-    ["f loaded [Hz]"], ["ψ"], ["a_max [m/s²]"], ["Comfort", "the lateral comfort level a_max reaches"],
-    ["Lock-in limit [m/s²]", "above it the check fails whatever the comfort level"], ["Verdict"],
+  const { node, body } = headedTable("results-table lateral-table code-table", "Sétra 2006, lateral: the case Table 2.5 requires, against the lock-in limit", [
+    { label: "Mode" }, { label: "Class" }, { label: "Range", title: "Sétra lateral frequency range (1 maximum risk … 4 negligible)" }, { label: "Case" }, { label: "Harmonic" },
+    { label: "f loaded [Hz]" }, { label: "ψ" }, { label: "a_max [m/s²]" }, { label: "Comfort", title: "the lateral comfort level a_max reaches" },
+    { label: "Lock-in limit [m/s²]", title: "above it the check fails whatever the comfort level" }, { label: "Verdict" },
   ]);
   for (const mode of modes) {
     const setra = mode.codes.setra;
@@ -108,10 +85,10 @@ function setraLateralTable(modes) {
 }
 
 function ukNaLateralTable(modes) {
-  const { node, body } = headed("UK NA NA.2.44.7, lateral stability: D = m_bridge·ξ / m_pedestrians against Figure NA.11's D_crit", [
-    ["Mode"], ["Class"], ["m_bridge [kg/m]", "the deck's mass per metre (given, or 2M/L of a sine mode)"],
-    ["m_pedestrians [kg/m]", "ρ·b·70 kg/m with the class's crowd density"], ["D"], ["D_crit", "Figure NA.11 at the mode's frequency"],
-    ["Stability"], ["Verdict"],
+  const { node, body } = headedTable("results-table lateral-table code-table", "UK NA NA.2.44.7, lateral stability: D = m_bridge·ξ / m_pedestrians against Figure NA.11's D_crit", [
+    { label: "Mode" }, { label: "Class" }, { label: "m_bridge [kg/m]", title: "the deck's mass per metre (given, or 2M/L of a sine mode)" },
+    { label: "m_pedestrians [kg/m]", title: "ρ·b·70 kg/m with the class's crowd density" }, { label: "D" }, { label: "D_crit", title: "Figure NA.11 at the mode's frequency" },
+    { label: "Stability" }, { label: "Verdict" },
   ]);
   for (const mode of modes) {
     const u = mode.codes.uk_na;

@@ -9,6 +9,31 @@ export const el = (tag, className, text) => {
   return node;
 };
 
+/** A table of class `className` with a caption (none when empty), a header row of
+ * `{label, title}` columns, and a body to fill. */
+export function headedTable(className, caption, columns) {
+  const node = el("table", className);
+  if (caption) node.createCaption().textContent = caption;
+  const head = node.createTHead().insertRow();
+  for (const { label, title } of columns) {
+    const th = el("th", "", label);
+    th.scope = "col";
+    if (title) th.title = title;
+    head.append(th);
+  }
+  return { node, body: node.createTBody() };
+}
+
+/** A cell with a number of the core (`data-key`, and `data-value` for the tests; four digits shown). */
+export function numberCell(row, key, value) {
+  const cell = row.insertCell();
+  cell.className = "num";
+  cell.dataset.key = key;
+  if (value !== undefined) cell.dataset.value = value;
+  cell.append(el("span", "value", formatNumber(value)));
+  return cell;
+}
+
 export function comfortBadge(cl, lateral = false) {
   const badge = el("span", `cl ${cl}`, cl);
   badge.title = `${COMFORT_NAMES[cl]}${lateral ? " (lateral limits)" : ""}`;
