@@ -177,6 +177,9 @@ impl Engine {
     /// Runs `loads` (sampled at this engine's interval) from rest at t = 0 and
     /// records force steps [start·S, end·S) of `window` into `recording`
     /// (cleared first; S = substeps). The last trajectory sample ends the run.
+    /// Per trajectory interval: admit the walkers whose tracks have begun,
+    /// add each one's Eq 6 force to every mode's Eq 7 modal force, then step
+    /// every mode's Eq 3 through the interval's force steps.
     pub fn run(
         &self,
         loads: &WalkerLoads,
@@ -184,11 +187,35 @@ impl Engine {
         workspace: &mut EngineWorkspace,
         recording: &mut Recording,
     ) {
-        let substeps = self.substeps;
-        let modes = self.modes.len();
         let ws = workspace;
+        self.reset(ws, loads);
+        let end_sample = window.end_sample.min(loads.samples.saturating_sub(1));
+        let start_sample = window.start_sample.min(end_sample);
+        let steps = start_sample * self.substeps..end_sample * self.substeps;
+        self.prepare_recording(recording, steps.len());
         let walkers = &loads.walkers;
+        let mut next = 0;
+        for c in 0..loads.samples.saturating_sub(1) {
+            while next < ws.order.len() && walkers[ws.order[next]].first_sample <= c {
+                ws.active.push(ws.order[next]);
+                next += 1;
+            }
+            ws.active.retain(|&i| walkers[i].end_sample() > c + 1);
+            ws.modal_force.fill(0.0);
+            let histogram = (start_sample..end_sample)
+                .contains(&c)
+                .then_some(&mut recording.step_frequency_hz);
+            self.add_walker_forces(c, loads, ws, histogram);
+            for m in 0..self.modes.len() {
+                self.step_mode(m, c, &steps, ws, recording);
+            }
+        }
+    }
 
+    /// Clears `ws` for a run of `loads`: walkers in order of their first
+    /// sample, each at its initial phase, every mode at rest.
+    fn reset(&self, ws: &mut EngineWorkspace, loads: &WalkerLoads) {
+        let (substeps, modes, walkers) = (self.substeps, self.modes.len(), &loads.walkers);
         ws.order.clear();
         ws.order.extend(0..walkers.len());
         ws.order.sort_by_key(|&i| walkers[i].first_sample);
@@ -205,11 +232,12 @@ impl Engine {
         ws.damper_states.resize(modes, TwoDofState::default());
         ws.previous_force.clear();
         ws.previous_force.resize(modes, 0.0);
+    }
 
-        let end_sample = window.end_sample.min(loads.samples.saturating_sub(1));
-        let start_sample = window.start_sample.min(end_sample);
-        let record_from = start_sample * substeps;
-        let record_to = end_sample * substeps;
+    /// Empties `recording` for `steps` recorded force steps of every mode
+    /// (and of every damper's stroke), and its step-frequency histogram.
+    fn prepare_recording(&self, recording: &mut Recording, steps: usize) {
+        let modes = self.modes.len();
         recording.force_step_s = self.force_step_s;
         recording.modal_force_n.resize_with(modes, Vec::new);
         recording.acceleration_m_s2.resize_with(modes, Vec::new);
@@ -220,140 +248,191 @@ impl Engine {
             .chain(recording.acceleration_m_s2.iter_mut())
         {
             series.clear();
-            series.reserve(record_to - record_from);
+            series.reserve(steps);
         }
         for (series, mode) in recording.stroke_m.iter_mut().zip(&self.modes) {
             series.clear();
             if mode.damper.is_some() {
-                series.reserve(record_to - record_from);
+                series.reserve(steps);
             }
         }
-        let histogram = &mut recording.step_frequency_hz;
-        *histogram = Histogram::with_bins(BinSet::STEP_FREQUENCY_RESPONSE);
+        recording.step_frequency_hz = Histogram::with_bins(BinSet::STEP_FREQUENCY_RESPONSE);
+    }
 
-        let interval = self.sample_interval_s;
-        let step = self.force_step_s;
-        let length = self.length_m;
+    /// Interval `c` of every active walker: its phase advanced (Eq 6's
+    /// integral), its step frequency into `histogram` while on the deck
+    /// (recorded intervals only), its force added to each mode's modal force.
+    fn add_walker_forces(
+        &self,
+        c: usize,
+        loads: &WalkerLoads,
+        ws: &mut EngineWorkspace,
+        mut histogram: Option<&mut Histogram>,
+    ) {
+        let (interval, length) = (self.sample_interval_s, self.length_m);
         let on_deck = |x: f64| (0.0..=length).contains(&x);
-        let mut next = 0;
-        for c in 0..loads.samples.saturating_sub(1) {
-            while next < ws.order.len() && walkers[ws.order[next]].first_sample <= c {
-                ws.active.push(ws.order[next]);
-                next += 1;
-            }
-            ws.active.retain(|&i| walkers[i].end_sample() > c + 1);
-            ws.modal_force.fill(0.0);
-            let recording_sample = (start_sample..end_sample).contains(&c);
-
-            for &i in &ws.active {
-                let walker = &walkers[i];
-                let j = c - walker.first_sample;
-                let (x0, x1) = (walker.position_m[j], walker.position_m[j + 1]);
-                let (n0, n1) = (walker.step_frequency_hz[j], walker.step_frequency_hz[j + 1]);
-                let phase = ws.phase_cycles[i];
-                ws.phase_cycles[i] =
-                    wrap_cycles(phase + phase_advance_cycles(n0, n1, interval, interval));
-                if recording_sample && on_deck(x0) {
+        for &i in &ws.active {
+            let walker = &loads.walkers[i];
+            let j = c - walker.first_sample;
+            let (x0, x1) = (walker.position_m[j], walker.position_m[j + 1]);
+            let (n0, n1) = (walker.step_frequency_hz[j], walker.step_frequency_hz[j + 1]);
+            let phase = ws.phase_cycles[i];
+            ws.phase_cycles[i] =
+                wrap_cycles(phase + phase_advance_cycles(n0, n1, interval, interval));
+            if let Some(histogram) = histogram.as_deref_mut() {
+                if on_deck(x0) {
                     histogram.add(n0);
                 }
-                if (x0 < 0.0 && x1 < 0.0) || (x0 > length && x1 > length) {
-                    continue; // off the deck all interval: φ = 0 for every mode
-                }
-                let inside = on_deck(x0) && on_deck(x1);
-                let dx = (x1 - x0) / substeps as f64;
-                let mut first_mode = 0;
-                match self.modes.first().map(|m| &m.shape) {
-                    Some(ShapePath::Sine { cycles_per_m }) if inside => {
-                        force_and_sine_modal_force_over_interval(
-                            walker.force_amplitude_n,
-                            phase,
-                            n0,
-                            n1,
-                            interval,
-                            step,
-                            *cycles_per_m,
-                            x0,
-                            dx,
-                            &mut ws.force,
-                            &mut ws.modal_force[..substeps],
-                        );
-                        first_mode = 1;
-                    }
-                    _ => force_over_interval(
-                        walker.force_amplitude_n,
-                        phase,
-                        n0,
-                        n1,
-                        interval,
-                        step,
-                        &mut ws.force,
-                    ),
-                }
-                for (m, mode) in self.modes.iter().enumerate().skip(first_mode) {
-                    let out = &mut ws.modal_force[m * substeps..(m + 1) * substeps];
-                    match (&mode.shape, inside) {
-                        (ShapePath::Sine { cycles_per_m }, true) => {
-                            add_sine_modal_force(&ws.force, *cycles_per_m, x0, dx, out)
-                        }
-                        (ShapePath::Sine { cycles_per_m }, false) => {
-                            for (s, shape) in ws.shape.iter_mut().enumerate() {
-                                let x = x0 + dx * s as f64;
-                                *shape = if on_deck(x) {
-                                    sin_cos_cycles(cycles_per_m * x).0
-                                } else {
-                                    0.0
-                                };
-                            }
-                            add_modal_force(&ws.force, &ws.shape, out);
-                        }
-                        (ShapePath::General(shape), _) => {
-                            for (s, value) in ws.shape.iter_mut().enumerate() {
-                                *value = shape.value(x0 + dx * s as f64, length);
-                            }
-                            add_modal_force(&ws.force, &ws.shape, out);
-                        }
-                    }
-                }
             }
+            if (x0 < 0.0 && x1 < 0.0) || (x0 > length && x1 > length) {
+                continue; // off the deck all interval: φ = 0 for every mode
+            }
+            let interval_load = IntervalLoad {
+                force_amplitude_n: walker.force_amplitude_n,
+                phase,
+                n0,
+                n1,
+                x0,
+                x1,
+            };
+            self.add_modal_forces(
+                &interval_load,
+                &mut ws.force,
+                &mut ws.shape,
+                &mut ws.modal_force,
+            );
+        }
+    }
 
-            for (m, mode) in self.modes.iter().enumerate() {
-                let state = &mut ws.states[m];
-                let forces = &ws.modal_force[m * substeps..(m + 1) * substeps];
-                let mut previous = ws.previous_force[m];
-                if let Some(damper) = &mode.damper {
-                    let state = &mut ws.damper_states[m];
-                    for (s, &force) in forces.iter().enumerate() {
-                        let k = c * substeps + s;
-                        if k > 0 {
-                            damper.step(state, previous, force);
-                        }
-                        previous = force;
-                        if (record_from..record_to).contains(&k) {
-                            recording.modal_force_n[m].push(force);
-                            recording.acceleration_m_s2[m]
-                                .push(damper.acceleration_m_s2(state, force));
-                            recording.stroke_m[m].push(damper.stroke_m(state));
-                        }
-                    }
-                    ws.previous_force[m] = previous;
-                    continue;
+    /// One walker's Eq 6 force over one interval, and its Eq 7 share of every
+    /// mode's modal force (φ at its interpolated positions, zero off the deck).
+    fn add_modal_forces(
+        &self,
+        load: &IntervalLoad,
+        force: &mut [f64],
+        shape_values: &mut [f64],
+        modal_force: &mut [f64],
+    ) {
+        let (substeps, interval, step, length) = (
+            self.substeps,
+            self.sample_interval_s,
+            self.force_step_s,
+            self.length_m,
+        );
+        let on_deck = |x: f64| (0.0..=length).contains(&x);
+        let IntervalLoad {
+            force_amplitude_n,
+            phase,
+            n0,
+            n1,
+            x0,
+            x1,
+        } = *load;
+        let inside = on_deck(x0) && on_deck(x1);
+        let dx = (x1 - x0) / substeps as f64;
+        let mut first_mode = 0;
+        match self.modes.first().map(|m| &m.shape) {
+            Some(ShapePath::Sine { cycles_per_m }) if inside => {
+                force_and_sine_modal_force_over_interval(
+                    force_amplitude_n,
+                    phase,
+                    n0,
+                    n1,
+                    interval,
+                    step,
+                    *cycles_per_m,
+                    x0,
+                    dx,
+                    force,
+                    &mut modal_force[..substeps],
+                );
+                first_mode = 1;
+            }
+            _ => force_over_interval(force_amplitude_n, phase, n0, n1, interval, step, force),
+        }
+        for (m, mode) in self.modes.iter().enumerate().skip(first_mode) {
+            let out = &mut modal_force[m * substeps..(m + 1) * substeps];
+            match (&mode.shape, inside) {
+                (ShapePath::Sine { cycles_per_m }, true) => {
+                    add_sine_modal_force(force, *cycles_per_m, x0, dx, out)
                 }
-                for (s, &force) in forces.iter().enumerate() {
-                    let k = c * substeps + s;
-                    if k > 0 {
-                        mode.sdof.step(state, previous, force);
+                (ShapePath::Sine { cycles_per_m }, false) => {
+                    for (s, value) in shape_values.iter_mut().enumerate() {
+                        let x = x0 + dx * s as f64;
+                        *value = if on_deck(x) {
+                            sin_cos_cycles(cycles_per_m * x).0
+                        } else {
+                            0.0
+                        };
                     }
-                    previous = force;
-                    if (record_from..record_to).contains(&k) {
-                        recording.modal_force_n[m].push(force);
-                        recording.acceleration_m_s2[m]
-                            .push(mode.sdof.acceleration_m_s2(state, force));
-                    }
+                    add_modal_force(force, shape_values, out);
                 }
-                ws.previous_force[m] = previous;
+                (ShapePath::General(shape), _) => {
+                    for (s, value) in shape_values.iter_mut().enumerate() {
+                        *value = shape.value(x0 + dx * s as f64, length);
+                    }
+                    add_modal_force(force, shape_values, out);
+                }
             }
         }
     }
+
+    /// Mode `m` through interval `c`'s force steps (Eq 3 exactly, or the
+    /// 2-DOF step with its damper), recording the steps inside `recorded`.
+    fn step_mode(
+        &self,
+        m: usize,
+        c: usize,
+        recorded: &std::ops::Range<usize>,
+        ws: &mut EngineWorkspace,
+        recording: &mut Recording,
+    ) {
+        let (substeps, mode) = (self.substeps, &self.modes[m]);
+        let forces = &ws.modal_force[m * substeps..(m + 1) * substeps];
+        let mut previous = ws.previous_force[m];
+        if let Some(damper) = &mode.damper {
+            let state = &mut ws.damper_states[m];
+            for (s, &force) in forces.iter().enumerate() {
+                let k = c * substeps + s;
+                if k > 0 {
+                    damper.step(state, previous, force);
+                }
+                previous = force;
+                if recorded.contains(&k) {
+                    recording.modal_force_n[m].push(force);
+                    recording.acceleration_m_s2[m].push(damper.acceleration_m_s2(state, force));
+                    recording.stroke_m[m].push(damper.stroke_m(state));
+                }
+            }
+        } else {
+            let state = &mut ws.states[m];
+            for (s, &force) in forces.iter().enumerate() {
+                let k = c * substeps + s;
+                if k > 0 {
+                    mode.sdof.step(state, previous, force);
+                }
+                previous = force;
+                if recorded.contains(&k) {
+                    recording.modal_force_n[m].push(force);
+                    recording.acceleration_m_s2[m].push(mode.sdof.acceleration_m_s2(state, force));
+                }
+            }
+        }
+        ws.previous_force[m] = previous;
+    }
+}
+
+/// One walker over one trajectory interval: its force amplitude αG \[N\], the
+/// phase at the interval's start \[cycles\], its step frequencies \[Hz\] and
+/// positions \[m\] at both ends.
+#[derive(Debug, Clone, Copy)]
+struct IntervalLoad {
+    force_amplitude_n: f64,
+    phase: f64,
+    n0: f64,
+    n1: f64,
+    x0: f64,
+    x1: f64,
 }
 
 /// Eq 7 for one pedestrian on the deck all interval, sine mode: adds
