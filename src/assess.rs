@@ -18,7 +18,7 @@ use crate::spectral::{gesm, mgesm, peak, response, GaussianStepPdf, ModalForceSp
 
 mod remedies;
 
-pub use remedies::Damper;
+pub use remedies::{Damper, UK_NA_NOT_REACHABLE};
 
 /// Everything about one (mode shape, density) pair that does not depend on
 /// the mode's frequency, mass or damping: the loads of every method.
@@ -201,6 +201,7 @@ impl LoadModel {
                 peak_factor: coefficients.peak_factor,
                 comfort_class: ComfortClass::of_acceleration(rs),
                 required_damping: None,
+                with_tmd: None,
             }),
             gesm: Some(GesmResult {
                 a_max_m_s2: gesm_a,
@@ -316,7 +317,7 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
     let code_warnings = modes.iter().flat_map(|m| {
         m.codes
             .iter()
-            .flat_map(|c| c.uk_na.iter().flat_map(|u| u.warnings.iter()))
+            .flat_map(|c| c.uk_na.iter().flat_map(|u| u.check.warnings.iter()))
     });
     let warnings = distinct(
         modes
@@ -453,14 +454,14 @@ pub fn lateral_density_result(
 /// The requested design codes' checks of `mode` (with its `damper`, if any);
 /// `None` when none is asked for.
 fn mode_codes(input: &AssessInput, mode: &Mode, damper: Option<&Damper>) -> Option<ModeCodes> {
-    let (bridge, codes) = (&input.bridge, &input.codes);
+    let codes = &input.codes;
     codes.any().then(|| ModeCodes {
         setra: codes
             .setra
             .map(|request| remedies::setra_check(input, mode, &request, damper)),
         uk_na: codes
             .uk_na
-            .map(|request| uk_na::assess_mode(bridge, mode, &request)),
+            .map(|request| remedies::uk_na_check(input, mode, &request, damper)),
     })
 }
 

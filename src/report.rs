@@ -7,6 +7,7 @@ use crate::guidelines::classes::{ComfortClass, TrafficClass};
 use crate::guidelines::lock_in::LockInResult;
 use crate::guidelines::setra::{ComfortLevel, SetraResult};
 use crate::guidelines::uk_na::UkNaResult;
+use crate::guidelines::uk_na_damper::UkNaWithDamper;
 use crate::remedies::pedestrian_mass::PedestrianMassResult;
 use crate::remedies::required_damping::RequiredDamping;
 use crate::remedies::tmd::{DamperReport, SdofWithDamper, SpectralWithDamper, Stroke};
@@ -52,9 +53,11 @@ pub struct ModeCodes {
     /// damping and the damper's effect when the input asks for them).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub setra: Option<SetraCheck>,
-    /// UK NA to BS EN 1991-2, NA.2.44: vertical, or NA.2.44.7 for a lateral mode.
+    /// UK NA to BS EN 1991-2, NA.2.44: vertical, or NA.2.44.7 for a lateral
+    /// mode (with its required damping and the damper's effect when the input
+    /// asks for them).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub uk_na: Option<UkNaResult>,
+    pub uk_na: Option<UkNaCheck>,
 }
 
 /// The Sétra check, with what the remedies add to it: nothing unless the
@@ -69,6 +72,21 @@ pub struct SetraCheck {
     /// With the mode's damper: the case's largest 2-DOF steady-state response and equivalent damping.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub with_tmd: Option<SetraWithDamper>,
+}
+
+/// The UK NA check, with what the remedies add to it: nothing unless the
+/// input has a `target` (the required damping) or a damper (`with_tmd`).
+#[derive(Debug, Clone, Serialize)]
+pub struct UkNaCheck {
+    #[serde(flatten)]
+    pub check: UkNaResult,
+    /// The damping that meets the target, when the input gives one and the
+    /// check computed a case (searched up to the end of Figure NA.9).
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
+    /// With the mode's damper: the code's loads at the frequency where the mode with its damper responds most.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<UkNaWithDamper>,
 }
 
 /// `modes[i].codes.setra.with_tmd`.
@@ -142,6 +160,9 @@ pub struct ResponseSpectraResult {
     /// The damping that meets the target, when the input gives one.
     #[serde(flatten)]
     pub required_damping: Option<RequiredDamping>,
+    /// With the mode's damper: Eq 24-25 at the equivalent damping ratio of structure and damper.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<SdofWithDamper>,
 }
 
 #[derive(Debug, Clone, Serialize)]

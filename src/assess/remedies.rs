@@ -9,14 +9,16 @@ use super::LoadModel;
 use crate::bridge::{Direction, Mode};
 use crate::guidelines::classes::ComfortClass;
 use crate::guidelines::setra::{self, ComfortLevel, SetraRequest};
+use crate::guidelines::uk_na::{self, UkNaRequest};
+use crate::guidelines::uk_na_damper::{self, PeakTransfer};
 use crate::guidelines::{hivoss_rs, hivoss_sdof};
 use crate::input::AssessInput;
 use crate::remedies::pedestrian_mass::{self, PedestrianMassResult};
-use crate::remedies::required_damping::required_damping;
+use crate::remedies::required_damping::{required_damping, required_damping_up_to};
 use crate::remedies::tmd::{
     self, DamperReport, SdofWithDamper, SpectralWithDamper, Stroke, TunedMassDamper, Tuning,
 };
-use crate::report::{DensityResult, DensitySpectra, SetraCheck, SetraWithDamper};
+use crate::report::{DensityResult, DensitySpectra, SetraCheck, SetraWithDamper, UkNaCheck};
 use crate::spectral::{peak, response, ModalForceSpectrum};
 
 /// The mode every method uses at `load`: `mode` loaded with the crowd's mass
@@ -164,6 +166,59 @@ pub(super) fn setra_check(
     }
 }
 
+/// Why the UK NA has no required damping: Figure NA.9 ends at δ = 2πξ = 0.2.
+pub const UK_NA_NOT_REACHABLE: &str =
+    "not reachable within Figure NA.9 (δ = 2πξ ≤ 0.2, ξ ≤ 0.0318)";
+
+/// The UK NA check of `mode` for `request`, with the required damping of its
+/// governing case against the input's target (solved on the check itself,
+/// up to the end of Figure NA.9) and, with a damper, the check at the
+/// frequency where the mode with its damper responds most
+/// ([`uk_na_damper::with_damper`]). Nothing is added to a lateral mode's
+/// check, nor where the bare check computed no case.
+pub(super) fn uk_na_check(
+    input: &AssessInput,
+    mode: &Mode,
+    request: &UkNaRequest,
+    damper: Option<&Damper>,
+) -> UkNaCheck {
+    let bridge = &input.bridge;
+    let check = uk_na::assess_mode(bridge, mode, request);
+    let has_case = check.governing_a_max_m_s2().is_some() && mode.direction == Direction::Vertical;
+    let required_damping = input.remedies.target.filter(|_| has_case).map(|target| {
+        let a_max_at = |xi: f64| {
+            let damped = Mode {
+                damping_ratio: xi,
+                ..mode.clone()
+            };
+            uk_na::assess_mode(bridge, &damped, request)
+                .governing_a_max_m_s2()
+                .unwrap_or(f64::INFINITY)
+        };
+        required_damping_up_to(
+            a_max_at,
+            mode.damping_ratio,
+            target.a_limit_m_s2,
+            uk_na::GAMMA_MAX_LOG_DECREMENT / (2.0 * std::f64::consts::PI),
+            UK_NA_NOT_REACHABLE,
+        )
+    });
+    let with_tmd = damper.filter(|_| has_case).and_then(|damper| {
+        let system = damper.device.on(mode);
+        let (transfer, frequency) = system.peak_acceleration_transfer();
+        let peak = PeakTransfer {
+            transfer_m_s2_per_n: transfer,
+            frequency_hz: frequency,
+        };
+        uk_na_damper::with_damper(bridge, mode, &check, &system, peak)
+    });
+    UkNaCheck {
+        check,
+        required_damping,
+        with_tmd,
+    }
+}
+
 /// HiVOSS SDOF's a_max \[m/s²\] at `load` for `mode` with damping ratio `xi`
 /// (Eq 22-23, as [`LoadModel::compute`] has it).
 fn sdof_a_max(load: &LoadModel, mode: &Mode, xi: f64) -> f64 {
@@ -267,12 +322,16 @@ pub(super) fn evaluate(
         // frequency, N′ at the equivalent damping ratio (docs/remedies.md)
         let (peak_transfer, _) = system.peak_acceleration_transfer();
         let equivalent = tmd::equivalent_damping_ratio(used.modal_mass_kg, peak_transfer);
-        let a = sdof_a_max(load, &used, equivalent);
-        result.hivoss_sdof.with_tmd = Some(SdofWithDamper {
+        let at_equivalent = |a: f64| SdofWithDamper {
             a_max_m_s2: a,
             equivalent_damping_ratio: equivalent,
             comfort_class: ComfortClass::of_acceleration(a),
-        });
+        };
+        result.hivoss_sdof.with_tmd = Some(at_equivalent(sdof_a_max(load, &used, equivalent)));
+        // the response spectra: Table 1's fits at the same equivalent damping
+        if let Some(rs) = result.hivoss_rs.as_mut() {
+            rs.with_tmd = Some(at_equivalent(rs_a_max(load, &used, equivalent)));
+        }
     }
     result
 }

@@ -14,6 +14,7 @@ pub mod lock_in;
 pub mod setra;
 pub mod setra_lateral;
 pub mod uk_na;
+pub mod uk_na_damper;
 pub mod uk_na_lateral;
 pub mod verdict;
 

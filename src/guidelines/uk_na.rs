@@ -446,47 +446,85 @@ pub fn group_peak_acceleration_m_s2(
     speed_m_s: f64,
     force_amplitude_n: f64,
 ) -> f64 {
-    if force_amplitude_n == 0.0 {
-        return 0.0; // k(f_v) = 0: no load, no response
-    }
-    let period_s = 1.0 / mode.frequency_hz;
-    let duration_s = bridge.length_m / speed_m_s + period_s;
-    let periods = duration_s / period_s;
-    let per_period = if periods * GROUP_STEPS_PER_PERIOD as f64 <= MAX_GROUP_STEPS as f64 {
-        GROUP_STEPS_PER_PERIOD
-    } else {
-        ((MAX_GROUP_STEPS as f64 / periods) as usize).max(4)
+    let crossing = Crossing {
+        bridge,
+        shape: &mode.shape,
+        forcing_hz: mode.frequency_hz,
+        speed_m_s,
+        force_amplitude_n,
     };
-    let step_s = period_s / per_period as f64;
-    let steps = (duration_s / step_s).ceil() as usize;
-    // sin(2π f t_k) with t_k = k·T/n repeats every n steps: one exact table
-    let harmonic: Vec<f64> = (0..per_period)
-        .map(|k| (2.0 * PI * k as f64 / per_period as f64).sin())
-        .collect();
-    let advance_m = speed_m_s * step_s;
-    let sdof = ExactSdof::new(
-        mode.frequency_hz,
-        mode.damping_ratio,
-        mode.modal_mass_kg,
-        step_s,
-    );
-    let mut state = SdofState::default();
-    // at t = 0 the force is F·sin 0 = 0
-    let mut force_before = 0.0;
-    let mut phase = 0; // k mod n, without a division per step
-    let mut peak = PeakTracker::default();
-    for k in 1..=steps {
-        phase += 1;
-        if phase == per_period {
-            phase = 0;
+    crossing.peak_m_s2(|step_s| {
+        let sdof = ExactSdof::new(
+            mode.frequency_hz,
+            mode.damping_ratio,
+            mode.modal_mass_kg,
+            step_s,
+        );
+        let mut state = SdofState::default();
+        move |force_start_n, force_end_n| {
+            sdof.step(&mut state, force_start_n, force_end_n);
+            sdof.acceleration_m_s2(&state, force_end_n)
         }
-        let x_m = advance_m * k as f64;
-        let force = force_amplitude_n * harmonic[phase] * mode.shape.value(x_m, bridge.length_m);
-        sdof.step(&mut state, force_before, force);
-        peak.push(sdof.acceleration_m_s2(&state, force));
-        force_before = force;
+    })
+}
+
+/// A group's pulsating point force crossing the span (NA.2.44.4), at a
+/// forcing frequency of its own: the mode's natural frequency for the bare
+/// mode, the worst frequency of the mode with a damper.
+#[derive(Debug, Clone, Copy)]
+pub struct Crossing<'a> {
+    pub bridge: &'a Footbridge,
+    pub shape: &'a ModeShape,
+    /// f_v of the force \[Hz\].
+    pub forcing_hz: f64,
+    pub speed_m_s: f64,
+    pub force_amplitude_n: f64,
+}
+
+impl Crossing<'_> {
+    /// The largest |acceleration| \[m/s²\] of the oscillator `oscillator(step_s)`
+    /// makes, which, called with the modal force at a step's start and end
+    /// \[N\] (linear between), advances one step and returns the antinode's
+    /// acceleration at its end. [`GROUP_STEPS_PER_PERIOD`] steps per forcing
+    /// period (at most [`MAX_GROUP_STEPS`]) over the crossing and one period
+    /// after it; between samples the peak is refined by a parabola.
+    pub fn peak_m_s2<O: FnMut(f64, f64) -> f64>(&self, oscillator: impl FnOnce(f64) -> O) -> f64 {
+        if self.force_amplitude_n == 0.0 {
+            return 0.0; // k(f_v) = 0: no load, no response
+        }
+        let length_m = self.bridge.length_m;
+        let period_s = 1.0 / self.forcing_hz;
+        let duration_s = length_m / self.speed_m_s + period_s;
+        let periods = duration_s / period_s;
+        let per_period = if periods * GROUP_STEPS_PER_PERIOD as f64 <= MAX_GROUP_STEPS as f64 {
+            GROUP_STEPS_PER_PERIOD
+        } else {
+            ((MAX_GROUP_STEPS as f64 / periods) as usize).max(4)
+        };
+        let step_s = period_s / per_period as f64;
+        let steps = (duration_s / step_s).ceil() as usize;
+        // sin(2π f t_k) with t_k = k·T/n repeats every n steps: one exact table
+        let harmonic: Vec<f64> = (0..per_period)
+            .map(|k| (2.0 * PI * k as f64 / per_period as f64).sin())
+            .collect();
+        let advance_m = self.speed_m_s * step_s;
+        let mut advance = oscillator(step_s);
+        // at t = 0 the force is F·sin 0 = 0
+        let mut force_before = 0.0;
+        let mut phase = 0; // k mod n, without a division per step
+        let mut peak = PeakTracker::default();
+        for k in 1..=steps {
+            phase += 1;
+            if phase == per_period {
+                phase = 0;
+            }
+            let x_m = advance_m * k as f64;
+            let force = self.force_amplitude_n * harmonic[phase] * self.shape.value(x_m, length_m);
+            peak.push(advance(force_before, force));
+            force_before = force;
+        }
+        peak.peak
     }
-    peak.peak
 }
 
 /// The largest |a| of a sampled signal, each local extremum refined by the

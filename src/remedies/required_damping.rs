@@ -44,17 +44,35 @@ impl RequiredDamping {
 /// the power laws of the guideline methods, so regula falsi converges in a
 /// few steps) to 1e-12 in ξ relative.
 pub fn required_damping(
+    a_max_at: impl FnMut(f64) -> f64,
+    given_damping_ratio: f64,
+    a_limit_m_s2: f64,
+) -> RequiredDamping {
+    required_damping_up_to(
+        a_max_at,
+        given_damping_ratio,
+        a_limit_m_s2,
+        SEARCH_RANGE.1,
+        NOT_REACHABLE,
+    )
+}
+
+/// [`required_damping`] for a method defined only up to ξ = `highest` \[-\]
+/// (a code whose figures end there), with `not_reachable` as the reason
+/// when even `highest` does not meet the target.
+pub fn required_damping_up_to(
     mut a_max_at: impl FnMut(f64) -> f64,
     given_damping_ratio: f64,
     a_limit_m_s2: f64,
+    highest: f64,
+    not_reachable: &'static str,
 ) -> RequiredDamping {
     let at_given = a_max_at(given_damping_ratio);
     if at_given <= a_limit_m_s2 {
         return RequiredDamping::reason(MET_AT_GIVEN);
     }
-    let (_, highest) = SEARCH_RANGE;
     if given_damping_ratio >= highest || a_max_at(highest) > a_limit_m_s2 {
-        return RequiredDamping::reason(NOT_REACHABLE);
+        return RequiredDamping::reason(not_reachable);
     }
     let log_limit = a_limit_m_s2.ln();
     let excess = |u: f64| a_max_at(u.exp()).max(f64::MIN_POSITIVE).ln() - log_limit;
@@ -64,7 +82,7 @@ pub fn required_damping(
             required_damping_reason: None,
         },
         // the ends bracket the root by the tests above; a non-finite a_max does not
-        None => RequiredDamping::reason(NOT_REACHABLE),
+        None => RequiredDamping::reason(not_reachable),
     }
 }
 

@@ -63,7 +63,11 @@ pub fn aggregate(
         .map(|(m, mode)| {
             let runs_of_mode: Vec<&ModeRun> =
                 ordered.iter().filter_map(|r| r.modes.get(m)).collect();
-            density.mode_result(mode, &runs_of_mode, dampers[m].as_ref())
+            // the runs integrated the mode loaded with the crowd's mass, where asked
+            let (used, mass) = input.mode_at(mode, density_index);
+            let mut result = density.mode_result(&used, &runs_of_mode, dampers[m].as_ref());
+            result.pedestrian_mass = mass;
+            result
         })
         .collect()
 }
@@ -184,6 +188,7 @@ impl Density<'_> {
             density_ped_m2: load.density_ped_m2,
             runs: runs.len(),
             pedestrians_on_deck: self.pedestrians_on_deck,
+            pedestrian_mass: None,
             step_frequency: self.step_frequency.clone(),
             modal_force_variance_n2: ensemble::mean(&force_variances),
             modal_force_variance_standard_error_n2: ensemble::standard_error(&force_variances),

@@ -18,6 +18,7 @@
 pub mod aggregate;
 pub mod calibration;
 pub mod estimate;
+pub mod loaded;
 pub mod report;
 pub mod request;
 pub mod run;
@@ -68,7 +69,9 @@ pub fn simulate_threaded(
 ) -> Result<SimulateReport, Error> {
     check_traffic(input)?;
     let schedules = input.density_schedules();
-    let engine = run::engine(input);
+    let engines: Vec<_> = (0..schedules.len())
+        .map(|d| run::engine(input, d))
+        .collect();
     let jobs: Vec<(usize, usize)> = (0..schedules.len())
         .flat_map(|d| (0..input.runs).map(move |r| (d, r)))
         .collect();
@@ -76,7 +79,7 @@ pub fn simulate_threaded(
         &jobs,
         threads,
         RunWorkspace::default,
-        |&(d, r), workspace| run::run_scheduled(input, &engine, &schedules[d], d, r, workspace),
+        |&(d, r), workspace| run::run_scheduled(input, &engines[d], &schedules[d], d, r, workspace),
         |completed, run| {
             progress(Progress {
                 density_index: run.density_index,

@@ -94,6 +94,10 @@ pub struct SimulatedDensity {
     pub density_ped_m2: f64,
     pub runs: usize,
     pub pedestrians_on_deck: f64,
+    /// The crowd's modal mass and the loaded frequency the runs integrated,
+    /// when the input has `pedestrian_mass` (as `assess` reports it).
+    #[serde(flatten)]
+    pub pedestrian_mass: Option<crate::remedies::pedestrian_mass::PedestrianMassResult>,
     pub step_frequency: StepFrequencyStats,
     pub modal_force_variance_n2: f64,
     pub modal_force_variance_standard_error_n2: f64,

@@ -5,7 +5,6 @@
 
 use crate::error::{Error, Range};
 use crate::input::{parse_assess_value, AssessInput};
-use crate::remedies::PedestrianMassRule;
 use serde::Serialize;
 
 /// Defaults of the extra `simulate` input keys.
@@ -94,14 +93,6 @@ pub fn parse_simulate_value(mut value: serde_json::Value) -> Result<SimulateInpu
             None => (None, None, None, None, None, None),
         };
     let assess = parse_assess_value(value)?;
-    if let Some(option) = assess.remedies.pedestrian_mass {
-        if option.rule != PedestrianMassRule::Exclude {
-            return Err(Error::input(
-                "pedestrian_mass",
-                "the time-domain simulation uses the empty deck's modes: only \"exclude\" is simulated",
-            ));
-        }
-    }
     let traffic = parse_traffic(traffic)?;
     let runs = match runs {
         None => DEFAULT_RUNS,

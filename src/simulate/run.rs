@@ -86,7 +86,7 @@ pub fn run_one(
         .into_iter()
         .nth(density_index)
         .ok_or_else(|| Error::input("density_index", "no such density"))?;
-    let engine = engine(input);
+    let engine = engine(input, density_index);
     run_scheduled(
         input,
         &engine,
@@ -97,16 +97,17 @@ pub fn run_one(
     )
 }
 
-/// The engine of `input`'s bridge, each mode with the tuned mass damper
+/// The engine of the bridge the runs of density number `density_index` load
+/// ([`SimulateInput::bridge_at`]), each mode with the tuned mass damper
 /// `assess` designs for it (the exact 2-DOF step), if any.
-pub fn engine(input: &SimulateInput) -> Engine {
-    let bridge = &input.assess.bridge;
+pub fn engine(input: &SimulateInput, density_index: usize) -> Engine {
+    let bridge = input.bridge_at(density_index);
     let systems: Vec<_> = crate::assess::dampers(&input.assess)
         .iter()
         .zip(&bridge.modes)
         .map(|(damper, mode)| damper.as_ref().map(|d| d.device.on(mode)))
         .collect();
-    Engine::new(bridge, CROWD_SAMPLE_INTERVAL_S).with_dampers(&systems)
+    Engine::new(&bridge, CROWD_SAMPLE_INTERVAL_S).with_dampers(&systems)
 }
 
 /// Runs number `run_index` of the density `schedule` (number `density_index`)
@@ -143,7 +144,14 @@ pub fn run_scheduled(
         }
     };
     engine.run(&loads, window, &mut ws.engine, &mut ws.recording);
-    record_lateral_modes(input, engine, &loads, window, &mut ws.recording);
+    record_lateral_modes(
+        input,
+        density_index,
+        engine,
+        &loads,
+        window,
+        &mut ws.recording,
+    );
     let mut result = reduce_recording(input, window, density_index, run_index, ws);
     result.crowd = crowd_stats;
     Ok(result)
@@ -155,12 +163,13 @@ pub fn run_scheduled(
 /// force steps as the vertical engine records.
 fn record_lateral_modes(
     input: &SimulateInput,
+    density_index: usize,
     engine: &Engine,
     loads: &WalkerLoads,
     window: RecordWindow,
     recording: &mut Recording,
 ) {
-    let bridge = &input.assess.bridge;
+    let bridge = &input.bridge_at(density_index);
     let substeps = engine.substeps();
     let end = window.end_sample.min(loads.samples.saturating_sub(1));
     let (from, to) = (window.start_sample.min(end) * substeps, end * substeps);

@@ -97,7 +97,7 @@ fn everything_at_once_through_the_checked_report() {
         let stroke = &result["tmd_stroke"];
         let g = num(&result["mgesm"]["peak_factor"]);
         assert!((num(&stroke["peak_m"]) / (g * num(&stroke["rms_m"])) - 1.0).abs() < 1e-12);
-        assert!(result["hivoss_rs"].get("with_tmd").is_none());
+        assert!(result["hivoss_rs"]["with_tmd"]["a_max_m_s2"].is_number());
     }
 }
 
@@ -473,4 +473,127 @@ fn setra_required_damping_and_damper_follow_its_case() {
         let with = num(&setra["with_tmd"]["a_max_m_s2"]);
         assert!((with / (a * with_ratio) - 1.0).abs() < 1e-9, "{class}");
     }
+}
+
+#[test]
+fn hivoss_rs_with_the_damper_is_table_1_at_the_equivalent_damping() {
+    // Eq 25: σ² ∝ ξ^k₂, k₂ = b₁n² + b₂n + b₃; at 2.17 Hz and ρ ≤ 0.5 (Table 1's
+    // first row: b = 0.003, −0.040, −1.000) k₂ = 0.014127 − 0.0868 − 1 =
+    // −1.072673, so a(ξ_eq)/a(ξ) = (ξ_eq/ξ)^(k₂/2)
+    let r = report(&de_gasperi(DEN_HARTOG, ""));
+    let result = &r["modes"][0]["results"][0];
+    let rs = &result["hivoss_rs"];
+    let xi_eq = num(&rs["with_tmd"]["equivalent_damping_ratio"]);
+    assert_eq!(
+        xi_eq,
+        num(&result["hivoss_sdof"]["with_tmd"]["equivalent_damping_ratio"])
+    );
+    let k2 = 0.003 * 2.17 * 2.17 - 0.040 * 2.17 - 1.000;
+    let expected = num(&rs["a_max_m_s2"]) * (xi_eq / 0.005).powf(k2 / 2.0);
+    assert!((num(&rs["with_tmd"]["a_max_m_s2"]) / expected - 1.0).abs() < 1e-12);
+}
+
+/// The UK NA's validation bridge (L 30 m, b 2.5 m, 2.0 Hz, 15 000 kg, ξ 0.5 %)
+/// with a UK NA class, `extra_mode` on its mode and `extra` at the top.
+fn thirty_metre_uk_na(class: &str, extra_mode: &str, extra: &str) -> Value {
+    report(&format!(
+        r#"{{"bridge": {{"length_m": 30, "width_m": 2.5, "modes": [
+            {{"frequency_hz": 2.0, "modal_mass_kg": 15000, "damping_ratio": 0.005{extra_mode}}}]}},
+            "codes": {{"uk_na": {{"class": "{class}"}}}}{extra}}}"#
+    ))
+}
+
+/// The UK NA's governing a_max of the validation bridge at damping ratio `xi`.
+fn uk_na_a_max(class: &str, xi: f64) -> f64 {
+    let r = report(&format!(
+        r#"{{"bridge": {{"length_m": 30, "width_m": 2.5, "modes": [
+            {{"frequency_hz": 2.0, "modal_mass_kg": 15000, "damping_ratio": {xi}}}]}},
+            "codes": {{"uk_na": {{"class": "{class}"}}}}}}"#
+    ));
+    let uk = &r["modes"][0]["codes"]["uk_na"];
+    ["walking_group", "jogging_group", "crowd"]
+        .iter()
+        .filter_map(|case| uk[case]["a_max_m_s2"].as_f64())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn uk_na_required_damping_is_the_check_s_own_root() {
+    // the solver relies on a governing a_max falling with ξ over Figure NA.9
+    // (γ of groups falls with δ; the crowd's √γ/ξ falls because γ grows
+    // slower than δ²): asserted on 60 ratios up to δ = 0.2
+    let top = 0.2 / (2.0 * std::f64::consts::PI);
+    for class in ["A", "B", "C", "D"] {
+        let ratios: Vec<f64> = (0..60)
+            .map(|i| 1e-3 * (top / 1e-3).powf(i as f64 / 59.0))
+            .collect();
+        let curve: Vec<f64> = ratios.iter().map(|&xi| uk_na_a_max(class, xi)).collect();
+        assert!(curve.windows(2).all(|w| w[1] < w[0]), "{class}: {curve:?}");
+        // a target between the response at ξ 0.5 % and at the top of the figure
+        let target = (uk_na_a_max(class, 0.005) * uk_na_a_max(class, top)).sqrt();
+        let r = thirty_metre_uk_na(
+            class,
+            "",
+            &format!(r#", "target": {{"a_limit_m_s2": {target}}}"#),
+        );
+        let xi = num(&r["modes"][0]["codes"]["uk_na"]["required_damping_ratio"]);
+        // the check at ξ_req meets the target, a hair below it does not
+        assert!(
+            (uk_na_a_max(class, xi) / target - 1.0).abs() < 1e-9,
+            "{class}"
+        );
+        assert!(uk_na_a_max(class, xi * (1.0 - 1e-6)) > target, "{class}");
+        // below the response at the top of Figure NA.9 there is no ratio, with the reason
+        let low = uk_na_a_max(class, top) * 0.99;
+        let r = thirty_metre_uk_na(
+            class,
+            "",
+            &format!(r#", "target": {{"a_limit_m_s2": {low}}}"#),
+        );
+        let uk = &r["modes"][0]["codes"]["uk_na"];
+        assert!(uk.get("required_damping_ratio").is_none());
+        assert_eq!(
+            uk["required_damping_reason"],
+            footbridge_crowd::assess::UK_NA_NOT_REACHABLE
+        );
+    }
+}
+
+#[test]
+fn uk_na_with_the_damper_lowers_every_case_and_judges_the_largest() {
+    let r = thirty_metre_uk_na(
+        "C",
+        r#", "tmd": {"mass_ratio": 0.02, "position_m": 15, "tuning": "den_hartog"}"#,
+        "",
+    );
+    let mode = &r["modes"][0];
+    let uk = &mode["codes"]["uk_na"];
+    let with = &uk["with_tmd"];
+    // the loads' frequency is where the 2-DOF |H_a| peaks: 1.0468 f₁ in the hand
+    // case of docs/remedies.md (this mode, Den Hartog, μ 0.02), or its twin
+    // below f₁ (Den Hartog's two peaks are of nearly equal height)
+    let forcing = num(&with["forcing_frequency_hz"]) / 2.0;
+    assert!(
+        (forcing - 1.0468).abs() < 2e-3 || forcing < 1.0,
+        "{forcing}"
+    );
+    let mut largest = 0.0_f64;
+    for (case, field) in [
+        ("walking_group", "walking_group_a_max_m_s2"),
+        ("jogging_group", "jogging_group_a_max_m_s2"),
+        ("crowd", "crowd_a_max_m_s2"),
+    ] {
+        let bare = num(&uk[case]["a_max_m_s2"]);
+        let damped = num(&with[field]);
+        assert!(damped < bare, "{case}: {damped} vs {bare}");
+        largest = largest.max(damped);
+    }
+    // the crowd: W₀·b·∫|φ|·max|H_a| = bare · 2ξM·max|H_a|
+    let peak = num(&mode["tmd"]["peak_transfer_m_s2_per_n"]);
+    let crowd = num(&uk["crowd"]["a_max_m_s2"]) * 2.0 * 0.005 * 15_000.0 * peak;
+    assert!((num(&with["crowd_a_max_m_s2"]) / crowd - 1.0).abs() < 1e-12);
+    assert_eq!(num(&with["a_max_m_s2"]), largest);
+    let limit = num(&uk["a_limit_m_s2"]);
+    let expected = if largest <= limit { "pass" } else { "fail" };
+    assert_eq!(with["verdict"]["result"], expected);
 }

@@ -68,17 +68,52 @@ fn simulated_sigma_with_the_damper_is_the_2dof_eq_19() {
     }
 }
 
+/// The same two modes with the crowd's mass included: at ρ 0.3 the crowd
+/// adds ΔM = ρ·B·m_p·L/2 = 0.3·2.7·70·30 = 1701 kg to each sine mode, so De
+/// Gasperi's mode falls to 2.17·√(51000/52701) = 2.13470 Hz and the ideal
+/// footbridge's to 1.65·√(151000/152701) = 1.64080 Hz. The runs integrate
+/// the loaded modes: their σ is the loaded 2-DOF Eq 19 within the tolerance
+/// above, and that prediction differs from the empty deck's by more than
+/// the tolerance on at least one mode, so the agreement is not the empty
+/// mode's by accident.
 #[test]
-fn pedestrian_mass_is_not_simulated_yet() {
+fn simulated_sigma_with_the_crowd_s_mass_is_the_loaded_mode_s() {
     let text = INPUT.replace(
         r#""densities_ped_m2": [0.3],"#,
         r#""densities_ped_m2": [0.3], "pedestrian_mass": "include","#,
     );
-    let error = parse_simulate_json(&text).unwrap_err();
-    assert_eq!(error.field, "pedestrian_mass");
-    let excluded = INPUT.replace(
-        r#""densities_ped_m2": [0.3],"#,
-        r#""densities_ped_m2": [0.3], "pedestrian_mass": "exclude","#,
+    let input = parse_simulate_json(&text).expect("pedestrian mass is simulated");
+    let report = simulate(&input, |_| {}).expect("unrestricted runs");
+    let value = serde_json::to_value(&report).unwrap();
+    let empty = simulate(&parse_simulate_json(INPUT).unwrap(), |_| {}).unwrap();
+    let empty = serde_json::to_value(&empty).unwrap();
+    let loaded_hz = [
+        2.17 * (51000.0_f64 / 52701.0).sqrt(),
+        1.65 * (151000.0_f64 / 152701.0).sqrt(),
+    ];
+    let mut distinguished = false;
+    for (m, mode) in value["modes"].as_array().unwrap().iter().enumerate() {
+        let result = &mode["results"][0];
+        assert_eq!(result["pedestrian_mass_included"], true);
+        assert!((result["pedestrian_modal_mass_kg"].as_f64().unwrap() - 1701.0).abs() < 1e-9);
+        assert!((result["loaded_frequency_hz"].as_f64().unwrap() - loaded_hz[m]).abs() < 1e-5);
+        let sim = result["acceleration"]["sigma_rms_m_s2"].as_f64().unwrap();
+        let se = result["acceleration"]["sigma_rms_standard_error_m_s2"]
+            .as_f64()
+            .unwrap();
+        let spectral = result["mgesm"]["with_tmd"]["sigma_m_s2"].as_f64().unwrap();
+        let tolerance = 4.0 * se / spectral + 0.015;
+        assert!(
+            (sim / spectral - 1.0).abs() < tolerance,
+            "mode {m}: simulated {sim} ± {se} against the loaded 2-DOF {spectral}"
+        );
+        let unloaded = empty["modes"][m]["results"][0]["mgesm"]["with_tmd"]["sigma_m_s2"]
+            .as_f64()
+            .unwrap();
+        distinguished |= (spectral / unloaded - 1.0).abs() > tolerance;
+    }
+    assert!(
+        distinguished,
+        "the crowd's mass changes a prediction by more than the tolerance"
     );
-    assert!(parse_simulate_json(&excluded).is_ok());
 }
