@@ -366,6 +366,8 @@ fn lateral_mode_report(
             "Mode {index} is lateral: no spectra (they are GESM's and M-GESM's, whose constants are vertical)"
         ));
     }
+    // a lateral damper's tunings are the classical ones (no crowd spectrum is lateral)
+    let damper = remedies::design_damper(input, index, mode, &[]);
     ModeReport {
         index,
         frequency_hz: mode.frequency_hz,
@@ -380,12 +382,13 @@ fn lateral_mode_report(
                 let mut result =
                     lateral_density_result(&input.bridge, index, mode, load, &input.constants);
                 result.warnings.extend(extra.iter().cloned());
+                remedies::add_lateral(input, mode, &mut result, damper.as_ref());
                 result
             })
             .collect(),
         spectra: None,
         codes: mode_codes(input, mode, None),
-        tmd: None,
+        tmd: damper.map(|d| d.report),
     }
 }
 
@@ -440,12 +443,11 @@ pub fn lateral_density_result(
         hivoss_rs: None,
         gesm: None,
         mgesm: None,
-        lock_in: Some(lock_in::assess(
-            bridge,
-            mode,
-            density,
-            constants.lock_in_coefficient_n_s_m,
-        )),
+        lock_in: Some(LockInCheck {
+            result: lock_in::assess(bridge, mode, density, constants.lock_in_coefficient_n_s_m),
+            required_damping: None,
+            with_tmd: None,
+        }),
         tmd_stroke: None,
         warnings,
     }

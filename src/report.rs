@@ -74,6 +74,30 @@ pub struct SetraCheck {
     pub with_tmd: Option<SetraWithDamper>,
 }
 
+/// Lock-in of a lateral mode, with what the remedies add to it: with a
+/// `target`, the damping at which the crowd is the critical number; with a
+/// damper, the critical number at the equivalent damping ratio.
+#[derive(Debug, Clone, Serialize)]
+pub struct LockInCheck {
+    #[serde(flatten)]
+    pub result: LockInResult,
+    /// ξ_L of [`crate::guidelines::lock_in::critical_damping_ratio`], or why there is none.
+    #[serde(flatten)]
+    pub required_damping: Option<RequiredDamping>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<LockInWithDamper>,
+}
+
+/// `results[j].lock_in.with_tmd`: Dallard's critical number at the
+/// equivalent damping ratio of structure and damper.
+#[derive(Debug, Clone, Serialize)]
+pub struct LockInWithDamper {
+    pub critical_pedestrians: f64,
+    pub stable: bool,
+    /// ξ_eq = 1/(2·M·max|H_a|).
+    pub equivalent_damping_ratio: f64,
+}
+
 /// The UK NA check, with what the remedies add to it: nothing unless the
 /// input has a `target` (the required damping) or a damper (`with_tmd`).
 #[derive(Debug, Clone, Serialize)]
@@ -124,7 +148,7 @@ pub struct DensityResult {
     pub mgesm: Option<MgesmResult>,
     /// Lateral modes only: lock-in after Dallard et al. (2001).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub lock_in: Option<LockInResult>,
+    pub lock_in: Option<LockInCheck>,
     /// The damper's stroke under the M-GESM force, when the mode has a damper.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tmd_stroke: Option<Stroke>,

@@ -11,14 +11,18 @@ use crate::guidelines::classes::ComfortClass;
 use crate::guidelines::setra::{self, ComfortLevel, SetraRequest};
 use crate::guidelines::uk_na::{self, UkNaRequest};
 use crate::guidelines::uk_na_damper::{self, PeakTransfer};
-use crate::guidelines::{hivoss_rs, hivoss_sdof};
+use crate::guidelines::{hivoss_lateral, hivoss_rs, hivoss_sdof, lock_in};
 use crate::input::AssessInput;
 use crate::remedies::pedestrian_mass::{self, PedestrianMassResult};
-use crate::remedies::required_damping::{required_damping, required_damping_up_to};
+use crate::remedies::required_damping::{
+    required_damping, required_damping_up_to, RequiredDamping, NOT_REACHABLE, SEARCH_RANGE,
+};
 use crate::remedies::tmd::{
     self, DamperReport, SdofWithDamper, SpectralWithDamper, Stroke, TunedMassDamper, Tuning,
 };
-use crate::report::{DensityResult, DensitySpectra, SetraCheck, SetraWithDamper, UkNaCheck};
+use crate::report::{
+    DensityResult, DensitySpectra, LockInWithDamper, SetraCheck, SetraWithDamper, UkNaCheck,
+};
 use crate::spectral::{peak, response, ModalForceSpectrum};
 
 /// The mode every method uses at `load`: `mode` loaded with the crowd's mass
@@ -216,6 +220,80 @@ pub(super) fn uk_na_check(
         check,
         required_damping,
         with_tmd,
+    }
+}
+
+/// Why a lateral mode has no HiVOSS required damping: the target has no lateral limit.
+pub const NO_LATERAL_LIMIT: &str =
+    "the target has no lateral limit (give \"lateral_a_limit_m_s2\" or a comfort class)";
+/// Why lock-in has no required damping: the crowd is below the critical number already.
+pub const STABLE_AT_GIVEN: &str = "stable at the given damping";
+
+/// The remedies of a lateral mode's `result` at one density. With a target:
+/// the HiVOSS lateral SDOF's required damping against the target's lateral
+/// limit (the method recomputed at trial ξ), and lock-in's ξ_L, the damping
+/// at which the crowd is Dallard's critical number. With a damper: both at
+/// the equivalent damping ratio ξ_eq = 1/(2·M·max|H_a|) of structure and
+/// damper, as the vertical guideline methods have it (docs/remedies.md).
+pub(super) fn add_lateral(
+    input: &AssessInput,
+    mode: &Mode,
+    result: &mut DensityResult,
+    damper: Option<&Damper>,
+) {
+    let bridge = &input.bridge;
+    let density = result.density_ped_m2;
+    let sdof_at = |xi: f64| {
+        hivoss_lateral::lateral_sdof(
+            mode.frequency_hz,
+            density,
+            bridge.pedestrians(density),
+            xi,
+            bridge.deck_area_m2(),
+            bridge.width_m,
+            mode.shape.abs_integral_m(bridge.length_m),
+            mode.modal_mass_kg,
+        )
+    };
+    let k = input.constants.lock_in_coefficient_n_s_m;
+    if let Some(target) = input.remedies.target {
+        result.hivoss_sdof.required_damping = Some(match target.limit_for(Direction::Lateral) {
+            Some(limit) => required_damping(|xi| sdof_at(xi).a_max_m_s2, mode.damping_ratio, limit),
+            None => RequiredDamping::reason(NO_LATERAL_LIMIT),
+        });
+        if let Some(lock) = result.lock_in.as_mut() {
+            let pedestrians = lock.result.pedestrians;
+            let critical = lock_in::critical_damping_ratio(mode, bridge.length_m, k, pedestrians);
+            lock.required_damping = Some(if lock.result.stable {
+                RequiredDamping::reason(STABLE_AT_GIVEN)
+            } else if critical > SEARCH_RANGE.1 {
+                RequiredDamping::reason(NOT_REACHABLE)
+            } else {
+                RequiredDamping::ratio(critical)
+            });
+        }
+    }
+    if let Some(damper) = damper {
+        let (peak_transfer, _) = damper.device.on(mode).peak_acceleration_transfer();
+        let equivalent = tmd::equivalent_damping_ratio(mode.modal_mass_kg, peak_transfer);
+        let sdof = sdof_at(equivalent);
+        result.hivoss_sdof.with_tmd = Some(SdofWithDamper {
+            a_max_m_s2: sdof.a_max_m_s2,
+            equivalent_damping_ratio: equivalent,
+            comfort_class: sdof.comfort_class,
+        });
+        if let Some(lock) = result.lock_in.as_mut() {
+            let damped = Mode {
+                damping_ratio: equivalent,
+                ..mode.clone()
+            };
+            let critical = lock_in::critical_pedestrians(&damped, bridge.length_m, k);
+            lock.with_tmd = Some(LockInWithDamper {
+                critical_pedestrians: critical,
+                stable: lock.result.pedestrians < critical,
+                equivalent_damping_ratio: equivalent,
+            });
+        }
     }
 }
 

@@ -27,6 +27,19 @@ pub fn critical_pedestrians(mode: &Mode, length_m: f64, coefficient_n_s_m: f64) 
         / (coefficient_n_s_m * mode.shape.square_integral_m(length_m))
 }
 
+/// The damping ratio at which `pedestrians` walkers are the critical number
+/// [-]: N_L(ξ) = N solved for ξ, ξ_L = N·k·∫φ²dx / (4π·f·M·L) (Dallard et
+/// al. 2001); the mode stays stable under N walkers above it.
+pub fn critical_damping_ratio(
+    mode: &Mode,
+    length_m: f64,
+    coefficient_n_s_m: f64,
+    pedestrians: f64,
+) -> f64 {
+    pedestrians * coefficient_n_s_m * mode.shape.square_integral_m(length_m)
+        / (4.0 * PI * mode.frequency_hz * mode.modal_mass_kg * length_m)
+}
+
 /// Lock-in of one lateral mode at one density.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LockInResult {
@@ -95,6 +108,21 @@ mod tests {
         // two half-waves: ∫φ² is still L/2, so the same N_L
         let two = lateral(ModeShape::Sine { half_waves: 2 });
         assert!((critical_pedestrians(&two, 144.0, 300.0) / hand - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn critical_damping_by_hand() {
+        // sine mode: ξ_L = N·k·(L/2)/(4π·f·M·L) = N·k/(8π·f·M); 100 walkers on
+        // the mode above: 100·300/(8π·0.8·120 000) = 30 000/2 412 743.2 = 0.012434
+        let mode = lateral(ModeShape::Sine { half_waves: 1 });
+        let xi = critical_damping_ratio(&mode, 144.0, 300.0, 100.0);
+        assert!((xi - 0.012_434).abs() < 1e-6, "{xi}");
+        // and at that damping N_L is exactly the 100 walkers
+        let at = Mode {
+            damping_ratio: xi,
+            ..mode
+        };
+        assert!((critical_pedestrians(&at, 144.0, 300.0) / 100.0 - 1.0).abs() < 1e-12);
     }
 
     #[test]

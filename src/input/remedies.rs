@@ -19,6 +19,7 @@ use serde::Deserialize;
 pub(super) struct RawTarget {
     comfort_class: Option<String>,
     a_limit_m_s2: Option<f64>,
+    lateral_a_limit_m_s2: Option<f64>,
 }
 
 /// `bridge.modes\[i\].tmd`.
@@ -105,6 +106,12 @@ pub(super) fn validate(raw: RawRemedies, bridge: &Footbridge) -> Result<Remedies
 fn validate_target(raw: RawTarget) -> Result<Target, Error> {
     match (raw.comfort_class, raw.a_limit_m_s2) {
         (Some(class), None) => {
+            if raw.lateral_a_limit_m_s2.is_some() {
+                return Err(Error::input(
+                    "target.lateral_a_limit_m_s2",
+                    "the comfort class gives the lateral limit too: give it with \"a_limit_m_s2\" only",
+                ));
+            }
             let parsed = match class.as_str() {
                 "CL1" => Some(ComfortClass::CL1),
                 "CL2" => Some(ComfortClass::CL2),
@@ -119,13 +126,16 @@ fn validate_target(raw: RawTarget) -> Result<Target, Error> {
             })
         }
         (None, limit @ Some(_)) => {
-            TARGET_LIMIT_RANGE
-                .check("target.a_limit_m_s2", limit)
-                .map(Target::of_limit)
+            let vertical = TARGET_LIMIT_RANGE.check("target.a_limit_m_s2", limit)?;
+            let lateral = raw
+                .lateral_a_limit_m_s2
+                .map(|l| TARGET_LIMIT_RANGE.check("target.lateral_a_limit_m_s2", Some(l)))
+                .transpose()?;
+            Ok(Target::of_limits(vertical, lateral))
         }
         _ => Err(Error::input(
             "target",
-            "give exactly one of { \"comfort_class\": \"CL1\" | \"CL2\" | \"CL3\" } or { \"a_limit_m_s2\": x }",
+            "give exactly one of { \"comfort_class\": \"CL1\" | \"CL2\" | \"CL3\" } or { \"a_limit_m_s2\": x } (with \"lateral_a_limit_m_s2\": y for lateral modes)",
         )),
     }
 }
@@ -136,12 +146,6 @@ fn validate_tmd(
     bridge: &Footbridge,
     mode_index: usize,
 ) -> Result<DamperRequest, Error> {
-    if bridge.modes[mode_index].direction == Direction::Lateral {
-        return Err(Error::input(
-            at,
-            "a tuned mass damper on a lateral mode is not modelled yet: only vertical modes take one",
-        ));
-    }
     let mass_ratio = TMD_MASS_RATIO_RANGE.check(&format!("{at}.mass_ratio"), raw.mass_ratio)?;
     let position_field = format!("{at}.position_m");
     let position_m =
@@ -168,6 +172,12 @@ fn validate_tmd(
         Some(serde_json::Value::String(name)) => match name.as_str() {
             "den_hartog" => Tuning::DenHartog,
             "warburton" => Tuning::Warburton,
+            "crowd" if bridge.modes[mode_index].direction == Direction::Lateral => {
+                return Err(Error::input(
+                    tuning_field,
+                    "\"crowd\" minimises the M-GESM σ, which is vertical: a lateral mode's damper takes \"den_hartog\", \"warburton\" or { \"frequency_ratio\": .., \"damping_ratio\": .. }",
+                ))
+            }
             "crowd" => Tuning::Crowd,
             _ => {
                 return Err(Error::input(

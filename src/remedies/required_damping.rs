@@ -29,7 +29,16 @@ pub struct RequiredDamping {
 }
 
 impl RequiredDamping {
-    fn reason(reason: &'static str) -> Self {
+    /// A ratio found.
+    pub fn ratio(damping_ratio: f64) -> Self {
+        RequiredDamping {
+            required_damping_ratio: Some(damping_ratio),
+            required_damping_reason: None,
+        }
+    }
+
+    /// No ratio, and why.
+    pub fn reason(reason: &'static str) -> Self {
         RequiredDamping {
             required_damping_ratio: None,
             required_damping_reason: Some(reason),
@@ -77,10 +86,7 @@ pub fn required_damping_up_to(
     let log_limit = a_limit_m_s2.ln();
     let excess = |u: f64| a_max_at(u.exp()).max(f64::MIN_POSITIVE).ln() - log_limit;
     match illinois(excess, given_damping_ratio.ln(), highest.ln(), TOLERANCE) {
-        Some(u) => RequiredDamping {
-            required_damping_ratio: Some(u.exp()),
-            required_damping_reason: None,
-        },
+        Some(u) => RequiredDamping::ratio(u.exp()),
         // the ends bracket the root by the tests above; a non-finite a_max does not
         None => RequiredDamping::reason(not_reachable),
     }

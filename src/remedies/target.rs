@@ -1,14 +1,19 @@
 //! The acceleration a remedy is designed for: a HiVOSS comfort class's upper
-//! limit (CL1 0.5, CL2 1.0, CL3 2.5 m/s²) or a limit given in m/s² (EN 1990
-//! A2 recommends 0.7 m/s² for vertical vibration).
+//! limits (vertical CL1 0.5, CL2 1.0, CL3 2.5 m/s²; lateral 0.1, 0.3, 0.8)
+//! or limits given in m/s² (EN 1990 A2 recommends 0.7 m/s² for vertical
+//! vibration, and 0.2 m/s² lateral in normal use, 0.4 in crowd conditions).
 
+use crate::bridge::Direction;
 use crate::guidelines::classes::{ComfortClass, COMFORT_LIMITS_M_S2};
 use serde::Serialize;
 
-/// A peak-acceleration limit \[m/s²\], and the comfort class it came from.
+/// A peak-acceleration limit \[m/s²\] for vertical modes and, where set, one
+/// for lateral modes, and the comfort class they came from.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Target {
     pub a_limit_m_s2: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lateral_a_limit_m_s2: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub comfort_class: Option<ComfortClass>,
 }
@@ -24,15 +29,31 @@ impl Target {
         };
         Some(Target {
             a_limit_m_s2: limit,
+            lateral_a_limit_m_s2: class.lateral_upper_limit_m_s2(),
             comfort_class: Some(class),
         })
     }
 
-    /// A limit given in m/s².
+    /// A vertical limit given in m/s², without a lateral one.
     pub fn of_limit(a_limit_m_s2: f64) -> Target {
+        Target::of_limits(a_limit_m_s2, None)
+    }
+
+    /// Limits given in m/s²: vertical, and lateral where given.
+    pub fn of_limits(a_limit_m_s2: f64, lateral_a_limit_m_s2: Option<f64>) -> Target {
         Target {
             a_limit_m_s2,
+            lateral_a_limit_m_s2,
             comfort_class: None,
+        }
+    }
+
+    /// The limit for a mode of `direction` \[m/s²\]; `None` for a lateral
+    /// mode when the target has no lateral limit.
+    pub fn limit_for(&self, direction: Direction) -> Option<f64> {
+        match direction {
+            Direction::Vertical => Some(self.a_limit_m_s2),
+            Direction::Lateral => self.lateral_a_limit_m_s2,
         }
     }
 
@@ -62,6 +83,14 @@ mod tests {
             0.5
         );
         assert!(Target::of_comfort_class(ComfortClass::CL4).is_none());
+        // a class gives the lateral limit too (HiVOSS: CL2 0.3 m/s² lateral)
+        let cl2 = Target::of_comfort_class(ComfortClass::CL2).unwrap();
+        assert_eq!(cl2.limit_for(Direction::Lateral), Some(0.3));
+        assert_eq!(Target::of_limit(0.7).limit_for(Direction::Lateral), None);
+        assert_eq!(
+            Target::of_limits(0.7, Some(0.2)).limit_for(Direction::Lateral),
+            Some(0.2)
+        );
         // inclusive, as CL2's 1.0 is
         assert!(Target::of_limit(0.7).is_met_by(0.7));
         assert!(!Target::of_limit(0.7).is_met_by(0.700_001));

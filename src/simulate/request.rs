@@ -3,6 +3,7 @@
 //! `lateral_force_amplitude_n` and `lateral_feedback_n_s_m`), parsed and
 //! validated with errors that name the field.
 
+use crate::bridge::Direction;
 use crate::error::{Error, Range};
 use crate::input::{parse_assess_value, AssessInput};
 use serde::Serialize;
@@ -93,6 +94,15 @@ pub fn parse_simulate_value(mut value: serde_json::Value) -> Result<SimulateInpu
             None => (None, None, None, None, None, None),
         };
     let assess = parse_assess_value(value)?;
+    if let Some(index) = (0..assess.bridge.modes.len()).find(|&i| {
+        assess.bridge.modes[i].direction == Direction::Lateral
+            && assess.remedies.damper(i).is_some()
+    }) {
+        return Err(Error::input(
+            format!("bridge.modes[{index}].tmd"),
+            "the lateral engine has no damper: `simulate` takes dampers on vertical modes only (`assess` checks a lateral mode's damper)",
+        ));
+    }
     let traffic = parse_traffic(traffic)?;
     let runs = match runs {
         None => DEFAULT_RUNS,

@@ -298,12 +298,26 @@ fn errors_name_the_new_fields() {
             "bridge.modes[0].tmd.stroke",
         ),
         (
-            // a lateral mode takes no damper yet
+            // the crowd's tuning is M-GESM's, which is vertical
             de_gasperi(
-                r#", "direction": "lateral", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "den_hartog"}"#,
+                r#", "direction": "lateral", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "crowd"}"#,
                 "",
             ),
-            "bridge.modes[0].tmd",
+            "bridge.modes[0].tmd.tuning",
+        ),
+        (
+            de_gasperi(
+                "",
+                r#", "target": {"comfort_class": "CL2", "lateral_a_limit_m_s2": 0.2}"#,
+            ),
+            "target.lateral_a_limit_m_s2",
+        ),
+        (
+            de_gasperi(
+                "",
+                r#", "target": {"a_limit_m_s2": 0.7, "lateral_a_limit_m_s2": 0}"#,
+            ),
+            "target.lateral_a_limit_m_s2",
         ),
         (
             de_gasperi("", r#", "pedestrian_mass": "sometimes""#),
@@ -596,4 +610,99 @@ fn uk_na_with_the_damper_lowers_every_case_and_judges_the_largest() {
     let limit = num(&uk["a_limit_m_s2"]);
     let expected = if largest <= limit { "pass" } else { "fail" };
     assert_eq!(with["verdict"]["result"], expected);
+}
+
+/// The Millennium-like lateral mode of docs/lateral.md's hand case (L 144 m,
+/// B 4 m, 0.8 Hz, 120 000 kg, ξ 0.007, a sine half-wave) with `extra_mode`
+/// on the mode and `extra` at the top, at 0.05 and 0.3 ped/m².
+fn lateral_mode(extra_mode: &str, extra: &str) -> Value {
+    report(&format!(
+        r#"{{"bridge": {{"length_m": 144, "width_m": 4, "modes": [
+            {{"frequency_hz": 0.8, "modal_mass_kg": 120000, "damping_ratio": 0.007,
+              "direction": "lateral"{extra_mode}}}]}},
+            "densities_ped_m2": [0.05, 0.3]{extra}}}"#
+    ))
+}
+
+#[test]
+fn lateral_required_damping_against_the_lateral_limit_and_lock_in() {
+    // HiVOSS lateral SDOF below 1 ped/m²: a ∝ ξ^-½, so ξ_req = ξ (a/a_t)² with
+    // CL2's lateral limit 0.3 m/s². Lock-in: ξ_L = N·k/(8π·f·M) for a sine
+    // mode: at 0.3 ped/m², N = 0.3·4·144 = 172.8 and ξ_L = 172.8·300/(8π·0.8·120 000)
+    // = 51 840/2 412 743.2 = 0.021486; at 0.05 (28.8 walkers, N_L 56.3) it is stable.
+    let r = lateral_mode("", r#", "target": {"comfort_class": "CL2"}"#);
+    assert_eq!(r["target"]["lateral_a_limit_m_s2"], 0.3);
+    let results = r["modes"][0]["results"].as_array().unwrap();
+    for result in results {
+        let a = num(&result["hivoss_sdof"]["a_max_m_s2"]);
+        let sdof = &result["hivoss_sdof"];
+        match sdof.get("required_damping_ratio") {
+            Some(xi) => {
+                let closed = 0.007 * (a / 0.3).powi(2);
+                assert!((num(xi) / closed - 1.0).abs() < 1e-6, "{xi} vs {closed}");
+            }
+            None => assert!(a <= 0.3, "{sdof}"),
+        }
+    }
+    assert_eq!(
+        results[0]["lock_in"]["required_damping_reason"],
+        "stable at the given damping"
+    );
+    let xi_l = num(&results[1]["lock_in"]["required_damping_ratio"]);
+    assert!((xi_l - 0.021_486).abs() < 1e-6, "{xi_l}");
+    // a vertical limit alone leaves the lateral mode without one, and says why
+    let r = lateral_mode("", r#", "target": {"a_limit_m_s2": 0.7}"#);
+    let sdof = &r["modes"][0]["results"][0]["hivoss_sdof"];
+    assert!(sdof["required_damping_reason"]
+        .as_str()
+        .unwrap()
+        .contains("lateral_a_limit_m_s2"));
+    // EN 1990 A2's 0.2 m/s² lateral limit given beside it
+    let r = lateral_mode(
+        "",
+        r#", "target": {"a_limit_m_s2": 0.7, "lateral_a_limit_m_s2": 0.2}"#,
+    );
+    let result = &r["modes"][0]["results"][0];
+    let a = num(&result["hivoss_sdof"]["a_max_m_s2"]);
+    if let Some(xi) = result["hivoss_sdof"].get("required_damping_ratio") {
+        assert!((num(xi) / (0.007 * (a / 0.2).powi(2)) - 1.0).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn a_lateral_damper_acts_through_its_equivalent_damping() {
+    // HiVOSS lateral SDOF below 1 ped/m²: a(ξ_eq) = a·√(ξ/ξ_eq); Dallard's N_L ∝ ξ
+    let r = lateral_mode(
+        r#", "tmd": {"mass_ratio": 0.02, "position_m": 72, "tuning": "den_hartog"}"#,
+        "",
+    );
+    let mode = &r["modes"][0];
+    // Den Hartog for μ 0.02: f_T = 0.8/1.02 Hz
+    assert!((num(&mode["tmd"]["frequency_hz"]) - 0.8 / 1.02).abs() < 1e-12);
+    for result in mode["results"].as_array().unwrap() {
+        let sdof = &result["hivoss_sdof"];
+        let xi_eq = num(&sdof["with_tmd"]["equivalent_damping_ratio"]);
+        let peak = num(&mode["tmd"]["peak_transfer_m_s2_per_n"]);
+        assert!((xi_eq - 1.0 / (2.0 * 120_000.0 * peak)).abs() < 1e-15);
+        let expected = num(&sdof["a_max_m_s2"]) * (0.007 / xi_eq).sqrt();
+        assert!((num(&sdof["with_tmd"]["a_max_m_s2"]) / expected - 1.0).abs() < 1e-12);
+        let lock = &result["lock_in"];
+        let critical = num(&lock["critical_pedestrians"]) * xi_eq / 0.007;
+        assert!((num(&lock["with_tmd"]["critical_pedestrians"]) / critical - 1.0).abs() < 1e-12);
+        assert_eq!(
+            lock["with_tmd"]["stable"].as_bool().unwrap(),
+            num(&lock["pedestrians"]) < critical
+        );
+    }
+}
+
+#[test]
+fn simulate_refuses_a_damper_on_a_lateral_mode() {
+    let error = footbridge_crowd::simulate::parse_simulate_json(
+        r#"{"bridge": {"length_m": 144, "width_m": 4, "modes": [
+            {"frequency_hz": 0.8, "modal_mass_kg": 120000, "damping_ratio": 0.007, "direction": "lateral",
+             "tmd": {"mass_ratio": 0.02, "position_m": 72, "tuning": "den_hartog"}}]}}"#,
+    )
+    .unwrap_err();
+    assert_eq!(error.field, "bridge.modes[0].tmd");
 }
