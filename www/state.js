@@ -2,8 +2,16 @@
 // (?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7 or &tc=TC1,TC3, the design
 // codes' &setra=II&setra_comfort=mean&ukna=C&k1=1&k2=1&k3=1&k4=1, and the
 // simulation's &traffic=crowd&runs=10&seed=1&dur=600&run=1; lateral modes: &dir=v,l per mode,
-// absent = every mode vertical, the deck's mass per metre &mpm= and the lock-in k &klock=), and the core's
-// input documents built from it. Only shape, no physics.
+// absent = every mode vertical, the deck's mass per metre &mpm= and the lock-in k &klock=; the
+// remedies, each absent = off:
+//   &target=CL2          the target: a HiVOSS class (CL1, CL2, CL3), en1990 (EN 1990 A2's 0.7 m/s²),
+//                        setra:<level> (a Sétra comfort level's limit), ukna (the UK NA's computed
+//                        a_limit) or a number in m/s² (custom)
+//   &tmd=0.02@30:den_hartog,   one entry a mode, empty = no damper: mass ratio @ position [m] :
+//                        tuning (den_hartog, warburton, crowd, or r/ζ as 0.98/0.08 for a given one)
+//   &pm=include|auto     the pedestrians' mass (absent: excluded), &mp=75 kg per pedestrian (absent:
+//                        the core's default)
+// ), and the core's input documents built from it. Only shape, no physics.
 import { exampleState, DEFAULT_EXAMPLE } from "./examples.js";
 import { trafficClassNames, codeOptions } from "./core.js";
 
@@ -66,6 +74,7 @@ export function stateFromQuery(search) {
   }
   state.codes = codeDefaults();
   for (const key of [...SETRA_KEYS, ...UK_NA_KEYS]) if (params.has(key)) state.codes[key] = params.get(key);
+  state.remedies = remediesFromParams(params, state.modes.length);
   state.sim = { ...SIMULATION_DEFAULTS };
   for (const [key, param] of Object.entries(SIMULATION_KEYS)) if (params.has(param)) state.sim[key] = params.get(param);
   state.sim.autorun = params.get("run") === "1";
@@ -81,6 +90,7 @@ export function queryFromState(state) {
     ...lateralParams(state),
     state.crowd === "tc" ? ["tc", state.tc.join(",")] : ["rho", list(state.rho).filter(Boolean).join(",")],
     ...codeParams(state.codes),
+    ...remediesParams(state.remedies),
     ...Object.entries(SIMULATION_KEYS)
       .filter(([key]) => state.sim && state.sim[key].trim() !== SIMULATION_DEFAULTS[key])
       .map(([key, param]) => [param, state.sim[key].trim()]),
@@ -104,6 +114,52 @@ function codeParams(codes) {
   return [...(codes.setra ? SETRA_KEYS : []), ...(codes.ukna ? UK_NA_KEYS : [])].map((key) => [key, codes[key].trim()]);
 }
 
+/** The remedies as a new page has them: no target, no damper, the pedestrians' mass excluded. */
+export const remediesDefaults = (count) => ({ target: "", custom: "", pm: "exclude", mp: "", tmd: Array(count).fill(null) });
+
+/** The tunings the core names; a given tuning is written r/ζ in the URL. */
+export const TUNINGS = ["den_hartog", "warburton", "crowd"];
+
+/** One mode's damper from the URL (`0.02@30:den_hartog`, `0.02@30:0.98/0.08`, the position may be
+ * left out: the designer puts its default there), or null for none. */
+function damperFromParam(text) {
+  const match = /^([^@:]*)(?:@([^:]*))?(?::(.*))?$/.exec(text.trim());
+  if (!text.trim() || !match) return null;
+  const [, mu, x = "", tuning = TUNINGS[0]] = match;
+  if (tuning.includes("/")) {
+    const [r, zeta] = tuning.split("/");
+    return { mu, x, tuning: "given", r, zeta };
+  }
+  return { mu, x, tuning, r: "", zeta: "" };
+}
+
+const damperParam = (d) => (d ? `${d.mu.trim()}@${d.x.trim()}:${d.tuning === "given" ? `${d.r.trim()}/${d.zeta.trim()}` : d.tuning}` : "");
+
+function remediesFromParams(params, count) {
+  const remedies = remediesDefaults(count);
+  const target = params.get("target") ?? "";
+  // a number is a custom limit; anything else a preset's name (one the page does not offer is shown as such)
+  if (target.trim() !== "" && Number.isFinite(Number(target))) Object.assign(remedies, { target: "custom", custom: target });
+  else remedies.target = target;
+  if (params.has("pm")) remedies.pm = params.get("pm");
+  remedies.mp = params.get("mp") ?? "";
+  const dampers = params.has("tmd") ? list(params.get("tmd")) : [];
+  remedies.tmd = remedies.tmd.map((_, i) => damperFromParam(dampers[i] ?? ""));
+  return remedies;
+}
+
+/** The URL parameters of the remedies: each only when on. */
+function remediesParams(remedies) {
+  if (!remedies) return [];
+  const params = [];
+  if (remedies.target === "custom") params.push(["target", remedies.custom.trim()]);
+  else if (remedies.target) params.push(["target", remedies.target]);
+  if (remedies.tmd.some(Boolean)) params.push(["tmd", remedies.tmd.map(damperParam).join(",")]);
+  if (remedies.pm && remedies.pm !== "exclude") params.push(["pm", remedies.pm]);
+  if (remedies.mp.trim()) params.push(["mp", remedies.mp.trim()]);
+  return params;
+}
+
 /** A typed field → what the core should see: a number, the text itself (the
  * core names it as not a number), or nothing (the core says it is required). */
 function typed(text) {
@@ -125,8 +181,9 @@ function direction(letter) {
   return DIRECTIONS[key] ?? key;
 }
 
-/** The core's input document (the CLI's JSON shape) for this state. */
-export function coreInput(state) {
+/** The core's input document (the CLI's JSON shape) for this state; `limits.ukNaLimit`: the UK NA
+ * a_limit the core computed, for the target of that name. */
+export function coreInput(state, limits = {}) {
   const modes = state.modes.map((m) => {
     const k = typed(m.k);
     return withoutUndefined({
@@ -145,7 +202,63 @@ export function coreInput(state) {
   const klock = lateral ? typed(state.klock) : undefined;
   if (klock !== undefined) input.lock_in_coefficient_n_s_m = klock;
   const codes = codesInput(state.codes);
-  return codes ? { ...input, codes } : input;
+  return withRemedies(codes ? { ...input, codes } : input, state.remedies, limits);
+}
+
+/** EN 1990 A2's recommended limit for vertical vibration of footbridges [m/s²] (A2.4.3.2: a code's
+ * value offered as a target preset; the core holds HiVOSS's and Sétra's, this one it does not). */
+export const EN_1990_VERTICAL_LIMIT_M_S2 = 0.7;
+
+/** The `target` of the core's input for the page's choice, or nothing: `ukNaLimit` is the report's
+ * computed UK NA a_limit (without it the `ukna` choice gives no target yet). */
+function targetInput(remedies, { ukNaLimit } = {}) {
+  const choice = remedies.target;
+  if (!choice) return undefined;
+  if (/^CL\d$/.test(choice)) return { comfort_class: choice };
+  if (choice === "en1990") return { a_limit_m_s2: EN_1990_VERTICAL_LIMIT_M_S2 };
+  if (choice === "custom") return { a_limit_m_s2: typed(remedies.custom) };
+  if (choice === "ukna") return ukNaLimit === undefined ? undefined : { a_limit_m_s2: ukNaLimit };
+  if (choice.startsWith("setra:")) {
+    const level = codeOptions().setra.comfort_levels.find((l) => l.name === choice.slice(6));
+    if (level) return { a_limit_m_s2: level.upper_m_s2 };
+  }
+  return { comfort_class: choice }; // a name no preset has (from a link): the core names it
+}
+
+/** Whether the target is the UK NA's a_limit, which the core computes (the page asks it first). */
+export const targetNeedsUkNaLimit = (state) => state.remedies?.target === "ukna";
+
+/** A mode's `tmd` for the core, or nothing. */
+function damperInput(d) {
+  if (!d) return undefined;
+  const tuning = d.tuning === "given" ? { frequency_ratio: typed(d.r), damping_ratio: typed(d.zeta) } : d.tuning;
+  return withoutUndefined({ mass_ratio: typed(d.mu), position_m: typed(d.x), tuning });
+}
+
+/** `input` with the remedies of the page state: `target`, each mode's `tmd`, `pedestrian_mass`
+ * (and `pedestrian_mass_kg`) unless excluded; nothing of them when all are off. */
+function withRemedies(input, remedies, limits) {
+  if (!remedies) return input;
+  const out = { ...input, bridge: { ...input.bridge, modes: input.bridge.modes.map((m, i) => withoutUndefined({ ...m, tmd: damperInput(remedies.tmd[i]) })) } };
+  const target = targetInput(remedies, limits);
+  if (target) out.target = target;
+  if (remedies.pm && remedies.pm !== "exclude") {
+    out.pedestrian_mass = remedies.pm;
+    const kg = typed(remedies.mp);
+    if (kg !== undefined) out.pedestrian_mass_kg = kg;
+  }
+  return out;
+}
+
+/** The input with every mode's `tmd`, the `target` and the pedestrians' mass taken out, then
+ * `pedestrian_mass: "auto"` (with the page's kg per pedestrian): the core's report of the crowd's
+ * modal mass and of HiVOSS's 5 % rule at each density, whatever the page's choice. */
+export function pedestrianMassProbe(input, state) {
+  const { target, pedestrian_mass, pedestrian_mass_kg, ...rest } = input;
+  const probe = { ...rest, bridge: { ...rest.bridge, modes: rest.bridge.modes.map(({ tmd, ...m }) => m) }, pedestrian_mass: "auto" };
+  const kg = typed(state.remedies?.mp);
+  if (kg !== undefined) probe.pedestrian_mass_kg = kg;
+  return probe;
 }
 
 /** The input's `codes` (`{setra: {class, required_comfort}, uk_na: {class, k1…k4}}`), or nothing when both are off. */
@@ -159,10 +272,11 @@ function codesInput(codes) {
   });
 }
 
-/** The same bridge at every HiVOSS traffic class (for the verdicts). */
+/** The same bridge at every HiVOSS traffic class (for the verdicts: the bare modes', without their dampers). */
 export function trafficClassInput(input) {
   const lockIn = input.lock_in_coefficient_n_s_m;
-  return { bridge: input.bridge, traffic_classes: trafficClassNames(), ...(lockIn === undefined ? {} : { lock_in_coefficient_n_s_m: lockIn }) };
+  const bridge = { ...input.bridge, modes: input.bridge.modes.map(({ tmd, ...mode }) => mode) };
+  return { bridge, traffic_classes: trafficClassNames(), ...(lockIn === undefined ? {} : { lock_in_coefficient_n_s_m: lockIn }) };
 }
 
 /** The core's `simulate` document: the assessment input (without the design codes, which the
