@@ -3,12 +3,14 @@
 // The plots (uPlot) and the export load after the first result, off its path.
 import { loadCore, assessInput, chartInput } from "./core.js";
 import { EXAMPLES, exampleState } from "./examples.js";
-import { stateFromQuery, queryFromState, coreInput, trafficClassInput } from "./state.js";
+import { stateFromQuery, queryFromState, coreInput, trafficClassInput, pedestrianMassProbe, targetNeedsUkNaLimit } from "./state.js";
 import { writeForm, readForm, markErrors, labelCodeFields } from "./form.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
 import { renderCodes } from "./codes.js";
 import { renderLateral } from "./lateral.js";
+import { renderRemedies, ukNaLimitOf } from "./remedies.js";
+import { writeRemedies, readRemedies, syncDampers, wireRemedies, renderTargetChoices } from "./remedies-form.js";
 import { formatNumber } from "./methods.js";
 import { showStatus, errorText, isInternal } from "./status.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
@@ -20,7 +22,8 @@ let shown = null; // { input, report, spectra, chart } of the results on screen
 let valid = false; // whether the calculator's inputs are valid (the Simulate panel needs them)
 
 function showResults(visible) {
-  for (const panel of document.querySelectorAll(".results .panel:not(#simulate-panel)")) panel.classList.toggle("stale", !visible);
+  // the Remedies panel keeps its controls (a remedy's field may be the one to correct)
+  for (const panel of document.querySelectorAll(".results .panel:not(#simulate-panel):not(#remedies-panel), #remedies-results")) panel.classList.toggle("stale", !visible);
 }
 
 function fillSelect(select, labels, keep) {
@@ -50,12 +53,13 @@ function addCodeCurves(chart, input, index) {
 async function drawPlots() {
   const current = shown;
   if (!current?.spectra) return;
-  const { renderPlots } = await plotsModule();
+  const { renderPlots, renderTmdPsd } = await plotsModule();
   if (shown !== current) return; // a newer input came while uPlot loaded
   const modeIndex = Number($("plot-mode").value || 0);
   const failed = addCodeCurves(current.chart, current.input, modeIndex);
   if (failed) showStatus("status", "invalid", errorText(failed.error));
   renderPlots(current.spectra, current.chart, modeIndex, Number($("chart-density").value || 0));
+  if (!$("tmd-plot").hidden) renderTmdPsd(current.spectra, Number($("tmd-plot-mode").value), Number($("tmd-plot-density").value || 0), $("tmd-plot-method").value);
 }
 
 /** The spectra and the design chart, a moment after the table (they take milliseconds, not microseconds). */
@@ -84,15 +88,30 @@ function computePlots(input, generation) {
 
 let updates = 0;
 
-/** The calculator's form with the Simulate panel's settings. */
-const pageState = () => ({ ...readForm(), sim: readSimulationForm() });
+/** The calculator's form with the Remedies panel's and the Simulate panel's settings. */
+function pageState() {
+  const form = readForm();
+  return { ...form, remedies: readRemedies(form.modes.length), sim: readSimulationForm() };
+}
+
+/** The core's input for `state`; for the UK NA's a_limit as the target, the core computes it
+ * first (without a target), and the limit it reports is the target. */
+function inputOf(state) {
+  const input = coreInput(state);
+  if (!targetNeedsUkNaLimit(state)) return { input };
+  const bare = assessInput(input);
+  const ukNaLimit = bare.error ? undefined : ukNaLimitOf(bare);
+  return { input: ukNaLimit === undefined ? input : coreInput(state, { ukNaLimit }), ukNaLimit };
+}
 
 function update() {
   const started = performance.now();
   updates += 1;
   const state = pageState();
+  syncDampers(state);
   history.replaceState(null, "", queryFromState(state));
-  const input = coreInput(state);
+  const { input, ukNaLimit } = inputOf(state);
+  renderTargetChoices(state, ukNaLimit);
   const report = assessInput(input);
   const byTrafficClass = report.error ? report : assessInput(trafficClassInput(input));
   if (report.error || byTrafficClass.error) {
@@ -122,6 +141,7 @@ function update() {
   renderVerdicts($("verdicts"), byTrafficClass);
   renderCodes($("codes-panel"), $("code-verdicts"), $("code-tables"), report);
   renderLateral($("lateral-panel"), $("lateral-table"), $("lateral-legend"), $("lateral-code-tables"), report);
+  renderRemedies(report, assessInput(pedestrianMassProbe(input, state)));
   fillSelect($("plot-mode"), report.modes.map((m) => `${m.index + 1} · ${formatNumber(m.frequency_hz)} Hz${m.direction === "lateral" ? " lateral" : ""}`), true);
   $("plot-mode-label").hidden = report.modes.length < 2;
   fillSelect($("chart-density"), report.modes[0].results.map((r) => `${r.traffic_class ? r.traffic_class + " · " : ""}${formatNumber(r.density_ped_m2)} ped/m²`), true);
@@ -143,6 +163,7 @@ function debounced(fn, ms) {
 
 function load(state) {
   writeForm(state);
+  writeRemedies(state);
   if (state.sim) writeSimulationForm(state.sim);
   update();
 }
@@ -154,22 +175,29 @@ function wire() {
   form.addEventListener("change", later);
   form.addEventListener("submit", (e) => e.preventDefault());
   $("add-mode").addEventListener("click", () => {
-    const state = readForm();
+    const state = pageState();
     state.modes.push({ ...state.modes.at(-1) });
+    state.remedies.tmd.push(null);
     load(state);
   });
   $("modes").addEventListener("click", (e) => {
     const button = e.target.closest(".remove-mode");
     if (!button) return;
-    const state = readForm();
+    const state = pageState();
     state.modes.splice(Number(button.dataset.mode), 1);
+    state.remedies.tmd.splice(Number(button.dataset.mode), 1);
     load(state);
   });
   const examples = $("examples");
   for (const [key, { label }] of Object.entries(EXAMPLES)) examples.append(new Option(label, key));
   examples.addEventListener("change", () => {
-    // an example is the paper's bridge; the design codes chosen stay
-    if (examples.value) load({ ...exampleState(examples.value), codes: readForm().codes });
+    // an example is the paper's bridge; the design codes, the target and the pedestrians' mass
+    // chosen stay (a damper is the bridge's own)
+    if (examples.value) {
+      const { codes, remedies, sim } = pageState();
+      const example = exampleState(examples.value);
+      load({ ...example, codes, sim, remedies: { ...remedies, tmd: example.modes.map(() => null) } });
+    }
     examples.value = "";
   });
   $("export-csv").addEventListener("click", async () => shown && (await exportModule()).exportCsv(shown.report));
@@ -177,6 +205,8 @@ function wire() {
   $("print").addEventListener("click", () => window.print());
   $("plot-mode").addEventListener("change", drawPlots);
   $("chart-density").addEventListener("change", drawPlots);
+  for (const id of ["tmd-plot-mode", "tmd-plot-density", "tmd-plot-method"]) $(id).addEventListener("change", drawPlots);
+  wireRemedies(later);
   window.addEventListener("resize", debounced(drawPlots, 200));
   window.addEventListener("popstate", () => load(stateFromQuery(location.search)));
   wireSimulation({ state: () => (valid ? pageState() : null), onSettingsChange: later });

@@ -1,10 +1,11 @@
 // Export of the report shown: CSV (one row per mode and density, full
 // precision; lateral modes' HiVOSS lateral and lock-in in columns of their own; each mode's design-code checks, when asked for, in columns of
-// their own, repeated on the mode's rows) and JSON (the input and the core's
+// their own, repeated on the mode's rows; the remedies' columns last, where the report has them) and JSON (the input and the core's
 // report as it came, codes included; the Simulate panel's JSON export is this one too).
 import { METHODS, methodValue } from "./methods.js";
 import { codeCsvColumns } from "./codes.js";
 import { lateralCsvColumns } from "./lateral.js";
+import { remediesCsvColumns } from "./remedies-csv.js";
 
 /** Offers `text` as a file download. */
 export function download(filename, type, text) {
@@ -29,12 +30,14 @@ export function csvText(rows) {
 export function reportCsv(report) {
   const codes = codeCsvColumns(report);
   const lateral = lateralCsvColumns(report);
+  const remedies = remediesCsvColumns(report);
   const header = [
     "mode", "frequency_hz", "modal_mass_kg", "damping_ratio", "density_ped_m2", "traffic_class", "pedestrians",
     ...METHODS.flatMap((m) => (m.comfort ? [`${m.key}_a_max_m_s2`, `${m.key}_comfort_class`] : [`${m.key}_a_max_m_s2`])),
     ...lateral.map(([name]) => name),
     "warnings",
     ...codes.map(([name]) => name),
+    ...remedies.map(([name]) => name),
   ];
   const rows = report.modes.flatMap((mode) =>
     mode.results.map((r) => [
@@ -44,6 +47,7 @@ export function reportCsv(report) {
       ...lateral.map(([, value]) => value(mode, r)),
       r.warnings.join(" | "),
       ...codes.map(([, value]) => value(mode)),
+      ...remedies.map(([, value]) => value(mode, r)),
     ]),
   );
   return csvText([header, ...rows]);

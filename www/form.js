@@ -4,6 +4,7 @@ import { referenceClasses, codeOptions } from "./core.js";
 import { classNumber } from "./methods.js";
 import { fieldPath } from "./validation.js";
 import { codeDefaults, DIRECTIONS, LOCK_IN_DEFAULT, hasLateral } from "./state.js";
+import { remediesFieldOf } from "./remedies-form.js";
 
 /** How the page names the HiVOSS traffic classes; what each puts on the deck is the core's. */
 const TC_NAMES = { TC1: "very weak", TC2: "weak", TC3: "dense", TC4: "very dense", TC5: "exceptionally dense" };
@@ -195,6 +196,8 @@ export function readForm() {
 /** The form field a core error names: its `data-field`, or null for the whole document. */
 function formFieldOf(coreField) {
   const path = fieldPath(coreField);
+  const remedy = remediesFieldOf(path);
+  if (remedy) return remedy;
   if (path[0] === "densities_ped_m2") return "rho";
   if (path[0] === "traffic_classes") return "tc";
   if (path[0] === "lock_in_coefficient_n_s_m") return "klock";

@@ -1,6 +1,7 @@
 // The five plots, drawn by uPlot (vendored from npm): a_max against density,
 // the design chart (both over comfort-class bands), and per density the modal
-// force psd, the acceleration psd and the step-frequency pdf.
+// force psd, the acceleration psd and the step-frequency pdf; and the Remedies panel's psd
+// with and without the damper.
 import uPlot from "./vendor/uPlot.esm.js";
 import { METHODS, comfortBands, formatNumber, hasMethod, isLateral } from "./methods.js";
 import { chartCodeSeries } from "./codes.js";
@@ -182,4 +183,22 @@ export function renderPlots(report, chart, modeIndex, densityIndex) {
   drawSpectra("plot-accel", mode, "S_a [(m/s²)²/Hz]", "acceleration_psd_m2_s4_per_hz");
   drawSpectra("plot-pdf", mode, "p_N [1/Hz]", "step_pdf_per_hz");
   drawDesignChart(report, chart, modeIndex, densityIndex);
+}
+
+/** The acceleration psd of mode `modeIndex` at density `densityIndex`, `method` ("gesm" or
+ * "mgesm"), without (solid) and with its damper (dashed): the core's spectra of both. */
+export function renderTmdPsd(report, modeIndex, densityIndex, method) {
+  const density = report.modes[modeIndex]?.spectra?.densities[densityIndex];
+  const spectra = density?.[method];
+  if (!spectra?.acceleration_psd_with_tmd_m2_s4_per_hz) return;
+  const name = method === "gesm" ? "GESM" : "M-GESM";
+  draw("plot-tmd-psd", {
+    xLabel: "n [Hz]",
+    yLabel: "S_a [(m/s²)²/Hz]",
+    series: [
+      { label: `${name} without the damper`, stroke: "#1f5fa8" },
+      { label: `${name} with the damper`, stroke: "#c0392b", dash: [6, 4] },
+    ],
+    data: [report.modes[modeIndex].spectra.frequency_hz, spectra.acceleration_psd_m2_s4_per_hz, spectra.acceleration_psd_with_tmd_m2_s4_per_hz],
+  });
 }

@@ -32,8 +32,25 @@ function placeholderAt(path) {
   return PLACEHOLDERS[last];
 }
 
+/** Takes a remedy the error at `path` names out of `doc` (a mode's `tmd`, the `target`, the
+ * pedestrians' mass): without it the rest is checked; false if `path` names none. */
+function setAsideRemedy(doc, path) {
+  if (path[0] === "bridge" && path[1] === "modes" && path[3] === "tmd" && doc.bridge?.modes?.[path[2]]) {
+    delete doc.bridge.modes[path[2]].tmd;
+    return true;
+  }
+  if (path[0] === "target" && "target" in doc) return delete doc.target;
+  if ((path[0] === "pedestrian_mass" || path[0] === "pedestrian_mass_kg") && (path[0] in doc)) {
+    delete doc.pedestrian_mass;
+    delete doc.pedestrian_mass_kg;
+    return true;
+  }
+  return false;
+}
+
 /** Replaces the value at `path` in `doc` with a valid placeholder; false if it cannot. */
 function setAside(doc, path) {
+  if (setAsideRemedy(doc, path)) return true;
   const value = placeholderAt(path);
   if (value === undefined || path.length === 0) return false;
   let node = doc;

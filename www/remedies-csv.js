@@ -1,0 +1,40 @@
+// The remedies' CSV columns ([name, value of (mode, result)]), for a report that has them: the
+// target, each method's required damping (ratio or reason) and its `with_tmd` fields, the
+// damper's stroke and parameters, the pedestrians' mass, and the codes' required damping and
+// `with_tmd` (repeated on the mode's rows). Generic over the methods and fields the core reports.
+import { hasRequired, hasWithTmd, isObject, keysWhere } from "./remedies.js";
+
+/** Every key of the objects `of(mode, result)` across the report, in the report's order. */
+function fieldsOf(report, of) {
+  const keys = new Set();
+  for (const mode of report.modes) for (const r of mode.results) for (const key of Object.keys(of(mode, r) ?? {})) keys.add(key);
+  return [...keys];
+}
+
+const blank = (value) => value ?? "";
+
+export function remediesCsvColumns(report) {
+  const columns = [];
+  if (report.target) {
+    columns.push(["target_a_limit_m_s2", () => report.target.a_limit_m_s2], ["target_comfort_class", () => blank(report.target.comfort_class)]);
+  }
+  for (const k of keysWhere(report, hasRequired, "results")) {
+    columns.push([`${k}_required_damping_ratio`, (m, r) => blank(r[k]?.required_damping_ratio)], [`${k}_required_damping_reason`, (m, r) => blank(r[k]?.required_damping_reason)]);
+  }
+  for (const k of keysWhere(report, hasWithTmd, "results")) {
+    for (const field of fieldsOf(report, (m, r) => r[k]?.with_tmd)) columns.push([`${k}_with_tmd_${field}`, (m, r) => blank(r[k]?.with_tmd?.[field])]);
+  }
+  for (const field of fieldsOf(report, (m, r) => r.tmd_stroke)) columns.push([`tmd_stroke_${field}`, (m, r) => blank(r.tmd_stroke?.[field])]);
+  for (const field of fieldsOf(report, (m) => m.tmd)) columns.push([`tmd_${field}`, (m) => blank(m.tmd?.[field])]);
+  for (const field of ["pedestrian_modal_mass_kg", "loaded_frequency_hz", "pedestrian_mass_included"]) {
+    if (report.modes.some((m) => m.results.some((r) => field in r))) columns.push([field, (m, r) => blank(r[field])]);
+  }
+  for (const code of keysWhere(report, hasRequired, "codes")) {
+    columns.push([`${code}_required_damping_ratio`, (m) => blank(m.codes?.[code]?.required_damping_ratio)], [`${code}_required_damping_reason`, (m) => blank(m.codes?.[code]?.required_damping_reason)]);
+  }
+  for (const code of keysWhere(report, hasWithTmd, "codes")) {
+    const fields = [...new Set(report.modes.flatMap((m) => (isObject(m.codes?.[code]?.with_tmd) ? Object.keys(m.codes[code].with_tmd) : [])))];
+    for (const field of fields) columns.push([`${code}_with_tmd_${field}`, (m) => blank(m.codes?.[code]?.with_tmd?.[field])]);
+  }
+  return columns;
+}
