@@ -91,7 +91,7 @@ let updates = 0;
 /** The calculator's form with the Remedies panel's and the Simulate panel's settings. */
 function pageState() {
   const form = readForm();
-  return { ...form, remedies: readRemedies(form.modes.length), sim: readSimulationForm() };
+  return { ...form, remedies: readRemedies(form.modes), sim: readSimulationForm() };
 }
 
 /** The core's input for `state`; for the UK NA's a_limit as the target, the core computes it

@@ -54,10 +54,14 @@ function fill(select, choices, value) {
   select.value = value;
 }
 
-/** Refreshes the target's choices (the UK NA's computed a_limit in its label), keeping the choice. */
+/** Refreshes the target's choices (the UK NA's computed a_limit in its label), keeping the choice;
+ * untouched when they are the same. */
 export function renderTargetChoices(state, ukNaLimit) {
-  const current = $("target").value;
-  fill($("target"), targetChoices(Boolean(state.codes?.ukna), ukNaLimit, current), current);
+  const select = $("target");
+  const current = select.value;
+  const choices = targetChoices(Boolean(state.codes?.ukna), ukNaLimit, current);
+  if (choices.map(([v, label]) => v + label).join("|") === [...select.options].map((o) => o.value + o.text).join("|")) return;
+  fill(select, choices, current);
 }
 
 function fieldBlock(name, id, label, unit, value) {
@@ -71,8 +75,9 @@ function fieldBlock(name, id, label, unit, value) {
   return block;
 }
 
-/** The designer of mode `i`: a labelled switch, then mass ratio, position, tuning (r and ζ when given). */
-function damperRow(i, mode, damper) {
+/** The designer of mode `i`: a labelled switch, then mass ratio, position (a link's damper without
+ * one: the default), tuning (r and ζ when given). */
+function damperRow(i, mode, damper, length) {
   const row = document.createElement("div");
   row.className = "damper";
   row.dataset.mode = i;
@@ -83,6 +88,7 @@ function damperRow(i, mode, damper) {
   Object.assign(on.querySelector("input"), { id: `tmd-on${i}`, name: `tmd_on${i}`, checked: Boolean(damper) });
   on.querySelector("span").textContent = `Tuned mass damper on mode ${i + 1}`;
   const d = { ...DAMPER_DEFAULTS, x: "", ...(damper ?? {}) };
+  if (damper && d.x.trim() === "") d.x = firstAntinode(length, mode.k);
   const grid = document.createElement("div");
   grid.className = "damper-grid";
   grid.hidden = !damper;
@@ -126,7 +132,7 @@ function writeDampers(state, dampers) {
       note.textContent = `Mode ${i + 1} is lateral: the core designs dampers for vertical modes.`;
       return note;
     }
-    return damperRow(i, mode, dampers[i] ?? null);
+    return damperRow(i, mode, dampers[i] ?? null, state.L);
   }));
 }
 
@@ -147,12 +153,12 @@ export function syncDampers(state) {
   writeDampers(state, state.remedies.tmd);
 }
 
-/** The page state's `remedies` as the panel holds them now, for `count` modes. */
-export function readRemedies(count) {
-  const tmd = Array.from({ length: count }, (_, i) => {
-    const row = document.querySelector(`#dampers .damper[data-mode="${i}"]`);
-    const on = row?.querySelector(`#tmd-on${i}`);
-    if (!on?.checked) return null;
+/** The page state's `remedies` as the panel holds them now, for the form's `modes` (a lateral
+ * mode has no damper). */
+export function readRemedies(modes) {
+  const tmd = modes.map((mode, i) => {
+    const on = $(`tmd-on${i}`);
+    if (mode.dir === "l" || !on?.checked) return null;
     const value = (name) => $(`tmd-${name}${i}`).value;
     return { mu: value("mu"), x: value("x"), tuning: value("tuning"), r: value("r"), zeta: value("zeta") };
   });

@@ -81,7 +81,7 @@ export function stateFromQuery(search) {
   return state;
 }
 
-/** The URL query of a state (commas kept readable); simulation settings only where not the defaults. */
+/** The URL query of a state (commas and the dampers' signs kept readable); simulation settings only where not the defaults. */
 export function queryFromState(state) {
   const parts = [
     ["L", state.L],
@@ -95,7 +95,9 @@ export function queryFromState(state) {
       .filter(([key]) => state.sim && state.sim[key].trim() !== SIMULATION_DEFAULTS[key])
       .map(([key, param]) => [param, state.sim[key].trim()]),
   ];
-  return "?" + parts.map(([key, value]) => `${key}=${encodeURIComponent(value).replaceAll("%2C", ",")}`).join("&");
+  // , @ : / stay readable (a query may have them as they are, RFC 3986 3.4): lists, and the dampers' 0.02@30:0.95/0.07
+  const readable = (text) => text.replaceAll("%2C", ",").replaceAll("%40", "@").replaceAll("%3A", ":").replaceAll("%2F", "/");
+  return "?" + parts.map(([key, value]) => `${key}=${readable(encodeURIComponent(value))}`).join("&");
 }
 
 /** The URL parameters of the lateral modes: `dir` when a mode is not vertical, `mpm` when given,
