@@ -9,7 +9,7 @@ import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
 import { renderCodes } from "./codes.js";
 import { renderLateral } from "./lateral.js";
-import { renderRemedies, ukNaLimitOf } from "./remedies.js";
+import { renderRemedies, clearRemedies, ukNaLimitOf } from "./remedies.js";
 import { writeRemedies, readRemedies, syncDampers, wireRemedies, renderTargetChoices } from "./remedies-form.js";
 import { formatNumber } from "./methods.js";
 import { showStatus, errorText, isInternal } from "./status.js";
@@ -124,6 +124,7 @@ function update() {
     $("code-tables").replaceChildren();
     $("lateral-table").replaceChildren();
     $("lateral-code-tables").replaceChildren();
+    clearRemedies();
     showResults(false);
     const detail = unplaced.map(errorText).join("; ");
     showStatus("status", "invalid", internal ? `No results: ${errorText(internal)}` : `No results: correct the marked fields.${detail ? " " + detail : ""}`);

@@ -238,3 +238,9 @@ function fillPlotChoices(report, damped) {
 
 /** The UK NA a_limit the core computed (the first mode that has one), or undefined. */
 export const ukNaLimitOf = (report) => report.modes.map((m) => m.codes?.uk_na?.a_limit_m_s2).find((v) => v !== undefined);
+
+/** Empties the panel's results (the input is invalid: no report to show). */
+export function clearRemedies() {
+  for (const id of ["required-damping", "damper-results", "pedestrian-mass"]) document.getElementById(id).replaceChildren();
+  document.getElementById("tmd-plot").hidden = true;
+}
