@@ -165,10 +165,11 @@ test("the damping required per mode, method and density, as the CLI has it (% or
 test("the psd plot shows the acceleration psd without and with the damper: two series", async () => {
   await page.waitForFunction(() => document.querySelectorAll("#plot-tmd-psd .u-legend .u-series").length > 0);
   const labels = await page.$$eval("#plot-tmd-psd .u-legend .u-series .u-label", (ls) => ls.map((l) => l.textContent));
-  assert.deepEqual(labels.slice(1), ["M-GESM without the damper", "M-GESM with the damper"]);
+  assert.deepEqual(labels.filter((l) => l !== "n [Hz]"), ["M-GESM without the damper", "M-GESM with the damper"]);
   await page.selectOption("#tmd-plot-method", "gesm");
   await page.waitForFunction(() => [...document.querySelectorAll("#plot-tmd-psd .u-label")].some((l) => l.textContent === "GESM with the damper"));
   assert.equal(await page.locator("#plot-tmd-psd canvas").count(), 1);
+  await page.selectOption("#tmd-plot-method", "mgesm");
 });
 
 test("the pedestrians' mass: ΔM, the loaded frequency, HiVOSS's 5 % rule and the switch, as the CLI has them", async () => {
@@ -229,7 +230,7 @@ test("the URL round-trips the remedies: the same controls and the same tables", 
   assert.deepEqual(await other.evaluate(controls), ["CL2", true, "0.02", "30", "warburton", "auto", ""]);
   assert.deepEqual(await other.evaluate(controls), await page.evaluate(controls));
   assert.equal(new URL(other.url()).search, url.search, "the page writes back the link it was given");
-  const text = () => document.getElementById("remedies-results").textContent;
+  const text = () => ["required-damping", "damper-results", "pedestrian-mass"].map((id) => document.getElementById(id).textContent).join("|");
   assert.equal(await other.evaluate(text), await page.evaluate(text), "the same tables");
   // the simulation's input, built from the page state as the Simulate panel builds it, has the damper
   const simInput = await other.evaluate(async () => {
@@ -259,13 +260,13 @@ test("a given tuning, the Sétra and UK NA targets and a custom one, each as the
 
   // the Sétra comfort level's limit, from the core's code_options()
   const { setra } = await page.evaluate(async () => (await import("./core.js")).codeOptions());
-  const level = setra.comfort_levels.find((l) => l.name === "max");
-  await page.selectOption("#target", "setra:max");
-  await urlHas("target", "setra:max");
+  const level = setra.comfort_levels.find((l) => l.name === "maximum");
+  await page.selectOption("#target", "setra:maximum");
+  await urlHas("target", "setra:maximum");
   await settled();
   const bySetra = cliAssess(deGasperi({ target: { a_limit_m_s2: level.upper_m_s2 } }, given));
   const sdof = (await readTable("required-damping-table"))[0];
-  assertThreeDigits(sdof.cells.hivoss_sdof, bySetra.modes[0].results[0].hivoss_sdof.required_damping_ratio * 100, "SDOF ξ required for Sétra max");
+  assertThreeDigits(sdof.cells.hivoss_sdof, bySetra.modes[0].results[0].hivoss_sdof.required_damping_ratio * 100, "SDOF ξ required for Sétra maximum");
 
   // the UK NA target: offered with the UK NA check on, its a_limit the core's
   assert.equal(await page.locator('#target option[value="ukna"]').count(), 0, "no UK NA target while its check is off");
@@ -360,7 +361,9 @@ test("every control of the panel has its label; no console error, no request lea
     controls.filter((c) => !(c.labels?.length && [...c.labels].some((l) => l.textContent.trim()))).map((c) => c.id),
   );
   assert.deepEqual(unlabelled, []);
-  assert.equal(await page.locator("#remedies-form [style], #remedies-results table [style]").count(), 0, "no inline style");
+  // (an empty style="" is Playwright's, left by its fill and check)
+  const styled = '[style]:not([style=""])';
+  assert.equal(await page.locator(`#remedies-form ${styled}, #remedies-results table.remedies-table ${styled}`).count(), 0, "no inline style");
   assert.deepEqual(problems.consoleErrors, []);
   assert.deepEqual(problems.offHostRequests, []);
 });

@@ -1,6 +1,6 @@
 // The Remedies panel's controls: the target (presets: HiVOSS's classes and Sétra's comfort levels
 // from the core, EN 1990 A2's vertical limit, the UK NA a_limit the core computed, or a custom
-// limit), a damper designer per vertical mode (on/off, mass ratio, position, tuning) and the
+// limit), a damper designer per mode (on/off, mass ratio, position, tuning) and the
 // pedestrians' mass (exclude / include / auto, kg per pedestrian); read into and written from the
 // page state's `remedies`. Shape only: every limit is the core's.
 import { referenceClasses, codeOptions } from "./core.js";
@@ -86,7 +86,7 @@ function damperRow(i, mode, damper, length) {
   on.dataset.field = `tmd_on${i}`;
   on.innerHTML = `<label class="switch"><input type="checkbox"> <span></span></label><p class="field-error" role="alert"></p>`;
   Object.assign(on.querySelector("input"), { id: `tmd-on${i}`, name: `tmd_on${i}`, checked: Boolean(damper) });
-  on.querySelector("span").textContent = `Tuned mass damper on mode ${i + 1}`;
+  on.querySelector("span").textContent = `Tuned mass damper on mode ${i + 1}${mode.dir === "l" ? " (lateral)" : ""}`;
   const d = { ...DAMPER_DEFAULTS, x: "", ...(damper ?? {}) };
   if (damper && d.x.trim() === "") d.x = firstAntinode(length, mode.k);
   const grid = document.createElement("div");
@@ -98,7 +98,9 @@ function damperRow(i, mode, damper, length) {
   tuning.innerHTML = `<label>Tuning</label><select></select><p class="field-error" role="alert"></p>`;
   tuning.querySelector("label").htmlFor = `tmd-tuning${i}`;
   Object.assign(tuning.querySelector("select"), { id: `tmd-tuning${i}`, name: `tmd_tuning${i}` });
-  fill(tuning.querySelector("select"), Object.entries(TUNING_LABELS), d.tuning);
+  // the crowd's tuning minimises M-GESM's σ, a vertical method: a lateral mode has the others
+  const tunings = Object.entries(TUNING_LABELS).filter(([key]) => !(mode.dir === "l" && key === "crowd"));
+  fill(tuning.querySelector("select"), tunings, d.tuning);
   const given = [fieldBlock(`tmd_r${i}`, `tmd-r${i}`, "Frequency ratio r = f_T/f", "–", d.r), fieldBlock(`tmd_zeta${i}`, `tmd-zeta${i}`, "Damper damping ζ (of f_T)", "–", d.zeta)];
   for (const block of given) block.classList.add("given-tuning");
   grid.append(
@@ -117,23 +119,14 @@ function showGiven(row) {
   for (const block of row.querySelectorAll(".given-tuning")) block.hidden = !given;
 }
 
-/** The designers' layout: one per vertical mode (a lateral mode's note instead). */
+/** The designers' layout: one per mode (a lateral mode's without the crowd's tuning). */
 const layoutOf = (state) => state.modes.map((m) => m.dir ?? "v").join(",");
 
 /** Writes the designers for `state`'s modes and `state.remedies.tmd`. */
 function writeDampers(state, dampers) {
   const container = $("dampers");
   container.dataset.layout = layoutOf(state);
-  container.replaceChildren(...state.modes.map((mode, i) => {
-    if (mode.dir === "l") {
-      const note = document.createElement("p");
-      note.className = "hint damper";
-      note.dataset.mode = i;
-      note.textContent = `Mode ${i + 1} is lateral: the core designs dampers for vertical modes.`;
-      return note;
-    }
-    return damperRow(i, mode, dampers[i] ?? null, state.L);
-  }));
+  container.replaceChildren(...state.modes.map((mode, i) => damperRow(i, mode, dampers[i] ?? null, state.L)));
 }
 
 /** Fills the panel's controls with the page state's remedies. */
@@ -153,12 +146,11 @@ export function syncDampers(state) {
   writeDampers(state, state.remedies.tmd);
 }
 
-/** The page state's `remedies` as the panel holds them now, for the form's `modes` (a lateral
- * mode has no damper). */
+/** The page state's `remedies` as the panel holds them now, for the form's `modes`. */
 export function readRemedies(modes) {
   const tmd = modes.map((mode, i) => {
     const on = $(`tmd-on${i}`);
-    if (mode.dir === "l" || !on?.checked) return null;
+    if (!on?.checked) return null;
     const value = (name) => $(`tmd-${name}${i}`).value;
     return { mu: value("mu"), x: value("x"), tuning: value("tuning"), r: value("r"), zeta: value("zeta") };
   });

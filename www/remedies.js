@@ -4,43 +4,10 @@
 // loaded frequency, whether included, and HiVOSS's 5 % rule). Generic: every method result that
 // carries `required_damping_ratio` / `required_damping_reason` or `with_tmd` gets its columns, so
 // a method the core adds them to appears here unchanged. Shape only: every number is the core's.
-import { METHODS, formatNumber, isLateral } from "./methods.js";
-import { CODE_NAMES } from "./codes.js";
+import { formatNumber, isLateral } from "./methods.js";
 import { el, comfortBadge, densityLabel, headedTable, numberCell } from "./results.js";
-
-const LABELS = Object.fromEntries(METHODS.map((m) => [m.key, m.label]));
-const labelOf = (key) => LABELS[key] ?? CODE_NAMES[key] ?? key;
-export const isObject = (v) => v !== null && typeof v === "object" && !Array.isArray(v);
-export const hasRequired = (v) => isObject(v) && ("required_damping_ratio" in v || "required_damping_reason" in v);
-export const hasWithTmd = (v) => isObject(v) && isObject(v.with_tmd);
-
-/** The keys of a report's density results (`results`) or codes (`codes`) for which `has` holds
- * somewhere, in the report's order. */
-export function keysWhere(report, has, part) {
-  const keys = new Set();
-  for (const mode of report.modes) {
-    const objects = part === "codes" ? [mode.codes ?? {}] : mode.results;
-    for (const o of objects) for (const [key, value] of Object.entries(o)) if (has(value)) keys.add(key);
-  }
-  return [...keys];
-}
-
-/** A cell with a ratio as % (data-value the ratio itself) or, where the core has none, its reason. */
-function dampingCell(row, key, result) {
-  if (result?.required_damping_ratio !== undefined) {
-    const cell = numberCell(row, key, result.required_damping_ratio);
-    cell.querySelector(".value").textContent = `${formatNumber(result.required_damping_ratio * 100)} %`;
-    return cell;
-  }
-  const cell = row.insertCell();
-  cell.dataset.key = key;
-  if (result?.required_damping_reason) {
-    cell.className = "reason";
-    cell.dataset.reason = result.required_damping_reason;
-    cell.textContent = result.required_damping_reason;
-  } else cell.textContent = "–";
-  return cell;
-}
+import { codeDampingTable, codeWithTmdTable } from "./remedies-codes.js";
+import { dampingCell, hasWithTmd, hasRequired, keysWhere, labelOf } from "./remedies-fields.js";
 
 function modeCell(row, mode, first) {
   const cell = row.insertCell();
@@ -61,37 +28,21 @@ function densityRows(body, modes, fill) {
 }
 
 const vertical = (report) => report.modes.filter((m) => !isLateral(m));
+const lateral = (report) => report.modes.filter(isLateral);
 
-function requiredDampingTable(report) {
-  const methods = keysWhere(report, hasRequired, "results");
-  const { node, body } = headedTable("results-table remedies-table", "Damping ratio required to meet the target, per method (bare mode; the mode's damper beside it below)", [
+/** The damping each method requires, a row per mode of `modes` and density (table `#id`). */
+function requiredDampingTable(modes, caption, id) {
+  const methods = keysWhere({ modes }, hasRequired, "results");
+  if (methods.length === 0) return null;
+  const { node, body } = headedTable("results-table remedies-table", caption, [
     { label: "Mode" }, { label: "ρ [ped/m²]" }, { label: "ξ given" }, ...methods.map((key) => ({ label: labelOf(key) })),
   ]);
-  node.id = "required-damping-table";
-  densityRows(body, vertical(report), (row, mode, result) => {
+  node.id = id;
+  densityRows(body, modes, (row, mode, result) => {
     const given = numberCell(row, "damping_ratio", mode.damping_ratio);
     given.querySelector(".value").textContent = `${formatNumber(mode.damping_ratio * 100)} %`;
     for (const key of methods) dampingCell(row, key, result[key]);
   });
-  return node;
-}
-
-/** The codes' required damping, a row per mode and code that has it. */
-function codeDampingTable(report) {
-  const codes = keysWhere(report, hasRequired, "codes");
-  if (codes.length === 0) return null;
-  const { node, body } = headedTable("results-table remedies-table", "Design codes: damping ratio required for the case the code requires", [
-    { label: "Mode" }, { label: "Code" }, { label: "ξ required" },
-  ]);
-  for (const mode of report.modes) {
-    for (const code of codes.filter((c) => hasRequired(mode.codes?.[c]))) {
-      const row = body.insertRow();
-      Object.assign(row.dataset, { mode: mode.index, code });
-      row.insertCell().textContent = String(mode.index + 1);
-      row.insertCell().textContent = `${labelOf(code)}${mode.codes[code].class ? ` class ${mode.codes[code].class}` : ""}`;
-      dampingCell(row, "required", mode.codes[code]);
-    }
-  }
   return node;
 }
 
@@ -129,66 +80,64 @@ const mm = (row, key, metres) => {
   if (metres !== undefined) cell.querySelector(".value").textContent = formatNumber(metres * 1000);
 };
 
-function withTmdTable(report, modes) {
-  const methods = keysWhere({ modes }, hasWithTmd, "results");
-  const equivalent = methods.filter((k) => modes.some((m) => m.results.some((r) => r[k]?.with_tmd?.equivalent_damping_ratio !== undefined)));
-  const { node, body } = headedTable("results-table remedies-table", "a_max [m/s²] without → with the damper, and its stroke", [
+/** The fields of a method's `with_tmd` shown as without → with pairs (a_max first), and whether
+ * it reports an equivalent damping ratio; σ and the class are shown with a_max. */
+const PAIRED_AS = { a_max_m_s2: "a_max [m/s²]", critical_pedestrians: "N_L", stable: "stable" };
+function withTmdFields(modes, k) {
+  const fields = new Set();
+  for (const m of modes) for (const r of m.results) for (const f of Object.keys(r[k]?.with_tmd ?? {})) fields.add(f);
+  const paired = [...fields].filter((f) => !["sigma_m_s2", "comfort_class", "comfort", "equivalent_damping_ratio"].includes(f));
+  return { paired: paired.sort((a, b) => (b === "a_max_m_s2") - (a === "a_max_m_s2")), equivalent: fields.has("equivalent_damping_ratio") };
+}
+
+/** A without or with value: a number (a_max with its class), or a flag in words. */
+function pairCell(row, key, object, field) {
+  const value = object?.[field];
+  if (typeof value === "boolean") return Object.assign(row.insertCell(), { textContent: value ? "yes" : "NO" }).dataset.key = key;
+  return field === "a_max_m_s2" ? amaxCell(row, key, object) : numberCell(row, key, value);
+}
+
+/** Per mode of `modes` and density: each method's `with_tmd` fields without → with the damper,
+ * ξ_eq where reported, and the stroke (table `#id`). */
+function withTmdTable(modes, caption, id) {
+  const methods = keysWhere({ modes }, hasWithTmd, "results").map((k) => ({ k, ...withTmdFields(modes, k) }));
+  const strokes = modes.some((m) => m.results.some((r) => r.tmd_stroke));
+  const { node, body } = headedTable("results-table remedies-table", caption, [
     { label: "Mode" }, { label: "ρ [ped/m²]" },
-    ...methods.flatMap((k) => [{ label: `${labelOf(k)} without` }, { label: `with` },
-      ...(equivalent.includes(k) ? [{ label: "ξ_eq", title: "the equivalent damping ratio of structure and damper, 1/(2M·max|H_a|)" }] : [])]),
-    { label: "stroke rms [mm]", title: "the damper's displacement relative to the deck" }, { label: "stroke peak [mm]" },
+    ...methods.flatMap(({ k, paired, equivalent }) => [
+      ...paired.flatMap((f) => [{ label: `${labelOf(k)} ${PAIRED_AS[f] ?? f} without` }, { label: "with" }]),
+      ...(equivalent ? [{ label: "ξ_eq", title: "the equivalent damping ratio of structure and damper, 1/(2M·max|H_a|)" }] : []),
+    ]),
+    ...(strokes ? [{ label: "stroke rms [mm]", title: "the damper's displacement relative to the deck" }, { label: "stroke peak [mm]" }] : []),
   ]);
-  node.id = "with-tmd-table";
+  node.id = id;
   densityRows(body, modes, (row, mode, result) => {
-    for (const k of methods) {
-      amaxCell(row, `${k}.without`, result[k]);
-      amaxCell(row, `${k}.with`, result[k]?.with_tmd);
-      if (equivalent.includes(k)) numberCell(row, `${k}.equivalent_damping_ratio`, result[k]?.with_tmd?.equivalent_damping_ratio);
+    for (const { k, paired, equivalent } of methods) {
+      for (const f of paired) {
+        const suffix = f === "a_max_m_s2" ? "" : `.${f}`;
+        pairCell(row, `${k}.without${suffix}`, result[k], f);
+        pairCell(row, `${k}.with${suffix}`, result[k]?.with_tmd, f);
+      }
+      if (equivalent) numberCell(row, `${k}.equivalent_damping_ratio`, result[k]?.with_tmd?.equivalent_damping_ratio);
     }
-    mm(row, "stroke_rms", result.tmd_stroke?.rms_m);
-    mm(row, "stroke_peak", result.tmd_stroke?.peak_m);
+    if (strokes) {
+      mm(row, "stroke_rms", result.tmd_stroke?.rms_m);
+      mm(row, "stroke_peak", result.tmd_stroke?.peak_m);
+    }
   });
   return node;
 }
 
-/** A code's a_max without the damper: the largest of its cases' and loads' a_max. */
-function codeAmax(check) {
-  const parts = [...(check.cases ?? []), ...Object.values(check).filter((v) => isObject(v) && v !== check.with_tmd)];
-  const values = parts.map((p) => p.a_max_m_s2).filter((v) => typeof v === "number");
-  return values.length ? Math.max(...values) : undefined;
-}
-
-function codeWithTmdTable(modes) {
-  const codes = keysWhere({ modes }, hasWithTmd, "codes");
-  if (codes.length === 0) return null;
-  const { node, body } = headedTable("results-table remedies-table", "Design codes without → with the damper (the governing case's a_max)", [
-    { label: "Mode" }, { label: "Code" }, { label: "a_max without [m/s²]" }, { label: "with [m/s²]" }, { label: "ξ_eq" }, { label: "Comfort with" },
-  ]);
-  for (const mode of modes) {
-    for (const code of codes.filter((c) => hasWithTmd(mode.codes?.[c]))) {
-      const check = mode.codes[code];
-      const row = body.insertRow();
-      Object.assign(row.dataset, { mode: mode.index, code });
-      row.insertCell().textContent = String(mode.index + 1);
-      row.insertCell().textContent = `${labelOf(code)}${check.class ? ` class ${check.class}` : ""}`;
-      numberCell(row, "without", codeAmax(check));
-      numberCell(row, "with", check.with_tmd.a_max_m_s2);
-      numberCell(row, "equivalent_damping_ratio", check.with_tmd.equivalent_damping_ratio);
-      Object.assign(row.insertCell(), { textContent: check.with_tmd.comfort ?? check.with_tmd.comfort_class ?? "–" }).dataset.key = "comfort";
-    }
-  }
-  return node;
-}
-
-/** The pedestrians' mass per mode and density: ΔM and the loaded frequency from `probe` (the input
- * with `pedestrian_mass: "auto"`, whose inclusion is HiVOSS's 5 % rule), whether `report` used it. */
+/** The pedestrians' mass per mode and density (the modes the core reports it for): ΔM and the
+ * loaded frequency from `probe` (the input with `pedestrian_mass: "auto"`, whose inclusion is
+ * HiVOSS's 5 % rule), whether `report` used it. */
 function pedestrianMassTable(report, probe) {
   const { node, body } = headedTable("results-table remedies-table", "The pedestrians' mass", [
     { label: "Mode" }, { label: "ρ [ped/m²]" }, { label: "ΔM [kg]", title: "the crowd's modal mass ρ·B·m_p·∫φ²dx" },
     { label: "f loaded [Hz]", title: "f·√(M/(M + ΔM))" }, { label: "HiVOSS 5 % rule", title: "ΔM above 5 % of M: HiVOSS includes the pedestrians' mass" }, { label: "Used here" },
   ]);
   node.id = "pedestrian-mass-table";
-  densityRows(body, vertical(probe), (row, mode, p) => {
+  densityRows(body, probe.modes.filter((m) => m.results.some((r) => "pedestrian_modal_mass_kg" in r)), (row, mode, p) => {
     const used = report.modes[mode.index].results.find((r) => r.density_ped_m2 === p.density_ped_m2);
     numberCell(row, "pedestrian_modal_mass_kg", p.pedestrian_modal_mass_kg);
     numberCell(row, "loaded_frequency_hz", p.loaded_frequency_hz);
@@ -212,18 +161,30 @@ const scroll = (table) => {
 export function renderRemedies(report, probe) {
   const $ = (id) => document.getElementById(id);
   const target = report.target;
+  const lateralLimit = target?.lateral_a_limit_m_s2 === undefined || lateral(report).length === 0 ? "" : `, lateral ≤ ${formatNumber(target.lateral_a_limit_m_s2)} m/s²`;
   $("target-note").textContent = target
-    ? `Target: a_max ≤ ${formatNumber(target.a_limit_m_s2)} m/s²${target.comfort_class ? ` (HiVOSS ${target.comfort_class})` : ""}.`
+    ? `Target: a_max ≤ ${formatNumber(target.a_limit_m_s2)} m/s²${lateralLimit}${target.comfort_class ? ` (HiVOSS ${target.comfort_class})` : ""}.`
     : "No target: choose one to see the damping each method requires.";
-  $("required-damping").replaceChildren(...(target ? [requiredDampingTable(report), codeDampingTable(report)] : []).filter(Boolean).map(scroll));
+  $("required-damping").replaceChildren(...(target ? [
+    requiredDampingTable(vertical(report), "Damping ratio required to meet the target, per method (bare mode; the mode's damper beside it below)", "required-damping-table"),
+    requiredDampingTable(lateral(report), "Lateral modes: damping ratio required (HiVOSS lateral against the target's lateral limit; lock-in: Dallard's critical damping)", "required-damping-lateral-table"),
+    codeDampingTable(report),
+  ] : []).filter(Boolean).map(scroll));
   const damped = report.modes.filter((m) => m.tmd);
-  $("damper-results").replaceChildren(...(damped.length ? [damperTable(damped), withTmdTable(report, damped), codeWithTmdTable(damped)] : []).filter(Boolean).map(scroll));
+  const [dampedVertical, dampedLateral] = [vertical({ modes: damped }), lateral({ modes: damped })];
+  $("damper-results").replaceChildren(...(damped.length ? [
+    damperTable(damped),
+    dampedVertical.length && withTmdTable(dampedVertical, "a_max [m/s²] without → with the damper, and its stroke", "with-tmd-table"),
+    dampedLateral.length && withTmdTable(dampedLateral, "Lateral modes without → with the damper (through its equivalent damping ratio)", "with-tmd-lateral-table"),
+    codeWithTmdTable(damped),
+  ] : []).filter(Boolean).map(scroll));
   $("pedestrian-mass").replaceChildren(probe.error ? el("p", "muted", `The pedestrians' mass: ${probe.error.message}`) : scroll(pedestrianMassTable(report, probe)));
   fillPlotChoices(report, damped);
 }
 
 /** The psd plot's mode (those with a damper) and density choices, keeping what was chosen. */
 function fillPlotChoices(report, damped) {
+  damped = damped.filter((m) => !isLateral(m)); // the spectra are GESM's and M-GESM's, vertical
   const $ = (id) => document.getElementById(id);
   $("tmd-plot").hidden = damped.length === 0;
   const keep = (select, options) => {
