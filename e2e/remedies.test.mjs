@@ -5,13 +5,15 @@
 // assess` on the same input document) to 3 significant digits; the pedestrians' mass (auto,
 // include) against the CLI; the Sétra and UK NA targets; the URL round trip; the psd plot with its
 // two series; the Simulate panel's input carrying the damper; a field out of range marked with the
-// core's message; CSV export; the printed panel; no console error. Screenshots: e2e/artifacts/.
+// core's message; CSV export; the printed panel; a lateral mode's damper and required damping
+// (HiVOSS lateral, lock-in) against the CLI; no console error. Screenshots: e2e/artifacts/.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { ARTIFACTS, ROOT, openSitePage, watchPage } from "./serve.mjs";
-import { runCli } from "./cli.mjs";
+import { spawnSync } from "node:child_process";
+import { cliPath, runCli } from "./cli.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 const DAMPER = { mass_ratio: 0.02, position_m: 30, tuning: "warburton" };
@@ -30,6 +32,12 @@ function deGasperi(extra = {}, tmd = DAMPER) {
 }
 
 const cliAssess = (input) => runCli(["assess", "-"], JSON.stringify(input));
+
+/** `footbridge simulate` on `input`: its report, or the error value it writes when it refuses the input. */
+function cliSimulate(input) {
+  const run = spawnSync(cliPath(), ["simulate", "-", "--quiet"], { input: JSON.stringify(input), encoding: "utf8", maxBuffer: 256 * 1024 * 1024 });
+  return JSON.parse(run.status === 0 ? run.stdout : run.stderr.trim() || run.stdout);
+}
 
 /** `shown` agrees with `expected` to 3 significant digits (within half a unit of the third). */
 function assertThreeDigits(shown, expected, what) {
@@ -202,13 +210,7 @@ test("the pedestrians' mass: ΔM, the loaded frequency, HiVOSS's 5 % rule and th
   await check(include, () => true);
   // the Simulate panel: the core's word on a crowd's mass in the time domain, whatever it is
   const estimate = await page.textContent("#sim-estimate");
-  const simulated = (() => {
-    try {
-      return runCli(["simulate", "-", "--quiet"], JSON.stringify({ ...deGasperi({ pedestrian_mass: "include" }), runs: 1, duration_s: 60 }));
-    } catch (e) {
-      return JSON.parse(String(e.stdout));
-    }
-  })();
+  const simulated = cliSimulate({ ...deGasperi({ pedestrian_mass: "include" }), runs: 1, duration_s: 60 });
   if (simulated.error) assert.ok(estimate.includes(simulated.error.message), `the panel shows the core's error: ${estimate}`);
   else assert.match(estimate, /runs/);
   await page.selectOption("#pm", "auto");
@@ -354,6 +356,52 @@ test("the printed report shows the Remedies panel", async () => {
   } finally {
     await page.emulateMedia({ media: "screen" });
   }
+});
+
+test("a lateral mode's damper and required damping (HiVOSS lateral, lock-in) as the CLI has them; simulate's word on it", async () => {
+  const url = "?L=60&B=2.7&f=2.17,0.9&M=51000,60000&xi=0.005,0.007&k=1,1&dir=v,l&rho=0.3,0.7&target=CL2&tmd=,0.02@30:warburton";
+  await page.goto(site.url + url);
+  await page.waitForFunction(() => document.body.dataset.state === "ready" && document.getElementById("with-tmd-lateral-table"));
+  const tunings = await page.$$eval("#tmd-tuning1 option", (o) => o.map((x) => x.value));
+  assert.deepEqual(tunings, ["den_hartog", "warburton", "given"], "a lateral mode: no crowd tuning (its objective is vertical)");
+  const input = {
+    bridge: { length_m: 60, width_m: 2.7, modes: [
+      { frequency_hz: 2.17, modal_mass_kg: 51000, damping_ratio: 0.005, shape: { sine_half_waves: 1 } },
+      { frequency_hz: 0.9, modal_mass_kg: 60000, damping_ratio: 0.007, shape: { sine_half_waves: 1 }, direction: "lateral",
+        tmd: { mass_ratio: 0.02, position_m: 30, tuning: "warburton" } },
+    ] },
+    densities_ped_m2: [0.3, 0.7],
+    lock_in_coefficient_n_s_m: 300, // the value the page's field shows
+    target: { comfort_class: "CL2" },
+  };
+  const report = cliAssess(input);
+  const damper = (await readTable("damper-table")).find((r) => r.mode === "1");
+  for (const key of ["mass_kg", "frequency_hz", "damping_ratio", "stiffness_n_m", "dashpot_n_s_m"]) assertThreeDigits(damper.cells[key], report.modes[1].tmd[key], `lateral damper ${key}`);
+  let compared = 0;
+  for (const row of await readTable("with-tmd-lateral-table")) {
+    const r = resultAt(report, row);
+    assertThreeDigits(row.cells["hivoss_sdof.without"], r.hivoss_sdof.a_max_m_s2, "HiVOSS lateral without");
+    assertThreeDigits(row.cells["hivoss_sdof.with"], r.hivoss_sdof.with_tmd.a_max_m_s2, "HiVOSS lateral with");
+    assertThreeDigits(row.cells["lock_in.without.critical_pedestrians"], r.lock_in.critical_pedestrians, "N_L without");
+    assertThreeDigits(row.cells["lock_in.with.critical_pedestrians"], r.lock_in.with_tmd.critical_pedestrians, "N_L with");
+    assert.equal(row.cells["lock_in.with.stable"], r.lock_in.with_tmd.stable ? "stable" : "UNSTABLE");
+    assertThreeDigits(row.cells["lock_in.equivalent_damping_ratio"], r.lock_in.with_tmd.equivalent_damping_ratio, "lock-in ξ_eq");
+    compared += 5;
+  }
+  for (const row of await readTable("required-damping-lateral-table")) {
+    const r = resultAt(report, row);
+    for (const k of ["hivoss_sdof", "lock_in"]) {
+      if (r[k].required_damping_ratio !== undefined) assertThreeDigits(row.cells[k], r[k].required_damping_ratio * 100, `lateral ${k} ξ required [%]`);
+      else assert.equal(row.reasons[k], r[k].required_damping_reason);
+      compared += 1;
+    }
+  }
+  assert.ok(compared >= 14, `${compared} lateral numbers compared`);
+  // the Simulate panel shows the core's answer for this input, as the CLI gives it
+  const simulated = cliSimulate({ ...input, runs: 1, duration_s: 60 });
+  const estimate = await page.textContent("#sim-estimate");
+  if (simulated.error) assert.ok(estimate.includes(simulated.error.message), `the panel shows the core's error: ${estimate}`);
+  else assert.match(estimate, /runs/);
 });
 
 test("every control of the panel has its label; no console error, no request leaving 127.0.0.1", async () => {

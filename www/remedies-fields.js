@@ -7,7 +7,7 @@ import { CODE_NAMES } from "./codes.js";
 import { numberCell } from "./results.js";
 
 /** How the page names a method or a code (the key itself for one it does not know). */
-const LABELS = Object.fromEntries(METHODS.map((m) => [m.key, m.label]));
+const LABELS = { ...Object.fromEntries(METHODS.map((m) => [m.key, m.label])), lock_in: "Lock-in (Dallard)" };
 export const labelOf = (key) => LABELS[key] ?? CODE_NAMES[key] ?? key;
 export const isObject = (v) => v !== null && typeof v === "object" && !Array.isArray(v);
 export const hasRequired = (v) => isObject(v) && ("required_damping_ratio" in v || "required_damping_reason" in v);

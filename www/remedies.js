@@ -82,7 +82,7 @@ const mm = (row, key, metres) => {
 
 /** The fields of a method's `with_tmd` shown as without → with pairs (a_max first), and whether
  * it reports an equivalent damping ratio; σ and the class are shown with a_max. */
-const PAIRED_AS = { a_max_m_s2: "a_max [m/s²]", critical_pedestrians: "N_L", stable: "stable" };
+const PAIRED_AS = { a_max_m_s2: "a_max [m/s²]", critical_pedestrians: "N_L", stable: "stability" };
 function withTmdFields(modes, k) {
   const fields = new Set();
   for (const m of modes) for (const r of m.results) for (const f of Object.keys(r[k]?.with_tmd ?? {})) fields.add(f);
@@ -93,7 +93,12 @@ function withTmdFields(modes, k) {
 /** A without or with value: a number (a_max with its class), or a flag in words. */
 function pairCell(row, key, object, field) {
   const value = object?.[field];
-  if (typeof value === "boolean") return Object.assign(row.insertCell(), { textContent: value ? "yes" : "NO" }).dataset.key = key;
+  if (typeof value === "boolean") {
+    const cell = row.insertCell();
+    Object.assign(cell.dataset, { key, value: String(value) });
+    cell.textContent = field === "stable" ? (value ? "stable" : "UNSTABLE") : value ? "yes" : "no";
+    return cell;
+  }
   return field === "a_max_m_s2" ? amaxCell(row, key, object) : numberCell(row, key, value);
 }
 
