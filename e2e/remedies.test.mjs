@@ -4,7 +4,8 @@
 // damping each method requires, every number against the native command line (`footbridge
 // assess` on the same input document) to 3 significant digits; the pedestrians' mass (auto,
 // include) against the CLI; the Sétra and UK NA targets; the URL round trip; the psd plot with its
-// two series; the Simulate panel's input carrying the damper; a field out of range marked with the
+// two series; the Simulate panel's input carrying the damper and its simulation with it equal to the
+// CLI's; a field out of range marked with the
 // core's message; CSV export; the printed panel; a lateral mode's damper and required damping
 // (HiVOSS lateral, lock-in) against the CLI; no console error. Screenshots: e2e/artifacts/.
 import { test, before, after } from "node:test";
@@ -356,6 +357,28 @@ test("the printed report shows the Remedies panel", async () => {
   } finally {
     await page.emulateMedia({ media: "screen" });
   }
+});
+
+test("the Simulate panel runs with the damper: the page's simulation equals the CLI's for the same input", async () => {
+  await page.goto(site.url + "?L=30&B=2&f=1.8&M=20000&xi=0.01&k=1&rho=0.4&traffic=crowd&runs=1&seed=3&tmd=0.02@15:den_hartog");
+  await page.waitForFunction(() => document.body.dataset.state === "ready" && !document.getElementById("sim-start").disabled);
+  await page.click("#sim-start");
+  await page.waitForFunction(() => document.body.dataset.simulation === "done", null, { timeout: 120_000 });
+  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#sim-export-json")]);
+  const path = join(ARTIFACTS, "footbridge-remedies-simulation.json");
+  await download.saveAs(path);
+  const { input, report } = JSON.parse(readFileSync(path, "utf8"));
+  assert.deepEqual(input.bridge.modes[0].tmd, { mass_ratio: 0.02, position_m: 15, tuning: "den_hartog" }, "the panel simulated the damper");
+  const native = cliSimulate(input);
+  const [ours, theirs] = [report.modes[0], native.modes[0]];
+  assert.ok(ours.tmd && theirs.tmd, "both reports carry the damper");
+  // wasm's libm against glibc in the crowd's exp/powf: 1e-9 relative, as e2e/simulate.test.mjs allows
+  const close = (a, b, what) => assert.ok(Math.abs(a - b) <= 1e-9 * Math.abs(b), `${what}: page ${a}, CLI ${b}`);
+  close(ours.tmd.frequency_hz, theirs.tmd.frequency_hz, "f_T");
+  const [r, n] = [ours.results[0], theirs.results[0]];
+  close(r.acceleration.a_max_mean_m_s2, n.acceleration.a_max_mean_m_s2, "simulated a_max with the damper");
+  close(r.tmd_stroke.rms_m, n.tmd_stroke.rms_m, "simulated stroke rms");
+  close(r.mgesm.with_tmd.sigma_m_s2, n.mgesm.with_tmd.sigma_m_s2, "the 2-DOF M-GESM σ beside it");
 });
 
 test("a lateral mode's damper and required damping (HiVOSS lateral, lock-in) as the CLI has them; simulate's word on it", async () => {
