@@ -7,7 +7,7 @@
 import { formatNumber, isLateral } from "./methods.js";
 import { el, comfortBadge, densityLabel, headedTable, numberCell } from "./results.js";
 import { codeDampingTable, codeWithTmdTable } from "./remedies-codes.js";
-import { dampingCell, hasWithTmd, hasRequired, keysWhere, labelOf } from "./remedies-fields.js";
+import { dampingCell, hasWithTmd, hasRequired, keysWhere, labelOf, shortOf } from "./remedies-fields.js";
 
 function modeCell(row, mode, first) {
   const cell = row.insertCell();
@@ -82,7 +82,7 @@ const mm = (row, key, metres) => {
 
 /** The fields of a method's `with_tmd` shown as without → with pairs (a_max first), and whether
  * it reports an equivalent damping ratio; σ and the class are shown with a_max. */
-const PAIRED_AS = { a_max_m_s2: "a_max [m/s²]", critical_pedestrians: "N_L", stable: "stability" };
+const PAIRED_AS = { critical_pedestrians: "N_L", stable: "stability" };
 function withTmdFields(modes, k) {
   const fields = new Set();
   for (const m of modes) for (const r of m.results) for (const f of Object.keys(r[k]?.with_tmd ?? {})) fields.add(f);
@@ -110,7 +110,9 @@ function withTmdTable(modes, caption, id) {
   const { node, body } = headedTable("results-table remedies-table", caption, [
     { label: "Mode" }, { label: "ρ [ped/m²]" },
     ...methods.flatMap(({ k, paired, equivalent }) => [
-      ...paired.flatMap((f) => [{ label: `${labelOf(k)} ${PAIRED_AS[f] ?? f} without` }, { label: "with" }]),
+      ...paired.flatMap((f) => [
+        { label: `${shortOf(k)}${f === "a_max_m_s2" ? "" : ` ${PAIRED_AS[f] ?? f}`} without`, title: labelOf(k) }, { label: "with" },
+      ]),
       ...(equivalent ? [{ label: "ξ_eq", title: "the equivalent damping ratio of structure and damper, 1/(2M·max|H_a|)" }] : []),
     ]),
     ...(strokes ? [{ label: "stroke rms [mm]", title: "the damper's displacement relative to the deck" }, { label: "stroke peak [mm]" }] : []),
