@@ -1,6 +1,8 @@
 // The five plots, drawn by uPlot (vendored from npm): a_max against density,
 // the design chart (both over comfort-class bands), and per density the modal
-// force psd, the acceleration psd and the step-frequency pdf.
+// force psd, the acceleration psd and the step-frequency pdf. Each plot goes into the element of its
+// id inside a root (the page's document, or an embedded calculator's shadow root); a root without
+// that element does not get that plot.
 import uPlot from "./vendor/uPlot.esm.js";
 import { METHODS, comfortBands, formatNumber, hasMethod, isLateral } from "./methods.js";
 import { chartCodeSeries } from "./codes.js";
@@ -8,7 +10,8 @@ import { referenceClasses } from "./core.js";
 
 const DENSITY_COLORS = ["#1f5fa8", "#c0392b", "#1e8449", "#8e44ad", "#e67e22", "#16a085", "#7f8c8d", "#d35400"];
 export const densityColor = (i) => DENSITY_COLORS[i % DENSITY_COLORS.length];
-const plots = new Map();
+/** The uPlot drawn into each target element (several roots may hold targets of the same id). */
+const plots = new WeakMap();
 
 /** The HiVOSS lateral lock-in trigger [m/s²] the a_max plot of a lateral mode marks, as the core
  * hands it out (the report flags each density itself, `hivoss_sdof.lock_in_risk`). */
@@ -48,10 +51,12 @@ function tick(v) {
 }
 const axisValues = (u, splits) => splits.map(tick);
 
-/** (Re)draws plot `id` with uPlot; shared with the Simulate panel's plots (simulate/simplots.js). */
-export function draw(id, { xLabel, yLabel, series, data, bands = false, points = false, lateral = false, markX = null }) {
-  const target = document.getElementById(id);
-  plots.get(id)?.destroy();
+/** (Re)draws plot `id` of `root` (a document or a shadow root) with uPlot; nothing when `root` has no
+ * such element. Shared with the Simulate panel's plots (simulate/simplots.js). */
+export function draw(id, { xLabel, yLabel, series, data, bands = false, points = false, lateral = false, markX = null }, root = document) {
+  const target = root.getElementById(id);
+  if (!target) return;
+  plots.get(target)?.destroy();
   const width = Math.max(280, target.clientWidth || 460);
   const options = {
     width,
@@ -73,7 +78,7 @@ export function draw(id, { xLabel, yLabel, series, data, bands = false, points =
     ],
     hooks: { ...(bands ? { drawClear: [(u) => drawComfortBands(u, lateral)] } : {}), ...(markX ? { draw: [(u) => drawMarkX(u, markX)] } : {}) },
   };
-  plots.set(id, new uPlot(options, data, target));
+  plots.set(target, new uPlot(options, data, target));
 }
 
 /** uPlot hook: a vertical line at `x` with its label (the critical density of a lateral mode). */
@@ -103,7 +108,7 @@ const methodsOf = (mode) => METHODS.filter((m) => mode.results.every((r) => hasM
 /** a_max against density, every method (sorted by density: uPlot wants ascending x); a lateral
  * mode's over the lateral classes, with the lock-in trigger (a level) and the critical density (a
  * vertical line), both told in the caption too (`#plot-amax-note`). */
-function drawAmaxByDensity(mode) {
+function drawAmaxByDensity(mode, root) {
   const results = [...mode.results].sort((a, b) => a.density_ped_m2 - b.density_ped_m2);
   const methods = methodsOf(mode);
   const lateral = isLateral(mode);
@@ -115,7 +120,7 @@ function drawAmaxByDensity(mode) {
     series.push({ label: `lock-in trigger ${formatNumber(lockInTrigger())} m/s²`, stroke: LOCK_IN_COLOR, width: 1.5, dash: [2, 3], points: { show: false } });
     data.push(density.map(() => lockInTrigger()));
   }
-  const note = document.getElementById("plot-amax-note");
+  const note = root.getElementById("plot-amax-note");
   if (note) {
     note.textContent = lateral
       ? `(lateral mode ${mode.index + 1}: dotted, the lock-in trigger ${formatNumber(lockInTrigger())} m/s²; dashed vertical, the critical density ρ_L = ${formatNumber(critical)} ped/m²)`
@@ -130,17 +135,18 @@ function drawAmaxByDensity(mode) {
     markX: Number.isFinite(critical) ? { x: critical, label: `ρ_L ${formatNumber(critical)}`, color: LOCK_IN_COLOR } : null,
     series,
     data,
-  });
+  }, root);
 }
 
 /** GESM (solid) and M-GESM (dashed) of one spectrum kind, one colour per density. */
-function drawSpectra(id, mode, yLabel, series) {
+function drawSpectra(id, mode, yLabel, series, root) {
   const spectra = mode.spectra;
+  const target = root.getElementById(id);
+  if (!target) return;
   if (!spectra) {
     // a lateral mode: GESM and M-GESM are left out (their constants are vertical)
-    plots.get(id)?.destroy();
-    plots.delete(id);
-    const target = document.getElementById(id);
+    plots.get(target)?.destroy();
+    plots.delete(target);
     target.replaceChildren(Object.assign(document.createElement("p"), { className: "muted", textContent: "No spectra for a lateral mode (GESM and M-GESM are vertical)." }));
     return;
   }
@@ -152,12 +158,12 @@ function drawSpectra(id, mode, yLabel, series) {
       data.push(d[method][series]);
     }
   });
-  draw(id, { xLabel: "n [Hz]", yLabel, series: lines, data });
+  draw(id, { xLabel: "n [Hz]", yLabel, series: lines, data }, root);
 }
 
 /** The design chart of one mode at one density, every method, and the design codes' curves
  * and limits for their classes (`report`'s codes: the core's, as the chart's curves are). */
-function drawDesignChart(report, chart, modeIndex, densityIndex) {
+function drawDesignChart(report, chart, modeIndex, densityIndex, root) {
   const density = chart.modes[modeIndex].densities[densityIndex];
   const codes = chartCodeSeries(report, chart, modeIndex);
   const methods = METHODS.filter((m) => density[m.chart] !== undefined);
@@ -171,15 +177,17 @@ function drawDesignChart(report, chart, modeIndex, densityIndex) {
       ...codes.map(({ data, ...series }) => series),
     ],
     data: [chart.frequency_hz, ...methods.map((m) => density[m.chart]), ...codes.map((c) => c.data)],
-  });
+  }, root);
 }
 
-/** Every plot for mode `modeIndex` of `report` (assessed with spectra) and `chart`. */
-export function renderPlots(report, chart, modeIndex, densityIndex) {
+/** Every plot `root` (the page's document by default, or a shadow root) has a place for (`plot-amax`,
+ * `plot-design`, `plot-force`, `plot-accel`, `plot-pdf`), for mode `modeIndex` of `report` (assessed
+ * with spectra) and `chart`. */
+export function renderPlots(report, chart, modeIndex, densityIndex, root = document) {
   const mode = report.modes[modeIndex];
-  drawAmaxByDensity(mode);
-  drawSpectra("plot-force", mode, "S_F [N²/Hz]", "modal_force_psd_n2_per_hz");
-  drawSpectra("plot-accel", mode, "S_a [(m/s²)²/Hz]", "acceleration_psd_m2_s4_per_hz");
-  drawSpectra("plot-pdf", mode, "p_N [1/Hz]", "step_pdf_per_hz");
-  drawDesignChart(report, chart, modeIndex, densityIndex);
+  drawAmaxByDensity(mode, root);
+  drawSpectra("plot-force", mode, "S_F [N²/Hz]", "modal_force_psd_n2_per_hz", root);
+  drawSpectra("plot-accel", mode, "S_a [(m/s²)²/Hz]", "acceleration_psd_m2_s4_per_hz", root);
+  drawSpectra("plot-pdf", mode, "p_N [1/Hz]", "step_pdf_per_hz", root);
+  drawDesignChart(report, chart, modeIndex, densityIndex, root);
 }
