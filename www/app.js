@@ -1,7 +1,8 @@
 // The calculator page: form → core input → the core (wasm) → table, verdicts,
 // warnings, plots; the URL mirrors the form. Wiring only: no physics here.
 // The plots (uPlot) and the export load after the first result, off its path.
-import { loadCore, assessInput, chartInput } from "./core.js";
+import { loadCore, assessInput } from "./core.js";
+import { addCodeCurves, methodsChart } from "./designchart.js";
 import { EXAMPLES, exampleState } from "./examples.js";
 import { stateFromQuery, queryFromState, coreInput, trafficClassInput } from "./state.js";
 import { writeForm, readForm, markErrors, labelCodeFields } from "./form.js";
@@ -14,7 +15,6 @@ import { showStatus, errorText, isInternal } from "./status.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
 
 const DEBOUNCE_MS = 150;
-const DESIGN_CHART = { fromHz: 1, toHz: 5, points: 400 };
 const $ = (id) => document.getElementById(id);
 let shown = null; // { input, report, spectra, chart } of the results on screen
 let valid = false; // whether the calculator's inputs are valid (the Simulate panel needs them)
@@ -31,21 +31,6 @@ function fillSelect(select, labels, keep) {
 
 const plotsModule = () => import("./plots.js");
 const exportModule = () => import("./export.js");
-
-const chartOf = (input) => chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
-
-/** Adds to `chart` (swept without codes) the design codes' curves of mode `index`, once: they cost
- * two group integrations a point (~0.5 ms in the page), so only the plotted mode's are computed,
- * from the input with that mode alone (each mode's checks are its own). An error value, or null. */
-function addCodeCurves(chart, input, index) {
-  const mode = chart.modes[index];
-  if (!input.codes || !mode || mode.codes) return null;
-  const alone = chartOf({ ...input, bridge: { ...input.bridge, modes: [input.bridge.modes[index]] } });
-  if (alone.error) return alone;
-  mode.codes = alone.modes[0].codes;
-  chart.warnings = [...new Set([...chart.warnings, ...alone.warnings])];
-  return null;
-}
 
 async function drawPlots() {
   const current = shown;
@@ -64,9 +49,7 @@ function computePlots(input, generation) {
     if (generation !== updates || !shown) return;
     const spectra = assessInput(input, { spectra: true });
     const chartStart = performance.now();
-    const methodsOnly = { ...input };
-    delete methodsOnly.codes; // the codes' curves: the plotted mode's only (addCodeCurves)
-    const chart = chartOf(methodsOnly);
+    const chart = methodsChart(input); // the codes' curves: the plotted mode's only (addCodeCurves)
     const curves = chart.error ? null : addCodeCurves(chart, input, Number($("plot-mode").value || 0));
     // for the browser benchmark and the e2e: how long the last design chart took in the core
     (window.footbridgeTimings ??= {}).lastChartMs = performance.now() - chartStart;
