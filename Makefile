@@ -32,7 +32,7 @@ serve: site
 
 ## The self-contained static site: www/ + pkg/ (the full wasm core, for the simulation workers)
 ## + pkg-page/ (the lean core of the page's main thread) + vendored uPlot
-site: pkg/footbridge_crowd_bg.wasm pkg-page/footbridge_crowd_bg.wasm node_modules/.package-lock.json
+site: pkg/footbridge_crowd_bg.wasm pkg-page/footbridge_crowd_bg.wasm pkg/embed/footbridge-calculator.js node_modules/.package-lock.json
 	rm -rf site
 	mkdir -p site/pkg site/pkg-page site/vendor
 	cp -r www/. site/
@@ -47,9 +47,14 @@ WASM_OPT_FEATURES := --enable-bulk-memory --enable-nontrapping-float-to-int --en
 	--enable-mutable-globals --enable-reference-types --enable-multivalue
 
 # wasm-pack's build; cargo decides what is stale, so this runs whenever a source is newer
-pkg/footbridge_crowd_bg.wasm: $(shell find src -name '*.rs') Cargo.toml Cargo.lock pkg-config/package.json pkg-config/README.md | tools-wasm node_modules/.package-lock.json
+pkg/footbridge_crowd_bg.wasm: $(shell find src -name '*.rs') Cargo.toml Cargo.lock | tools-wasm node_modules/.package-lock.json
 	wasm-pack build --target web --release
 	wasm-opt -O1 $(WASM_OPT_FEATURES) $@ -o $@
+
+# the npm package around it: pkg-config/ applied (wasm-pack rewrites pkg/package.json) and the
+# embeddable element with the page's modules it imports (pkg/embed/)
+pkg/embed/footbridge-calculator.js: pkg/footbridge_crowd_bg.wasm pkg-config/package.json pkg-config/README.md \
+		scripts/apply-pkg-config.mjs $(wildcard www/*.js www/*.css) node_modules/.package-lock.json
 	node scripts/apply-pkg-config.mjs pkg
 
 # the page's main thread: the same core without `simulate_run` (feature simulate-run), so without
