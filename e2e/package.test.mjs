@@ -2,11 +2,14 @@
 // licence, files, README), and used from Node as its README says, it returns
 // the native CLI's numbers and errors as values. Both builds (pkg/ and the
 // page's lean pkg-page/) hand out the HiVOSS classes the CLI's reports use.
+// The package carries the embeddable element (pkg/embed/) with every file it
+// refers to, and served from the package's folder it shows the CLI's numbers
+// computed by the package's own wasm.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { existsSync, readFileSync } from "node:fs";
-import { join } from "node:path";
-import { ROOT } from "./serve.mjs";
+import { existsSync, readFileSync, readdirSync } from "node:fs";
+import { join, posix } from "node:path";
+import { ROOT, serveSite, startBrowser, watchPage } from "./serve.mjs";
 import { runCli } from "./cli.mjs";
 
 const PKG = join(ROOT, "pkg");
@@ -64,5 +67,60 @@ test("pkg/ and pkg-page/ hand out the HiVOSS classes the CLI's reports use", asy
       const density = c.pedestrians !== undefined ? c.pedestrians / (60 * 2.7) : c.density_ped_m2;
       assert.ok(Math.abs(byClass.modes[0].results[i].density_ped_m2 - density) <= 1e-12 * density, `${dir}: ${c.name}`);
     });
+  }
+});
+
+test("pkg/embed/ holds the element and every file its modules refer to; its core is the package's own", () => {
+  const embed = join(PKG, "embed");
+  const seen = new Set();
+  const visit = (path) => {
+    if (seen.has(path)) return;
+    seen.add(path);
+    assert.ok(existsSync(join(embed, path)), `${path} is in pkg/embed/`);
+    if (!path.endsWith(".js")) return;
+    const text = readFileSync(join(embed, path), "utf8");
+    for (const [, ref] of text.matchAll(/(?:\bimport\s*\(|\bfrom|\bimport|\bnew URL\()\s*"(\.{1,2}\/[^"]+)"/g)) {
+      const target = posix.normalize(posix.join(posix.dirname(path), ref));
+      // the one way out of embed/: the package's own build
+      if (target === "../footbridge_crowd.js") assert.ok(existsSync(join(PKG, "footbridge_crowd.js")));
+      else visit(target);
+    }
+  };
+  visit("footbridge-calculator.js");
+  for (const file of ["core.js", "state.js", "results.js", "plots.js", "style.css", "vendor/uPlot.esm.js", "vendor/uPlot.min.css", "pkg-page/footbridge_crowd.js"]) {
+    assert.ok(seen.has(file), `the element reaches ${file}`);
+  }
+  assert.deepEqual(readdirSync(join(embed, "pkg-page")), ["footbridge_crowd.js"], "no second wasm in the package");
+  assert.match(readFileSync(join(embed, "pkg-page/footbridge_crowd.js"), "utf8"), /export \* from "\.\.\/\.\.\/footbridge_crowd\.js"/);
+  assert.ok(existsSync(join(embed, "vendor/uPlot.LICENSE")), "uPlot's licence travels with it");
+});
+
+test("served from the package's folder, the element shows the CLI's numbers with the package's own wasm", async () => {
+  const server = await serveSite(PKG);
+  const browser = await startBrowser();
+  try {
+    const page = await browser.context.newPage();
+    const problems = watchPage(page);
+    const wasm = [];
+    page.on("request", (request) => request.url().endsWith(".wasm") && wasm.push(request.url()));
+    const html = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>package</title>
+<script type="module" src="embed/footbridge-calculator.js"></script></head>
+<body><footbridge-calculator id="pkg" L="60" B="2.7" f="1.65" M="151000" xi="0.005" rho="0.3,0.7,1.1,1.5" view="table"></footbridge-calculator></body></html>`;
+    await page.route(server.url + "demo.html", (route) => route.fulfill({ contentType: "text/html", body: html }));
+    await page.goto(server.url + "demo.html");
+    await page.waitForFunction(() => document.getElementById("pkg")?.shadowRoot?.querySelector(".fc")?.dataset.state === "ready");
+    const shown = await page.evaluate(() =>
+      [...document.getElementById("pkg").shadowRoot.querySelectorAll('td[data-method="mgesm"] .value')].map((v) => Number(v.textContent)),
+    );
+    const cli = runCli(["assess", join(ROOT, "examples/ideal-footbridge.json")]);
+    const expected = cli.modes[0].results.map((r) => r.mgesm.a_max_m_s2);
+    assert.equal(shown.length, expected.length);
+    // four significant digits shown: within half a unit of the fourth
+    shown.forEach((v, i) => assert.ok(Math.abs(v - expected[i]) <= 0.5 * 10 ** (Math.floor(Math.log10(expected[i])) - 3), `ρ ${i}: ${v} vs ${expected[i]}`));
+    assert.deepEqual(wasm, [server.url + "footbridge_crowd_bg.wasm"], "the package's own wasm");
+    assert.deepEqual(problems.consoleErrors, []);
+  } finally {
+    await browser.close();
+    server.stop();
   }
 });

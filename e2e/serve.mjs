@@ -17,10 +17,10 @@ const CHROMIUM_ARGS = [
   "--disable-background-networking", "--disable-component-update", "--disable-sync",
 ];
 
-/** Serves site/ on 127.0.0.1; resolves to { url, stop }. */
-export function serveSite() {
+/** Serves site/ (or another folder, `dir`) on 127.0.0.1; resolves to { url, stop }. */
+export function serveSite(dir = join(ROOT, "site")) {
   return new Promise((resolve, reject) => {
-    const server = spawn("python3", ["-u", "-m", "http.server", "0", "--bind", "127.0.0.1", "--directory", join(ROOT, "site")], {
+    const server = spawn("python3", ["-u", "-m", "http.server", "0", "--bind", "127.0.0.1", "--directory", dir], {
       stdio: ["ignore", "pipe", "pipe"],
     });
     const timer = setTimeout(() => reject(new Error("http.server did not start in 10 s")), 10_000);
