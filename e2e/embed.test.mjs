@@ -185,6 +185,40 @@ test("a bad attribute shows the core's error with the attribute's name, and a go
   assert.deepEqual(problems.offHostRequests, [], "no request off 127.0.0.1");
 });
 
+test("view=\"verdict\" with the design codes' attributes shows the CLI's verdicts; view=\"chart\" its two plots", async () => {
+  await page.evaluate(() => {
+    const element = document.getElementById("de-gasperi");
+    for (const [name, value] of [["span", "60"], ["rho", "0.3,0.7,1.1,1.5"], ["setra", "II"], ["ukna", "C"]]) element.setAttribute(name, value);
+  });
+  assert.equal(await setAttribute("de-gasperi", "view", "verdict"), "footbridge-result");
+  const input = { ...example("de-gasperi.json"), codes: { setra: { class: "II", required_comfort: "mean" }, uk_na: { class: "C" } } };
+  const cli = cliAssess(input);
+  const shown = await page.evaluate(() => {
+    const root = document.getElementById("de-gasperi").shadowRoot;
+    return {
+      parts: [...root.querySelectorAll("[data-part]")].map((p) => p.dataset.part),
+      classes: [...root.querySelectorAll("#verdicts li strong")].map((s) => s.textContent),
+      codes: [...root.querySelectorAll("#code-verdicts li")].map((li) => [li.dataset.code, li.dataset.result]),
+    };
+  });
+  assert.deepEqual(shown.parts, ["verdicts"]);
+  assert.deepEqual(shown.classes, ["TC1", "TC2", "TC3", "TC4", "TC5"]);
+  // the codes' verdicts as the CLI gives them (setra_comfort left out: the core's default, "mean")
+  assert.deepEqual(shown.codes, [["setra", cli.modes[0].codes.setra.verdict.result], ["uk_na", cli.modes[0].codes.uk_na.verdict.result]]);
+  const plotted = page.evaluate(() => new Promise((resolve) => document.getElementById("de-gasperi").addEventListener("footbridge-plots", resolve, { once: true })));
+  await page.evaluate(() => document.getElementById("de-gasperi").setAttribute("view", "chart"));
+  await plotted;
+  const chart = await page.evaluate(() => {
+    const root = document.getElementById("de-gasperi").shadowRoot;
+    return { parts: [...root.querySelectorAll("[data-part]")].map((p) => p.dataset.part), plots: [...root.querySelectorAll(".plots figure > div[id]")].map((d) => [d.id, d.querySelectorAll("canvas").length]) };
+  });
+  assert.deepEqual(chart.parts, ["plots"]);
+  assert.deepEqual(chart.plots, [["plot-amax", 1], ["plot-design", 1]]);
+  for (const name of ["setra", "ukna"]) await page.evaluate((name) => document.getElementById("de-gasperi").removeAttribute(name), name);
+  assert.equal(await setAttribute("de-gasperi", "view", "table"), "footbridge-result");
+  assertTableMatches(await readTable("de-gasperi"), cliAssess(example("de-gasperi.json")), "De Gasperi, back to its table");
+});
+
 /** A page of the site's origin the test serves itself at `path`: rules for `td`, `.cl`, `.results-table`
  * and the body's font, a table of its own, and one element imported from `moduleSrc`. */
 function isolationPage(moduleSrc) {
@@ -238,4 +272,7 @@ test("served under a deeper path, embed.html finds the module, its styles and it
   const linked = await page.evaluate(() => [...document.getElementById("ideal").shadowRoot.querySelectorAll("link")].map((l) => [l.href, Boolean(l.sheet)]));
   assert.deepEqual(linked.map(([href]) => href.slice(href.lastIndexOf("/footbridge/") + 12)), ["footbridge-calculator.css", "vendor/uPlot.min.css", "style.css"]);
   assert.ok(linked.every(([, loaded]) => loaded), "every stylesheet of the element loaded");
+  // the full view's plots (plots.js and uPlot, imported when the numbers are shown) come from there too
+  await page.waitForFunction(() => document.getElementById("ideal").shadowRoot.querySelector(".fc").dataset.plots);
+  await page.unrouteAll({ behavior: "wait" });
 });

@@ -55,7 +55,7 @@ function viewMarkup(view) {
     parts.table
       ? `<section class="panel fc-part" data-part="table">
           <h3>Maximum vertical acceleration at the antinode</h3>
-          <div class="table-scroll" id="results-table"></div>
+          <div class="table-scroll" id="results-table" tabindex="0" role="region" aria-label="Results table"></div>
           <div class="legend-classes" id="comfort-legend"></div>
           <div id="lateral-panel" hidden>
             <h3>Lateral modes: HiVOSS lateral, lock-in</h3>
