@@ -9,6 +9,7 @@
 use super::request::{SimulateInput, TrafficModel};
 use super::schedule::distinct_warnings;
 use super::traffic::check_traffic;
+use crate::bridge::Direction;
 use crate::crowd::scenario::START_AREA_FACTOR;
 use crate::crowd::{CrowdParams, CrowdScenario};
 use crate::error::Error;
@@ -60,7 +61,8 @@ pub fn crowd_recorded_s(scenario: &CrowdScenario) -> f64 {
         / pedestrian::mean_speed_m_s(scenario.density_ped_m2)
 }
 
-/// Pedestrian-mode force samples: pedestrians × modes × seconds / 0.01 s.
+/// Pedestrian-mode force samples: pedestrians × modes × seconds / 0.01 s (a
+/// lateral mode counts twice: both engines step it).
 pub fn force_samples(pedestrians: f64, modes: usize, seconds: f64) -> f64 {
     pedestrians * modes as f64 * seconds / FORCE_STEP_S
 }
@@ -70,7 +72,13 @@ pub fn force_samples(pedestrians: f64, modes: usize, seconds: f64) -> f64 {
 pub fn estimate(input: &SimulateInput) -> Result<CostEstimate, Error> {
     check_traffic(input)?;
     let bridge = &input.assess.bridge;
-    let modes = bridge.modes.len();
+    // the vertical engine steps every mode; the lateral engine steps each lateral mode again
+    let lateral = bridge
+        .modes
+        .iter()
+        .filter(|m| m.direction == Direction::Lateral)
+        .count();
+    let modes = bridge.modes.len() + lateral;
     let schedules = input.density_schedules();
     let densities = schedules
         .iter()
@@ -141,6 +149,26 @@ mod tests {
             "{}",
             d.force_samples
         );
+    }
+
+    #[test]
+    fn a_lateral_mode_costs_two_engine_passes() {
+        // unrestricted traffic, one vertical and one lateral mode: three mode
+        // passes per pedestrian and step against one for the vertical mode alone
+        let bridge = |modes: &str| {
+            format!(
+                r#"{{"bridge":{{"length_m":60,"width_m":2.7,"modes":[{modes}]}},
+                    "densities_ped_m2":[0.3],"traffic":{{"model":"unrestricted"}}}}"#
+            )
+        };
+        let vertical = r#"{"frequency_hz":2.17,"modal_mass_kg":51000,"damping_ratio":0.005}"#;
+        let lateral = r#"{"frequency_hz":0.9,"modal_mass_kg":51000,"damping_ratio":0.005,"direction":"lateral"}"#;
+        let one = estimate(&parse_simulate_json(&bridge(vertical)).unwrap()).unwrap();
+        let both =
+            estimate(&parse_simulate_json(&bridge(&format!("{vertical},{lateral}"))).unwrap())
+                .unwrap();
+        let ratio = both.densities[0].force_samples / one.densities[0].force_samples;
+        assert!((ratio - 3.0).abs() < 1e-12, "{ratio}");
     }
 
     #[test]
