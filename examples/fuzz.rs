@@ -138,22 +138,26 @@ impl Draw<'_> {
             self.valid = false;
             mode["direction"] = json!("sideways");
         }
-        if !lateral && self.chance(0.1) {
-            mode["tmd"] = self.tmd(length, sine);
+        if self.chance(0.1) {
+            mode["tmd"] = self.tmd(length, sine, lateral);
         }
         (mode, lateral, sine)
     }
 
     /// A tuned mass damper; valid by construction only on a one-half-wave
-    /// sine between 0.2 L and 0.8 L (nearer a node a damper does nothing).
-    fn tmd(&mut self, length: &Value, sine: bool) -> Value {
+    /// sine between 0.2 L and 0.8 L (nearer a node a damper does nothing),
+    /// and on a lateral mode only with a classical or given tuning.
+    fn tmd(&mut self, length: &Value, sine: bool, lateral: bool) -> Value {
         let span = length.as_f64().unwrap_or(1.0);
         let at = self.rng.random_range(0.0..1.0f64);
         if !(sine && (0.2..=0.8).contains(&at)) {
             self.valid = false;
         }
         let tuning = match self.rng.random_range(0..50) {
-            0 => json!("crowd"),
+            0 => {
+                self.valid &= !lateral;
+                json!("crowd")
+            }
             1..=20 => json!("den_hartog"),
             21..=40 => json!("warburton"),
             _ => json!({ "frequency_ratio": self.number(&TMD_FREQUENCY_RATIO_RANGE),
@@ -170,7 +174,11 @@ impl Draw<'_> {
                 let class = ["CL1", "CL2", "CL3"][self.rng.random_range(0..3)];
                 json!({ "comfort_class": class })
             } else {
-                json!({ "a_limit_m_s2": self.number(&TARGET_LIMIT_RANGE) })
+                let mut limits = json!({ "a_limit_m_s2": self.number(&TARGET_LIMIT_RANGE) });
+                if self.chance(0.5) {
+                    limits["lateral_a_limit_m_s2"] = self.number(&TARGET_LIMIT_RANGE);
+                }
+                limits
             };
             map.insert("target".into(), target);
         }
