@@ -11,12 +11,13 @@ import { renderCodes } from "./codes.js";
 import { renderLateral } from "./lateral.js";
 import { formatNumber } from "./methods.js";
 import { showStatus, errorText, isInternal } from "./status.js";
+import { startOffline } from "./offline.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
 
 const DEBOUNCE_MS = 150;
 const DESIGN_CHART = { fromHz: 1, toHz: 5, points: 400 };
 const $ = (id) => document.getElementById(id);
-let shown = null; // { input, report, spectra, chart } of the results on screen
+let shown = null; // { input, report, generation, spectra, chart } of the results on screen
 let valid = false; // whether the calculator's inputs are valid (the Simulate panel needs them)
 
 function showResults(visible) {
@@ -47,39 +48,60 @@ function addCodeCurves(chart, input, index) {
   return null;
 }
 
+/** Ends the current task and resumes in a new one, so the page can paint and answer input between
+ * two steps of its rendering (scheduler.yield where Chromium has it, else a zero timeout). */
+const nextTask = () => (globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((resolve) => setTimeout(resolve, 0)));
+
+let drawing = 0; // the latest drawPlots call; an older one stops at its next step
+
+/** Draws the plots of the results on screen, one plot per task; then `data-plots` is their
+ * generation (for the e2e). Stops when newer results or a newer draw come first. */
 async function drawPlots() {
   const current = shown;
+  const token = (drawing += 1);
   if (!current?.spectra) return;
-  const { renderPlots } = await plotsModule();
-  if (shown !== current) return; // a newer input came while uPlot loaded
+  const { plotSteps } = await plotsModule();
+  const superseded = () => shown !== current || token !== drawing;
+  if (superseded()) return; // a newer input came while uPlot loaded
   const modeIndex = Number($("plot-mode").value || 0);
   const failed = addCodeCurves(current.chart, current.input, modeIndex);
   if (failed) showStatus("status", "invalid", errorText(failed.error));
-  renderPlots(current.spectra, current.chart, modeIndex, Number($("chart-density").value || 0));
+  for (const step of plotSteps(current.spectra, current.chart, modeIndex, Number($("chart-density").value || 0))) {
+    await nextTask();
+    if (superseded()) return;
+    step();
+  }
+  if (current.generation === updates) document.body.dataset.plots = String(current.generation);
 }
 
-/** The spectra and the design chart, a moment after the table (they take milliseconds, not microseconds). */
-function computePlots(input, generation) {
-  setTimeout(() => {
-    if (generation !== updates || !shown) return;
-    const spectra = assessInput(input, { spectra: true });
-    const chartStart = performance.now();
-    const methodsOnly = { ...input };
-    delete methodsOnly.codes; // the codes' curves: the plotted mode's only (addCodeCurves)
-    const chart = chartOf(methodsOnly);
-    const curves = chart.error ? null : addCodeCurves(chart, input, Number($("plot-mode").value || 0));
-    // for the browser benchmark and the e2e: how long the last design chart took in the core
-    (window.footbridgeTimings ??= {}).lastChartMs = performance.now() - chartStart;
-    const failed = [spectra, chart, curves ?? {}].find((r) => r.error);
-    if (failed) {
-      showStatus("status", "invalid", errorText(failed.error));
-      return;
-    }
-    Object.assign(shown, { spectra, chart });
-    drawPlots().then(() => {
-      if (generation === updates) document.body.dataset.plots = String(generation);
-    });
-  }, 0);
+/** After the table: the spectra, the design chart, the plotted mode's code curves, then the plots,
+ * each in its own task (together they take tens of milliseconds; one task would block the page). */
+async function computePlots(input, generation) {
+  const stale = () => generation !== updates || !shown;
+  await nextTask();
+  if (stale()) return;
+  const spectra = assessInput(input, { spectra: true });
+  await nextTask();
+  if (stale()) return;
+  const chartStart = performance.now();
+  const methodsOnly = { ...input };
+  delete methodsOnly.codes; // the codes' curves: the plotted mode's only (addCodeCurves)
+  const chart = chartOf(methodsOnly);
+  let chartMs = performance.now() - chartStart;
+  await nextTask();
+  if (stale()) return;
+  const curvesStart = performance.now();
+  const curves = chart.error ? null : addCodeCurves(chart, input, Number($("plot-mode").value || 0));
+  chartMs += performance.now() - curvesStart;
+  // for the browser benchmark and the e2e: how long the last design chart took in the core
+  (window.footbridgeTimings ??= {}).lastChartMs = chartMs;
+  const failed = [spectra, chart, curves ?? {}].find((r) => r.error);
+  if (failed) {
+    showStatus("status", "invalid", errorText(failed.error));
+    return;
+  }
+  Object.assign(shown, { spectra, chart });
+  await drawPlots();
 }
 
 let updates = 0;
@@ -114,7 +136,7 @@ function update() {
     return;
   }
   markErrors([]);
-  shown = { input, report };
+  shown = { input, report, generation: updates };
   showStatus("status", "ok", "");
   showResults(true);
   renderTable($("results-table"), report);
@@ -183,6 +205,7 @@ function wire() {
 }
 
 async function main() {
+  startOffline();
   try {
     await loadCore();
   } catch (e) {
