@@ -174,12 +174,15 @@ function drawDesignChart(report, chart, modeIndex, densityIndex) {
   });
 }
 
-/** Every plot for mode `modeIndex` of `report` (assessed with spectra) and `chart`. */
-export function renderPlots(report, chart, modeIndex, densityIndex) {
+/** Every plot for mode `modeIndex` of `report` (assessed with spectra) and `chart`, one function
+ * per plot, so the page can draw each in its own task (a long task would make the page jank). */
+export function plotSteps(report, chart, modeIndex, densityIndex) {
   const mode = report.modes[modeIndex];
-  drawAmaxByDensity(mode);
-  drawSpectra("plot-force", mode, "S_F [N²/Hz]", "modal_force_psd_n2_per_hz");
-  drawSpectra("plot-accel", mode, "S_a [(m/s²)²/Hz]", "acceleration_psd_m2_s4_per_hz");
-  drawSpectra("plot-pdf", mode, "p_N [1/Hz]", "step_pdf_per_hz");
-  drawDesignChart(report, chart, modeIndex, densityIndex);
+  return [
+    () => drawAmaxByDensity(mode),
+    () => drawDesignChart(report, chart, modeIndex, densityIndex),
+    () => drawSpectra("plot-force", mode, "S_F [N²/Hz]", "modal_force_psd_n2_per_hz"),
+    () => drawSpectra("plot-accel", mode, "S_a [(m/s²)²/Hz]", "acceleration_psd_m2_s4_per_hz"),
+    () => drawSpectra("plot-pdf", mode, "p_N [1/Hz]", "step_pdf_per_hz"),
+  ];
 }
