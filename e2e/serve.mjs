@@ -17,10 +17,10 @@ const CHROMIUM_ARGS = [
   "--disable-background-networking", "--disable-component-update", "--disable-sync",
 ];
 
-/** Serves site/ on 127.0.0.1; resolves to { url, stop }. */
-export function serveSite() {
+/** Serves `dir` (site/) on 127.0.0.1, on `port` (0: a free one); resolves to { url, port, stop }. */
+export function serveSite({ dir = join(ROOT, "site"), port = 0 } = {}) {
   return new Promise((resolve, reject) => {
-    const server = spawn("python3", ["-u", "-m", "http.server", "0", "--bind", "127.0.0.1", "--directory", join(ROOT, "site")], {
+    const server = spawn("python3", ["-u", "-m", "http.server", String(port), "--bind", "127.0.0.1", "--directory", dir], {
       stdio: ["ignore", "pipe", "pipe"],
     });
     const timer = setTimeout(() => reject(new Error("http.server did not start in 10 s")), 10_000);
@@ -28,7 +28,8 @@ export function serveSite() {
       const match = /port (\d+)/.exec(String(chunk));
       if (match) {
         clearTimeout(timer);
-        resolve({ url: `http://127.0.0.1:${match[1]}/`, stop: () => server.kill() });
+        const stopped = new Promise((done) => server.once("exit", done));
+        resolve({ url: `http://127.0.0.1:${match[1]}/`, port: Number(match[1]), stop: () => (server.kill(), stopped) });
       }
     });
     server.stderr.resume();
@@ -36,8 +37,9 @@ export function serveSite() {
   });
 }
 
-/** Chromium with a fresh user-data-dir; resolves to { context, close }. */
-export async function startBrowser() {
+/** Chromium with a fresh user-data-dir; resolves to { context, close }. `options` are playwright's
+ * context options (a phone's viewport, deviceScaleFactor, isMobile, hasTouch) over the desktop's. */
+export async function startBrowser(options = {}) {
   const profile = mkdtempSync(join(tmpdir(), "footbridge-chromium-"));
   const context = await chromium.launchPersistentContext(profile, {
     executablePath: CHROMIUM,
@@ -45,6 +47,7 @@ export async function startBrowser() {
     args: CHROMIUM_ARGS,
     acceptDownloads: true,
     viewport: { width: 1400, height: 1000 },
+    ...options,
   });
   return {
     context,
@@ -71,22 +74,41 @@ export function watchPage(page) {
 }
 
 /**
- * What a test file's tests share: site/ served, one page in a fresh Chromium watched for console
- * errors and requests off 127.0.0.1 (`problems`), the artifacts folder made; `close` ends both.
+ * Records every Content-Security-Policy violation of every page of `context` (its
+ * `securitypolicyviolation` events, listened for before the page's scripts run) into `violations`.
  */
-export async function openSitePage() {
+export async function watchCsp(context, violations) {
+  await context.exposeBinding("__footbridgeCspViolation", ({ page }, violation) => violations.push({ page: page?.url(), ...violation }));
+  await context.addInitScript(() => {
+    document.addEventListener("securitypolicyviolation", (e) => {
+      window.__footbridgeCspViolation({ directive: e.violatedDirective, blocked: e.blockedURI, source: e.sourceFile, line: e.lineNumber, sample: e.sample });
+    });
+  });
+}
+
+/**
+ * What a test file's tests share: site/ served, one page in a fresh Chromium (`browserOptions`:
+ * startBrowser's) watched for console errors, requests off 127.0.0.1 and CSP violations
+ * (`problems`), the artifacts folder made; `close` ends both, and fails when any page broke the
+ * site's Content-Security-Policy.
+ */
+export async function openSitePage(browserOptions = {}) {
   const site = await serveSite();
-  const browser = await startBrowser();
+  const browser = await startBrowser(browserOptions);
+  const cspViolations = [];
+  await watchCsp(browser.context, cspViolations);
   const page = await browser.context.newPage();
   mkdirSync(ARTIFACTS, { recursive: true });
+  const problems = Object.assign(watchPage(page), { cspViolations });
   return {
     site,
     browser,
     page,
-    problems: watchPage(page),
+    problems,
     close: async () => {
       await browser.close();
-      site.stop();
+      await site.stop();
+      if (cspViolations.length) throw new Error(`Content-Security-Policy violations: ${JSON.stringify(cspViolations)}`);
     },
   };
 }
