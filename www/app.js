@@ -48,6 +48,25 @@ function addCodeCurves(chart, input, index) {
   return null;
 }
 
+/** `input` once per density or traffic class, each copy with that one alone. */
+function crowdParts(input) {
+  if (input.traffic_classes) return input.traffic_classes.map((tc) => ({ ...input, traffic_classes: [tc] }));
+  return input.densities_ped_m2.map((rho) => ({ ...input, densities_ped_m2: [rho] }));
+}
+
+/** The design charts of `crowdParts` as one: every mode's densities in order, the warnings once
+ * (the core's numbers, only put side by side). The first error, if any. */
+function joinCharts(parts) {
+  const failed = parts.find((part) => part.error);
+  if (failed) return failed;
+  const [first] = parts;
+  return {
+    ...first,
+    modes: first.modes.map((mode, i) => ({ ...mode, densities: parts.flatMap((part) => part.modes[i].densities) })),
+    warnings: [...new Set(parts.flatMap((part) => part.warnings))],
+  };
+}
+
 /** Ends the current task and resumes in a new one, so the page can paint and answer input between
  * two steps of its rendering (scheduler.yield where Chromium has it, else a zero timeout). */
 const nextTask = () => (globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((resolve) => setTimeout(resolve, 0)));
@@ -83,11 +102,20 @@ async function computePlots(input, generation) {
   const spectra = assessInput(input, { spectra: true });
   await nextTask();
   if (stale()) return;
-  const chartStart = performance.now();
   const methodsOnly = { ...input };
   delete methodsOnly.codes; // the codes' curves: the plotted mode's only (addCodeCurves)
-  const chart = chartOf(methodsOnly);
-  let chartMs = performance.now() - chartStart;
+  // the design chart one density (or traffic class) per task: the whole sweep is ~20 ms idle, 90 ms
+  // on a busy machine; the densities' curves are independent, so the parts join to the whole chart
+  let chartMs = 0;
+  const parts = [];
+  for (const crowd of crowdParts(methodsOnly)) {
+    await nextTask();
+    if (stale()) return;
+    const partStart = performance.now();
+    parts.push(chartOf(crowd));
+    chartMs += performance.now() - partStart;
+  }
+  const chart = joinCharts(parts);
   await nextTask();
   if (stale()) return;
   const curvesStart = performance.now();
@@ -217,7 +245,16 @@ async function main() {
   labelCodeFields();
   wire();
   const state = stateFromQuery(location.search);
-  load(state);
+  writeForm(state);
+  if (state.sim) writeSimulationForm(state.sim);
+  // the first calls into the wasm core compile its functions (V8 compiles wasm lazily), 10-100 ms
+  // depending on the machine's load: two calls in tasks of their own take that off the first result
+  await nextTask();
+  assessInput({}); // the input's parser, its error path
+  await nextTask();
+  assessInput(coreInput(state)); // the methods
+  await nextTask();
+  update();
   if (state.sim.autorun) startSimulation(); // ?run=1: the link starts its simulation
   // for the browser benchmark: from navigation start to the first result on screen
   Object.assign((window.footbridgeTimings ??= {}), { coreLoadedMs, firstResultMs: performance.now() });
