@@ -5,7 +5,7 @@
 // the core's, every limit and name too (code_options).
 import { codeOptions } from "./core.js";
 import { classNumber, formatNumber, isLateral } from "./methods.js";
-import { el, headedTable, numberCell } from "./results.js";
+import { el, headedTable, numberCell, scrollBox } from "./results.js";
 
 /** How the page words and colours a verdict: the comfort classes' colours (pass as CL1, fail as
  * CL4, incomplete with CL3's border), the badge text white on a colour of at least 4.5:1. */
@@ -160,11 +160,7 @@ export function renderCodes(panel, verdicts, tables, report) {
     if (vertical.length) content.push(...(code === "setra" ? [setraTable(vertical)] : ukNaTables(vertical)));
   }
   verdicts.replaceChildren(...lines);
-  tables.replaceChildren(...content.map((t) => {
-    const wrap = el("div", "table-scroll");
-    wrap.append(t);
-    return wrap;
-  }));
+  tables.replaceChildren(...content.map(scrollBox));
 }
 
 /** The CSV columns of the codes ([name, value of a mode's `codes`]), for a report that has them. */

@@ -4,7 +4,7 @@
 // lateral checks (Sétra lateral, UK NA NA.2.44.7 D against D_crit). Shape only: every number,
 // class and verdict is the core's.
 import { formatNumber, isLateral } from "./methods.js";
-import { el, comfortBadge, densityLabel, headedTable, modeRows, numberCell, renderComfortLegend } from "./results.js";
+import { el, comfortBadge, densityLabel, headedTable, modeRows, numberCell, renderComfortLegend, scrollBox } from "./results.js";
 
 /** The report's lateral modes. */
 export const lateralModes = (report) => report.modes.filter(isLateral);
@@ -108,11 +108,7 @@ function ukNaLateralTable(modes) {
   return node;
 }
 
-const scroll = (table) => {
-  const wrap = el("div", "table-scroll");
-  wrap.append(table);
-  return wrap;
-};
+const scroll = scrollBox;
 
 /** The lateral panel: hidden without a lateral mode; else the lateral table, the lateral comfort
  * classes' legend (the core's limits) and the codes' lateral tables where the codes are on. */

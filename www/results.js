@@ -24,6 +24,17 @@ export function headedTable(className, caption, columns) {
   return { node, body: node.createTBody() };
 }
 
+/** `table` in a box that scrolls sideways when the table is wider than its panel (a phone); the box
+ * takes the keyboard focus, so arrow keys scroll it, and is named by the table's caption. */
+export function scrollBox(table) {
+  const box = el("div", "table-scroll");
+  box.tabIndex = 0;
+  box.setAttribute("role", "region");
+  box.setAttribute("aria-label", table.caption?.textContent || "table");
+  box.append(table);
+  return box;
+}
+
 /** A cell with a number of the core (`data-key`, and `data-value` for the tests; four digits shown). */
 export function numberCell(row, key, value) {
   const cell = row.insertCell();
