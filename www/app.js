@@ -1,9 +1,9 @@
 // The calculator page: form → core input → the core (wasm) → table, verdicts,
 // warnings, plots; the URL mirrors the form. Wiring only: no physics here.
 // The plots (uPlot) and the export load after the first result, off its path.
-import { loadCore, assessInput, chartInput } from "./core.js";
+import { loadCore, assessInput, chartInput, simulationPlan } from "./core.js";
 import { EXAMPLES, exampleState } from "./examples.js";
-import { stateFromQuery, queryFromState, coreInput, trafficClassInput } from "./state.js";
+import { stateFromQuery, queryFromState, coreInput, simulationInput, trafficClassInput } from "./state.js";
 import { writeForm, readForm, markErrors, labelCodeFields } from "./form.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
@@ -233,11 +233,11 @@ function wire() {
 }
 
 async function main() {
-  startOffline();
   try {
     await loadCore();
   } catch (e) {
     showStatus("status", "invalid", `The calculation core could not be loaded: ${e?.message ?? e}`);
+    startOffline();
     return;
   }
   const coreLoadedMs = performance.now();
@@ -254,10 +254,14 @@ async function main() {
   await nextTask();
   assessInput(coreInput(state)); // the methods
   await nextTask();
+  simulationPlan(simulationInput(state)); // the Simulate panel's estimate
+  await nextTask();
   update();
   if (state.sim.autorun) startSimulation(); // ?run=1: the link starts its simulation
   // for the browser benchmark: from navigation start to the first result on screen
   Object.assign((window.footbridgeTimings ??= {}), { coreLoadedMs, firstResultMs: performance.now() });
+  // the service worker after the first result: on a first visit its precache does not compete with it
+  startOffline();
 }
 
 main();
