@@ -96,7 +96,7 @@ test("pkg/embed/ holds the element and every file its modules refer to; its core
 });
 
 test("served from the package's folder, the element shows the CLI's numbers with the package's own wasm", async () => {
-  const server = await serveSite(PKG);
+  const server = await serveSite({ dir: PKG });
   const browser = await startBrowser();
   try {
     const page = await browser.context.newPage();

@@ -1,10 +1,10 @@
 // The calculator page: form → core input → the core (wasm) → table, verdicts,
 // warnings, plots; the URL mirrors the form. Wiring only: no physics here.
 // The plots (uPlot) and the export load after the first result, off its path.
-import { loadCore, assessInput } from "./core.js";
-import { addCodeCurves, methodsChart } from "./designchart.js";
+import { loadCore, assessInput, simulationPlan } from "./core.js";
+import { addCodeCurves, chartOf, chartParts, joinCharts } from "./designchart.js";
 import { EXAMPLES, exampleState } from "./examples.js";
-import { stateFromQuery, queryFromState, coreInput, trafficClassInput } from "./state.js";
+import { stateFromQuery, queryFromState, coreInput, simulationInput, trafficClassInput } from "./state.js";
 import { writeForm, readForm, markErrors, labelCodeFields } from "./form.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
@@ -12,11 +12,12 @@ import { renderCodes } from "./codes.js";
 import { renderLateral } from "./lateral.js";
 import { formatNumber } from "./methods.js";
 import { showStatus, errorText, isInternal } from "./status.js";
+import { startOffline } from "./offline.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
 
 const DEBOUNCE_MS = 150;
 const $ = (id) => document.getElementById(id);
-let shown = null; // { input, report, spectra, chart } of the results on screen
+let shown = null; // { input, report, generation, spectra, chart } of the results on screen
 let valid = false; // whether the calculator's inputs are valid (the Simulate panel needs them)
 
 function showResults(visible) {
@@ -32,37 +33,68 @@ function fillSelect(select, labels, keep) {
 const plotsModule = () => import("./plots.js");
 const exportModule = () => import("./export.js");
 
+/** Ends the current task and resumes in a new one, so the page can paint and answer input between
+ * two steps of its rendering (scheduler.yield where Chromium has it, else a zero timeout). */
+const nextTask = () => (globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((resolve) => setTimeout(resolve, 0)));
+
+let drawing = 0; // the latest drawPlots call; an older one stops at its next step
+
+/** Draws the plots of the results on screen, one plot per task; then `data-plots` is their
+ * generation (for the e2e). Stops when newer results or a newer draw come first. */
 async function drawPlots() {
   const current = shown;
+  const token = (drawing += 1);
   if (!current?.spectra) return;
-  const { renderPlots } = await plotsModule();
-  if (shown !== current) return; // a newer input came while uPlot loaded
+  const { plotSteps } = await plotsModule();
+  const superseded = () => shown !== current || token !== drawing;
+  if (superseded()) return; // a newer input came while uPlot loaded
   const modeIndex = Number($("plot-mode").value || 0);
   const failed = addCodeCurves(current.chart, current.input, modeIndex);
   if (failed) showStatus("status", "invalid", errorText(failed.error));
-  renderPlots(current.spectra, current.chart, modeIndex, Number($("chart-density").value || 0));
+  for (const step of plotSteps(current.spectra, current.chart, modeIndex, Number($("chart-density").value || 0))) {
+    await nextTask();
+    if (superseded()) return;
+    step();
+  }
+  if (current.generation === updates) document.body.dataset.plots = String(current.generation);
 }
 
-/** The spectra and the design chart, a moment after the table (they take milliseconds, not microseconds). */
-function computePlots(input, generation) {
-  setTimeout(() => {
-    if (generation !== updates || !shown) return;
-    const spectra = assessInput(input, { spectra: true });
-    const chartStart = performance.now();
-    const chart = methodsChart(input); // the codes' curves: the plotted mode's only (addCodeCurves)
-    const curves = chart.error ? null : addCodeCurves(chart, input, Number($("plot-mode").value || 0));
-    // for the browser benchmark and the e2e: how long the last design chart took in the core
-    (window.footbridgeTimings ??= {}).lastChartMs = performance.now() - chartStart;
-    const failed = [spectra, chart, curves ?? {}].find((r) => r.error);
-    if (failed) {
-      showStatus("status", "invalid", errorText(failed.error));
-      return;
-    }
-    Object.assign(shown, { spectra, chart });
-    drawPlots().then(() => {
-      if (generation === updates) document.body.dataset.plots = String(generation);
-    });
-  }, 0);
+/** After the table: the spectra, the design chart, the plotted mode's code curves, then the plots,
+ * each in its own task (together they take tens of milliseconds; one task would block the page). */
+async function computePlots(input, generation) {
+  const stale = () => generation !== updates || !shown;
+  await nextTask();
+  if (stale()) return;
+  const spectra = assessInput(input, { spectra: true });
+  await nextTask();
+  if (stale()) return;
+  // the design chart without the codes (their curves: the plotted mode's only, addCodeCurves), one
+  // density (or traffic class) per task: the whole sweep is ~20 ms idle, 90 ms on a busy machine;
+  // the densities' curves are independent, so the parts join to the whole chart
+  let chartMs = 0;
+  const parts = [];
+  for (const crowd of chartParts(input)) {
+    await nextTask();
+    if (stale()) return;
+    const partStart = performance.now();
+    parts.push(chartOf(crowd));
+    chartMs += performance.now() - partStart;
+  }
+  const chart = joinCharts(parts);
+  await nextTask();
+  if (stale()) return;
+  const curvesStart = performance.now();
+  const curves = chart.error ? null : addCodeCurves(chart, input, Number($("plot-mode").value || 0));
+  chartMs += performance.now() - curvesStart;
+  // for the browser benchmark and the e2e: how long the last design chart took in the core
+  (window.footbridgeTimings ??= {}).lastChartMs = chartMs;
+  const failed = [spectra, chart, curves ?? {}].find((r) => r.error);
+  if (failed) {
+    showStatus("status", "invalid", errorText(failed.error));
+    return;
+  }
+  Object.assign(shown, { spectra, chart });
+  await drawPlots();
 }
 
 let updates = 0;
@@ -97,7 +129,7 @@ function update() {
     return;
   }
   markErrors([]);
-  shown = { input, report };
+  shown = { input, report, generation: updates };
   showStatus("status", "ok", "");
   showResults(true);
   renderTable($("results-table"), report);
@@ -170,6 +202,7 @@ async function main() {
     await loadCore();
   } catch (e) {
     showStatus("status", "invalid", `The calculation core could not be loaded: ${e?.message ?? e}`);
+    startOffline();
     return;
   }
   const coreLoadedMs = performance.now();
@@ -177,10 +210,23 @@ async function main() {
   labelCodeFields();
   wire();
   const state = stateFromQuery(location.search);
-  load(state);
+  writeForm(state);
+  if (state.sim) writeSimulationForm(state.sim);
+  // the first calls into the wasm core compile its functions (V8 compiles wasm lazily), 10-100 ms
+  // depending on the machine's load: two calls in tasks of their own take that off the first result
+  await nextTask();
+  assessInput({}); // the input's parser, its error path
+  await nextTask();
+  assessInput(coreInput(state)); // the methods
+  await nextTask();
+  simulationPlan(simulationInput(state)); // the Simulate panel's estimate
+  await nextTask();
+  update();
   if (state.sim.autorun) startSimulation(); // ?run=1: the link starts its simulation
   // for the browser benchmark: from navigation start to the first result on screen
   Object.assign((window.footbridgeTimings ??= {}), { coreLoadedMs, firstResultMs: performance.now() });
+  // the service worker after the first result: on a first visit its precache does not compete with it
+  startOffline();
 }
 
 main();

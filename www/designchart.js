@@ -15,6 +15,28 @@ export function methodsChart(input) {
   return chartOf(methodsOnly);
 }
 
+/** `input` without its codes, once per density or traffic class, each copy with that one alone: the
+ * design chart in parts the page computes one per task ([`joinCharts`] puts them together). */
+export function chartParts(input) {
+  const methodsOnly = { ...input };
+  delete methodsOnly.codes;
+  if (methodsOnly.traffic_classes) return methodsOnly.traffic_classes.map((tc) => ({ ...methodsOnly, traffic_classes: [tc] }));
+  return methodsOnly.densities_ped_m2.map((rho) => ({ ...methodsOnly, densities_ped_m2: [rho] }));
+}
+
+/** The design charts of [`chartParts`] as one: every mode's densities in order, the warnings once
+ * (the core's numbers, only put side by side). The first error, if any. */
+export function joinCharts(parts) {
+  const failed = parts.find((part) => part.error);
+  if (failed) return failed;
+  const [first] = parts;
+  return {
+    ...first,
+    modes: first.modes.map((mode, i) => ({ ...mode, densities: parts.flatMap((part) => part.modes[i].densities) })),
+    warnings: [...new Set(parts.flatMap((part) => part.warnings))],
+  };
+}
+
 /** Adds to `chart` (swept without codes) the design codes' curves of mode `index`, once: they cost
  * two group integrations a point (~0.5 ms in the page), so only the plotted mode's are computed,
  * from the input with that mode alone (each mode's checks are its own). An error value, or null. */

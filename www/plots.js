@@ -182,12 +182,20 @@ function drawDesignChart(report, chart, modeIndex, densityIndex, root) {
 
 /** Every plot `root` (the page's document by default, or a shadow root) has a place for (`plot-amax`,
  * `plot-design`, `plot-force`, `plot-accel`, `plot-pdf`), for mode `modeIndex` of `report` (assessed
- * with spectra) and `chart`. */
-export function renderPlots(report, chart, modeIndex, densityIndex, root = document) {
+ * with spectra) and `chart`, one function per plot, so the page can draw each in its own task (a
+ * long task would make the page jank). */
+export function plotSteps(report, chart, modeIndex, densityIndex, root = document) {
   const mode = report.modes[modeIndex];
-  drawAmaxByDensity(mode, root);
-  drawSpectra("plot-force", mode, "S_F [N²/Hz]", "modal_force_psd_n2_per_hz", root);
-  drawSpectra("plot-accel", mode, "S_a [(m/s²)²/Hz]", "acceleration_psd_m2_s4_per_hz", root);
-  drawSpectra("plot-pdf", mode, "p_N [1/Hz]", "step_pdf_per_hz", root);
-  drawDesignChart(report, chart, modeIndex, densityIndex, root);
+  return [
+    () => drawAmaxByDensity(mode, root),
+    () => drawDesignChart(report, chart, modeIndex, densityIndex, root),
+    () => drawSpectra("plot-force", mode, "S_F [N²/Hz]", "modal_force_psd_n2_per_hz", root),
+    () => drawSpectra("plot-accel", mode, "S_a [(m/s²)²/Hz]", "acceleration_psd_m2_s4_per_hz", root),
+    () => drawSpectra("plot-pdf", mode, "p_N [1/Hz]", "step_pdf_per_hz", root),
+  ];
+}
+
+/** Every plot of [`plotSteps`] at once (the embeddable element). */
+export function renderPlots(report, chart, modeIndex, densityIndex, root = document) {
+  for (const step of plotSteps(report, chart, modeIndex, densityIndex, root)) step();
 }
