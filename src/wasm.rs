@@ -85,6 +85,13 @@ pub fn code_options() -> JsValue {
     to_js(to_checked_json(&guidelines::code_options()))
 }
 
+/// The crate's version (`CARGO_PKG_VERSION`, as `footbridge --version` prints it), for the page's
+/// calc sheet and validation page.
+#[wasm_bindgen]
+pub fn version() -> String {
+    String::from(env!("CARGO_PKG_VERSION"))
+}
+
 fn parse_flags(options: Option<JsValue>) -> Result<AssessFlags, Error> {
     let Some(options) = options.filter(|o| !o.is_undefined() && !o.is_null()) else {
         return Ok(AssessFlags::default());
