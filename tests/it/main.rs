@@ -10,6 +10,7 @@
 mod common;
 
 mod calibrated_mgesm;
+mod cases;
 mod cli;
 mod cli_simulate;
 mod cli_study;
