@@ -31,7 +31,8 @@ serve: site
 	@cd site && exec python3 -m http.server $(PORT) --bind 127.0.0.1
 
 ## The self-contained static site: www/ + pkg/ (the full wasm core, for the simulation workers)
-## + pkg-page/ (the lean core of the page's main thread) + vendored uPlot
+## + pkg-page/ (the lean core of the page's main thread) + vendored uPlot + the validation
+## cases (tests/cases/ as site/cases/, listed by site/cases/index.json)
 site: pkg/footbridge_crowd_bg.wasm pkg-page/footbridge_crowd_bg.wasm node_modules/.package-lock.json
 	rm -rf site
 	mkdir -p site/pkg site/pkg-page site/vendor
@@ -39,6 +40,9 @@ site: pkg/footbridge_crowd_bg.wasm pkg-page/footbridge_crowd_bg.wasm node_module
 	cp pkg/footbridge_crowd.js pkg/footbridge_crowd_bg.wasm site/pkg/
 	cp pkg-page/footbridge_crowd.js pkg-page/footbridge_crowd_bg.wasm site/pkg-page/
 	cp node_modules/uplot/dist/uPlot.esm.js node_modules/uplot/dist/uPlot.min.css node_modules/uplot/LICENSE site/vendor/
+	mkdir -p site/cases
+	cp tests/cases/*.json site/cases/
+	cd tests/cases && python3 -c 'import glob, json; print(json.dumps({"cases": sorted(glob.glob("*.json"))}))' > ../../site/cases/index.json
 	@echo "site/ assembled: $$(du -sh site | cut -f1)"
 
 # wasm-opt after wasm-pack: -O1 for the workers' core (the crowd engine runs 16 % slower in V8

@@ -2,7 +2,7 @@
 // it. Every number on the page comes from here; nothing is computed in JS.
 // The page's lean build (pkg-page/: no simulate_run, so no crowd or time-domain engine);
 // the simulation workers load the full one (pkg/, see simulate/worker.js).
-import init, { assess, chart, simulate_estimate, reference_classes, code_options, SimulationResults } from "./pkg-page/footbridge_crowd.js";
+import init, { assess, chart, simulate_estimate, reference_classes, code_options, version, SimulationResults } from "./pkg-page/footbridge_crowd.js";
 import { guarded } from "./status.js";
 
 let ready = null;
@@ -30,6 +30,9 @@ export function codeOptions() {
   codes ??= code_options();
   return codes;
 }
+
+/** The core's crate version ("0.1.0"), once it is loaded. */
+export const coreVersion = () => version();
 
 /** The names of the HiVOSS traffic classes, weakest first. */
 export const trafficClassNames = () => referenceClasses().traffic_classes.map((c) => c.name);
