@@ -9,6 +9,7 @@ import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
 import { renderCodes } from "./codes.js";
 import { renderLateral } from "./lateral.js";
+import { renderCalcSheet } from "./calcsheet.js";
 import { formatNumber } from "./methods.js";
 import { showStatus, errorText, isInternal } from "./status.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
@@ -18,6 +19,10 @@ const DESIGN_CHART = { fromHz: 1, toHz: 5, points: 400 };
 const $ = (id) => document.getElementById(id);
 let shown = null; // { input, report, spectra, chart } of the results on screen
 let valid = false; // whether the calculator's inputs are valid (the Simulate panel needs them)
+let sheet = null; // what the printed calc sheet shows: { project, input, report }
+
+/** The calc sheet's head and signature block for `sheet` (again before printing: the date, the build id). */
+const renderSheet = () => sheet && renderCalcSheet($("calc-sheet"), $("calc-sheet-sign"), sheet);
 
 function showResults(visible) {
   for (const panel of document.querySelectorAll(".results .panel:not(#simulate-panel)")) panel.classList.toggle("stale", !visible);
@@ -99,6 +104,8 @@ function update() {
     const internal = [report, byTrafficClass].find((r) => isInternal(r.error))?.error;
     const unplaced = markErrors(internal ? [] : inputErrors(input));
     shown = null;
+    sheet = { project: state.project, input, report: null };
+    renderSheet();
     $("results-table").replaceChildren();
     $("verdicts").replaceChildren();
     $("code-verdicts").replaceChildren();
@@ -122,6 +129,8 @@ function update() {
   renderVerdicts($("verdicts"), byTrafficClass);
   renderCodes($("codes-panel"), $("code-verdicts"), $("code-tables"), report);
   renderLateral($("lateral-panel"), $("lateral-table"), $("lateral-legend"), $("lateral-code-tables"), report);
+  sheet = { project: state.project, input, report };
+  renderSheet();
   fillSelect($("plot-mode"), report.modes.map((m) => `${m.index + 1} · ${formatNumber(m.frequency_hz)} Hz${m.direction === "lateral" ? " lateral" : ""}`), true);
   $("plot-mode-label").hidden = report.modes.length < 2;
   fillSelect($("chart-density"), report.modes[0].results.map((r) => `${r.traffic_class ? r.traffic_class + " · " : ""}${formatNumber(r.density_ped_m2)} ped/m²`), true);
@@ -168,13 +177,15 @@ function wire() {
   const examples = $("examples");
   for (const [key, { label }] of Object.entries(EXAMPLES)) examples.append(new Option(label, key));
   examples.addEventListener("change", () => {
-    // an example is the paper's bridge; the design codes chosen stay
-    if (examples.value) load({ ...exampleState(examples.value), codes: readForm().codes });
+    // an example is the paper's bridge; the design codes and the project chosen stay
+    const { codes, project } = readForm();
+    if (examples.value) load({ ...exampleState(examples.value), codes, project });
     examples.value = "";
   });
   $("export-csv").addEventListener("click", async () => shown && (await exportModule()).exportCsv(shown.report));
   $("export-json").addEventListener("click", async () => shown && (await exportModule()).exportJson("footbridge-report.json", shown.input, shown.report));
   $("print").addEventListener("click", () => window.print());
+  window.addEventListener("beforeprint", renderSheet);
   $("plot-mode").addEventListener("change", drawPlots);
   $("chart-density").addEventListener("change", drawPlots);
   window.addEventListener("resize", debounced(drawPlots, 200));

@@ -77,6 +77,8 @@ function modeRow(mode, index, count) {
 
 /** Fills the form with `state` (rebuilding the mode rows). */
 export function writeForm(state) {
+  $("#project-title").value = state.project?.title ?? "";
+  $("#project-ref").value = state.project?.ref ?? "";
   $("#L").value = state.L;
   $("#B").value = state.B;
   const modes = $("#modes");
@@ -180,6 +182,7 @@ export function readForm() {
   showCrowdChoice(crowd);
   showLateralFields({ modes });
   return {
+    project: { title: $("#project-title").value, ref: $("#project-ref").value },
     L: $("#L").value,
     B: $("#B").value,
     mpm: $("#mpm").value,

@@ -2,8 +2,9 @@
 // (?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7 or &tc=TC1,TC3, the design
 // codes' &setra=II&setra_comfort=mean&ukna=C&k1=1&k2=1&k3=1&k4=1, and the
 // simulation's &traffic=crowd&runs=10&seed=1&dur=600&run=1; lateral modes: &dir=v,l per mode,
-// absent = every mode vertical, the deck's mass per metre &mpm= and the lock-in k &klock=), and the core's
-// input documents built from it. Only shape, no physics.
+// absent = every mode vertical, the deck's mass per metre &mpm= and the lock-in k &klock=; the calc
+// sheet's project &title= and &ref=, when given), and the core's input documents built from it.
+// Only shape, no physics.
 import { exampleState, DEFAULT_EXAMPLE } from "./examples.js";
 import { trafficClassNames, codeOptions } from "./core.js";
 
@@ -66,6 +67,7 @@ export function stateFromQuery(search) {
   }
   state.codes = codeDefaults();
   for (const key of [...SETRA_KEYS, ...UK_NA_KEYS]) if (params.has(key)) state.codes[key] = params.get(key);
+  state.project = { title: params.get("title") ?? "", ref: params.get("ref") ?? "" };
   state.sim = { ...SIMULATION_DEFAULTS };
   for (const [key, param] of Object.entries(SIMULATION_KEYS)) if (params.has(param)) state.sim[key] = params.get(param);
   state.sim.autorun = params.get("run") === "1";
@@ -84,8 +86,15 @@ export function queryFromState(state) {
     ...Object.entries(SIMULATION_KEYS)
       .filter(([key]) => state.sim && state.sim[key].trim() !== SIMULATION_DEFAULTS[key])
       .map(([key, param]) => [param, state.sim[key].trim()]),
+    ...projectParams(state.project),
   ];
   return "?" + parts.map(([key, value]) => `${key}=${encodeURIComponent(value).replaceAll("%2C", ",")}`).join("&");
+}
+
+/** The calc sheet's project title and reference, each when not empty (not part of the core's input). */
+function projectParams(project) {
+  if (!project) return [];
+  return ["title", "ref"].filter((key) => (project[key] ?? "").trim()).map((key) => [key, project[key].trim()]);
 }
 
 /** The URL parameters of the lateral modes: `dir` when a mode is not vertical, `mpm` when given,

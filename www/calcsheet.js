@@ -1,0 +1,154 @@
+// The printed calc sheet's own parts (print.css shows them, the screen hides them): a head with
+// the project title and reference, the date, the tool's version and build id, the bridge and its
+// modes as the core receives them, the methods with their equations and clauses and the limits
+// the results are held to; after the page's results, verdicts, warnings and plots, a block for
+// the signatures. Shape only: numbers and limits are the input's and the core's.
+import { coreVersion, referenceClasses } from "./core.js";
+import { METHODS, classNumber } from "./methods.js";
+import { CODE_NAMES, setraLimit } from "./codes.js";
+import { el } from "./results.js";
+
+/** Where each method comes from: equations of Venuti & Tubino, HiVOSS, the codes' clauses. */
+const METHOD_REFERENCES = {
+  hivoss_sdof: "HiVOSS (2008) SDOF with the reduction coefficient ψ: Eq 22 (N′ = 10.8√(ξNp)/S below 1 ped/m², 1.85√Np/S from 1), Eq 23",
+  hivoss_sdof_without_psi: "Eq 23 as printed in the paper, without ψ (its Figures 9 and 11)",
+  hivoss_rs: "HiVOSS response spectra: Eq 24-25 with Table 1 (k₁, k₂, k_F, C, k_a,d)",
+  gesm: "GESM: Eq 9, 12-14 (step frequency Eq 10 from the speed of Eq 11), response Eq 16-19, peak factor Eq 20-21",
+  mgesm: "M-GESM: Eq 15 with the step-frequency pdf of Table 4, response Eq 16-19, peak factor Eq 20-21",
+};
+const LATERAL_REFERENCES = [
+  ["HiVOSS lateral SDOF", "Eq 22-23 with the lateral ψ and αG = 35 N, at half the step frequency"],
+  ["Lock-in", "Dallard et al. (2001): critical number of walkers N_L = 8πξfM/k for a half-sine (k in N·s/m)"],
+];
+const CODE_REFERENCES = {
+  setra: "Sétra 2006: classes §2.1, comfort levels §2.2, frequency ranges §2.3, load cases 1-3 §2.4 and Table 2.5; lateral: the lock-in limit",
+  uk_na: "UK NA to BS EN 1991-2: NA.2.44.4 (walking and jogging groups, Figures NA.8-NA.9, Table NA.8), NA.2.44.5 (crowd), NA.2.44.6 (a_limit = k₁k₂k₃k₄, Tables NA.9-NA.11), NA.2.44.7 (lateral stability)",
+};
+
+/** Today's date as the sheet shows it (YYYY-MM-DD, UTC). */
+export const sheetDate = () => new Date().toISOString().slice(0, 10);
+
+/** The build id of the files this page came from (the page's data-build, set from site/build.json
+ * when the site has one), else "development build". */
+const buildId = () => document.body.dataset.build || "development build";
+
+function row(table, label, value) {
+  const tr = table.insertRow();
+  tr.append(el("th", "", label));
+  tr.insertCell().textContent = value;
+  return tr;
+}
+
+function headedRows(className, columns, rows) {
+  const table = el("table", className);
+  const head = table.createTHead().insertRow();
+  for (const c of columns) head.append(el("th", "", c));
+  const body = table.createTBody();
+  for (const cells of rows) {
+    const tr = body.insertRow();
+    for (const text of cells) tr.insertCell().textContent = text;
+  }
+  return table;
+}
+
+const text = (x) => (x === undefined ? "—" : typeof x === "number" ? String(x) : String(x));
+
+function shapeText(shape) {
+  if (!shape) return "sine, 1 half-wave";
+  if (shape.sine_half_waves !== undefined) return `sine, ${shape.sine_half_waves} half-wave${shape.sine_half_waves === 1 ? "" : "s"}`;
+  if (shape.samples) return `sampled, ${shape.samples.length} stations`;
+  return JSON.stringify(shape);
+}
+
+/** The project, date and tool lines. */
+function metaTable(project) {
+  const table = el("table", "sheet-meta");
+  row(table, "Project", project?.title?.trim() || "(untitled)").dataset.sheet = "title";
+  row(table, "Reference", project?.ref?.trim() || "—").dataset.sheet = "ref";
+  row(table, "Date", sheetDate()).dataset.sheet = "date";
+  row(table, "Tool", `footbridge-crowd ${coreVersion()} (Rust core in WebAssembly), ${buildId()}`).dataset.sheet = "tool";
+  row(table, "Input", location.href);
+  return table;
+}
+
+/** The bridge, its modes and the crowd as the core's input document has them. */
+function bridgePart(input) {
+  const { bridge } = input;
+  const part = [el("h2", "", "Bridge and modes")];
+  const deck = el("table", "sheet-meta");
+  row(deck, "Span L", `${text(bridge.length_m)} m`);
+  row(deck, "Walkable width B", `${text(bridge.width_m)} m`);
+  if (bridge.mass_per_m_kg !== undefined) row(deck, "Deck mass per metre", `${text(bridge.mass_per_m_kg)} kg/m`);
+  if (input.lock_in_coefficient_n_s_m !== undefined) row(deck, "Lock-in coefficient k", `${text(input.lock_in_coefficient_n_s_m)} N·s/m`);
+  row(deck, "Crowd", input.traffic_classes ? `HiVOSS traffic classes ${input.traffic_classes.join(", ")}` : `densities ${input.densities_ped_m2.map(text).join(", ")} ped/m²`);
+  const codes = input.codes ?? {};
+  if (codes.setra) row(deck, CODE_NAMES.setra, `class ${codes.setra.class}, ${codes.setra.required_comfort} comfort required`);
+  if (codes.uk_na) {
+    const k = ["k1", "k2", "k3", "k4"].map((f) => `${f} ${text(codes.uk_na[f] ?? 1)}`).join(", ");
+    row(deck, CODE_NAMES.uk_na, `class ${codes.uk_na.class}, ${k}`);
+  }
+  part.push(deck);
+  const modes = bridge.modes.map((m, i) => [String(i + 1), m.direction ?? "vertical", text(m.frequency_hz), text(m.modal_mass_kg), text(m.damping_ratio), shapeText(m.shape)]);
+  part.push(headedRows("sheet-table", ["Mode", "Direction", "f [Hz]", "Modal mass M [kg]", "Damping ratio ξ", "Shape"], modes));
+  return part;
+}
+
+/** The methods with their equations and clauses, and the limits the results are held to. */
+function methodsPart(input, report) {
+  const lateral = input.bridge.modes.some((m) => m.direction === "lateral");
+  const list = el("ul", "sheet-methods");
+  for (const method of METHODS) {
+    const li = el("li");
+    li.append(el("strong", "", method.label), document.createTextNode(`: ${METHOD_REFERENCES[method.key]}`));
+    list.append(li);
+  }
+  if (lateral) {
+    for (const [label, reference] of LATERAL_REFERENCES) {
+      const li = el("li");
+      li.append(el("strong", "", label), document.createTextNode(`: ${reference}`));
+      list.append(li);
+    }
+  }
+  for (const code of Object.keys(input.codes ?? {})) {
+    const li = el("li");
+    li.append(el("strong", "", CODE_NAMES[code]), document.createTextNode(`: ${CODE_REFERENCES[code]}`));
+    list.append(li);
+  }
+  const limits = el("ul", "sheet-methods");
+  const classes = referenceClasses();
+  const bands = (list) => list.map((c) => (c.upper_m_s2 === undefined || c.upper_m_s2 === null ? `${c.name} above` : `${c.name} ≤ ${classNumber(c.upper_m_s2)}`)).join(", ");
+  limits.append(el("li", "", `HiVOSS comfort classes, vertical [m/s²]: ${bands(classes.comfort_classes)}`));
+  if (lateral) limits.append(el("li", "", `HiVOSS comfort classes, lateral [m/s²]: ${bands(classes.lateral_comfort_classes)}`));
+  if (report?.target) limits.append(el("li", "", `Target: a_limit ${classNumber(report.target.a_limit_m_s2)} m/s²`));
+  for (const mode of report?.modes ?? []) {
+    const setra = mode.codes?.setra;
+    if (setra?.required_comfort) {
+      const limit = setraLimit(setra);
+      if (limit) limits.append(el("li", "", `${CODE_NAMES.setra}, mode ${mode.index + 1}: ${limit.name} comfort, a ≤ ${classNumber(limit.upper_m_s2)} m/s²`));
+    }
+    const uk = mode.codes?.uk_na;
+    if (uk?.a_limit_m_s2 !== undefined) limits.append(el("li", "", `${CODE_NAMES.uk_na}, mode ${mode.index + 1}: a_limit ${classNumber(uk.a_limit_m_s2)} m/s²`));
+  }
+  return [el("h2", "", "Methods"), list, el("h2", "", "Limits"), limits, el("h2", "", "Results, verdicts, warnings and plots")];
+}
+
+/** The block a preparer and a checker sign. */
+function signPart() {
+  const table = headedRows("sheet-table sheet-sign", ["", "Name", "Signature", "Date"], [["Prepared by", "", "", ""], ["Checked by", "", "", ""], ["Approved by", "", "", ""]]);
+  const note = el(
+    "p",
+    "sheet-note",
+    `Computed by footbridge-crowd ${coreVersion()}, ${buildId()}, on ${sheetDate()}. The published and hand cases it is checked against: validation.html.`,
+  );
+  return [el("h2", "", "Check"), table, note];
+}
+
+/** Fills the sheet's head (`head`) and signature block (`sign`) for `state`'s project and the
+ * core input `input`; `report` null when the input is invalid (the sheet then says so). */
+export function renderCalcSheet(head, sign, { project, input, report }) {
+  const parts = [el("h1", "", "Calculation sheet: footbridge vibration under pedestrian crowds"), metaTable(project)];
+  if (input?.bridge?.modes) parts.push(...bridgePart(input), ...methodsPart(input, report));
+  if (!report) parts.push(el("p", "sheet-note", "No results: the input is invalid."));
+  head.replaceChildren(...parts);
+  sign.replaceChildren(...signPart());
+}
