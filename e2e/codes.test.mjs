@@ -5,7 +5,7 @@
 // command line (`footbridge assess` with the same `codes`) to 3 significant
 // digits; the design chart's code curves (the page's core against `footbridge
 // chart`; the plotted mode's, another's when it is chosen); the URL round trip; a factor out of range marked with the core's
-// message; CSV and JSON export; the printed page; the verdict badges' contrast;
+// message; CSV and JSON export; the printed calc sheet; the verdict badges' contrast;
 // no console error. Screenshots go to e2e/artifacts/.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
@@ -298,13 +298,14 @@ test("Export CSV and JSON carry the codes", async () => {
   assertThreeDigits(String(exported.report.modes[0].codes.setra.cases[0].load_n_m2), codes.setra.cases[0].load_n_m2, "JSON Sétra load");
 });
 
-test("the printed report shows the codes' choices, verdicts and tables", async () => {
+test("the printed calc sheet shows the codes' choices, verdicts and tables", async () => {
   await page.emulateMedia({ media: "print" });
   try {
-    for (const selector of ["#codes-fieldset", "#setra", "#ukna-k1", "#codes-panel", "#code-verdicts li >> nth=1", "#code-tables table >> nth=2"]) {
+    for (const selector of ["#calc-sheet", "#codes-panel", "#code-verdicts li >> nth=1", "#code-tables table >> nth=2"]) {
       assert.equal(await page.locator(selector).isVisible(), true, `${selector} prints`);
     }
-    assert.equal(await page.locator("#ukna-k1 option:checked").textContent(), K1_ROW);
+    const sheet = (await page.textContent("#calc-sheet")).replace(/\s+/g, " ");
+    for (const choice of ["class II, mean comfort required", "class C", K1_ROW]) assert.ok(sheet.includes(choice), `the sheet has ${choice}`);
     await page.screenshot({ path: join(ARTIFACTS, "codes-print.png"), fullPage: true });
   } finally {
     await page.emulateMedia({ media: "screen" });

@@ -3,7 +3,7 @@
 // modes as the core receives them, the methods with their equations and clauses and the limits
 // the results are held to; after the page's results, verdicts, warnings and plots, a block for
 // the signatures. Shape only: numbers and limits are the input's and the core's.
-import { coreVersion, referenceClasses } from "./core.js";
+import { codeOptions, coreVersion, referenceClasses } from "./core.js";
 import { METHODS, classNumber } from "./methods.js";
 import { CODE_NAMES, setraLimit } from "./codes.js";
 import { el } from "./results.js";
@@ -60,6 +60,15 @@ function shapeText(shape) {
   return JSON.stringify(shape);
 }
 
+/** "k₁ site usage (Table NA.9)", as the form labels a UK NA factor. */
+const factorLabel = (factor) => `${factor.field.replace(/\d/, (d) => "₀₁₂₃₄₅₆₇₈₉"[d])} ${factor.label}${factor.table ? ` (Table ${factor.table})` : ""}`;
+
+/** A factor's value with its table row's name when it has one ("0.8 — school, stadium or …"). */
+function factorValue(factor, value = factor.default) {
+  const row = factor.rows?.find((r) => r.value === value);
+  return row ? `${classNumber(value)} — ${row.name}` : text(value);
+}
+
 /** The project, date and tool lines. */
 function metaTable(project) {
   const table = el("table", "sheet-meta");
@@ -84,8 +93,8 @@ function bridgePart(input) {
   const codes = input.codes ?? {};
   if (codes.setra) row(deck, CODE_NAMES.setra, `class ${codes.setra.class}, ${codes.setra.required_comfort} comfort required`);
   if (codes.uk_na) {
-    const k = ["k1", "k2", "k3", "k4"].map((f) => `${f} ${text(codes.uk_na[f] ?? 1)}`).join(", ");
-    row(deck, CODE_NAMES.uk_na, `class ${codes.uk_na.class}, ${k}`);
+    row(deck, CODE_NAMES.uk_na, `class ${codes.uk_na.class}`);
+    for (const factor of codeOptions().uk_na.factors) row(deck, factorLabel(factor), factorValue(factor, codes.uk_na[factor.field]));
   }
   part.push(deck);
   const modes = bridge.modes.map((m, i) => [String(i + 1), m.direction ?? "vertical", text(m.frequency_hz), text(m.modal_mass_kg), text(m.damping_ratio), shapeText(m.shape)]);
