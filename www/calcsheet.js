@@ -10,19 +10,19 @@ import { el } from "./results.js";
 
 /** Where each method comes from: equations of Venuti & Tubino, HiVOSS, the codes' clauses. */
 const METHOD_REFERENCES = {
-  hivoss_sdof: "HiVOSS (2008) SDOF with the reduction coefficient ψ: Eq 22 (N′ = 10.8√(ξNp)/S below 1 ped/m², 1.85√Np/S from 1), Eq 23",
-  hivoss_sdof_without_psi: "Eq 23 as printed in the paper, without ψ (its Figures 9 and 11)",
-  hivoss_rs: "HiVOSS response spectra: Eq 24-25 with Table 1 (k₁, k₂, k_F, C, k_a,d)",
-  gesm: "GESM: Eq 9, 12-14 (step frequency Eq 10 from the speed of Eq 11), response Eq 16-19, peak factor Eq 20-21",
-  mgesm: "M-GESM: Eq 15 with the step-frequency pdf of Table 4, response Eq 16-19, peak factor Eq 20-21",
+  hivoss_sdof: "with the reduction coefficient ψ (HiVOSS 2008): Eq 22 (N′ = 10.8√(ξNp)/S below 1 ped/m², 1.85√Np/S from 1), Eq 23",
+  hivoss_sdof_without_psi: "the paper's printed Eq 23, without ψ (its Figures 9 and 11)",
+  hivoss_rs: "Eq 24-25 with Table 1 (k₁, k₂, k_F, C, k_a,d)",
+  gesm: "Eq 9, 12-14 (step frequency Eq 10 from the speed of Eq 11), response Eq 16-19, peak factor Eq 20-21",
+  mgesm: "Eq 15 with the step-frequency pdf of Table 4, response Eq 16-19, peak factor Eq 20-21",
 };
 const LATERAL_REFERENCES = [
   ["HiVOSS lateral SDOF", "Eq 22-23 with the lateral ψ and αG = 35 N, at half the step frequency"],
   ["Lock-in", "Dallard et al. (2001): critical number of walkers N_L = 8πξfM/k for a half-sine (k in N·s/m)"],
 ];
 const CODE_REFERENCES = {
-  setra: "Sétra 2006: classes §2.1, comfort levels §2.2, frequency ranges §2.3, load cases 1-3 §2.4 and Table 2.5; lateral: the lock-in limit",
-  uk_na: "UK NA to BS EN 1991-2: NA.2.44.4 (walking and jogging groups, Figures NA.8-NA.9, Table NA.8), NA.2.44.5 (crowd), NA.2.44.6 (a_limit = k₁k₂k₃k₄, Tables NA.9-NA.11), NA.2.44.7 (lateral stability)",
+  setra: "classes §2.1, comfort levels §2.2, frequency ranges §2.3, load cases 1-3 §2.4 and Table 2.5; lateral: the lock-in limit",
+  uk_na: "the National Annex to BS EN 1991-2, NA.2.44.4 (walking and jogging groups, Figures NA.8-NA.9, Table NA.8), NA.2.44.5 (crowd), NA.2.44.6 (a_limit = k₁k₂k₃k₄, Tables NA.9-NA.11), NA.2.44.7 (lateral stability)",
 };
 
 /** Today's date as the sheet shows it (YYYY-MM-DD, UTC). */

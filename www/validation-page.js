@@ -8,6 +8,14 @@ import { el } from "./results.js";
 
 const $ = (id) => document.getElementById(id);
 
+/** The order of the page's tables: the paper first, then the guidelines, the remedies, the Monte
+ * Carlo; a group not named here comes after these. */
+const GROUP_ORDER = [
+  "Table 4 (M-GESM)", "Paper trends (Section 4)", "Design check value", "HiVOSS SDOF (Eq 22-23)", "GESM (Eq 9-14)",
+  "Sétra 2006 (annex example)", "UK NA (NA.2.44)", "Lateral modes", "Remedies", "Monte Carlo (time domain)",
+];
+const groupRank = (name) => (GROUP_ORDER.includes(name) ? GROUP_ORDER.indexOf(name) : GROUP_ORDER.length);
+
 async function fetchJson(url) {
   const response = await fetch(url);
   if (!response.ok) throw new Error(`${url}: HTTP ${response.status}`);
@@ -19,6 +27,12 @@ function shown(x) {
   if (typeof x !== "number") return String(x);
   if (x === 0 || (Math.abs(x) >= 1e-3 && Math.abs(x) < 1e7)) return String(Number(x.toPrecision(7)));
   return x.toExponential(5);
+}
+
+/** A difference or a tolerance: three significant digits ("1e-6", "+2.92e-7"). */
+function brief(x) {
+  if (x === 0) return "0";
+  return Math.abs(x) >= 1e-3 && Math.abs(x) < 1e7 ? String(Number(x.toPrecision(3))) : Number(x.toPrecision(3)).toExponential();
 }
 
 /** What a case expects, in words: a number, a word, or a rule on the values. */
@@ -38,7 +52,7 @@ function toleranceText(testCase) {
   if (testCase.checked_by === "native") return testCase.criterion ?? "";
   const t = testCase.tolerance;
   if (!t) return typeof testCase.expected === "object" ? "—" : "exact";
-  return t.relative !== undefined ? `relative ${shown(t.relative)}` : `absolute ${shown(t.absolute)}`;
+  return t.relative !== undefined ? `relative ${brief(t.relative)}` : `absolute ${brief(t.absolute)}`;
 }
 
 function statusCell(row, status, reason) {
@@ -74,8 +88,9 @@ function caseRow(body, testCase) {
   const result = report.error ? { status: "fail", values: [], reason: `${report.error.field}: ${report.error.message}` } : checkCase(testCase, report);
   computed.textContent = result.values.map(shown).join(", ");
   if (result.values.length === 1) computed.dataset.value = String(result.values[0]);
-  difference.textContent =
-    result.difference === undefined ? "—" : `${result.difference >= 0 ? "+" : ""}${shown(result.difference)}${testCase.expected !== 0 ? ` (${shown((100 * result.difference) / testCase.expected)} %)` : ""}`;
+  const sign = (x) => `${x > 0 ? "+" : ""}${brief(x)}`;
+  const percent = result.difference !== undefined && testCase.expected !== 0 ? ` (${sign((100 * result.difference) / testCase.expected)} %)` : "";
+  difference.textContent = result.difference === undefined ? "—" : `${sign(result.difference)}${percent}`;
   row.dataset.status = result.status;
   statusCell(row, result.status, result.reason);
   return result.status;
@@ -102,7 +117,9 @@ async function main() {
     const { cases: files } = await fetchJson("cases/index.json");
     const cases = await Promise.all(files.map((file) => fetchJson(`cases/${file}`)));
     const groups = new Map();
-    for (const testCase of cases) groups.set(testCase.group, [...(groups.get(testCase.group) ?? []), testCase]);
+    // within a group the cases computed here first, those of the native suite after
+    const ordered = [...cases].sort((a, b) => groupRank(a.group) - groupRank(b.group) || (a.checked_by === "native") - (b.checked_by === "native"));
+    for (const testCase of ordered) groups.set(testCase.group, [...(groups.get(testCase.group) ?? []), testCase]);
     const counts = { pass: 0, fail: 0, native: 0 };
     $("validation-groups").replaceChildren(...[...groups].map(([name, list]) => groupTable(name, list, counts)));
     $("validation-summary").textContent =
