@@ -186,6 +186,8 @@ function wire() {
   $("export-json").addEventListener("click", async () => shown && (await exportModule()).exportJson("footbridge-report.json", shown.input, shown.report));
   $("print").addEventListener("click", () => window.print());
   window.addEventListener("beforeprint", renderSheet);
+  // the build id arrives after the first result when the site has one (body data-build)
+  new MutationObserver(renderSheet).observe(document.body, { attributeFilter: ["data-build"] });
   $("plot-mode").addEventListener("change", drawPlots);
   $("chart-density").addEventListener("change", drawPlots);
   window.addEventListener("resize", debounced(drawPlots, 200));
