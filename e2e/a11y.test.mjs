@@ -56,6 +56,21 @@ for (const [state, url] of Object.entries(STATES)) {
   });
 }
 
+test("axe-core: no serious or critical violation on the validation page, every case computed", async () => {
+  await page.goto(site.url + "validation.html");
+  await page.waitForFunction(() => document.body.dataset.state === "ready", null, { timeout: 60_000 });
+  assert.deepEqual(await seriousViolations(), []);
+});
+
+test("axe-core: no serious or critical violation on the embed page, both elements drawn", async () => {
+  await page.goto(site.url + "embed.html");
+  await page.waitForFunction(() => {
+    const elements = [...document.querySelectorAll("footbridge-calculator")];
+    return elements.length === 2 && elements.every((e) => e.result);
+  });
+  assert.deepEqual(await seriousViolations(), []);
+});
+
 test("every input, select and button has an accessible name, every input and select a label", async () => {
   await page.goto(site.url + STATES["both design codes on"]);
   await ready();
