@@ -36,8 +36,8 @@ before(async () => {
 after(async () => opened?.close());
 
 /** axe-core's serious and critical violations of the page as it is, one line each. */
-async function seriousViolations() {
-  const { violations } = await page.evaluate(() => window.axe.run(document, { resultTypes: ["violations"] }));
+async function seriousViolations(on = page) {
+  const { violations } = await on.evaluate(() => window.axe.run(document, { resultTypes: ["violations"] }));
   return violations
     .filter((v) => v.impact === "serious" || v.impact === "critical")
     .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")} — ${n.failureSummary.split("\n").slice(1).join(" ")}`));
@@ -63,12 +63,20 @@ test("axe-core: no serious or critical violation on the validation page, every c
 });
 
 test("axe-core: no serious or critical violation on the embed page, both elements drawn", async () => {
-  await page.goto(site.url + "embed.html");
-  await page.waitForFunction(() => {
-    const elements = [...document.querySelectorAll("footbridge-calculator")];
-    return elements.length === 2 && elements.every((e) => e.result);
-  });
-  assert.deepEqual(await seriousViolations(), []);
+  // axe-core adds a <style> of its own while it walks shadow roots, which the page's CSP refuses;
+  // this page is audited with the CSP bypassed (every other e2e file holds the page to its CSP)
+  const embed = await openSitePage({ bypassCSP: true });
+  try {
+    await embed.page.addInitScript({ path: AXE });
+    await embed.page.goto(embed.site.url + "embed.html");
+    await embed.page.waitForFunction(() => {
+      const elements = [...document.querySelectorAll("footbridge-calculator")];
+      return elements.length === 2 && elements.every((e) => e.result);
+    });
+    assert.deepEqual(await seriousViolations(embed.page), []);
+  } finally {
+    await embed.close();
+  }
 });
 
 test("every input, select and button has an accessible name, every input and select a label", async () => {
