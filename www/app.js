@@ -1,25 +1,31 @@
 // The calculator page: form → core input → the core (wasm) → table, verdicts,
 // warnings, plots; the URL mirrors the form. Wiring only: no physics here.
 // The plots (uPlot) and the export load after the first result, off its path.
-import { loadCore, assessInput, chartInput } from "./core.js";
+import { loadCore, assessInput, simulationPlan } from "./core.js";
+import { addCodeCurves, chartOf, chartParts, joinCharts } from "./designchart.js";
 import { EXAMPLES, exampleState } from "./examples.js";
-import { stateFromQuery, queryFromState, coreInput, trafficClassInput, pedestrianMassProbe, targetNeedsUkNaLimit } from "./state.js";
+import { stateFromQuery, queryFromState, coreInput, simulationInput, trafficClassInput, pedestrianMassProbe, targetNeedsUkNaLimit } from "./state.js";
 import { writeForm, readForm, markErrors, labelCodeFields } from "./form.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
 import { renderCodes } from "./codes.js";
 import { renderLateral } from "./lateral.js";
+import { renderCalcSheet } from "./calcsheet.js";
 import { renderRemedies, clearRemedies, ukNaLimitOf } from "./remedies.js";
 import { writeRemedies, readRemedies, syncDampers, wireRemedies, renderTargetChoices } from "./remedies-form.js";
 import { formatNumber } from "./methods.js";
 import { showStatus, errorText, isInternal } from "./status.js";
+import { startOffline } from "./offline.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
 
 const DEBOUNCE_MS = 150;
-const DESIGN_CHART = { fromHz: 1, toHz: 5, points: 400 };
 const $ = (id) => document.getElementById(id);
-let shown = null; // { input, report, spectra, chart } of the results on screen
+let shown = null; // { input, report, generation, spectra, chart } of the results on screen
 let valid = false; // whether the calculator's inputs are valid (the Simulate panel needs them)
+let sheet = null; // what the printed calc sheet shows: { project, input, report }
+
+/** The calc sheet's head and signature block for `sheet` (again before printing: the date, the build id). */
+const renderSheet = () => sheet && renderCalcSheet($("calc-sheet"), $("calc-sheet-sign"), sheet);
 
 function showResults(visible) {
   // the Remedies panel keeps its controls (a remedy's field may be the one to correct)
@@ -35,55 +41,70 @@ function fillSelect(select, labels, keep) {
 const plotsModule = () => import("./plots.js");
 const exportModule = () => import("./export.js");
 
-const chartOf = (input) => chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
+/** Ends the current task and resumes in a new one, so the page can paint and answer input between
+ * two steps of its rendering (scheduler.yield where Chromium has it, else a zero timeout). */
+const nextTask = () => (globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((resolve) => setTimeout(resolve, 0)));
 
-/** Adds to `chart` (swept without codes) the design codes' curves of mode `index`, once: they cost
- * two group integrations a point (~0.5 ms in the page), so only the plotted mode's are computed,
- * from the input with that mode alone (each mode's checks are its own). An error value, or null. */
-function addCodeCurves(chart, input, index) {
-  const mode = chart.modes[index];
-  if (!input.codes || !mode || mode.codes) return null;
-  const alone = chartOf({ ...input, bridge: { ...input.bridge, modes: [input.bridge.modes[index]] } });
-  if (alone.error) return alone;
-  mode.codes = alone.modes[0].codes;
-  chart.warnings = [...new Set([...chart.warnings, ...alone.warnings])];
-  return null;
-}
+let drawing = 0; // the latest drawPlots call; an older one stops at its next step
 
+/** Draws the plots of the results on screen, one plot per task; then `data-plots` is their
+ * generation (for the e2e). Stops when newer results or a newer draw come first. */
 async function drawPlots() {
   const current = shown;
+  const token = (drawing += 1);
   if (!current?.spectra) return;
-  const { renderPlots, renderTmdPsd } = await plotsModule();
-  if (shown !== current) return; // a newer input came while uPlot loaded
+  const { plotSteps, renderTmdPsd } = await plotsModule();
+  const superseded = () => shown !== current || token !== drawing;
+  if (superseded()) return; // a newer input came while uPlot loaded
   const modeIndex = Number($("plot-mode").value || 0);
   const failed = addCodeCurves(current.chart, current.input, modeIndex);
   if (failed) showStatus("status", "invalid", errorText(failed.error));
-  renderPlots(current.spectra, current.chart, modeIndex, Number($("chart-density").value || 0));
-  if (!$("tmd-plot").hidden) renderTmdPsd(current.spectra, Number($("tmd-plot-mode").value), Number($("tmd-plot-density").value || 0), $("tmd-plot-method").value);
+  const tmdPsd = () => renderTmdPsd(current.spectra, Number($("tmd-plot-mode").value), Number($("tmd-plot-density").value || 0), $("tmd-plot-method").value);
+  const steps = [...plotSteps(current.spectra, current.chart, modeIndex, Number($("chart-density").value || 0)), ...($("tmd-plot").hidden ? [] : [tmdPsd])];
+  for (const step of steps) {
+    await nextTask();
+    if (superseded()) return;
+    step();
+  }
+  if (current.generation === updates) document.body.dataset.plots = String(current.generation);
 }
 
-/** The spectra and the design chart, a moment after the table (they take milliseconds, not microseconds). */
-function computePlots(input, generation) {
-  setTimeout(() => {
-    if (generation !== updates || !shown) return;
-    const spectra = assessInput(input, { spectra: true });
-    const chartStart = performance.now();
-    const methodsOnly = { ...input };
-    delete methodsOnly.codes; // the codes' curves: the plotted mode's only (addCodeCurves)
-    const chart = chartOf(methodsOnly);
-    const curves = chart.error ? null : addCodeCurves(chart, input, Number($("plot-mode").value || 0));
-    // for the browser benchmark and the e2e: how long the last design chart took in the core
-    (window.footbridgeTimings ??= {}).lastChartMs = performance.now() - chartStart;
-    const failed = [spectra, chart, curves ?? {}].find((r) => r.error);
-    if (failed) {
-      showStatus("status", "invalid", errorText(failed.error));
-      return;
-    }
-    Object.assign(shown, { spectra, chart });
-    drawPlots().then(() => {
-      if (generation === updates) document.body.dataset.plots = String(generation);
-    });
-  }, 0);
+/** After the table: the spectra, the design chart, the plotted mode's code curves, then the plots,
+ * each in its own task (together they take tens of milliseconds; one task would block the page). */
+async function computePlots(input, generation) {
+  const stale = () => generation !== updates || !shown;
+  await nextTask();
+  if (stale()) return;
+  const spectra = assessInput(input, { spectra: true });
+  await nextTask();
+  if (stale()) return;
+  // the design chart without the codes (their curves: the plotted mode's only, addCodeCurves), one
+  // density (or traffic class) per task: the whole sweep is ~20 ms idle, 90 ms on a busy machine;
+  // the densities' curves are independent, so the parts join to the whole chart
+  let chartMs = 0;
+  const parts = [];
+  for (const crowd of chartParts(input)) {
+    await nextTask();
+    if (stale()) return;
+    const partStart = performance.now();
+    parts.push(chartOf(crowd));
+    chartMs += performance.now() - partStart;
+  }
+  const chart = joinCharts(parts);
+  await nextTask();
+  if (stale()) return;
+  const curvesStart = performance.now();
+  const curves = chart.error ? null : addCodeCurves(chart, input, Number($("plot-mode").value || 0));
+  chartMs += performance.now() - curvesStart;
+  // for the browser benchmark and the e2e: how long the last design chart took in the core
+  (window.footbridgeTimings ??= {}).lastChartMs = chartMs;
+  const failed = [spectra, chart, curves ?? {}].find((r) => r.error);
+  if (failed) {
+    showStatus("status", "invalid", errorText(failed.error));
+    return;
+  }
+  Object.assign(shown, { spectra, chart });
+  await drawPlots();
 }
 
 let updates = 0;
@@ -118,6 +139,8 @@ function update() {
     const internal = [report, byTrafficClass].find((r) => isInternal(r.error))?.error;
     const unplaced = markErrors(internal ? [] : inputErrors(input));
     shown = null;
+    sheet = { project: state.project, input, report: null };
+    renderSheet();
     $("results-table").replaceChildren();
     $("verdicts").replaceChildren();
     $("code-verdicts").replaceChildren();
@@ -134,7 +157,7 @@ function update() {
     return;
   }
   markErrors([]);
-  shown = { input, report };
+  shown = { input, report, generation: updates };
   showStatus("status", "ok", "");
   showResults(true);
   renderTable($("results-table"), report);
@@ -143,6 +166,8 @@ function update() {
   renderCodes($("codes-panel"), $("code-verdicts"), $("code-tables"), report);
   renderLateral($("lateral-panel"), $("lateral-table"), $("lateral-legend"), $("lateral-code-tables"), report);
   renderRemedies(report, assessInput(pedestrianMassProbe(input, state)));
+  sheet = { project: state.project, input, report };
+  renderSheet();
   fillSelect($("plot-mode"), report.modes.map((m) => `${m.index + 1} · ${formatNumber(m.frequency_hz)} Hz${m.direction === "lateral" ? " lateral" : ""}`), true);
   $("plot-mode-label").hidden = report.modes.length < 2;
   fillSelect($("chart-density"), report.modes[0].results.map((r) => `${r.traffic_class ? r.traffic_class + " · " : ""}${formatNumber(r.density_ped_m2)} ped/m²`), true);
@@ -192,18 +217,21 @@ function wire() {
   const examples = $("examples");
   for (const [key, { label }] of Object.entries(EXAMPLES)) examples.append(new Option(label, key));
   examples.addEventListener("change", () => {
-    // an example is the paper's bridge; the design codes, the target and the pedestrians' mass
-    // chosen stay (a damper is the bridge's own)
+    // an example is the paper's bridge; the design codes, the project, the target and the
+    // pedestrians' mass chosen stay (a damper is the bridge's own)
     if (examples.value) {
-      const { codes, remedies, sim } = pageState();
+      const { codes, project, remedies } = pageState();
       const example = exampleState(examples.value);
-      load({ ...example, codes, sim, remedies: { ...remedies, tmd: example.modes.map(() => null) } });
+      load({ ...example, codes, project, remedies: { ...remedies, tmd: example.modes.map(() => null) } });
     }
     examples.value = "";
   });
   $("export-csv").addEventListener("click", async () => shown && (await exportModule()).exportCsv(shown.report));
   $("export-json").addEventListener("click", async () => shown && (await exportModule()).exportJson("footbridge-report.json", shown.input, shown.report));
   $("print").addEventListener("click", () => window.print());
+  window.addEventListener("beforeprint", renderSheet);
+  // the build id arrives after the first result when the site has one (body data-build)
+  new MutationObserver(renderSheet).observe(document.body, { attributeFilter: ["data-build"] });
   $("plot-mode").addEventListener("change", drawPlots);
   $("chart-density").addEventListener("change", drawPlots);
   for (const id of ["tmd-plot-mode", "tmd-plot-density", "tmd-plot-method"]) $(id).addEventListener("change", drawPlots);
@@ -218,6 +246,7 @@ async function main() {
     await loadCore();
   } catch (e) {
     showStatus("status", "invalid", `The calculation core could not be loaded: ${e?.message ?? e}`);
+    startOffline();
     return;
   }
   const coreLoadedMs = performance.now();
@@ -225,10 +254,24 @@ async function main() {
   labelCodeFields();
   wire();
   const state = stateFromQuery(location.search);
-  load(state);
+  writeForm(state);
+  writeRemedies(state);
+  if (state.sim) writeSimulationForm(state.sim);
+  // the first calls into the wasm core compile its functions (V8 compiles wasm lazily), 10-100 ms
+  // depending on the machine's load: two calls in tasks of their own take that off the first result
+  await nextTask();
+  assessInput({}); // the input's parser, its error path
+  await nextTask();
+  assessInput(coreInput(state)); // the methods
+  await nextTask();
+  simulationPlan(simulationInput(state)); // the Simulate panel's estimate
+  await nextTask();
+  update();
   if (state.sim.autorun) startSimulation(); // ?run=1: the link starts its simulation
   // for the browser benchmark: from navigation start to the first result on screen
   Object.assign((window.footbridgeTimings ??= {}), { coreLoadedMs, firstResultMs: performance.now() });
+  // the service worker after the first result: on a first visit its precache does not compete with it
+  startOffline();
 }
 
 main();

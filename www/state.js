@@ -2,8 +2,8 @@
 // (?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7 or &tc=TC1,TC3, the design
 // codes' &setra=II&setra_comfort=mean&ukna=C&k1=1&k2=1&k3=1&k4=1, and the
 // simulation's &traffic=crowd&runs=10&seed=1&dur=600&run=1; lateral modes: &dir=v,l per mode,
-// absent = every mode vertical, the deck's mass per metre &mpm= and the lock-in k &klock=; the
-// remedies, each absent = off:
+// absent = every mode vertical, the deck's mass per metre &mpm= and the lock-in k &klock=; the calc
+// sheet's project &title= and &ref=, when given; the remedies, each absent = off:
 //   &target=CL2          the target: a HiVOSS class (CL1, CL2, CL3), en1990 (EN 1990 A2's 0.7 m/s²),
 //                        setra:<level> (a Sétra comfort level's limit), ukna (the UK NA's computed
 //                        a_limit) or a number in m/s² (custom)
@@ -74,6 +74,7 @@ export function stateFromQuery(search) {
   }
   state.codes = codeDefaults();
   for (const key of [...SETRA_KEYS, ...UK_NA_KEYS]) if (params.has(key)) state.codes[key] = params.get(key);
+  state.project = { title: params.get("title") ?? "", ref: params.get("ref") ?? "" };
   state.remedies = remediesFromParams(params, state.modes.length);
   state.sim = { ...SIMULATION_DEFAULTS };
   for (const [key, param] of Object.entries(SIMULATION_KEYS)) if (params.has(param)) state.sim[key] = params.get(param);
@@ -94,10 +95,17 @@ export function queryFromState(state) {
     ...Object.entries(SIMULATION_KEYS)
       .filter(([key]) => state.sim && state.sim[key].trim() !== SIMULATION_DEFAULTS[key])
       .map(([key, param]) => [param, state.sim[key].trim()]),
+    ...projectParams(state.project),
   ];
   // , @ : / stay readable (a query may have them as they are, RFC 3986 3.4): lists, and the dampers' 0.02@30:0.95/0.07
   const readable = (text) => text.replaceAll("%2C", ",").replaceAll("%40", "@").replaceAll("%3A", ":").replaceAll("%2F", "/");
   return "?" + parts.map(([key, value]) => `${key}=${readable(encodeURIComponent(value))}`).join("&");
+}
+
+/** The calc sheet's project title and reference, each when not empty (not part of the core's input). */
+function projectParams(project) {
+  if (!project) return [];
+  return ["title", "ref"].filter((key) => (project[key] ?? "").trim()).map((key) => [key, project[key].trim()]);
 }
 
 /** The URL parameters of the lateral modes: `dir` when a mode is not vertical, `mpm` when given,
