@@ -5,7 +5,7 @@
 // carries `required_damping_ratio` / `required_damping_reason` or `with_tmd` gets its columns, so
 // a method the core adds them to appears here unchanged. Shape only: every number is the core's.
 import { formatNumber, isLateral } from "./methods.js";
-import { el, comfortBadge, densityLabel, headedTable, numberCell } from "./results.js";
+import { el, comfortBadge, densityLabel, headedTable, numberCell, scrollBox } from "./results.js";
 import { codeDampingTable, codeWithTmdTable } from "./remedies-codes.js";
 import { dampingCell, hasWithTmd, hasRequired, keysWhere, labelOf, shortOf } from "./remedies-fields.js";
 
@@ -158,11 +158,7 @@ function pedestrianMassTable(report, probe) {
   return node;
 }
 
-const scroll = (table) => {
-  const wrap = el("div", "table-scroll");
-  wrap.append(table);
-  return wrap;
-};
+const scroll = scrollBox;
 
 /** The panel's results for `report` (and the pedestrian-mass `probe` report, or its error value). */
 export function renderRemedies(report, probe) {
