@@ -291,6 +291,8 @@ test("a given tuning, the Sétra and UK NA targets and a custom one, each as the
     else assert.equal(row.reasons.gesm, r.gesm.required_damping_reason);
   }
   await page.selectOption("#ukna", "");
+  await page.waitForFunction(() => /UK NA check is on/.test(document.getElementById("target-note").textContent));
+  assert.match(await page.textContent('#target option[value="ukna"]'), /turn the UK NA check on/);
 
   // custom
   await page.selectOption("#target", "custom");

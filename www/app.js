@@ -166,6 +166,9 @@ function update() {
   renderCodes($("codes-panel"), $("code-verdicts"), $("code-tables"), report);
   renderLateral($("lateral-panel"), $("lateral-table"), $("lateral-legend"), $("lateral-code-tables"), report);
   renderRemedies(report, assessInput(pedestrianMassProbe(input, state)));
+  if (targetNeedsUkNaLimit(state) && ukNaLimit === undefined) {
+    $("target-note").textContent = "No target yet: the UK NA a_limit is the core's, computed while the UK NA check is on.";
+  }
   sheet = { project: state.project, input, report };
   renderSheet();
   fillSelect($("plot-mode"), report.modes.map((m) => `${m.index + 1} · ${formatNumber(m.frequency_hz)} Hz${m.direction === "lateral" ? " lateral" : ""}`), true);
