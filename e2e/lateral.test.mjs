@@ -209,6 +209,19 @@ test("the a_max plot of the lateral mode marks the lock-in trigger and the criti
   await page.waitForFunction(() => document.querySelector("#plot-amax-note").textContent === "");
 });
 
+test("the design chart's sweep takes in the lateral mode below 1 Hz: the core's chart over 0.75 f to 5 Hz", async () => {
+  const input = expectedInput();
+  const lateral = input.bridge.modes.find((m) => m.direction === "lateral").frequency_hz;
+  assert.ok(lateral < 1, "the lateral mode lies below the default 1 Hz");
+  const chart = await page.evaluate(async (doc) => (await import("./designchart.js")).chartOf(doc), input);
+  const from = Math.round(0.75 * lateral * 100) / 100;
+  assert.equal(chart.frequency_hz[0], from);
+  assert.equal(chart.frequency_hz.at(-1), 5);
+  const expected = runCli(["chart", "-", "--from", String(from), "--to", "5", "--points", "400"], JSON.stringify(input));
+  const ours = chart.modes[1].densities[0].hivoss_sdof_m_s2;
+  expected.modes[1].densities[0].hivoss_sdof_m_s2.forEach((a, i) => assert.ok(Math.abs(ours[i] - a) <= 1e-12 * Math.max(1, a), `point ${i}`));
+});
+
 test("CSV export has the lateral columns; the vertical-only methods are empty for the lateral mode", async () => {
   const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
   const path = join(ARTIFACTS, "lateral-report.csv");

@@ -1,12 +1,29 @@
 // The design chart the page and the embedded calculator plot: the core's `chart` swept from 1 to
-// 5 Hz, and the design codes' curves of the plotted mode only. Shape only: every point is the core's.
+// 5 Hz (wider where a mode lies outside), and the design codes' curves of the plotted mode only.
+// Shape only: every point is the core's.
 import { chartInput } from "./core.js";
 
 /** The sweep of the design chart: natural frequency from `fromHz` to `toHz` [Hz], `points` points. */
 export const DESIGN_CHART = { fromHz: 1, toHz: 5, points: 400 };
 
-/** The core's design chart of `input` over DESIGN_CHART (a value or `{error}`). */
-export const chartOf = (input) => chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
+/** The sweep for `input`: DESIGN_CHART, widened so that every mode lies inside with a quarter of its
+ * frequency either side (a lateral mode near 0.8 Hz, a stiff deck above 5 Hz), within the core's
+ * 0.1-50 Hz; a mode's frequency the core will refuse is left to the core. */
+export function designChartRange(input) {
+  const frequencies = (input.bridge?.modes ?? []).map((m) => m.frequency_hz).filter((f) => Number.isFinite(f) && f > 0);
+  const round = (hz) => Math.round(hz * 100) / 100;
+  return {
+    ...DESIGN_CHART,
+    fromHz: Math.max(0.1, round(Math.min(DESIGN_CHART.fromHz, ...frequencies.map((f) => 0.75 * f)))),
+    toHz: Math.min(50, round(Math.max(DESIGN_CHART.toHz, ...frequencies.map((f) => 1.25 * f)))),
+  };
+}
+
+/** The core's design chart of `input` over its [`designChartRange`] (a value or `{error}`). */
+export function chartOf(input) {
+  const { fromHz, toHz, points } = designChartRange(input);
+  return chartInput(input, fromHz, toHz, points);
+}
 
 /** The design chart of `input` without its codes (their curves are added per plotted mode). */
 export function methodsChart(input) {
@@ -43,7 +60,9 @@ export function joinCharts(parts) {
 export function addCodeCurves(chart, input, index) {
   const mode = chart.modes[index];
   if (!input.codes || !mode || mode.codes) return null;
-  const alone = chartOf({ ...input, bridge: { ...input.bridge, modes: [input.bridge.modes[index]] } });
+  // over the whole input's sweep, so the curves share the methods' frequency axis
+  const { fromHz, toHz, points } = designChartRange(input);
+  const alone = chartInput({ ...input, bridge: { ...input.bridge, modes: [input.bridge.modes[index]] } }, fromHz, toHz, points);
   if (alone.error) return alone;
   mode.codes = alone.modes[0].codes;
   chart.warnings = [...new Set([...chart.warnings, ...alone.warnings])];
