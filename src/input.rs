@@ -13,6 +13,7 @@ use crate::remedies::Remedies;
 use serde::Deserialize;
 
 pub mod remedies;
+pub mod shape_csv;
 
 /// The paper's four densities, used when the input names none [ped/m²].
 pub const DEFAULT_DENSITIES_PED_M2: [f64; 4] = [0.3, 0.7, 1.1, 1.5];

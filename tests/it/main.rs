@@ -23,6 +23,7 @@ mod no_panic;
 mod no_panic_simulate;
 mod paper_trends;
 mod remedies;
+mod shape_csv;
 mod spectral_accuracy;
 mod timedomain_engine;
 mod timedomain_fixture;
