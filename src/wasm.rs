@@ -16,6 +16,7 @@
 
 use crate::error::{Error, ErrorEnvelope};
 use crate::guidelines::{self, classes};
+use crate::input::shape_csv;
 use crate::report::to_checked_json;
 use crate::{AssessInput, AssessOptions, ChartRange};
 use serde::Deserialize;
@@ -83,6 +84,34 @@ pub fn reference_classes() -> JsValue {
 #[wasm_bindgen]
 pub fn code_options() -> JsValue {
     to_js(to_checked_json(&guidelines::code_options()))
+}
+
+/// A mode shape from CSV text (`x_m, phi` or `phi` per line; `docs/mode-shapes.md`) for mode
+/// `mode_index` of a deck of span `length_m` [m]: `{shape: {samples}, stations, has_x, resampled,
+/// warnings}` (samples at equal stations from 0 to L, normalised to max |φ| = 1, ready for the
+/// input's `bridge.modes[i].shape`), or `{error}` naming `bridge.modes[i].shape` and the line.
+#[wasm_bindgen]
+pub fn mode_shape_from_csv(text: JsValue, length_m: f64, mode_index: u32) -> JsValue {
+    let field = format!("bridge.modes[{mode_index}].shape");
+    let result = text
+        .as_string()
+        .ok_or_else(|| Error::input(&field, "required: the CSV text of the mode shape"))
+        .and_then(|text| shape_csv::parse_shape_csv(&text, length_m, &field))
+        .and_then(|shape| to_checked_json(&shape.report()));
+    to_js(result)
+}
+
+/// The limits of a CSV mode shape, for the page to check a file's size before reading it:
+/// `{max_bytes, min_stations, max_stations, resampled_stations, end_tolerance}` (the last a share of L).
+#[wasm_bindgen]
+pub fn shape_csv_limits() -> JsValue {
+    to_js(to_checked_json(&serde_json::json!({
+        "max_bytes": shape_csv::MAX_SHAPE_CSV_BYTES,
+        "min_stations": shape_csv::MIN_SHAPE_STATIONS,
+        "max_stations": crate::input::MAX_SHAPE_SAMPLES,
+        "resampled_stations": shape_csv::RESAMPLED_STATIONS,
+        "end_tolerance": shape_csv::END_STATION_TOLERANCE,
+    })))
 }
 
 fn parse_flags(options: Option<JsValue>) -> Result<AssessFlags, Error> {

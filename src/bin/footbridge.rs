@@ -4,6 +4,8 @@
 //! an input, usage or I/O error and 70 for a defect (kind `internal`).
 
 use footbridge_crowd::error::{Error, ErrorEnvelope, ErrorKind};
+use footbridge_crowd::input::shape_csv::parse_shape_csv;
+use footbridge_crowd::input::MAX_MODES;
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::simulate::{parse_simulate_json, simulate_threaded};
 use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
@@ -22,6 +24,7 @@ USAGE:
   footbridge assess FILE.json [--spectra] [--compact]
   footbridge chart  FILE.json [--from HZ] [--to HZ] [--points N] [--compact]
   footbridge simulate FILE.json [--threads N] [--quiet] [--compact]
+  footbridge shape FILE.csv --length L [--mode I] [--compact]
   footbridge study --runs N --out DIR [--shard I/N] [--threads N] [--seed S]
   footbridge merge --out DIR SHARD.json...
   footbridge --help | --version
@@ -37,6 +40,10 @@ FILE.json is the assessment input (see README); `-` reads it from stdin.
            report); one progress line per run on stderr unless --quiet. A lateral
            mode (\"direction\": \"lateral\") also takes \"lateral_force_amplitude_n\": 35
            and \"lateral_feedback_n_s_m\": 0 (Dallard's k; docs/lateral.md).
+  shape    a mode shape from CSV (`x_m, phi` or `phi` per line; docs/mode-shapes.md) for a
+           span of L m: prints {\"shape\": {\"samples\": [...]}, \"stations\", \"has_x\",
+           \"resampled\", \"warnings\"}, the shape ready for bridge.modes[I].shape (I: 0 by
+           default, only for the field errors name).
   study    the paper's crowd study (Section 3): widths 1.5, 2.7, 4.5 m x densities
            0.3, 0.7, 1.1, 1.5 ped/m2, N runs per cell on every core; writes
            study.json, table4.csv, summary.md in DIR (with --shard I/N only
@@ -214,6 +221,20 @@ fn run(argv: &[String]) -> Result<String, Error> {
             })?;
             (to_checked_value(&report)?, args.has("--compact"))
         }
+        "shape" => {
+            let args = Args::parse(rest, &["--length", "--mode"], &["--compact"])?;
+            let length_m = args.value("--length").ok_or_else(|| {
+                Error::usage("--length", "give the span L [m] the stations run along")
+            })?;
+            let length_m = length_m
+                .parse::<f64>()
+                .map_err(|_| Error::usage("--length", format!("'{length_m}' is not a number")))?;
+            let mode = study::whole(&args, "--mode", 0.0, 0.0, (MAX_MODES - 1) as f64)?;
+            let text = args.input_text()?;
+            let field = format!("bridge.modes[{mode}].shape");
+            let shape = parse_shape_csv(&text, length_m, &field)?;
+            (to_checked_value(&shape.report())?, args.has("--compact"))
+        }
         "study" => {
             let args = Args::parse(
                 rest,
@@ -230,7 +251,7 @@ fn run(argv: &[String]) -> Result<String, Error> {
             return Err(Error::usage(
                 "command",
                 format!(
-                "unknown command '{other}': use assess, chart, simulate, study or merge (see footbridge --help)"
+                "unknown command '{other}': use assess, chart, simulate, shape, study or merge (see footbridge --help)"
             ),
             ))
         }
