@@ -1,6 +1,7 @@
 //! No input makes the core panic or return a non-finite number: random JSON
 //! documents, and valid documents with every number replaced by random values.
 
+use footbridge_crowd::input::shape_csv::parse_shape_csv;
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
 use proptest::prelude::*;
@@ -86,6 +87,34 @@ proptest! {
             "densities_ped_m2": rho, "separation_m": eps, "peak_crossings": crossings
         });
         assess_never_panics(&doc.to_string());
+    }
+
+    #[test]
+    fn random_csv_shapes(
+        length in number(),
+        rows in prop::collection::vec(
+            (number(), number(), prop_oneof![Just(","), Just(";"), Just("\t"), Just(" "), Just(",,")], 0u8..6),
+            0..12,
+        ),
+    ) {
+        // lines of `x sep phi`, `phi`, a comment, junk or nothing: an error value or a shape
+        // whose assessment is finite
+        let text: String = rows
+            .iter()
+            .map(|(x, phi, sep, kind)| match kind {
+                0 | 1 => format!("{x}{sep}{phi}\n"),
+                2 => format!("{phi}\n"),
+                3 => "# comment\n".to_string(),
+                4 => format!("x{sep}phi{sep}{x}\n"),
+                _ => "\n".to_string(),
+            })
+            .collect();
+        if let Ok(shape) = parse_shape_csv(&text, length, "bridge.modes[0].shape") {
+            let doc = json!({"bridge": {"length_m": length, "width_m": 2.7, "modes": [
+                {"frequency_hz": 2.0, "modal_mass_kg": 50000, "damping_ratio": 0.01,
+                 "shape": {"samples": shape.samples}}]}});
+            assess_never_panics(&doc.to_string());
+        }
     }
 }
 
