@@ -3,8 +3,9 @@
 // The plots (uPlot) and the export load after the first result, off its path.
 import { loadCore, assessInput, chartInput } from "./core.js";
 import { EXAMPLES, exampleState } from "./examples.js";
-import { stateFromQuery, queryFromState, coreInput, trafficClassInput } from "./state.js";
-import { writeForm, readForm, markErrors, labelCodeFields } from "./form.js";
+import { stateFromQuery, queryFromState, coreInput, trafficClassInput, stateFromInput } from "./state.js";
+import { writeForm, readForm, markErrors, labelCodeFields, showShapes } from "./form.js";
+import { resolveShapes, isCsvShape } from "./shape.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
 import { renderCodes } from "./codes.js";
@@ -31,6 +32,7 @@ function fillSelect(select, labels, keep) {
 
 const plotsModule = () => import("./plots.js");
 const exportModule = () => import("./export.js");
+const filesModule = () => import("./files.js");
 
 const chartOf = (input) => chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
 
@@ -87,30 +89,51 @@ let updates = 0;
 /** The calculator's form with the Simulate panel's settings. */
 const pageState = () => ({ ...readForm(), sim: readSimulationForm() });
 
+/** No results: every field the core rejects marked (`errors`), or the defect `internal` shown. */
+function showInvalid(errors, internal) {
+  const unplaced = markErrors(errors);
+  shown = null;
+  for (const id of ["results-table", "verdicts", "code-verdicts", "code-tables", "lateral-table", "lateral-code-tables"]) $(id).replaceChildren();
+  showResults(false);
+  const detail = unplaced.map(errorText).join("; ");
+  showStatus("status", "invalid", internal ? `No results: ${errorText(internal)}` : `No results: correct the marked fields.${detail ? " " + detail : ""}`);
+  document.body.dataset.state = "invalid";
+  valid = false;
+  refreshSimulation();
+}
+
+/** `input` with the modes `unread` (CSV shapes the core could not read) given a sine shape, so the
+ * core can name the other fields' errors. */
+function withReadableShapes(input, unread) {
+  const copy = structuredClone(input);
+  for (const i of unread) copy.bridge.modes[i].shape = { sine_half_waves: 1 };
+  return copy;
+}
+
+/** The page state with its CSV shapes read by the core: `{state, shapeErrors, unread}`. */
+function resolvedState() {
+  const state = pageState();
+  const shapeErrors = resolveShapes(state);
+  const unread = state.modes.flatMap((m, i) => (isCsvShape(m) && !m.samples ? [i] : []));
+  return { state, shapeErrors, unread };
+}
+
 function update() {
   const started = performance.now();
   updates += 1;
-  const state = pageState();
+  const { state, shapeErrors, unread } = resolvedState();
+  showShapes(state);
   history.replaceState(null, "", queryFromState(state));
   const input = coreInput(state);
+  if (unread.length) {
+    showInvalid([...shapeErrors, ...inputErrors(withReadableShapes(input, unread))]);
+    return;
+  }
   const report = assessInput(input);
   const byTrafficClass = report.error ? report : assessInput(trafficClassInput(input));
   if (report.error || byTrafficClass.error) {
     const internal = [report, byTrafficClass].find((r) => isInternal(r.error))?.error;
-    const unplaced = markErrors(internal ? [] : inputErrors(input));
-    shown = null;
-    $("results-table").replaceChildren();
-    $("verdicts").replaceChildren();
-    $("code-verdicts").replaceChildren();
-    $("code-tables").replaceChildren();
-    $("lateral-table").replaceChildren();
-    $("lateral-code-tables").replaceChildren();
-    showResults(false);
-    const detail = unplaced.map(errorText).join("; ");
-    showStatus("status", "invalid", internal ? `No results: ${errorText(internal)}` : `No results: correct the marked fields.${detail ? " " + detail : ""}`);
-    document.body.dataset.state = "invalid";
-    valid = false;
-    refreshSimulation();
+    showInvalid(internal ? [] : inputErrors(input), internal);
     return;
   }
   markErrors([]);
@@ -131,6 +154,33 @@ function update() {
   valid = true;
   refreshSimulation();
   computePlots(input, updates);
+}
+
+/** Save: the input as the CLI's JSON document (refused while a CSV shape has an error: its samples are unknown). */
+async function saveFile() {
+  const { saveInput, INPUT_FILE_NAME } = await filesModule();
+  const { state, unread } = resolvedState();
+  if (unread.length) {
+    showStatus("file-status", "invalid", `Not saved: the CSV shape of mode ${unread.map((i) => i + 1).join(", ")} has an error (marked in the form).`);
+    return;
+  }
+  saveInput(coreInput(state));
+  showStatus("file-status", "ok", `Saved ${INPUT_FILE_NAME}: the input as footbridge assess reads it.`);
+}
+
+/** Open: an input file read as data, the form set from it, what the form cannot show reported. */
+async function openFile() {
+  const file = $("open-file").files?.[0];
+  $("open-file").value = "";
+  if (!file) return;
+  const read = await (await filesModule()).readInputFile(file);
+  if (read.error) {
+    showStatus("file-status", "invalid", `Not opened: ${read.error}.`);
+    return;
+  }
+  const { state, notes } = stateFromInput(read.input);
+  load(state);
+  showStatus("file-status", notes.length ? "invalid" : "ok", [`Opened ${file.name}.`, ...notes.map((n) => n + ".")].join(" "));
 }
 
 function debounced(fn, ms) {
@@ -179,7 +229,10 @@ function wire() {
   $("chart-density").addEventListener("change", drawPlots);
   window.addEventListener("resize", debounced(drawPlots, 200));
   window.addEventListener("popstate", () => load(stateFromQuery(location.search)));
-  wireSimulation({ state: () => (valid ? pageState() : null), onSettingsChange: later });
+  $("save-input").addEventListener("click", saveFile);
+  $("open-input").addEventListener("click", () => $("open-file").click());
+  $("open-file").addEventListener("change", openFile);
+  wireSimulation({ state: () => (valid ? resolvedState().state : null), onSettingsChange: later });
 }
 
 async function main() {

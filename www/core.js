@@ -2,12 +2,13 @@
 // it. Every number on the page comes from here; nothing is computed in JS.
 // The page's lean build (pkg-page/: no simulate_run, so no crowd or time-domain engine);
 // the simulation workers load the full one (pkg/, see simulate/worker.js).
-import init, { assess, chart, simulate_estimate, reference_classes, code_options, SimulationResults } from "./pkg-page/footbridge_crowd.js";
+import init, { assess, chart, simulate_estimate, reference_classes, code_options, mode_shape_from_csv, shape_csv_limits, SimulationResults } from "./pkg-page/footbridge_crowd.js";
 import { guarded } from "./status.js";
 
 let ready = null;
 let classes = null;
 let codes = null;
+let shapeLimits = null;
 
 /** Loads the wasm module (once). */
 export function loadCore() {
@@ -42,6 +43,18 @@ export function assessInput(input, { spectra = false } = {}) {
 /** The design chart: each mode's frequency swept from `fromHz` to `toHz`. */
 export function chartInput(input, fromHz, toHz, points) {
   return guarded(() => chart(input, fromHz, toHz, points));
+}
+
+/** A mode shape from CSV text for mode `index` of a span of `lengthM` m: `{shape: {samples}, stations,
+ * has_x, resampled, warnings}` or `{error}` naming `bridge.modes[index].shape` and the line. */
+export function shapeFromCsv(text, lengthM, index) {
+  return guarded(() => mode_shape_from_csv(text, lengthM, index));
+}
+
+/** The core's limits on a CSV mode shape: `{max_bytes, min_stations, max_stations, resampled_stations, end_tolerance}`. */
+export function shapeCsvLimits() {
+  shapeLimits ??= shape_csv_limits();
+  return shapeLimits;
 }
 
 /** The validated simulation settings and per density the work of one run (for the time estimate). */

@@ -3,7 +3,8 @@
 import { referenceClasses, codeOptions } from "./core.js";
 import { classNumber } from "./methods.js";
 import { fieldPath } from "./validation.js";
-import { codeDefaults, DIRECTIONS, LOCK_IN_DEFAULT, hasLateral } from "./state.js";
+import { codeDefaults, DIRECTIONS, LOCK_IN_DEFAULT, hasLateral, CARRIED_KEYS } from "./state.js";
+import { drawShape, shapeSummary, readShapeFile, clearFileProblem } from "./shape.js";
 
 /** How the page names the HiVOSS traffic classes; what each puts on the deck is the core's. */
 const TC_NAMES = { TC1: "very weak", TC2: "weak", TC3: "dense", TC4: "very dense", TC5: "exceptionally dense" };
@@ -50,6 +51,69 @@ function directionBlock(index, value) {
   return block;
 }
 
+/** A mode's shape choice: sine half-waves (the k field) or from CSV (the CSV block). */
+function shapeChoiceBlock(index, value) {
+  const name = `shape${index}`;
+  const block = document.createElement("div");
+  block.className = "field";
+  block.dataset.field = name;
+  block.innerHTML = `<label for="${name}">Mode shape</label><select id="${name}" name="${name}"></select>
+    <p class="field-error" role="alert"></p>`;
+  fillChoices($("select", block), [["sine", "sine half-waves k"], ["csv", "from CSV"]], value || "sine");
+  return block;
+}
+
+/** A mode's CSV shape: the text to paste, a file to load into it, what the core read and its plot. */
+function csvBlock(index, text) {
+  const name = `csv${index}`;
+  const block = document.createElement("div");
+  block.className = "field shape-csv";
+  block.dataset.field = name;
+  block.innerHTML = `<label for="${name}">Mode shape CSV: <code>x_m, phi</code> or <code>phi</code> per line</label>
+    <textarea id="${name}" name="${name}" rows="5" spellcheck="false" aria-describedby="${name}-hint ${name}-info"></textarea>
+    <div class="shape-file"><label for="${name}-file">Load a CSV file</label>
+      <input type="file" id="${name}-file" accept=".csv,.txt,.dat,text/csv,text/plain"></div>
+    <p class="hint" id="${name}-hint">Shape from a file: use Save to keep it (a link cannot hold it). Stations from x = 0 to L;
+      <code>#</code> comments and a header line allowed.</p>
+    <p class="shape-info" id="${name}-info"></p>
+    <svg class="shape-plot" id="${name}-plot" role="img" aria-label="mode ${index + 1} shape, normalised"></svg>
+    <p class="field-error" role="alert"></p>`;
+  $("textarea", block).value = text ?? "";
+  $("textarea", block).addEventListener("input", () => clearFileProblem(index));
+  const file = $('input[type="file"]', block);
+  file.addEventListener("change", async (event) => {
+    event.stopPropagation(); // the form updates once the text is in
+    const chosen = file.files?.[0];
+    if (!chosen) return;
+    const loaded = await readShapeFile(chosen, index);
+    if (loaded !== null) $("textarea", block).value = loaded;
+    file.value = "";
+    $("textarea", block).dispatchEvent(new Event(loaded === null ? "change" : "input", { bubbles: true }));
+  });
+  return block;
+}
+
+/** Shows each mode's k field or CSV block, as its shape choice says. */
+function showShapeChoices(modes) {
+  for (const [i, m] of modes.entries()) {
+    const row = document.querySelector(`#modes .mode[data-mode="${i}"]`);
+    if (!row) continue;
+    $(`.field[data-field="k${i}"]`, row).hidden = m.shape === "csv";
+    $(`.field[data-field="csv${i}"]`, row).hidden = m.shape !== "csv";
+  }
+}
+
+/** Shows what the core read of each CSV mode (`m.shapeInfo`, set by shape.js resolveShapes) and its plot. */
+export function showShapes(state) {
+  for (const [i, m] of state.modes.entries()) {
+    const info = document.getElementById(`csv${i}-info`);
+    const plot = document.getElementById(`csv${i}-plot`);
+    if (!info || !plot) continue;
+    info.textContent = m.shapeInfo ? shapeSummary(m.shapeInfo) : "";
+    drawShape(plot, m.shapeInfo?.shape.samples);
+  }
+}
+
 function modeRow(mode, index, count) {
   const row = document.createElement("div");
   row.className = "mode";
@@ -68,8 +132,14 @@ function modeRow(mode, index, count) {
   row.append(head);
   const grid = document.createElement("div");
   grid.className = "mode-grid";
-  for (const { key, label, unit } of MODE_FIELDS) grid.append(fieldBlock(`${key}${index}`, label, unit, mode[key]));
+  for (const { key, label, unit } of MODE_FIELDS.filter((f) => f.key !== "k")) grid.append(fieldBlock(`${key}${index}`, label, unit, mode[key]));
   grid.append(directionBlock(index, mode.dir));
+  grid.append(shapeChoiceBlock(index, mode.shape));
+  const k = MODE_FIELDS.find((f) => f.key === "k");
+  grid.append(fieldBlock(`k${index}`, k.label, k.unit, mode.k));
+  grid.append(csvBlock(index, mode.csv));
+  // kept from an opened file, not shown: its damper (written back as it came)
+  row.carriedTmd = mode.tmd;
   row.classList.toggle("lateral", mode.dir === "l");
   row.append(grid);
   return row;
@@ -81,6 +151,8 @@ export function writeForm(state) {
   $("#B").value = state.B;
   const modes = $("#modes");
   modes.replaceChildren(...state.modes.map((m, i) => modeRow(m, i, state.modes.length)));
+  showShapeChoices(state.modes);
+  carried = state.carried ?? {};
   $("#mpm").value = state.mpm ?? "";
   $("#klock").value = state.klock ?? LOCK_IN_DEFAULT;
   showLateralFields(state);
@@ -171,11 +243,22 @@ function showCrowdChoice(crowd) {
   $("#tc-field").hidden = crowd !== "tc";
 }
 
+/** What an opened file holds that the form has no field for (CARRIED_KEYS), written back as it came. */
+let carried = {};
+
 /** The page state as the form holds it now. */
 export function readForm() {
-  const modes = [...document.querySelectorAll("#modes .mode")].map((row, i) =>
-    Object.fromEntries([...MODE_FIELDS.map(({ key }) => [key, $(`#${key}${i}`, row).value]), ["dir", $(`#dir${i}`, row).value]]),
-  );
+  const modes = [...document.querySelectorAll("#modes .mode")].map((row, i) => {
+    const mode = Object.fromEntries([
+      ...MODE_FIELDS.map(({ key }) => [key, $(`#${key}${i}`, row).value]),
+      ["dir", $(`#dir${i}`, row).value],
+      ["shape", $(`#shape${i}`, row).value],
+      ["csv", $(`#csv${i}`, row).value],
+    ]);
+    if (row.carriedTmd !== undefined) mode.tmd = row.carriedTmd;
+    return mode;
+  });
+  showShapeChoices(modes);
   const crowd = $('input[name="crowd"]:checked').value;
   showCrowdChoice(crowd);
   showLateralFields({ modes });
@@ -189,6 +272,7 @@ export function readForm() {
     rho: $("#rho").value,
     tc: [...document.querySelectorAll('input[name="tc"]:checked')].map((box) => box.value),
     codes: readCodes(),
+    carried: Object.fromEntries(CARRIED_KEYS.filter((key) => carried[key] !== undefined).map((key) => [key, carried[key]])),
   };
 }
 
@@ -208,7 +292,8 @@ function formFieldOf(coreField) {
   if (path[1] === "width_m") return "B";
   if (path[1] === "mass_per_m_kg") return "mpm";
   if (path[1] === "modes" && typeof path[2] === "number") {
-    const key = { frequency_hz: "f", modal_mass_kg: "M", damping_ratio: "xi", shape: "k", direction: "dir" }[path[3]];
+    if (path[3] === "shape") return document.getElementById(`shape${path[2]}`)?.value === "csv" ? `csv${path[2]}` : `k${path[2]}`;
+    const key = { frequency_hz: "f", modal_mass_kg: "M", damping_ratio: "xi", direction: "dir" }[path[3]];
     return key ? `${key}${path[2]}` : null;
   }
   return null;
@@ -219,7 +304,7 @@ export function markErrors(errors) {
   for (const block of document.querySelectorAll(".field")) {
     block.classList.remove("invalid");
     $(".field-error", block).textContent = "";
-    $("input, select", block)?.removeAttribute("aria-invalid");
+    $("input, select, textarea", block)?.removeAttribute("aria-invalid");
   }
   const unplaced = [];
   for (const error of errors) {
@@ -230,7 +315,7 @@ export function markErrors(errors) {
       continue;
     }
     block.classList.add("invalid");
-    $("input, select", block)?.setAttribute("aria-invalid", "true");
+    $("textarea, input, select", block)?.setAttribute("aria-invalid", "true");
     const shown = $(".field-error", block);
     shown.textContent = shown.textContent ? `${shown.textContent}; ${error.message}` : error.message;
   }

@@ -2,12 +2,16 @@
 // (?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7 or &tc=TC1,TC3, the design
 // codes' &setra=II&setra_comfort=mean&ukna=C&k1=1&k2=1&k3=1&k4=1, and the
 // simulation's &traffic=crowd&runs=10&seed=1&dur=600&run=1; lateral modes: &dir=v,l per mode,
-// absent = every mode vertical, the deck's mass per metre &mpm= and the lock-in k &klock=), and the core's
-// input documents built from it. Only shape, no physics.
+// absent = every mode vertical, the deck's mass per metre &mpm= and the lock-in k &klock=; a mode whose shape
+// came from CSV or a file has k=file: its samples do not fit in a link), the core's input documents built
+// from it, and the way back from such a document (an opened file) to a state. Only shape, no physics.
 import { exampleState, DEFAULT_EXAMPLE } from "./examples.js";
 import { trafficClassNames, codeOptions } from "./core.js";
 
 const MODE_KEYS = ["f", "M", "xi", "k"];
+
+/** What the URL's k says for a mode whose shape came from CSV or a file (the samples stay in the page and in Save). */
+export const SHAPE_FROM_FILE = "file";
 
 /** A mode's direction: the URL's letter (`dir=v,l`) → the core's word; another letter passes as typed (the core names it). */
 export const DIRECTIONS = { v: "vertical", l: "lateral" };
@@ -55,6 +59,11 @@ export function stateFromQuery(search) {
   const dirs = params.has("dir") ? list(params.get("dir")) : [];
   while (dirs.length > state.modes.length) state.modes.push({ ...state.modes.at(-1) });
   state.modes.forEach((m, i) => (m.dir = dirs[i] || "v"));
+  for (const m of state.modes) {
+    m.shape = m.k?.trim() === SHAPE_FROM_FILE ? "csv" : "sine";
+    m.csv = "";
+    if (m.shape === "csv") m.k = "1";
+  }
   state.mpm = params.get("mpm") ?? "";
   state.klock = params.get("klock") ?? LOCK_IN_DEFAULT;
   if (params.has("tc")) {
@@ -77,7 +86,7 @@ export function queryFromState(state) {
   const parts = [
     ["L", state.L],
     ["B", state.B],
-    ...MODE_KEYS.map((key) => [key, state.modes.map((m) => m[key].trim()).join(",")]),
+    ...MODE_KEYS.map((key) => [key, state.modes.map((m) => (key === "k" && m.shape === "csv" ? SHAPE_FROM_FILE : m[key].trim())).join(",")]),
     ...lateralParams(state),
     state.crowd === "tc" ? ["tc", state.tc.join(",")] : ["rho", list(state.rho).filter(Boolean).join(",")],
     ...codeParams(state.codes),
@@ -125,18 +134,29 @@ function direction(letter) {
   return DIRECTIONS[key] ?? key;
 }
 
+/** A mode's `shape` for the core: its samples when it came from CSV (none read yet: an empty list, which the
+ * core refuses by name), else the sine's half-waves as typed. */
+function shapeInput(m) {
+  if (m.shape === "csv") return { samples: m.samples ?? [] };
+  const k = typed(m.k);
+  return k === undefined ? undefined : { sine_half_waves: k };
+}
+
+/** Values of an opened file the form has no field for, kept in the state and written back as they came. */
+export const CARRIED_KEYS = ["force_amplitude_n", "separation_m", "peak_crossings", "target", "pedestrian_mass", "pedestrian_mass_kg"];
+
 /** The core's input document (the CLI's JSON shape) for this state. */
 export function coreInput(state) {
-  const modes = state.modes.map((m) => {
-    const k = typed(m.k);
-    return withoutUndefined({
+  const modes = state.modes.map((m) =>
+    withoutUndefined({
       frequency_hz: typed(m.f),
       modal_mass_kg: typed(m.M),
       damping_ratio: typed(m.xi),
-      shape: k === undefined ? undefined : { sine_half_waves: k },
+      shape: shapeInput(m),
       direction: direction(m.dir),
-    });
-  });
+      tmd: m.tmd,
+    }),
+  );
   const lateral = modes.some((m) => m.direction !== undefined);
   const bridge = withoutUndefined({
     length_m: typed(state.L), width_m: typed(state.B), mass_per_m_kg: lateral ? typed(state.mpm) : undefined, modes,
@@ -144,6 +164,7 @@ export function coreInput(state) {
   const input = state.crowd === "tc" ? { bridge, traffic_classes: [...state.tc] } : { bridge, densities_ped_m2: list(state.rho).filter(Boolean).map(typed) };
   const klock = lateral ? typed(state.klock) : undefined;
   if (klock !== undefined) input.lock_in_coefficient_n_s_m = klock;
+  for (const key of CARRIED_KEYS) if (state.carried?.[key] !== undefined) input[key] = state.carried[key];
   const codes = codesInput(state.codes);
   return codes ? { ...input, codes } : input;
 }
@@ -173,4 +194,120 @@ export function simulationInput(state) {
   const input = { ...assessment, traffic: { model: state.sim.traffic }, runs: typed(state.sim.runs), seed: typed(state.sim.seed) };
   if (state.sim.traffic === "unrestricted") input.duration_s = typed(state.sim.duration);
   return withoutUndefined(input);
+}
+
+/** A value of an opened document as the form's text: numbers as JS prints them (they read back the
+ * same), text as it is (the core names it if it is not a number), anything else as JSON (the core names it). */
+function fieldText(value, fallback = "") {
+  if (value === undefined || value === null) return fallback;
+  if (typeof value === "number" || typeof value === "string") return String(value);
+  return JSON.stringify(value);
+}
+
+const isObject = (v) => typeof v === "object" && v !== null && !Array.isArray(v);
+
+/** A mode's `direction` → the URL's letter (an unknown word stays, so the core names it). */
+function directionLetter(word) {
+  if (word === undefined || word === null) return "v";
+  const letter = Object.entries(DIRECTIONS).find(([, w]) => w === word)?.[0];
+  return letter ?? fieldText(word);
+}
+
+/** The keys an assessment document may have that the form shows (or carries, CARRIED_KEYS), and the
+ * simulation's settings the Simulate panel shows. */
+const DOCUMENT_KEYS = ["bridge", "densities_ped_m2", "traffic_classes", "lock_in_coefficient_n_s_m", "codes", ...CARRIED_KEYS];
+const SIMULATION_DOCUMENT_KEYS = { traffic: "traffic", runs: "runs", seed: "seed", duration_s: "duration" };
+const BRIDGE_KEYS = ["length_m", "width_m", "mass_per_m_kg", "modes"];
+const MODE_DOCUMENT_KEYS = ["frequency_hz", "modal_mass_kg", "damping_ratio", "shape", "direction", "tmd"];
+
+/**
+ * The page state of a core input document (the CLI's JSON, e.g. an opened file): the inverse of
+ * `coreInput`. Returns `{state, notes}`: `notes` names every part the form cannot show (left out, or
+ * carried unshown as CARRIED_KEYS and a mode's `tmd` are), so nothing is dropped silently. Values are
+ * not checked here: the form shows them as they came and the core names what is wrong.
+ */
+export function stateFromInput(input) {
+  const notes = [];
+  const state = exampleState(DEFAULT_EXAMPLE);
+  const unknown = (keys, known, at) => {
+    for (const key of keys) if (!known.includes(key)) notes.push(`${at}${key} is not an input this page has: left out`);
+  };
+  unknown(Object.keys(input), [...DOCUMENT_KEYS, ...Object.keys(SIMULATION_DOCUMENT_KEYS)], "");
+  const bridge = isObject(input.bridge) ? input.bridge : {};
+  if (!isObject(input.bridge)) notes.push("bridge is missing or not an object: the page's example bridge is shown");
+  unknown(Object.keys(bridge), BRIDGE_KEYS, "bridge.");
+  state.L = fieldText(bridge.length_m);
+  state.B = fieldText(bridge.width_m);
+  state.mpm = fieldText(bridge.mass_per_m_kg);
+  const modes = Array.isArray(bridge.modes) && bridge.modes.length ? bridge.modes : null;
+  if (!modes) notes.push("bridge.modes is missing or empty: one mode of the page's example is shown");
+  state.modes = (modes ?? [{}]).map((raw, i) => modeState(isObject(raw) ? raw : {}, `bridge.modes[${i}]`, notes, unknown));
+  state.klock = fieldText(input.lock_in_coefficient_n_s_m, LOCK_IN_DEFAULT);
+  if (!hasLateral(state)) {
+    // the form shows (and the page assesses) these for lateral modes only
+    if (bridge.mass_per_m_kg !== undefined) notes.push("bridge.mass_per_m_kg is used by lateral modes only and no mode is lateral: left out");
+    if (input.lock_in_coefficient_n_s_m !== undefined) notes.push("lock_in_coefficient_n_s_m is used by lateral modes only and no mode is lateral: left out");
+  }
+  if (input.traffic_classes !== undefined) {
+    state.crowd = "tc";
+    state.tc = Array.isArray(input.traffic_classes) ? input.traffic_classes.map((c) => fieldText(c)) : [fieldText(input.traffic_classes)];
+    const offered = trafficClassNames();
+    for (const name of state.tc) if (!offered.includes(name)) notes.push(`traffic class ${name} is not one the form offers: left out`);
+  } else {
+    state.crowd = "rho";
+    // no densities: the core's default, which is the paper's four (the example's)
+    if (input.densities_ped_m2 !== undefined) {
+      state.rho = Array.isArray(input.densities_ped_m2) ? input.densities_ped_m2.map((d) => fieldText(d)).join(", ") : fieldText(input.densities_ped_m2);
+    }
+  }
+  state.codes = codesState(input.codes, notes);
+  state.carried = Object.fromEntries(CARRIED_KEYS.filter((key) => input[key] !== undefined).map((key) => [key, input[key]]));
+  for (const key of Object.keys(state.carried)) notes.push(`${key} is kept as the file has it (assessed and saved) but not shown in the form`);
+  state.sim = { ...SIMULATION_DEFAULTS };
+  for (const [key, name] of Object.entries(SIMULATION_DOCUMENT_KEYS)) {
+    if (input[key] === undefined) continue;
+    state.sim[name] = key === "traffic" ? fieldText(input.traffic?.model) : fieldText(input[key]);
+  }
+  state.sim.autorun = false;
+  return { state, notes };
+}
+
+/** One mode of an opened document as the form's mode (see stateFromInput). */
+function modeState(raw, at, notes, unknown) {
+  unknown(Object.keys(raw), MODE_DOCUMENT_KEYS, `${at}.`);
+  const mode = { f: fieldText(raw.frequency_hz), M: fieldText(raw.modal_mass_kg), xi: fieldText(raw.damping_ratio), k: "1", dir: directionLetter(raw.direction), shape: "sine", csv: "" };
+  const shape = raw.shape;
+  if (isObject(shape) && Array.isArray(shape.samples) && shape.sine_half_waves === undefined) {
+    mode.shape = "csv";
+    mode.csv = shape.samples.map((v) => fieldText(v)).join("\n") + "\n";
+  } else if (isObject(shape) && shape.sine_half_waves !== undefined && shape.samples === undefined) {
+    mode.k = fieldText(shape.sine_half_waves);
+  } else if (shape !== undefined) {
+    notes.push(`${at}.shape is neither { sine_half_waves } nor { samples }: a sine of one half-wave is shown`);
+  }
+  if (raw.tmd !== undefined) {
+    mode.tmd = raw.tmd;
+    notes.push(`${at}.tmd is kept as the file has it (assessed and saved) but not shown in the form`);
+  }
+  return mode;
+}
+
+/** The design codes of an opened document as the form's fields (defaults where absent). */
+function codesState(codes, notes) {
+  const state = codeDefaults();
+  if (codes === undefined) return state;
+  if (!isObject(codes)) {
+    notes.push("codes is not an object: left out");
+    return state;
+  }
+  for (const key of Object.keys(codes)) if (!["setra", "uk_na"].includes(key)) notes.push(`codes.${key} is not a code this page has: left out`);
+  if (isObject(codes.setra)) {
+    state.setra = fieldText(codes.setra.class);
+    if (codes.setra.required_comfort !== undefined) state.setra_comfort = fieldText(codes.setra.required_comfort);
+  }
+  if (isObject(codes.uk_na)) {
+    state.ukna = fieldText(codes.uk_na.class);
+    for (const k of ["k1", "k2", "k3", "k4"]) if (codes.uk_na[k] !== undefined) state[k] = fieldText(codes.uk_na[k]);
+  }
+  return state;
 }
