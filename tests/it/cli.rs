@@ -252,3 +252,30 @@ fn assess_carries_the_design_codes() {
     let (field, _) = error_of(&footbridge(&["assess", "-"], Some(&bad)));
     assert_eq!(field, "codes.uk_na.k3");
 }
+
+#[test]
+fn shape_reads_a_csv_into_the_inputs_samples() {
+    // φ = 0, 2, 0, −2, 0 at 0, 15, 30, 45, 60 m (equal stations): max |φ| = 2, so 0, 1, 0, −1, 0
+    let out = footbridge(
+        &["shape", "-", "--length", "60", "--compact"],
+        Some("x_m;phi\n0;0\n15;2\n30;0\n45;-2\n60;0\n"),
+    );
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["shape"], serde_json::json!({"samples": [0.0, 1.0, 0.0, -1.0, 0.0]}));
+    assert_eq!((v["stations"].as_u64(), v["resampled"].as_bool()), (Some(5), Some(false)));
+    assert_eq!(v["warnings"][0], "line 1 read as a header");
+}
+
+#[test]
+fn shape_errors_name_the_mode_and_the_line() {
+    let out = footbridge(
+        &["shape", "-", "--length", "60", "--mode", "2"],
+        Some("0\n1\nabc\n0\n"),
+    );
+    let (field, message) = error_of(&out);
+    assert_eq!(field, "bridge.modes[2].shape");
+    assert_eq!(message, "line 3: \"abc\" is not a number");
+    let (field, _) = error_of(&footbridge(&["shape", "-"], Some("0\n1\n0\n")));
+    assert_eq!(field, "--length");
+}

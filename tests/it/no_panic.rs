@@ -91,19 +91,19 @@ proptest! {
 
     #[test]
     fn random_csv_shapes(
-        length in number(),
+        length in number(), phi_only in any::<bool>(),
         rows in prop::collection::vec(
             (number(), number(), prop_oneof![Just(","), Just(";"), Just("\t"), Just(" "), Just(",,")], 0u8..6),
             0..12,
         ),
     ) {
-        // lines of `x sep phi`, `phi`, a comment, junk or nothing: an error value or a shape
-        // whose assessment is finite
+        // lines of `x sep phi` (or, in half the cases, `phi`), `phi`, a comment, junk or nothing:
+        // an error value or a shape whose assessment is finite
         let text: String = rows
             .iter()
             .map(|(x, phi, sep, kind)| match kind {
-                0 | 1 => format!("{x}{sep}{phi}\n"),
-                2 => format!("{phi}\n"),
+                0 | 1 if !phi_only => format!("{x}{sep}{phi}\n"),
+                0..=2 => format!("{phi}\n"),
                 3 => "# comment\n".to_string(),
                 4 => format!("x{sep}phi{sep}{x}\n"),
                 _ => "\n".to_string(),
