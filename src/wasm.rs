@@ -87,7 +87,7 @@ pub fn code_options() -> JsValue {
 }
 
 /// A mode shape from CSV text (`x_m, phi` or `phi` per line; `docs/mode-shapes.md`) for mode
-/// `mode_index` of a deck of span `length_m` [m]: `{shape: {samples}, stations, has_x, resampled,
+/// `mode_index` of a deck of span `length_m` \[m\]: `{shape: {samples}, stations, has_x, resampled,
 /// warnings}` (samples at equal stations from 0 to L, normalised to max |φ| = 1, ready for the
 /// input's `bridge.modes[i].shape`), or `{error}` naming `bridge.modes[i].shape` and the line.
 #[wasm_bindgen]

@@ -262,8 +262,14 @@ fn shape_reads_a_csv_into_the_inputs_samples() {
     );
     assert!(out.status.success());
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["shape"], serde_json::json!({"samples": [0.0, 1.0, 0.0, -1.0, 0.0]}));
-    assert_eq!((v["stations"].as_u64(), v["resampled"].as_bool()), (Some(5), Some(false)));
+    assert_eq!(
+        v["shape"],
+        serde_json::json!({"samples": [0.0, 1.0, 0.0, -1.0, 0.0]})
+    );
+    assert_eq!(
+        (v["stations"].as_u64(), v["resampled"].as_bool()),
+        (Some(5), Some(false))
+    );
     assert_eq!(v["warnings"][0], "line 1 read as a header");
 }
 
