@@ -189,3 +189,39 @@ fn nan_and_infinity_from_javascript_are_error_values() {
         assert!(message.contains("[0.1, 50]"), "{message}");
     }
 }
+
+#[wasm_bindgen_test]
+fn a_csv_mode_shape_is_the_inputs_samples_or_an_error_naming_the_line() {
+    // φ = 0, 2, 0, −2, 0 at equal stations of 60 m: normalised by max |φ| = 2
+    let out = rust(wasm::mode_shape_from_csv(
+        JsValue::from_str("x_m, phi\n0, 0\n15, 2\n30, 0\n45, -2\n60, 0\n"),
+        60.0,
+        1,
+    ));
+    assert_same(
+        &out["shape"],
+        &json!({"samples": [0.0, 1.0, 0.0, -1.0, 0.0]}),
+        "shape",
+    );
+    assert_eq!(out["stations"], 5);
+    assert_eq!(out["resampled"], false);
+    let out = rust(wasm::mode_shape_from_csv(
+        JsValue::from_str("0\n1\n\nabc\n0\n"),
+        60.0,
+        1,
+    ));
+    assert_eq!(
+        error_of(&out),
+        ("bridge.modes[1].shape", "line 4: \"abc\" is not a number")
+    );
+    // not a string, or no span: error values, never a throw
+    let out = rust(wasm::mode_shape_from_csv(JsValue::UNDEFINED, 60.0, 0));
+    assert_eq!(error_of(&out).0, "bridge.modes[0].shape");
+    let out = rust(wasm::mode_shape_from_csv(
+        JsValue::from_str("0\n1\n0\n"),
+        f64::NAN,
+        0,
+    ));
+    assert_eq!(error_of(&out).0, "bridge.length_m");
+    assert_eq!(rust(wasm::shape_csv_limits())["max_bytes"], 262144);
+}

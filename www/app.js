@@ -205,7 +205,9 @@ function wire() {
   form.addEventListener("submit", (e) => e.preventDefault());
   $("add-mode").addEventListener("click", () => {
     const state = readForm();
-    state.modes.push({ ...state.modes.at(-1) });
+    // a copy of the last mode, without a damper an opened file gave that mode
+    const { tmd, ...copy } = state.modes.at(-1);
+    state.modes.push(copy);
     load(state);
   });
   $("modes").addEventListener("click", (e) => {
