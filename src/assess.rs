@@ -18,7 +18,7 @@ use crate::spectral::{gesm, mgesm, peak, response, GaussianStepPdf, ModalForceSp
 
 mod remedies;
 
-pub use remedies::Damper;
+pub use remedies::{Damper, UK_NA_NOT_REACHABLE};
 
 /// Everything about one (mode shape, density) pair that does not depend on
 /// the mode's frequency, mass or damping: the loads of every method.
@@ -201,6 +201,7 @@ impl LoadModel {
                 peak_factor: coefficients.peak_factor,
                 comfort_class: ComfortClass::of_acceleration(rs),
                 required_damping: None,
+                with_tmd: None,
             }),
             gesm: Some(GesmResult {
                 a_max_m_s2: gesm_a,
@@ -316,7 +317,7 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
     let code_warnings = modes.iter().flat_map(|m| {
         m.codes
             .iter()
-            .flat_map(|c| c.uk_na.iter().flat_map(|u| u.warnings.iter()))
+            .flat_map(|c| c.uk_na.iter().flat_map(|u| u.check.warnings.iter()))
     });
     let warnings = distinct(
         modes
@@ -365,6 +366,8 @@ fn lateral_mode_report(
             "Mode {index} is lateral: no spectra (they are GESM's and M-GESM's, whose constants are vertical)"
         ));
     }
+    // a lateral damper's tunings are the classical ones (no crowd spectrum is lateral)
+    let damper = remedies::design_damper(input, index, mode, &[]);
     ModeReport {
         index,
         frequency_hz: mode.frequency_hz,
@@ -379,12 +382,13 @@ fn lateral_mode_report(
                 let mut result =
                     lateral_density_result(&input.bridge, index, mode, load, &input.constants);
                 result.warnings.extend(extra.iter().cloned());
+                remedies::add_lateral(input, mode, &mut result, damper.as_ref());
                 result
             })
             .collect(),
         spectra: None,
         codes: mode_codes(input, mode, None),
-        tmd: None,
+        tmd: damper.map(|d| d.report),
     }
 }
 
@@ -439,12 +443,11 @@ pub fn lateral_density_result(
         hivoss_rs: None,
         gesm: None,
         mgesm: None,
-        lock_in: Some(lock_in::assess(
-            bridge,
-            mode,
-            density,
-            constants.lock_in_coefficient_n_s_m,
-        )),
+        lock_in: Some(LockInCheck {
+            result: lock_in::assess(bridge, mode, density, constants.lock_in_coefficient_n_s_m),
+            required_damping: None,
+            with_tmd: None,
+        }),
         tmd_stroke: None,
         warnings,
     }
@@ -453,14 +456,14 @@ pub fn lateral_density_result(
 /// The requested design codes' checks of `mode` (with its `damper`, if any);
 /// `None` when none is asked for.
 fn mode_codes(input: &AssessInput, mode: &Mode, damper: Option<&Damper>) -> Option<ModeCodes> {
-    let (bridge, codes) = (&input.bridge, &input.codes);
+    let codes = &input.codes;
     codes.any().then(|| ModeCodes {
         setra: codes
             .setra
             .map(|request| remedies::setra_check(input, mode, &request, damper)),
         uk_na: codes
             .uk_na
-            .map(|request| uk_na::assess_mode(bridge, mode, &request)),
+            .map(|request| remedies::uk_na_check(input, mode, &request, damper)),
     })
 }
 

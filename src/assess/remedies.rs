@@ -9,14 +9,20 @@ use super::LoadModel;
 use crate::bridge::{Direction, Mode};
 use crate::guidelines::classes::ComfortClass;
 use crate::guidelines::setra::{self, ComfortLevel, SetraRequest};
-use crate::guidelines::{hivoss_rs, hivoss_sdof};
+use crate::guidelines::uk_na::{self, UkNaRequest};
+use crate::guidelines::uk_na_damper::{self, PeakTransfer};
+use crate::guidelines::{hivoss_lateral, hivoss_rs, hivoss_sdof, lock_in};
 use crate::input::AssessInput;
 use crate::remedies::pedestrian_mass::{self, PedestrianMassResult};
-use crate::remedies::required_damping::required_damping;
+use crate::remedies::required_damping::{
+    required_damping, required_damping_up_to, RequiredDamping, NOT_REACHABLE, SEARCH_RANGE,
+};
 use crate::remedies::tmd::{
     self, DamperReport, SdofWithDamper, SpectralWithDamper, Stroke, TunedMassDamper, Tuning,
 };
-use crate::report::{DensityResult, DensitySpectra, SetraCheck, SetraWithDamper};
+use crate::report::{
+    DensityResult, DensitySpectra, LockInWithDamper, SetraCheck, SetraWithDamper, UkNaCheck,
+};
 use crate::spectral::{peak, response, ModalForceSpectrum};
 
 /// The mode every method uses at `load`: `mode` loaded with the crowd's mass
@@ -164,6 +170,133 @@ pub(super) fn setra_check(
     }
 }
 
+/// Why the UK NA has no required damping: Figure NA.9 ends at δ = 2πξ = 0.2.
+pub const UK_NA_NOT_REACHABLE: &str =
+    "not reachable within Figure NA.9 (δ = 2πξ ≤ 0.2, ξ ≤ 0.0318)";
+
+/// The UK NA check of `mode` for `request`, with the required damping of its
+/// governing case against the input's target (solved on the check itself,
+/// up to the end of Figure NA.9) and, with a damper, the check at the
+/// frequency where the mode with its damper responds most
+/// ([`uk_na_damper::with_damper`]). Nothing is added to a lateral mode's
+/// check, nor where the bare check computed no case.
+pub(super) fn uk_na_check(
+    input: &AssessInput,
+    mode: &Mode,
+    request: &UkNaRequest,
+    damper: Option<&Damper>,
+) -> UkNaCheck {
+    let bridge = &input.bridge;
+    let check = uk_na::assess_mode(bridge, mode, request);
+    let has_case = check.governing_a_max_m_s2().is_some() && mode.direction == Direction::Vertical;
+    let required_damping = input.remedies.target.filter(|_| has_case).map(|target| {
+        let a_max_at = |xi: f64| {
+            let damped = Mode {
+                damping_ratio: xi,
+                ..mode.clone()
+            };
+            uk_na::assess_mode(bridge, &damped, request)
+                .governing_a_max_m_s2()
+                .unwrap_or(f64::INFINITY)
+        };
+        required_damping_up_to(
+            a_max_at,
+            mode.damping_ratio,
+            target.a_limit_m_s2,
+            uk_na::GAMMA_MAX_LOG_DECREMENT / (2.0 * std::f64::consts::PI),
+            UK_NA_NOT_REACHABLE,
+        )
+    });
+    let with_tmd = damper.filter(|_| has_case).and_then(|damper| {
+        let system = damper.device.on(mode);
+        let (transfer, frequency) = system.peak_acceleration_transfer();
+        let peak = PeakTransfer {
+            transfer_m_s2_per_n: transfer,
+            frequency_hz: frequency,
+        };
+        uk_na_damper::with_damper(bridge, mode, &check, &system, peak)
+    });
+    UkNaCheck {
+        check,
+        required_damping,
+        with_tmd,
+    }
+}
+
+/// Why a lateral mode has no HiVOSS required damping: the target has no lateral limit.
+pub const NO_LATERAL_LIMIT: &str =
+    "the target has no lateral limit (give \"lateral_a_limit_m_s2\" or a comfort class)";
+/// Why lock-in has no required damping: the crowd is below the critical number already.
+pub const STABLE_AT_GIVEN: &str = "stable at the given damping";
+
+/// The remedies of a lateral mode's `result` at one density. With a target:
+/// the HiVOSS lateral SDOF's required damping against the target's lateral
+/// limit (the method recomputed at trial ξ), and lock-in's ξ_L, the damping
+/// at which the crowd is Dallard's critical number. With a damper: both at
+/// the equivalent damping ratio ξ_eq = 1/(2·M·max|H_a|) of structure and
+/// damper, as the vertical guideline methods have it (docs/remedies.md).
+pub(super) fn add_lateral(
+    input: &AssessInput,
+    mode: &Mode,
+    result: &mut DensityResult,
+    damper: Option<&Damper>,
+) {
+    let bridge = &input.bridge;
+    let density = result.density_ped_m2;
+    let sdof_at = |xi: f64| {
+        hivoss_lateral::lateral_sdof(
+            mode.frequency_hz,
+            density,
+            bridge.pedestrians(density),
+            xi,
+            bridge.deck_area_m2(),
+            bridge.width_m,
+            mode.shape.abs_integral_m(bridge.length_m),
+            mode.modal_mass_kg,
+        )
+    };
+    let k = input.constants.lock_in_coefficient_n_s_m;
+    if let Some(target) = input.remedies.target {
+        result.hivoss_sdof.required_damping = Some(match target.limit_for(Direction::Lateral) {
+            Some(limit) => required_damping(|xi| sdof_at(xi).a_max_m_s2, mode.damping_ratio, limit),
+            None => RequiredDamping::reason(NO_LATERAL_LIMIT),
+        });
+        if let Some(lock) = result.lock_in.as_mut() {
+            let pedestrians = lock.result.pedestrians;
+            let critical = lock_in::critical_damping_ratio(mode, bridge.length_m, k, pedestrians);
+            lock.required_damping = Some(if lock.result.stable {
+                RequiredDamping::reason(STABLE_AT_GIVEN)
+            } else if critical > SEARCH_RANGE.1 {
+                RequiredDamping::reason(NOT_REACHABLE)
+            } else {
+                RequiredDamping::ratio(critical)
+            });
+        }
+    }
+    if let Some(damper) = damper {
+        let (peak_transfer, _) = damper.device.on(mode).peak_acceleration_transfer();
+        let equivalent = tmd::equivalent_damping_ratio(mode.modal_mass_kg, peak_transfer);
+        let sdof = sdof_at(equivalent);
+        result.hivoss_sdof.with_tmd = Some(SdofWithDamper {
+            a_max_m_s2: sdof.a_max_m_s2,
+            equivalent_damping_ratio: equivalent,
+            comfort_class: sdof.comfort_class,
+        });
+        if let Some(lock) = result.lock_in.as_mut() {
+            let damped = Mode {
+                damping_ratio: equivalent,
+                ..mode.clone()
+            };
+            let critical = lock_in::critical_pedestrians(&damped, bridge.length_m, k);
+            lock.with_tmd = Some(LockInWithDamper {
+                critical_pedestrians: critical,
+                stable: lock.result.pedestrians < critical,
+                equivalent_damping_ratio: equivalent,
+            });
+        }
+    }
+}
+
 /// HiVOSS SDOF's a_max \[m/s²\] at `load` for `mode` with damping ratio `xi`
 /// (Eq 22-23, as [`LoadModel::compute`] has it).
 fn sdof_a_max(load: &LoadModel, mode: &Mode, xi: f64) -> f64 {
@@ -267,12 +400,16 @@ pub(super) fn evaluate(
         // frequency, N′ at the equivalent damping ratio (docs/remedies.md)
         let (peak_transfer, _) = system.peak_acceleration_transfer();
         let equivalent = tmd::equivalent_damping_ratio(used.modal_mass_kg, peak_transfer);
-        let a = sdof_a_max(load, &used, equivalent);
-        result.hivoss_sdof.with_tmd = Some(SdofWithDamper {
+        let at_equivalent = |a: f64| SdofWithDamper {
             a_max_m_s2: a,
             equivalent_damping_ratio: equivalent,
             comfort_class: ComfortClass::of_acceleration(a),
-        });
+        };
+        result.hivoss_sdof.with_tmd = Some(at_equivalent(sdof_a_max(load, &used, equivalent)));
+        // the response spectra: Table 1's fits at the same equivalent damping
+        if let Some(rs) = result.hivoss_rs.as_mut() {
+            rs.with_tmd = Some(at_equivalent(rs_a_max(load, &used, equivalent)));
+        }
     }
     result
 }

@@ -1,0 +1,51 @@
+// The design chart the page and the embedded calculator plot: the core's `chart` swept from 1 to
+// 5 Hz, and the design codes' curves of the plotted mode only. Shape only: every point is the core's.
+import { chartInput } from "./core.js";
+
+/** The sweep of the design chart: natural frequency from `fromHz` to `toHz` [Hz], `points` points. */
+export const DESIGN_CHART = { fromHz: 1, toHz: 5, points: 400 };
+
+/** The core's design chart of `input` over DESIGN_CHART (a value or `{error}`). */
+export const chartOf = (input) => chartInput(input, DESIGN_CHART.fromHz, DESIGN_CHART.toHz, DESIGN_CHART.points);
+
+/** The design chart of `input` without its codes (their curves are added per plotted mode). */
+export function methodsChart(input) {
+  const methodsOnly = { ...input };
+  delete methodsOnly.codes;
+  return chartOf(methodsOnly);
+}
+
+/** `input` without its codes, once per density or traffic class, each copy with that one alone: the
+ * design chart in parts the page computes one per task ([`joinCharts`] puts them together). */
+export function chartParts(input) {
+  const methodsOnly = { ...input };
+  delete methodsOnly.codes;
+  if (methodsOnly.traffic_classes) return methodsOnly.traffic_classes.map((tc) => ({ ...methodsOnly, traffic_classes: [tc] }));
+  return methodsOnly.densities_ped_m2.map((rho) => ({ ...methodsOnly, densities_ped_m2: [rho] }));
+}
+
+/** The design charts of [`chartParts`] as one: every mode's densities in order, the warnings once
+ * (the core's numbers, only put side by side). The first error, if any. */
+export function joinCharts(parts) {
+  const failed = parts.find((part) => part.error);
+  if (failed) return failed;
+  const [first] = parts;
+  return {
+    ...first,
+    modes: first.modes.map((mode, i) => ({ ...mode, densities: parts.flatMap((part) => part.modes[i].densities) })),
+    warnings: [...new Set(parts.flatMap((part) => part.warnings))],
+  };
+}
+
+/** Adds to `chart` (swept without codes) the design codes' curves of mode `index`, once: they cost
+ * two group integrations a point (~0.5 ms in the page), so only the plotted mode's are computed,
+ * from the input with that mode alone (each mode's checks are its own). An error value, or null. */
+export function addCodeCurves(chart, input, index) {
+  const mode = chart.modes[index];
+  if (!input.codes || !mode || mode.codes) return null;
+  const alone = chartOf({ ...input, bridge: { ...input.bridge, modes: [input.bridge.modes[index]] } });
+  if (alone.error) return alone;
+  mode.codes = alone.modes[0].codes;
+  chart.warnings = [...new Set([...chart.warnings, ...alone.warnings])];
+  return null;
+}
