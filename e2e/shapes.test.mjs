@@ -4,15 +4,17 @@
 // and at unequal ones (resampled: the CLI's `footbridge shape` gives the samples); a malformed
 // CSV names its line; a CSV file loads through the file input; Save writes the document
 // `footbridge assess` reads, and Open of it reproduces the form, the URL and the tables exactly.
+// axe-core (as in a11y.test.mjs) finds no serious violation with a CSV shape shown or in error.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
-import { ARTIFACTS, openSitePage } from "./serve.mjs";
+import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
 import { METHOD_VALUES, runCli } from "./cli.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 const SPAN_M = 60;
+const AXE = join(ROOT, "node_modules/axe-core/axe.min.js");
 
 let opened;
 let site;
@@ -22,7 +24,16 @@ let problems;
 before(async () => {
   opened = await openSitePage();
   ({ site, page, problems } = opened);
+  await page.addInitScript({ path: AXE });
 });
+
+/** axe-core's serious and critical violations of the page as it is, one line each. */
+async function seriousViolations() {
+  const { violations } = await page.evaluate(() => window.axe.run(document, { resultTypes: ["violations"] }));
+  return violations
+    .filter((v) => v.impact === "serious" || v.impact === "critical")
+    .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")}`));
+}
 
 after(async () => opened?.close());
 
@@ -109,6 +120,7 @@ test("a two-span beam's first mode pasted at equal stations gives the CLI's numb
   const points = await page.getAttribute("#csv0-plot polyline", "points");
   assert.equal(points.split(" ").length, 41, "the plot draws the 41 samples the core returned");
   await page.locator("#modes").screenshot({ path: join(ARTIFACTS, "shapes-csv-mode.png") });
+  assert.deepEqual(await seriousViolations(), [], "axe-core with a CSV shape shown");
 });
 
 test("the same mode at unequal stations is resampled as `footbridge shape` does", async () => {
@@ -137,6 +149,7 @@ test("a malformed CSV names its line, and a file loads into the field", async ()
   assert.equal(message, 'line 7: "abc" is not a number');
   assert.equal(await page.getAttribute("#csv0", "aria-invalid"), "true");
   assert.equal(await page.locator("table.results-table").count(), 0, "no table from an unreadable shape");
+  assert.deepEqual(await seriousViolations(), [], "axe-core with a CSV error shown");
 
   await afterUpdate(() => page.fill("#csv0", "0, 0\n30, 1\n50, 0\n"), "invalid");
   assert.match(await page.textContent('.field[data-field="csv0"] .field-error'), /^line 3: the last station x = 50 m is not the span L = 60 m/);
