@@ -24,6 +24,9 @@ const MODE_FIELDS = [
 
 const $ = (selector, root = document) => root.querySelector(selector);
 
+/** What an opened file holds that the form has no field for (CARRIED_KEYS), written back as it came. */
+let carried = {};
+
 function fieldBlock(name, label, unit, value) {
   const block = document.createElement("div");
   block.className = "field";
@@ -242,9 +245,6 @@ function showCrowdChoice(crowd) {
   $("#rho-field").hidden = crowd !== "rho";
   $("#tc-field").hidden = crowd !== "tc";
 }
-
-/** What an opened file holds that the form has no field for (CARRIED_KEYS), written back as it came. */
-let carried = {};
 
 /** The page state as the form holds it now. */
 export function readForm() {
