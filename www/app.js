@@ -4,8 +4,9 @@
 import { loadCore, assessInput, simulationPlan } from "./core.js";
 import { addCodeCurves, chartOf, chartParts, joinCharts } from "./designchart.js";
 import { EXAMPLES, exampleState } from "./examples.js";
-import { stateFromQuery, queryFromState, coreInput, simulationInput, trafficClassInput } from "./state.js";
-import { writeForm, readForm, markErrors, labelCodeFields } from "./form.js";
+import { stateFromQuery, queryFromState, coreInput, simulationInput, trafficClassInput, stateFromInput } from "./state.js";
+import { writeForm, readForm, markErrors, labelCodeFields, showShapes } from "./form.js";
+import { resolveShapes, isCsvShape } from "./shape.js";
 import { inputErrors } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
 import { renderCodes } from "./codes.js";
@@ -37,6 +38,7 @@ function fillSelect(select, labels, keep) {
 
 const plotsModule = () => import("./plots.js");
 const exportModule = () => import("./export.js");
+const filesModule = () => import("./files.js");
 
 /** Ends the current task and resumes in a new one, so the page can paint and answer input between
  * two steps of its rendering (scheduler.yield where Chromium has it, else a zero timeout). */
@@ -107,32 +109,54 @@ let updates = 0;
 /** The calculator's form with the Simulate panel's settings. */
 const pageState = () => ({ ...readForm(), sim: readSimulationForm() });
 
+/** No results: every field the core rejects marked (`errors`), or the defect `internal` shown; the calc
+ * sheet keeps `state`'s project and `input` without a report. */
+function showInvalid(errors, internal, state, input) {
+  const unplaced = markErrors(errors);
+  shown = null;
+  sheet = { project: state.project, input, report: null };
+  renderSheet();
+  for (const id of ["results-table", "verdicts", "code-verdicts", "code-tables", "lateral-table", "lateral-code-tables"]) $(id).replaceChildren();
+  showResults(false);
+  const detail = unplaced.map(errorText).join("; ");
+  showStatus("status", "invalid", internal ? `No results: ${errorText(internal)}` : `No results: correct the marked fields.${detail ? " " + detail : ""}`);
+  document.body.dataset.state = "invalid";
+  valid = false;
+  refreshSimulation();
+}
+
+/** `input` with the modes `unread` (CSV shapes the core could not read) given a sine shape, so the
+ * core can name the other fields' errors. */
+function withReadableShapes(input, unread) {
+  const copy = structuredClone(input);
+  for (const i of unread) copy.bridge.modes[i].shape = { sine_half_waves: 1 };
+  return copy;
+}
+
+/** The page state with its CSV shapes read by the core: `{state, shapeErrors, unread}`. */
+function resolvedState() {
+  const state = pageState();
+  const shapeErrors = resolveShapes(state);
+  const unread = state.modes.flatMap((m, i) => (isCsvShape(m) && !m.samples ? [i] : []));
+  return { state, shapeErrors, unread };
+}
+
 function update() {
   const started = performance.now();
   updates += 1;
-  const state = pageState();
+  const { state, shapeErrors, unread } = resolvedState();
+  showShapes(state);
   history.replaceState(null, "", queryFromState(state));
   const input = coreInput(state);
+  if (unread.length) {
+    showInvalid([...shapeErrors, ...inputErrors(withReadableShapes(input, unread))], null, state, input);
+    return;
+  }
   const report = assessInput(input);
   const byTrafficClass = report.error ? report : assessInput(trafficClassInput(input));
   if (report.error || byTrafficClass.error) {
     const internal = [report, byTrafficClass].find((r) => isInternal(r.error))?.error;
-    const unplaced = markErrors(internal ? [] : inputErrors(input));
-    shown = null;
-    sheet = { project: state.project, input, report: null };
-    renderSheet();
-    $("results-table").replaceChildren();
-    $("verdicts").replaceChildren();
-    $("code-verdicts").replaceChildren();
-    $("code-tables").replaceChildren();
-    $("lateral-table").replaceChildren();
-    $("lateral-code-tables").replaceChildren();
-    showResults(false);
-    const detail = unplaced.map(errorText).join("; ");
-    showStatus("status", "invalid", internal ? `No results: ${errorText(internal)}` : `No results: correct the marked fields.${detail ? " " + detail : ""}`);
-    document.body.dataset.state = "invalid";
-    valid = false;
-    refreshSimulation();
+    showInvalid(internal ? [] : inputErrors(input), internal, state, input);
     return;
   }
   markErrors([]);
@@ -157,6 +181,33 @@ function update() {
   computePlots(input, updates);
 }
 
+/** Save: the input as the CLI's JSON document (refused while a CSV shape has an error: its samples are unknown). */
+async function saveFile() {
+  const { saveInput, INPUT_FILE_NAME } = await filesModule();
+  const { state, unread } = resolvedState();
+  if (unread.length) {
+    showStatus("file-status", "invalid", `Not saved: the CSV shape of mode ${unread.map((i) => i + 1).join(", ")} has an error (marked in the form).`);
+    return;
+  }
+  saveInput(coreInput(state));
+  showStatus("file-status", "ok", `Saved ${INPUT_FILE_NAME}: the input as footbridge assess reads it.`);
+}
+
+/** Open: an input file read as data, the form set from it, what the form cannot show reported. */
+async function openFile() {
+  const file = $("open-file").files?.[0];
+  $("open-file").value = "";
+  if (!file) return;
+  const read = await (await filesModule()).readInputFile(file);
+  if (read.error) {
+    showStatus("file-status", "invalid", `Not opened: ${read.error}.`);
+    return;
+  }
+  const { state, notes } = stateFromInput(read.input);
+  load(state);
+  showStatus("file-status", notes.length ? "invalid" : "ok", [`Opened ${file.name}.`, ...notes.map((n) => n + ".")].join(" "));
+}
+
 function debounced(fn, ms) {
   let timer;
   return () => {
@@ -179,7 +230,9 @@ function wire() {
   form.addEventListener("submit", (e) => e.preventDefault());
   $("add-mode").addEventListener("click", () => {
     const state = readForm();
-    state.modes.push({ ...state.modes.at(-1) });
+    // a copy of the last mode, without a damper an opened file gave that mode
+    const { tmd, ...copy } = state.modes.at(-1);
+    state.modes.push(copy);
     load(state);
   });
   $("modes").addEventListener("click", (e) => {
@@ -207,7 +260,10 @@ function wire() {
   $("chart-density").addEventListener("change", drawPlots);
   window.addEventListener("resize", debounced(drawPlots, 200));
   window.addEventListener("popstate", () => load(stateFromQuery(location.search)));
-  wireSimulation({ state: () => (valid ? pageState() : null), onSettingsChange: later });
+  $("save-input").addEventListener("click", saveFile);
+  $("open-input").addEventListener("click", () => $("open-file").click());
+  $("open-file").addEventListener("change", openFile);
+  wireSimulation({ state: () => (valid ? resolvedState().state : null), onSettingsChange: later });
 }
 
 async function main() {
