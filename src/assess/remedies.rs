@@ -13,7 +13,7 @@ use crate::guidelines::uk_na::{self, UkNaRequest};
 use crate::guidelines::uk_na_damper::{self, PeakTransfer};
 use crate::guidelines::{hivoss_lateral, hivoss_rs, hivoss_sdof, lock_in};
 use crate::input::AssessInput;
-use crate::remedies::pedestrian_mass::{self, PedestrianMassResult};
+use crate::remedies::pedestrian_mass::PedestrianMassResult;
 use crate::remedies::required_damping::{
     required_damping, required_damping_up_to, RequiredDamping, NOT_REACHABLE, SEARCH_RANGE,
 };
@@ -25,22 +25,13 @@ use crate::report::{
 };
 use crate::spectral::{peak, response, ModalForceSpectrum};
 
-/// The mode every method uses at `load`: `mode` loaded with the crowd's mass
-/// where the input's `pedestrian_mass` includes it, and what the report says
-/// of it (`None` when the input has no `pedestrian_mass`).
+/// The mode every method uses at `load` ([`AssessInput::loaded_mode`]).
 pub(super) fn analysed_mode(
     input: &AssessInput,
     mode: &Mode,
     load: &LoadModel,
 ) -> (Mode, Option<PedestrianMassResult>) {
-    match &input.remedies.pedestrian_mass {
-        None => (mode.clone(), None),
-        Some(option) => {
-            let (used, result) =
-                pedestrian_mass::loaded_mode(&input.bridge, mode, load.load.density_ped_m2, option);
-            (used, Some(result))
-        }
-    }
+    input.loaded_mode(mode, load.load.density_ped_m2)
 }
 
 /// A mode's damper as the assessment designs it: the device and its report

@@ -790,7 +790,18 @@ pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &UkNaRequest) -> U
         ),
         ("crowd", result.crowd.as_ref().map(|c| c.a_max_m_s2)),
     ];
-    let (name, worst) = cases
+    let (name, worst) = governing_case(cases);
+    result.verdict = Verdict::against_limit(worst, a_limit, |a, sign, limit| {
+        let lead = if sign == "≤" { "largest: " } else { "" };
+        format!("{lead}{name} {a} m/s² {sign} a_limit {limit} m/s²")
+    });
+    result
+}
+
+/// The case the verdict judges: the largest a_max \[m/s²\] of the cases
+/// computed (walking group, jogging group, crowd, named), the first on a tie.
+pub fn governing_case(cases: [(&'static str, Option<f64>); 3]) -> (&'static str, f64) {
+    cases
         .into_iter()
         .filter_map(|(name, a)| a.map(|a| (name, a)))
         .fold(("walking group", f64::NEG_INFINITY), |best, case| {
@@ -799,12 +810,7 @@ pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &UkNaRequest) -> U
             } else {
                 best
             }
-        });
-    result.verdict = Verdict::against_limit(worst, a_limit, |a, sign, limit| {
-        let lead = if sign == "≤" { "largest: " } else { "" };
-        format!("{lead}{name} {a} m/s² {sign} a_limit {limit} m/s²")
-    });
-    result
+        })
 }
 
 #[cfg(test)]

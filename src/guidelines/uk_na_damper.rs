@@ -17,7 +17,7 @@
 //! The frequency and the peak of |H_a| come from the caller (they are the
 //! two-degree-of-freedom transfer function's, a floor above).
 
-use super::uk_na::{Crossing, UkNaResult};
+use super::uk_na::{governing_case, Crossing, UkNaResult};
 use super::verdict::Verdict;
 use crate::bridge::{Footbridge, Mode};
 use crate::dynamics::two_dof::{ExactTwoDof, TwoDof, TwoDofState};
@@ -93,16 +93,7 @@ pub fn with_damper(
         ("jogging group", jogging),
         ("crowd", crowd),
     ];
-    let (name, worst) = cases
-        .into_iter()
-        .filter_map(|(name, a)| a.map(|a| (name, a)))
-        .fold(("walking group", f64::NEG_INFINITY), |best, case| {
-            if case.1 > best.1 {
-                case
-            } else {
-                best
-            }
-        });
+    let (name, worst) = governing_case(cases);
     let verdict = Verdict::against_limit(worst, a_limit, |a, sign, limit| {
         format!("with the damper, {name} {a} m/s² {sign} a_limit {limit} m/s²")
     });

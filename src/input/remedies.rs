@@ -3,10 +3,10 @@
 //! field into [`Remedies`]. Unknown fields are refused, as everywhere in the
 //! input.
 
-use crate::bridge::{Direction, Footbridge};
+use crate::bridge::{Direction, Footbridge, Mode};
 use crate::error::{Error, Range};
 use crate::guidelines::classes::ComfortClass;
-use crate::remedies::pedestrian_mass::PEDESTRIAN_MASS_KG;
+use crate::remedies::pedestrian_mass::{self, PedestrianMassResult, PEDESTRIAN_MASS_KG};
 use crate::remedies::tmd::{TuningPoint, MAX_FREQUENCY_RATIO};
 use crate::remedies::{
     DamperRequest, PedestrianMass, PedestrianMassRule, Remedies, Target, Tuning,
@@ -49,6 +49,26 @@ pub const TMD_DAMPING_RATIO_RANGE: Range = Range::closed(0.001, 0.9, "");
 pub const PEDESTRIAN_MASS_RANGE: Range = Range::open_closed(0.0, 200.0, "kg");
 /// Smallest |φ(x_T)| a damper may sit at: nearer a node it does nothing.
 pub const MIN_SHAPE_AT_DAMPER: f64 = 0.05;
+
+impl super::AssessInput {
+    /// `mode` as every method uses it at `density_ped_m2` \[ped/m²\]: loaded with
+    /// the crowd's mass where the input's `pedestrian_mass` includes it, and
+    /// what the report says of it (`None` when the input has no `pedestrian_mass`).
+    pub fn loaded_mode(
+        &self,
+        mode: &Mode,
+        density_ped_m2: f64,
+    ) -> (Mode, Option<PedestrianMassResult>) {
+        match &self.remedies.pedestrian_mass {
+            None => (mode.clone(), None),
+            Some(option) => {
+                let (used, result) =
+                    pedestrian_mass::loaded_mode(&self.bridge, mode, density_ped_m2, option);
+                (used, Some(result))
+            }
+        }
+    }
+}
 
 /// The raw remedies of one document, taken out of it before the rest is validated.
 pub(super) struct RawRemedies {

@@ -6,7 +6,7 @@
 
 use super::request::SimulateInput;
 use crate::bridge::{Footbridge, Mode};
-use crate::remedies::pedestrian_mass::{self, PedestrianMassResult};
+use crate::remedies::pedestrian_mass::PedestrianMassResult;
 
 impl SimulateInput {
     /// Mode `mode` as the runs of density number `density_index` load it,
@@ -17,17 +17,9 @@ impl SimulateInput {
         mode: &Mode,
         density_index: usize,
     ) -> (Mode, Option<PedestrianMassResult>) {
-        let assess = &self.assess;
-        match (
-            &assess.remedies.pedestrian_mass,
-            assess.loads.get(density_index),
-        ) {
-            (Some(option), Some(load)) => {
-                let (used, result) =
-                    pedestrian_mass::loaded_mode(&assess.bridge, mode, load.density_ped_m2, option);
-                (used, Some(result))
-            }
-            _ => (mode.clone(), None),
+        match self.assess.loads.get(density_index) {
+            Some(load) => self.assess.loaded_mode(mode, load.density_ped_m2),
+            None => (mode.clone(), None),
         }
     }
 
