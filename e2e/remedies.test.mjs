@@ -7,7 +7,8 @@
 // two series; the Simulate panel's input carrying the damper and its simulation with it equal to the
 // CLI's; a field out of range marked with the
 // core's message; CSV export; the printed panel; a lateral mode's damper and required damping
-// (HiVOSS lateral, lock-in) against the CLI; no console error. Screenshots: e2e/artifacts/.
+// (HiVOSS lateral, lock-in) against the CLI; Open and Save of a document with all three; no console
+// error. Screenshots: e2e/artifacts/.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
@@ -427,6 +428,30 @@ test("a lateral mode's damper and required damping (HiVOSS lateral, lock-in) as 
   const estimate = await page.textContent("#sim-estimate");
   if (simulated.error) assert.ok(estimate.includes(simulated.error.message), `the panel shows the core's error: ${estimate}`);
   else assert.match(estimate, /runs/);
+});
+
+test("Open puts a file's target, damper and pedestrians' mass into the panel; Save writes them back", async () => {
+  const file = join(ROOT, "examples/de-gasperi-remedies.json");
+  const doc = JSON.parse(readFileSync(file, "utf8"));
+  await page.goto(site.url + DE_GASPERI_URL);
+  await settled();
+  await page.evaluate(() => (document.body.dataset.state = "pending"));
+  const [chooser] = await Promise.all([page.waitForEvent("filechooser"), page.click("#open-input")]);
+  await chooser.setFiles(file);
+  await settled();
+  assert.equal(await page.textContent("#file-status"), "Opened de-gasperi-remedies.json.", "nothing left unshown");
+  const controls = await page.evaluate(() => ["target", "tmd-on0", "tmd-mu0", "tmd-x0", "tmd-tuning0", "pm"].map((id) => {
+    const c = document.getElementById(id);
+    return c.type === "checkbox" ? c.checked : c.value;
+  }));
+  assert.deepEqual(controls, ["CL2", true, "0.02", "30", "den_hartog", "auto"]);
+  const report = cliAssess(doc);
+  const [damper] = await readTable("damper-table");
+  assertThreeDigits(damper.cells.frequency_hz, report.modes[0].tmd.frequency_hz, "the opened damper's f_T");
+  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#save-input")]);
+  const saved = join(ARTIFACTS, "footbridge-remedies-input.json");
+  await download.saveAs(saved);
+  assert.deepEqual(JSON.parse(readFileSync(saved, "utf8")), doc, "Save after Open writes the same document");
 });
 
 test("every control of the panel has its label; no console error, no request leaving 127.0.0.1", async () => {
