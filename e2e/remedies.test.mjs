@@ -423,6 +423,19 @@ test("a lateral mode's damper and required damping (HiVOSS lateral, lock-in) as 
     }
   }
   assert.ok(compared >= 14, `${compared} lateral numbers compared`);
+  // a custom target with a lateral limit of its own
+  await page.selectOption("#target", "custom");
+  await page.fill("#target-custom", "0.85");
+  await page.fill("#target-lateral", "0.15");
+  await urlHas("tlat", "0.15");
+  await settled();
+  assert.match(await page.textContent("#target-note"), /a_max ≤ 0\.85 m\/s², lateral ≤ 0\.15 m\/s²/);
+  const custom = cliAssess({ ...input, target: { a_limit_m_s2: 0.85, lateral_a_limit_m_s2: 0.15 } });
+  for (const row of await readTable("required-damping-lateral-table")) {
+    const r = resultAt(custom, row).hivoss_sdof;
+    if (r.required_damping_ratio !== undefined) assertThreeDigits(row.cells.hivoss_sdof, r.required_damping_ratio * 100, "HiVOSS lateral ξ required for 0.15 m/s²");
+    else assert.equal(row.reasons.hivoss_sdof, r.required_damping_reason);
+  }
   // the Simulate panel shows the core's answer for this input, as the CLI gives it
   const simulated = cliSimulate({ ...input, runs: 1, duration_s: 60 });
   const estimate = await page.textContent("#sim-estimate");

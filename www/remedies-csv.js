@@ -37,9 +37,8 @@ function shapeOf(report, of) {
 
 export function remediesCsvColumns(report) {
   const columns = [];
-  if (report.target) {
-    columns.push(["target_a_limit_m_s2", () => report.target.a_limit_m_s2], ["target_comfort_class", () => blank(report.target.comfort_class)]);
-  }
+  // the target's fields as the report has them (a_limit_m_s2, lateral_a_limit_m_s2, comfort_class)
+  for (const field of Object.keys(report.target ?? {})) columns.push([`target_${field}`, () => blank(report.target[field])]);
   for (const k of keysWhere(report, hasRequired, "results")) {
     columns.push([`${k}_required_damping_ratio`, (m, r) => blank(r[k]?.required_damping_ratio)], [`${k}_required_damping_reason`, (m, r) => blank(r[k]?.required_damping_reason)]);
   }

@@ -134,7 +134,9 @@ export function writeRemedies(state) {
   const remedies = state.remedies ?? remediesDefaults(state.modes.length);
   fill($("target"), targetChoices(Boolean(state.codes?.ukna), undefined, remedies.target), remedies.target);
   $("target-custom").value = remedies.custom;
+  $("target-lateral").value = remedies.lateral ?? "";
   $("target-custom-field").hidden = remedies.target !== "custom";
+  $("target-lateral-field").hidden = remedies.target !== "custom";
   fill($("pm"), PEDESTRIAN_MASS_LABELS, remedies.pm || "exclude");
   $("mp").value = remedies.mp;
   writeDampers(state, remedies.tmd);
@@ -155,7 +157,8 @@ export function readRemedies(modes) {
     return { mu: value("mu"), x: value("x"), tuning: value("tuning"), r: value("r"), zeta: value("zeta") };
   });
   $("target-custom-field").hidden = $("target").value !== "custom";
-  return { target: $("target").value, custom: $("target-custom").value, pm: $("pm").value, mp: $("mp").value, tmd };
+  $("target-lateral-field").hidden = $("target").value !== "custom";
+  return { target: $("target").value, custom: $("target-custom").value, lateral: $("target-lateral").value, pm: $("pm").value, mp: $("mp").value, tmd };
 }
 
 /** The panel's own reactions: a damper switched on gets its default position (the first antinode)
@@ -181,7 +184,7 @@ export function wireRemedies(onChange) {
 /** The panel's control a core error names (its `data-field`), or null: `target.*`,
  * `pedestrian_mass*`, `bridge.modes[i].tmd.*` (`path` as validation.js splits it). */
 export function remediesFieldOf(path) {
-  if (path[0] === "target") return path[1] === "a_limit_m_s2" ? "target_custom" : "target";
+  if (path[0] === "target") return { a_limit_m_s2: "target_custom", lateral_a_limit_m_s2: "target_lateral" }[path[1]] ?? "target";
   if (path[0] === "pedestrian_mass") return "pm";
   if (path[0] === "pedestrian_mass_kg") return "mp";
   if (path[0] !== "bridge" || path[1] !== "modes" || path[3] !== "tmd") return null;

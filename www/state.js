@@ -7,7 +7,7 @@
 // &title= and &ref=, when given; the remedies, each absent = off:
 //   &target=CL2          the target: a HiVOSS class (CL1, CL2, CL3), en1990 (EN 1990 A2's 0.7 m/s²),
 //                        setra:<level> (a Sétra comfort level's limit), ukna (the UK NA's computed
-//                        a_limit) or a number in m/s² (custom)
+//                        a_limit) or a number in m/s² (custom), with &tlat=0.2 its lateral limit
 //   &tmd=0.02@30:den_hartog,   one entry a mode, empty = no damper: mass ratio @ position [m] :
 //                        tuning (den_hartog, warburton, crowd, or r/ζ as 0.98/0.08 for a given one)
 //   &pm=include|auto     the pedestrians' mass (absent: excluded), &mp=75 kg per pedestrian (absent:
@@ -135,7 +135,7 @@ function codeParams(codes) {
 }
 
 /** The remedies as a new page has them: no target, no damper, the pedestrians' mass excluded. */
-export const remediesDefaults = (count) => ({ target: "", custom: "", pm: "exclude", mp: "", tmd: Array(count).fill(null) });
+export const remediesDefaults = (count) => ({ target: "", custom: "", lateral: "", pm: "exclude", mp: "", tmd: Array(count).fill(null) });
 
 /** The tunings the core names; a given tuning is written r/ζ in the URL. */
 export const TUNINGS = ["den_hartog", "warburton", "crowd"];
@@ -161,6 +161,7 @@ function remediesFromParams(params, count) {
   // a number is a custom limit; anything else a preset's name (one the page does not offer is shown as such)
   if (target.trim() !== "" && Number.isFinite(Number(target))) Object.assign(remedies, { target: "custom", custom: target });
   else remedies.target = target;
+  remedies.lateral = params.get("tlat") ?? "";
   if (params.has("pm")) remedies.pm = params.get("pm");
   remedies.mp = params.get("mp") ?? "";
   const dampers = params.has("tmd") ? list(params.get("tmd")) : [];
@@ -172,7 +173,10 @@ function remediesFromParams(params, count) {
 function remediesParams(remedies) {
   if (!remedies) return [];
   const params = [];
-  if (remedies.target === "custom") params.push(["target", remedies.custom.trim()]);
+  if (remedies.target === "custom") {
+    params.push(["target", remedies.custom.trim()]);
+    if ((remedies.lateral ?? "").trim()) params.push(["tlat", remedies.lateral.trim()]);
+  }
   else if (remedies.target) params.push(["target", remedies.target]);
   if (remedies.tmd.some(Boolean)) params.push(["tmd", remedies.tmd.map(damperParam).join(",")]);
   if (remedies.pm && remedies.pm !== "exclude") params.push(["pm", remedies.pm]);
@@ -248,7 +252,7 @@ function targetInput(remedies, { ukNaLimit } = {}) {
   if (!choice) return undefined;
   if (/^CL\d$/.test(choice)) return { comfort_class: choice };
   if (choice === "en1990") return { a_limit_m_s2: EN_1990_VERTICAL_LIMIT_M_S2 };
-  if (choice === "custom") return { a_limit_m_s2: typed(remedies.custom) };
+  if (choice === "custom") return withoutUndefined({ a_limit_m_s2: typed(remedies.custom), lateral_a_limit_m_s2: typed(remedies.lateral) });
   if (choice === "ukna") return ukNaLimit === undefined ? undefined : { a_limit_m_s2: ukNaLimit };
   if (choice.startsWith("setra:")) {
     const level = codeOptions().setra.comfort_levels.find((l) => l.name === choice.slice(6));
@@ -436,9 +440,11 @@ function remediesState(input, modes, notes) {
   const target = input.target;
   if (isObject(target)) {
     if (target.comfort_class !== undefined) remedies.target = fieldText(target.comfort_class);
-    else if (target.a_limit_m_s2 !== undefined) Object.assign(remedies, { target: "custom", custom: fieldText(target.a_limit_m_s2) });
+    else if (target.a_limit_m_s2 !== undefined) {
+      Object.assign(remedies, { target: "custom", custom: fieldText(target.a_limit_m_s2), lateral: fieldText(target.lateral_a_limit_m_s2) });
+    }
     for (const key of Object.keys(target)) {
-      if (!["comfort_class", "a_limit_m_s2"].includes(key)) notes.push(`target.${key} is not an input this page has: left out`);
+      if (!["comfort_class", "a_limit_m_s2", "lateral_a_limit_m_s2"].includes(key)) notes.push(`target.${key} is not an input this page has: left out`);
     }
   } else if (target !== undefined) notes.push("target is not an object: left out");
   if (input.pedestrian_mass !== undefined) remedies.pm = fieldText(input.pedestrian_mass);
