@@ -9,7 +9,8 @@ import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
-import { METHOD_VALUES, runCli } from "./cli.mjs";
+import { runCli } from "./cli.mjs";
+import { assertTableMatches, assertThreeDigits, readResultsTable } from "./compare.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 
@@ -21,41 +22,6 @@ let problems;
 /** The native CLI's report for an input document. */
 function cliAssess(input) {
   return runCli(["assess", "-"], JSON.stringify(input));
-}
-
-/** Every number of the results table as shown: { "mode|density|method": text }. */
-async function readTable() {
-  return page.$$eval("table.results-table tbody tr", (rows) =>
-    rows.flatMap((row) =>
-      [...row.querySelectorAll("td[data-method]")].map((cell) => ({
-        mode: Number(row.dataset.mode),
-        density: Number(row.dataset.density),
-        method: cell.dataset.method,
-        shown: cell.querySelector(".value").textContent,
-        comfort: cell.querySelector(".cl")?.textContent ?? null,
-      })),
-    ),
-  );
-}
-
-/** `shown` agrees with `expected` to 3 significant digits (within half a unit of the third). */
-function assertThreeDigits(shown, expected, what) {
-  const value = Number(shown);
-  assert.ok(Number.isFinite(value), `${what}: "${shown}" is a number`);
-  const halfUnit = 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(expected))) - 2);
-  assert.ok(Math.abs(value - expected) <= halfUnit, `${what}: page ${shown}, CLI ${expected}`);
-}
-
-function assertTableMatches(cells, report) {
-  const expectedCells = report.modes.reduce((n, m) => n + m.results.length, 0) * Object.keys(METHOD_VALUES).length;
-  assert.equal(cells.length, expectedCells, "one cell per mode, density and method");
-  for (const cell of cells) {
-    const result = report.modes[cell.mode].results.find((r) => Math.abs(r.density_ped_m2 - cell.density) < 1e-12);
-    assert.ok(result, `CLI has mode ${cell.mode} density ${cell.density}`);
-    const what = `mode ${cell.mode + 1}, ρ ${cell.density}, ${cell.method}`;
-    assertThreeDigits(cell.shown, METHOD_VALUES[cell.method](result), what);
-    if (cell.method !== "hivoss_sdof_without_psi") assert.equal(cell.comfort, result[cell.method].comfort_class, what);
-  }
 }
 
 const settle = (generation) =>
@@ -74,7 +40,7 @@ test("a De Gasperi link shows the native CLI's numbers to 3 significant digits",
   await page.goto(site.url + DE_GASPERI_URL);
   await settle(1);
   const expected = cliAssess(JSON.parse(readFileSync(join(ROOT, "examples/de-gasperi.json"), "utf8")));
-  assertTableMatches(await readTable(), expected);
+  assertTableMatches(await readResultsTable(page), expected);
   assert.equal(await page.locator("#verdicts li").count(), 5, "one verdict per traffic class");
   assert.equal(await page.locator(".plots canvas").count() >= 5, true, "five plots drawn");
   await page.screenshot({ path: join(ARTIFACTS, "calculator.png"), fullPage: true });
@@ -95,7 +61,7 @@ test("the comfort legend and the traffic-class choices show the core's classes a
 });
 
 test("editing the frequency changes the table and the URL", async () => {
-  const before = await readTable();
+  const before = await readResultsTable(page);
   await page.fill("#f0", "1.65");
   await page.waitForFunction(() => new URL(location.href).searchParams.get("f") === "1.65");
   await page.waitForFunction(() => document.querySelector('td[data-method="mgesm"]')?.dataset.value !== undefined);
@@ -110,7 +76,7 @@ test("editing the frequency changes the table and the URL", async () => {
     bridge: { length_m: 60, width_m: 2.7, modes: [{ frequency_hz: 1.65, modal_mass_kg: 51000, damping_ratio: 0.005, shape: { sine_half_waves: 1 } }] },
     densities_ped_m2: [0.3, 0.7, 1.1, 1.5],
   });
-  assertTableMatches(await readTable(), expected);
+  assertTableMatches(await readResultsTable(page), expected);
 });
 
 test("an ideal-footbridge link with two modes and traffic classes matches the CLI", async () => {
@@ -126,7 +92,7 @@ test("an ideal-footbridge link with two modes and traffic classes matches the CL
     },
     traffic_classes: ["TC1", "TC3"],
   });
-  const cells = await readTable();
+  const cells = await readResultsTable(page);
   assertTableMatches(cells, expected);
   assert.equal(new Set(cells.map((c) => `${c.mode}|${c.density}`)).size, 4);
   assert.ok(await page.locator("#warnings li").count() > 0, "3.3 Hz is outside HiVOSS RS's range: a warning");
@@ -154,7 +120,7 @@ test("the paper-examples menu loads the ideal footbridge", async () => {
   await page.selectOption("#examples", "ideal");
   await page.waitForFunction(() => new URL(location.href).searchParams.get("M") === "151000");
   const expected = cliAssess(JSON.parse(readFileSync(join(ROOT, "examples/ideal-footbridge.json"), "utf8")));
-  assertTableMatches(await readTable(), expected);
+  assertTableMatches(await readResultsTable(page), expected);
 });
 
 test("Export CSV and JSON download the table's numbers", async () => {

@@ -13,6 +13,7 @@ import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { ARTIFACTS, ROOT, openSitePage, watchPage } from "./serve.mjs";
 import { runCli } from "./cli.mjs";
+import { assertThreeDigits } from "./compare.mjs";
 
 // the Sétra guide's example (L 38.85 m, B 2.5 m, 2.16 Hz, 28 283 kg, ξ 0.6 %), as examples/setra-warren-truss.json
 const WARREN_URL = "?L=38.85&B=2.5&f=2.16&M=28283&xi=0.006&rho=0.5,0.8,1";
@@ -33,15 +34,6 @@ const CHOSEN_CODES = {
   setra: { class: "II", required_comfort: "mean" },
   uk_na: { class: "C", k1: 0.8, k2: 1, k3: 1, k4: 1 },
 };
-
-/** `shown` agrees with `expected` to 3 significant digits (within half a unit of the third). */
-function assertThreeDigits(shown, expected, what) {
-  const value = Number.parseFloat(shown);
-  assert.ok(Number.isFinite(value), `${what}: "${shown}" is a number`);
-  if (expected === 0) return assert.equal(value, 0, what);
-  const halfUnit = 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(expected))) - 2);
-  assert.ok(Math.abs(value - expected) <= halfUnit, `${what}: page ${shown}, CLI ${expected}`);
-}
 
 /** What the codes' panel shows: verdict lines, and the cells of each table by row. */
 async function readCodes() {

@@ -12,6 +12,7 @@ import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
 import { METHOD_VALUES, cliPath, runCli } from "./cli.mjs";
+import { assertThreeDigits } from "./compare.mjs";
 
 const example = (name) => JSON.parse(readFileSync(join(ROOT, "examples", name), "utf8"));
 const cliAssess = (input) => runCli(["assess", "-"], JSON.stringify(input));
@@ -25,14 +26,6 @@ function cliError(input) {
     return JSON.parse(String(e.stderr).trim().split("\n").at(-1)).error;
   }
   throw new Error("the CLI accepted the input");
-}
-
-/** `shown` agrees with `expected` to 3 significant digits (within half a unit of the third). */
-function assertThreeDigits(shown, expected, what) {
-  const value = Number(shown);
-  assert.ok(Number.isFinite(value), `${what}: "${shown}" is a number`);
-  const halfUnit = 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(expected))) - 2);
-  assert.ok(Math.abs(value - expected) <= halfUnit, `${what}: element ${shown}, CLI ${expected}`);
 }
 
 let opened;

@@ -13,6 +13,7 @@ import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
 import { METHOD_VALUES, runCli } from "./cli.mjs";
+import { assertThreeDigits } from "./compare.mjs";
 
 const VERTICAL_URL = "?L=100&B=3&f=2&M=60000&xi=0.008&rho=0.1,0.5,1.5&setra=II&setra_comfort=minimum&ukna=C";
 
@@ -48,14 +49,6 @@ function csvRows(text) {
   if (rows.at(-1).length === 0 && field === "") rows.pop();
   else rows.at(-1).push(field);
   return rows;
-}
-
-function assertThreeDigits(shown, expected, what) {
-  const value = Number.parseFloat(shown);
-  assert.ok(Number.isFinite(value), `${what}: "${shown}" is a number`);
-  if (expected === 0) return assert.equal(value, 0, what);
-  const halfUnit = 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(expected))) - 2);
-  assert.ok(Math.abs(value - expected) <= halfUnit, `${what}: page ${shown}, CLI ${expected}`);
 }
 
 /** Both tables and the lateral code tables as shown. */

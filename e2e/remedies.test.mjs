@@ -16,6 +16,7 @@ import { join } from "node:path";
 import { ARTIFACTS, ROOT, openSitePage, watchPage } from "./serve.mjs";
 import { spawnSync } from "node:child_process";
 import { cliPath, runCli } from "./cli.mjs";
+import { assertThreeDigits } from "./compare.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 const DAMPER = { mass_ratio: 0.02, position_m: 30, tuning: "warburton" };
@@ -39,15 +40,6 @@ const cliAssess = (input) => runCli(["assess", "-"], JSON.stringify(input));
 function cliSimulate(input) {
   const run = spawnSync(cliPath(), ["simulate", "-", "--quiet"], { input: JSON.stringify(input), encoding: "utf8", maxBuffer: 256 * 1024 * 1024 });
   return JSON.parse(run.status === 0 ? run.stdout : run.stderr.trim() || run.stdout);
-}
-
-/** `shown` agrees with `expected` to 3 significant digits (within half a unit of the third). */
-function assertThreeDigits(shown, expected, what) {
-  const value = Number.parseFloat(shown);
-  assert.ok(Number.isFinite(value), `${what}: "${shown}" is a number`);
-  if (expected === 0) return assert.equal(value, 0, what);
-  const halfUnit = 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(expected))) - 2);
-  assert.ok(Math.abs(value - expected) <= halfUnit, `${what}: page ${shown}, CLI ${expected}`);
 }
 
 /** The rows of table `#id`: their data attributes and { data-key: shown text } of their cells. */

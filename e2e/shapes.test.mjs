@@ -10,7 +10,8 @@ import assert from "node:assert/strict";
 import { readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
-import { METHOD_VALUES, runCli } from "./cli.mjs";
+import { runCli } from "./cli.mjs";
+import { assertTableMatches, assertThreeDigits, readResultsTable } from "./compare.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 const SPAN_M = 60;
@@ -62,38 +63,6 @@ function cliWithShape(shape) {
   return runCli(["assess", "-"], JSON.stringify(document));
 }
 
-/** Every number of the results table as shown: [{mode, density, method, shown}]. */
-async function readTable() {
-  return page.$$eval("table.results-table tbody tr", (rows) =>
-    rows.flatMap((row) =>
-      [...row.querySelectorAll("td[data-method]")].map((cell) => ({
-        mode: Number(row.dataset.mode),
-        density: Number(row.dataset.density),
-        method: cell.dataset.method,
-        shown: cell.querySelector(".value").textContent,
-      })),
-    ),
-  );
-}
-
-/** `shown` agrees with `expected` to 3 significant digits (within half a unit of the third). */
-function assertThreeDigits(shown, expected, what) {
-  const value = Number(shown);
-  assert.ok(Number.isFinite(value), `${what}: "${shown}" is a number`);
-  const halfUnit = 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(expected))) - 2);
-  assert.ok(Math.abs(value - expected) <= halfUnit, `${what}: page ${shown}, CLI ${expected}`);
-}
-
-function assertTableMatches(cells, report) {
-  const expectedCells = report.modes.reduce((n, m) => n + m.results.length, 0) * Object.keys(METHOD_VALUES).length;
-  assert.equal(cells.length, expectedCells, "one cell per mode, density and method");
-  for (const cell of cells) {
-    const result = report.modes[cell.mode].results.find((r) => Math.abs(r.density_ped_m2 - cell.density) < 1e-12);
-    assert.ok(result, `CLI has mode ${cell.mode} density ${cell.density}`);
-    assertThreeDigits(cell.shown, METHOD_VALUES[cell.method](result), `mode ${cell.mode + 1}, ρ ${cell.density}, ${cell.method}`);
-  }
-}
-
 /** Runs `action` and waits until the page has updated after it to `state` ("ready" or "invalid"). */
 async function afterUpdate(action, state = "ready") {
   await page.evaluate(() => (document.body.dataset.state = "pending"));
@@ -113,7 +82,7 @@ test("a two-span beam's first mode pasted at equal stations gives the CLI's numb
   const xs = Array.from({ length: 41 }, (_, i) => (SPAN_M * i) / 40);
   await pasteCsv(0, twoSpanCsv(xs));
   // the stations are equal: the samples are φ as given (max |φ| = 1 at 15 m and 45 m, stations 10 and 30)
-  assertTableMatches(await readTable(), cliWithShape({ samples: xs.map(twoSpanFirstMode) }));
+  assertTableMatches(await readResultsTable(page), cliWithShape({ samples: xs.map(twoSpanFirstMode) }));
   assert.equal(new URL(page.url()).searchParams.get("k"), "file", "the URL says the shape is from a file");
   assert.match(await page.textContent('.field[data-field="csv0"] .hint'), /Shape from a file: use Save to keep it/);
   assert.match(await page.textContent("#csv0-info"), /^41 stations \(x_m, phi\); line 2 read as a header$/);
@@ -131,7 +100,7 @@ test("the same mode at unequal stations is resampled as `footbridge shape` does"
   await afterUpdate(() => page.fill("#csv0", csv));
   const shape = runCli(["shape", "-", "--length", String(SPAN_M)], csv);
   assert.equal(shape.resampled, true);
-  assertTableMatches(await readTable(), cliWithShape(shape.shape));
+  assertTableMatches(await readResultsTable(page), cliWithShape(shape.shape));
   assert.match(await page.textContent("#csv0-info"), /^81 stations \(x_m, phi\), used as 1001 equal stations/);
   // and within 0.5 % of the two-span mode at 1 001 equal stations of its closed form (docs/mode-shapes.md)
   const fine = cliWithShape({ samples: Array.from({ length: 1001 }, (_, i) => twoSpanFirstMode((SPAN_M * i) / 1000)) });
@@ -159,7 +128,7 @@ test("a malformed CSV names its line, and a file loads into the field", async ()
   writeFileSync(path, twoSpanCsv(xs));
   await afterUpdate(() => page.setInputFiles("#csv0-file", path));
   assert.equal(await page.inputValue("#csv0"), readFileSync(path, "utf8"));
-  assertTableMatches(await readTable(), cliWithShape({ samples: xs.map(twoSpanFirstMode) }));
+  assertTableMatches(await readResultsTable(page), cliWithShape({ samples: xs.map(twoSpanFirstMode) }));
 });
 
 /** What Save then Open must reproduce: the form's values, the URL, and the results' HTML. */
@@ -191,7 +160,7 @@ test("Save writes the CLI's document; Open of it reproduces the view exactly", a
   assert.equal(document.bridge.modes[1].shape.samples.length, 1001, "the resampled shape travels in the file");
   assert.deepEqual(document.codes.setra.class, "II");
   // the file is what `footbridge assess` reads: its numbers are the page's
-  assertTableMatches(await readTable(), runCli(["assess", path]));
+  assertTableMatches(await readResultsTable(page), runCli(["assess", path]));
 
   await page.goto(site.url);
   await page.waitForFunction(() => document.body.dataset.state === "ready");

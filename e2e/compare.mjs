@@ -1,0 +1,44 @@
+// What the e2e files compare the page with the native CLI by: a shown number against the CLI's to
+// 3 significant digits, and the results table (every mode, density and method) read and checked
+// against the CLI's report.
+import assert from "node:assert/strict";
+import { METHOD_VALUES } from "./cli.mjs";
+
+/** `shown` agrees with `expected` to 3 significant digits (within half a unit of the third); a
+ * zero expected must be shown as zero. */
+export function assertThreeDigits(shown, expected, what) {
+  const value = Number.parseFloat(shown);
+  assert.ok(Number.isFinite(value), `${what}: "${shown}" is a number`);
+  if (expected === 0) return assert.equal(value, 0, what);
+  const halfUnit = 0.5 * 10 ** (Math.floor(Math.log10(Math.abs(expected))) - 2);
+  assert.ok(Math.abs(value - expected) <= halfUnit, `${what}: shown ${shown}, CLI ${expected}`);
+}
+
+/** Every number of the page's results table as shown: [{mode, density, method, shown, comfort}]. */
+export function readResultsTable(page) {
+  return page.$$eval("table.results-table tbody tr", (rows) =>
+    rows.flatMap((row) =>
+      [...row.querySelectorAll("td[data-method]")].map((cell) => ({
+        mode: Number(row.dataset.mode),
+        density: Number(row.dataset.density),
+        method: cell.dataset.method,
+        shown: cell.querySelector(".value").textContent,
+        comfort: cell.querySelector(".cl")?.textContent ?? null,
+      })),
+    ),
+  );
+}
+
+/** The table's `cells` are the CLI's `report`: one per mode, density and method, each to 3
+ * significant digits, with its comfort class. */
+export function assertTableMatches(cells, report) {
+  const expectedCells = report.modes.reduce((n, m) => n + m.results.length, 0) * Object.keys(METHOD_VALUES).length;
+  assert.equal(cells.length, expectedCells, "one cell per mode, density and method");
+  for (const cell of cells) {
+    const result = report.modes[cell.mode].results.find((r) => Math.abs(r.density_ped_m2 - cell.density) < 1e-12);
+    assert.ok(result, `CLI has mode ${cell.mode} density ${cell.density}`);
+    const what = `mode ${cell.mode + 1}, ρ ${cell.density}, ${cell.method}`;
+    assertThreeDigits(cell.shown, METHOD_VALUES[cell.method](result), what);
+    if (cell.method !== "hivoss_sdof_without_psi") assert.equal(cell.comfort, result[cell.method].comfort_class, what);
+  }
+}
