@@ -251,6 +251,32 @@ test("a lock-in k out of range and a direction the page does not offer are marke
   assert.match(await page.locator('.field[data-field="dir1"] .field-error').textContent(), /"x" is not a mode direction/);
 });
 
+test("the Simulate panel sends Dallard's feedback k for a lateral mode: the page's run equals the CLI's", async () => {
+  await page.goto(site.url + "?L=30&B=2&f=0.9&M=20000&xi=0.01&k=1&dir=l&rho=0.4&traffic=unrestricted&runs=1&seed=3&dur=60");
+  await page.waitForFunction(() => document.body.dataset.state === "ready" && !document.getElementById("sim-start").disabled);
+  assert.equal(await page.isHidden("#sim-feedback-field"), false, "a lateral mode shows the feedback field");
+  await page.fill("#sim-feedback", "300");
+  await page.waitForFunction(() => new URLSearchParams(location.search).get("lfb") === "300");
+  await page.waitForFunction(() => !document.getElementById("sim-start").disabled);
+  await page.click("#sim-start");
+  await page.waitForFunction(() => document.body.dataset.simulation === "done", null, { timeout: 120_000 });
+  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#sim-export-json")]);
+  const path = join(ARTIFACTS, "footbridge-lateral-feedback-simulation.json");
+  await download.saveAs(path);
+  const { input, report } = JSON.parse(readFileSync(path, "utf8"));
+  assert.equal(input.lateral_feedback_n_s_m, 300);
+  const native = runCli(["simulate", "-", "--quiet"], JSON.stringify(input));
+  const [ours, theirs] = [report.modes[0].results[0], native.modes[0].results[0]];
+  for (const key of ["a_max_mean_m_s2", "sigma_rms_m_s2"]) {
+    const [a, b] = [ours.acceleration[key], theirs.acceleration[key]];
+    assert.ok(Math.abs(a - b) <= 1e-9 * Math.abs(b), `${key}: page ${a}, CLI ${b}`);
+  }
+  // without a lateral mode the field is hidden and nothing is sent
+  await page.goto(site.url + "?L=30&B=2&f=1.8&M=20000&xi=0.01&k=1&rho=0.4&lfb=300");
+  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  assert.equal(await page.isHidden("#sim-feedback-field"), true);
+});
+
 test("no console error and no request leaving 127.0.0.1", () => {
   assert.deepEqual(problems.consoleErrors, []);
   assert.deepEqual(problems.offHostRequests, []);

@@ -1,7 +1,8 @@
 // The page state: the fields as typed (strings), to and from the URL
 // (?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7 or &tc=TC1,TC3, the design
 // codes' &setra=II&setra_comfort=mean&ukna=C&k1=1&k2=1&k3=1&k4=1, and the
-// simulation's &traffic=crowd&runs=10&seed=1&dur=600&run=1; lateral modes: &dir=v,l per mode,
+// simulation's &traffic=crowd&runs=10&seed=1&dur=600&run=1 (&lfb=300: Dallard's feedback k on the
+// lateral modes); lateral modes: &dir=v,l per mode,
 // absent = every mode vertical, the deck's mass per metre &mpm= and the lock-in k &klock=; a mode whose shape
 // came from CSV or a file has k=file: its samples do not fit in a link; the calc sheet's project
 // &title= and &ref=, when given; the remedies, each absent = off:
@@ -31,8 +32,8 @@ export const LOCK_IN_DEFAULT = "300";
 export const hasLateral = (state) => state.modes.some((m) => m.dir === "l");
 
 /** The Simulate panel's defaults (the reduced Monte Carlo of the paper: 10 runs, crowd model). */
-export const SIMULATION_DEFAULTS = { traffic: "crowd", runs: "10", seed: "1", duration: "600" };
-const SIMULATION_KEYS = { traffic: "traffic", runs: "runs", seed: "seed", duration: "dur" };
+export const SIMULATION_DEFAULTS = { traffic: "crowd", runs: "10", seed: "1", duration: "600", feedback: "" };
+const SIMULATION_KEYS = { traffic: "traffic", runs: "runs", seed: "seed", duration: "dur", feedback: "lfb" };
 
 /** The design codes' fields, named as their URL parameters: a code is off while its class is "". */
 const SETRA_KEYS = ["setra", "setra_comfort"];
@@ -322,6 +323,8 @@ export function simulationInput(state) {
   const { codes, ...assessment } = coreInput(state);
   const input = { ...assessment, traffic: { model: state.sim.traffic }, runs: typed(state.sim.runs), seed: typed(state.sim.seed) };
   if (state.sim.traffic === "unrestricted") input.duration_s = typed(state.sim.duration);
+  // Dallard's feedback on the lateral modes, where the panel shows it and it is given
+  if (hasLateral(state) && (state.sim.feedback ?? "").trim() !== "") input.lateral_feedback_n_s_m = typed(state.sim.feedback);
   return withoutUndefined(input);
 }
 

@@ -5,7 +5,7 @@
 // starts. Orchestration only: the workers run the core's runs, the core
 // collects and reports them (SimulationResults), the page draws.
 import { assessInput, simulationPlan, simulationResults } from "../core.js";
-import { simulationInput, coreInput, SIMULATION_DEFAULTS } from "../state.js";
+import { simulationInput, coreInput, hasLateral, SIMULATION_DEFAULTS } from "../state.js";
 import { formatNumber } from "../methods.js";
 import { showStatus, errorText, errorValue, isInternal } from "../status.js";
 import { runPool, jobsOf, poolSize } from "./pool.js";
@@ -20,7 +20,7 @@ const REDRAW_MS = 600;
 const SPEED_CURVE_DENSITIES = Array.from({ length: 50 }, (_, i) => Number((0.05 * (i + 1)).toFixed(2)));
 
 const $ = (id) => document.getElementById(id);
-const FIELDS = { traffic: "sim-traffic", runs: "sim-runs", seed: "sim-seed", duration: "sim-duration" };
+const FIELDS = { traffic: "sim-traffic", runs: "sim-runs", seed: "sim-seed", duration: "sim-duration", feedback: "sim-feedback" };
 let current = null; // the simulation on screen: running, done or cancelled
 let getState = () => null;
 
@@ -45,7 +45,7 @@ function markSimulationError(error) {
     block.classList.remove("invalid");
     block.querySelector(".field-error").textContent = "";
   }
-  const key = error && !isInternal(error) && { runs: "runs", seed: "seed", duration_s: "duration", "traffic.model": "traffic" }[error.field];
+  const key = error && !isInternal(error) && { runs: "runs", seed: "seed", duration_s: "duration", "traffic.model": "traffic", lateral_feedback_n_s_m: "feedback" }[error.field];
   const block = key && document.querySelector(`#sim-settings .field[data-field="${key}"]`);
   if (block) {
     block.classList.add("invalid");
@@ -71,6 +71,7 @@ function planOf(state) {
 export function refreshSimulation() {
   const state = getState();
   showDurationField();
+  $("sim-feedback-field").hidden = !state || !hasLateral(state);
   const running = current?.outcome === "running";
   if (!state) {
     $("sim-estimate").textContent = "Correct the calculator's inputs to simulate.";
