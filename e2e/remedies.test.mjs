@@ -264,6 +264,15 @@ test("a given tuning, the Sétra and UK NA targets and a custom one, each as the
   const sdof = (await readTable("required-damping-table"))[0];
   assertThreeDigits(sdof.cells.hivoss_sdof, bySetra.modes[0].results[0].hivoss_sdof.required_damping_ratio * 100, "SDOF ξ required for Sétra maximum");
 
+  // EN 1990 A2.4.3.2(2): 0.7 m/s² vertical, 0.2 m/s² lateral in normal use, sent as both limits
+  await page.selectOption("#target", "en1990");
+  await urlHas("target", "en1990");
+  await settled();
+  const byEn1990 = cliAssess(deGasperi({ target: { a_limit_m_s2: 0.7, lateral_a_limit_m_s2: 0.2 } }, given));
+  assert.equal(byEn1990.target.a_limit_m_s2, 0.7);
+  const en1990Row = (await readTable("required-damping-table"))[0];
+  assertThreeDigits(en1990Row.cells.hivoss_sdof, byEn1990.modes[0].results[0].hivoss_sdof.required_damping_ratio * 100, "SDOF ξ required for EN 1990");
+
   // the UK NA target: offered with the UK NA check on, its a_limit the core's
   assert.equal(await page.locator('#target option[value="ukna"]').count(), 0, "no UK NA target while its check is off");
   await page.selectOption("#ukna", "C");

@@ -5,7 +5,7 @@
 // page state's `remedies`. Shape only: every limit is the core's.
 import { referenceClasses, codeOptions } from "./core.js";
 import { classNumber, formatNumber } from "./methods.js";
-import { EN_1990_VERTICAL_LIMIT_M_S2, TUNINGS, remediesDefaults } from "./state.js";
+import { TUNINGS, remediesDefaults } from "./state.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -38,11 +38,12 @@ function firstAntinode(lengthText, halfWavesText) {
 function targetChoices(ukNaOn, ukNaLimit, current) {
   const hivoss = referenceClasses().comfort_classes.filter((c) => c.upper_m_s2 !== undefined)
     .map((c) => [c.name, `HiVOSS ${c.name} (≤ ${classNumber(c.upper_m_s2)} m/s²)`]);
+  const { en1990 } = codeOptions();
   const setra = codeOptions().setra.comfort_levels.map((l) => [`setra:${l.name}`, `Sétra ${l.name} comfort (≤ ${classNumber(l.upper_m_s2)} m/s²)`]);
   const ukNaLabel = !ukNaOn ? "turn the UK NA check on" : ukNaLimit === undefined ? "not computed" : `${formatNumber(ukNaLimit)} m/s²`;
   const ukNa = ukNaOn || current === "ukna" ? [["ukna", `UK NA a_limit (${ukNaLabel})`]] : [];
   return [
-    ["", "none"], ...hivoss, ["en1990", `EN 1990 A2, vertical (≤ ${classNumber(EN_1990_VERTICAL_LIMIT_M_S2)} m/s²)`], ...setra, ...ukNa, ["custom", "custom limit"],
+    ["", "none"], ...hivoss, ["en1990", `EN 1990 A2 (≤ ${classNumber(en1990.vertical_a_limit_m_s2)} m/s² vertical, ${classNumber(en1990.lateral_a_limit_m_s2)} lateral)`], ...setra, ...ukNa, ["custom", "custom limit"],
   ];
 }
 

@@ -6,7 +6,7 @@
 // absent = every mode vertical, the deck's mass per metre &mpm= and the lock-in k &klock=; a mode whose shape
 // came from CSV or a file has k=file: its samples do not fit in a link; the calc sheet's project
 // &title= and &ref=, when given; the remedies, each absent = off:
-//   &target=CL2          the target: a HiVOSS class (CL1, CL2, CL3), en1990 (EN 1990 A2's 0.7 m/s²),
+//   &target=CL2          the target: a HiVOSS class (CL1, CL2, CL3), en1990 (EN 1990 A2's limits),
 //                        setra:<level> (a Sétra comfort level's limit), ukna (the UK NA's computed
 //                        a_limit) or a number in m/s² (custom), with &tlat=0.2 its lateral limit
 //   &tmd=0.02@30:den_hartog,   one entry a mode, empty = no damper: mass ratio @ position [m] :
@@ -242,17 +242,17 @@ export function coreInput(state, limits = {}) {
   return withRemedies(codes ? { ...input, codes } : input, state.remedies, limits);
 }
 
-/** EN 1990 A2's recommended limit for vertical vibration of footbridges [m/s²] (A2.4.3.2: a code's
- * value offered as a target preset; the core holds HiVOSS's and Sétra's, this one it does not). */
-export const EN_1990_VERTICAL_LIMIT_M_S2 = 0.7;
-
 /** The `target` of the core's input for the page's choice, or nothing: `ukNaLimit` is the report's
  * computed UK NA a_limit (without it the `ukna` choice gives no target yet). */
 function targetInput(remedies, { ukNaLimit } = {}) {
   const choice = remedies.target;
   if (!choice) return undefined;
   if (/^CL\d$/.test(choice)) return { comfort_class: choice };
-  if (choice === "en1990") return { a_limit_m_s2: EN_1990_VERTICAL_LIMIT_M_S2 };
+  if (choice === "en1990") {
+    // EN 1990 A2's vertical limit and its lateral one in normal use, as the core gives them
+    const { vertical_a_limit_m_s2, lateral_a_limit_m_s2 } = codeOptions().en1990;
+    return { a_limit_m_s2: vertical_a_limit_m_s2, lateral_a_limit_m_s2 };
+  }
   if (choice === "custom") return withoutUndefined({ a_limit_m_s2: typed(remedies.custom), lateral_a_limit_m_s2: typed(remedies.lateral) });
   if (choice === "ukna") return ukNaLimit === undefined ? undefined : { a_limit_m_s2: ukNaLimit };
   if (choice.startsWith("setra:")) {

@@ -7,6 +7,7 @@
 //! ([`hivoss_lateral`]) and lock-in after Dallard et al. 2001 ([`lock_in`]).
 
 pub mod classes;
+pub mod en1990;
 pub mod hivoss_lateral;
 pub mod hivoss_rs;
 pub mod hivoss_sdof;
@@ -36,11 +37,14 @@ impl DesignCodes {
 
 /// The design codes' choices as data (classes, comfort levels, k-factor rows),
 /// for a boundary to offer: `{setra: {classes, comfort_levels,
-/// default_required_comfort}, uk_na: {classes, factors, a_limit_bounds_m_s2}}`.
+/// default_required_comfort}, uk_na: {classes, factors, a_limit_bounds_m_s2},
+/// en1990: {vertical_a_limit_m_s2, lateral_a_limit_m_s2, lateral_crowd_a_limit_m_s2}}`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CodeOptions {
     pub setra: setra::SetraOptions,
     pub uk_na: uk_na::UkNaOptions,
+    /// EN 1990 A2's comfort limits (target presets; EN 1990 is not checked).
+    pub en1990: en1990::En1990Limits,
 }
 
 /// Every code's choices, as [`setra::options`] and [`uk_na::options`] give them.
@@ -48,5 +52,6 @@ pub fn code_options() -> CodeOptions {
     CodeOptions {
         setra: setra::options(),
         uk_na: uk_na::options(),
+        en1990: en1990::options(),
     }
 }

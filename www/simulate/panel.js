@@ -135,6 +135,9 @@ async function redraw(sim) {
     return;
   }
   sim.report = report;
+  // the aggregation and the table in tasks of their own: the main thread stays under 50 ms a task
+  await new Promise((resolve) => setTimeout(resolve, 0));
+  if (sim !== current) return;
   renderSimulationTable($("sim-table"), report);
   const modeSelect = $("sim-mode");
   if (modeSelect.options.length !== report.modes.length) {
