@@ -13,7 +13,7 @@ import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { ARTIFACTS, ROOT, openSitePage, watchPage } from "./serve.mjs";
 import { runCli } from "./cli.mjs";
-import { assertThreeDigits } from "./compare.mjs";
+import { assertThreeDigits, parseCsv } from "./compare.mjs";
 
 // the Sétra guide's example (L 38.85 m, B 2.5 m, 2.16 Hz, 28 283 kg, ξ 0.6 %), as examples/setra-warren-truss.json
 const WARREN_URL = "?L=38.85&B=2.5&f=2.16&M=28283&xi=0.006&rho=0.5,0.8,1";
@@ -102,24 +102,6 @@ function assertCodesMatch({ verdicts, tables }, report) {
     assertThreeDigits(row.cells.a_limit_m_s2, u.a_limit_m_s2, "UK NA a_limit");
   }
   return compared;
-}
-
-/** Minimal CSV reader: quoted fields with "" escapes, one record a line. */
-function parseCsv(text) {
-  return text.trim().split("\n").map((line) => {
-    const fields = [];
-    let field = "";
-    let quoted = false;
-    for (let i = 0; i < line.length; i += 1) {
-      const c = line[i];
-      if (quoted && c === '"' && line[i + 1] === '"') (field += '"'), (i += 1);
-      else if (c === '"') quoted = !quoted;
-      else if (c === "," && !quoted) fields.push(field), (field = "");
-      else field += c;
-    }
-    fields.push(field);
-    return fields;
-  });
 }
 
 /** WCAG contrast ratio of two `rgb(r, g, b)` colours. */

@@ -1,6 +1,6 @@
 // What the e2e files compare the page with the native CLI by: a shown number against the CLI's to
-// 3 significant digits, and the results table (every mode, density and method) read and checked
-// against the CLI's report.
+// 3 significant digits, the results table (every mode, density and method) read and checked
+// against the CLI's report, and the page's CSV exports read back.
 import assert from "node:assert/strict";
 import { METHOD_VALUES } from "./cli.mjs";
 
@@ -41,4 +41,22 @@ export function assertTableMatches(cells, report) {
     assertThreeDigits(cell.shown, METHOD_VALUES[cell.method](result), what);
     if (cell.method !== "hivoss_sdof_without_psi") assert.equal(cell.comfort, result[cell.method].comfort_class, what);
   }
+}
+
+/** Minimal CSV reader: quoted fields with "" escapes, one record a line. */
+export function parseCsv(text) {
+  return text.trim().split("\n").map((line) => {
+    const fields = [];
+    let field = "";
+    let quoted = false;
+    for (let i = 0; i < line.length; i += 1) {
+      const c = line[i];
+      if (quoted && c === '"' && line[i + 1] === '"') (field += '"'), (i += 1);
+      else if (c === '"') quoted = !quoted;
+      else if (c === "," && !quoted) fields.push(field), (field = "");
+      else field += c;
+    }
+    fields.push(field);
+    return fields;
+  });
 }

@@ -16,7 +16,7 @@ import { join } from "node:path";
 import { ARTIFACTS, ROOT, openSitePage, watchPage } from "./serve.mjs";
 import { spawnSync } from "node:child_process";
 import { cliPath, runCli } from "./cli.mjs";
-import { assertThreeDigits } from "./compare.mjs";
+import { assertThreeDigits, parseCsv } from "./compare.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 const DAMPER = { mass_ratio: 0.02, position_m: 30, tuning: "warburton" };
@@ -54,24 +54,6 @@ function readTable(id) {
       badges: Object.fromEntries([...row.querySelectorAll("td[data-key]")].map((td) => [td.dataset.key, td.querySelector(".cl")?.textContent ?? null])),
     }));
   }, id);
-}
-
-/** Minimal CSV reader: quoted fields with "" escapes, one record a line. */
-function parseCsv(text) {
-  return text.trim().split("\n").map((line) => {
-    const fields = [];
-    let field = "";
-    let quoted = false;
-    for (let i = 0; i < line.length; i += 1) {
-      const c = line[i];
-      if (quoted && c === '"' && line[i + 1] === '"') (field += '"'), (i += 1);
-      else if (c === '"') quoted = !quoted;
-      else if (c === "," && !quoted) fields.push(field), (field = "");
-      else field += c;
-    }
-    fields.push(field);
-    return fields;
-  });
 }
 
 const resultAt = (report, row) => report.modes[Number(row.mode)].results.find((r) => Math.abs(r.density_ped_m2 - Number(row.density)) < 1e-12);

@@ -814,7 +814,7 @@ pub fn governing_case(cases: [(&'static str, Option<f64>); 3]) -> (&'static str,
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     fn close(a: f64, b: f64, tolerance: f64) -> bool {
@@ -822,7 +822,7 @@ mod tests {
     }
 
     /// The open checker's validation bridge: L 30 m, b 2.5 m, 15 000 kg, 2.0 Hz, ξ 0.5 %.
-    fn thirty_metre() -> (Footbridge, Mode) {
+    pub(crate) fn thirty_metre() -> (Footbridge, Mode) {
         let mode = Mode {
             direction: crate::bridge::Direction::Vertical,
             frequency_hz: 2.0,

@@ -110,25 +110,12 @@ pub fn with_damper(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bridge::{Direction, ModeShape};
     use crate::guidelines::uk_na::{self, UkNaClass, UkNaRequest};
     use std::f64::consts::PI;
 
-    /// L 30 m, b 2.5 m, 15 000 kg, 2.0 Hz, ξ 0.5 % (the UK NA's validation bridge), class C.
+    /// The UK NA's validation bridge (L 30 m, b 2.5 m, 15 000 kg, 2.0 Hz, ξ 0.5 %), class C.
     fn thirty_metre() -> (Footbridge, Mode, UkNaResult) {
-        let mode = Mode {
-            direction: Direction::Vertical,
-            frequency_hz: 2.0,
-            modal_mass_kg: 15_000.0,
-            damping_ratio: 0.005,
-            shape: ModeShape::Sine { half_waves: 1 },
-        };
-        let bridge = Footbridge {
-            mass_per_m_kg: None,
-            length_m: 30.0,
-            width_m: 2.5,
-            modes: vec![mode.clone()],
-        };
+        let (bridge, mode) = uk_na::tests::thirty_metre();
         let request = UkNaRequest {
             class: UkNaClass::parse("C").unwrap(),
             k1: 1.0,
