@@ -131,6 +131,15 @@ test("a malformed CSV names its line, and a file loads into the field", async ()
   assertTableMatches(await readResultsTable(page), cliWithShape({ samples: xs.map(twoSpanFirstMode) }));
 });
 
+test("a link whose shape came from a file says to open that file", async () => {
+  await page.goto(site.url + DE_GASPERI_URL + "&k=file");
+  await page.waitForFunction(() => document.body.dataset.state === "invalid");
+  assert.equal(await page.inputValue("#shape0"), "csv");
+  const message = await page.textContent('.field[data-field="csv0"] .field-error');
+  assert.match(message, /^no samples yet: .*a link with k=file does not carry the samples, Open the input file saved with it$/);
+  assert.equal(await page.locator("table.results-table").count(), 0, "no table without the samples");
+});
+
 /** What Save then Open must reproduce: the form's values, the URL, and the results' HTML. */
 async function view() {
   return page.evaluate(() => ({

@@ -63,7 +63,7 @@ function shapeChoiceBlock(index, value) {
   block.dataset.field = name;
   block.innerHTML = `<label for="${name}">Mode shape</label><select id="${name}" name="${name}"></select>
     <p class="field-error" role="alert"></p>`;
-  fillChoices($("select", block), [["sine", "sine half-waves k"], ["csv", "from CSV"]], value || "sine");
+  fillChoices($("select", block), [["sine", "sine"], ["csv", "from CSV"]], value || "sine");
   return block;
 }
 

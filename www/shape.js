@@ -13,6 +13,10 @@ const replies = new Map();
 /** A file that could not be loaded into mode i's text, until the text is edited: i → message. */
 const fileProblems = new Map();
 
+/** What a CSV mode with no text yet says: a link's k=file carries no samples, its saved file does. */
+const NO_SAMPLES =
+  "no samples yet: paste the CSV (x_m, phi or phi per line) or load a CSV file; a link with k=file does not carry the samples, Open the input file saved with it";
+
 /** Whether mode `m` of a page state takes its shape from CSV. */
 export const isCsvShape = (m) => m.shape === "csv";
 
@@ -46,6 +50,10 @@ export function resolveShapes(state) {
     if (!isCsvShape(m)) continue;
     if (fileProblems.has(i)) {
       errors.push(errorValue("input", `bridge.modes[${i}].shape`, fileProblems.get(i)).error);
+      continue;
+    }
+    if (!(m.csv ?? "").trim()) {
+      errors.push(errorValue("input", `bridge.modes[${i}].shape`, NO_SAMPLES).error);
       continue;
     }
     if (lengthM === null) continue;
