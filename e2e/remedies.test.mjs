@@ -7,7 +7,7 @@
 // two series; the Simulate panel's input carrying the damper and its simulation with it equal to the
 // CLI's; a field out of range marked with the
 // core's message; CSV export; the printed panel; a lateral mode's damper and required damping
-// (HiVOSS lateral, lock-in) against the CLI; Open and Save of a document with all three; no console
+// (HiVOSS lateral, lock-in, and the codes' lateral checks) against the CLI; Open and Save of a document with all three; no console
 // error. Screenshots: e2e/artifacts/.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
@@ -424,6 +424,39 @@ test("a lateral mode's damper and required damping (HiVOSS lateral, lock-in) as 
   const estimate = await page.textContent("#sim-estimate");
   if (simulated.error) assert.ok(estimate.includes(simulated.error.message), `the panel shows the core's error: ${estimate}`);
   else assert.match(estimate, /runs/);
+});
+
+test("the codes' lateral checks with the damper and their required damping (Sétra II, UK NA B) as the CLI has them", async () => {
+  const url = "?L=60&B=2.7&f=2.17,0.9&M=51000,60000&xi=0.005,0.007&k=1,1&dir=v,l&rho=0.3,0.7&target=CL2&tmd=,0.02@30:warburton&setra=II&ukna=B";
+  await page.goto(site.url + url);
+  await page.waitForFunction(() => document.body.dataset.state === "ready" && document.getElementById("code-with-tmd-table"));
+  const report = cliAssess({
+    bridge: { length_m: 60, width_m: 2.7, modes: [
+      { frequency_hz: 2.17, modal_mass_kg: 51000, damping_ratio: 0.005, shape: { sine_half_waves: 1 } },
+      { frequency_hz: 0.9, modal_mass_kg: 60000, damping_ratio: 0.007, shape: { sine_half_waves: 1 }, direction: "lateral",
+        tmd: { mass_ratio: 0.02, position_m: 30, tuning: "warburton" } },
+    ] },
+    densities_ped_m2: [0.3, 0.7],
+    lock_in_coefficient_n_s_m: 300,
+    target: { comfort_class: "CL2" },
+    codes: { setra: { class: "II" }, uk_na: { class: "B", k1: 1, k2: 1, k3: 1, k4: 1 } },
+  });
+  const lateralRows = (rows) => rows.filter((r) => r.mode === "1");
+  const required = lateralRows(await readTable("code-required-damping-table"));
+  assert.deepEqual(required.map((r) => r.code), ["setra", "uk_na"]);
+  for (const row of required) {
+    const check = report.modes[1].codes[row.code];
+    assertThreeDigits(row.cells.required, check.required_damping_ratio * 100, `${row.code} lateral ξ required [%]`);
+  }
+  const withTmd = lateralRows(await readTable("code-with-tmd-table"));
+  assert.deepEqual(withTmd.map((r) => r.code), ["setra", "uk_na"]);
+  const [setra, ukNa] = [report.modes[1].codes.setra, report.modes[1].codes.uk_na];
+  assertThreeDigits(withTmd[0].cells.without, setra.cases[0].a_max_m_s2, "Sétra lateral a_max without");
+  assertThreeDigits(withTmd[0].cells.with, setra.with_tmd.a_max_m_s2, "Sétra lateral a_max with");
+  assert.equal(withTmd[0].cells.comfort, setra.with_tmd.comfort);
+  assertThreeDigits(withTmd[1].cells.equivalent_damping_ratio, ukNa.with_tmd.equivalent_damping_ratio, "UK NA lateral ξ_eq");
+  assert.equal(withTmd[1].cells.comfort, `${ukNa.with_tmd.verdict.result}: ${ukNa.with_tmd.verdict.reason}`);
+  assert.match(withTmd[1].cells.comfort, /lateral stability: D = /);
 });
 
 test("Open puts a file's target, damper and pedestrians' mass into the panel; Save writes them back", async () => {

@@ -387,7 +387,7 @@ fn lateral_mode_report(
             })
             .collect(),
         spectra: None,
-        codes: mode_codes(input, mode, None),
+        codes: mode_codes(input, mode, damper.as_ref()),
         tmd: damper.map(|d| d.report),
     }
 }

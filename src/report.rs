@@ -8,6 +8,7 @@ use crate::guidelines::lock_in::LockInResult;
 use crate::guidelines::setra::{ComfortLevel, SetraResult};
 use crate::guidelines::uk_na::UkNaResult;
 use crate::guidelines::uk_na_damper::UkNaWithDamper;
+use crate::guidelines::uk_na_lateral::LateralStabilityWithDamper;
 use crate::remedies::pedestrian_mass::PedestrianMassResult;
 use crate::remedies::required_damping::RequiredDamping;
 use crate::remedies::tmd::{DamperReport, SdofWithDamper, SpectralWithDamper, Stroke};
@@ -108,9 +109,19 @@ pub struct UkNaCheck {
     /// check computed a case (searched up to the end of Figure NA.9).
     #[serde(flatten)]
     pub required_damping: Option<RequiredDamping>,
-    /// With the mode's damper: the code's loads at the frequency where the mode with its damper responds most.
+    /// With the mode's damper: a vertical mode's loads at the frequency where
+    /// the mode with its damper responds most; a lateral mode's stability at
+    /// the equivalent damping ratio.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub with_tmd: Option<UkNaWithDamper>,
+    pub with_tmd: Option<UkNaDamped>,
+}
+
+/// `modes[i].codes.uk_na.with_tmd`, as the mode's direction has it.
+#[derive(Debug, Clone, Serialize)]
+#[serde(untagged)]
+pub enum UkNaDamped {
+    Vertical(UkNaWithDamper),
+    Lateral(LateralStabilityWithDamper),
 }
 
 /// `modes[i].codes.setra.with_tmd`.

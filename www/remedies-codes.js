@@ -8,9 +8,10 @@ import { dampingCell, hasRequired, hasWithTmd, isObject, keysWhere, labelOf } fr
 export function codeDampingTable(report) {
   const codes = keysWhere(report, hasRequired, "codes");
   if (codes.length === 0) return null;
-  const { node, body } = headedTable("results-table remedies-table", "Design codes: damping ratio required for the case the code requires", [
+  const { node, body } = headedTable("results-table remedies-table", "Design codes: damping ratio required for the case each code requires (a lateral mode's UK NA: for stability, D ≥ D_crit)", [
     { label: "Mode" }, { label: "Code" }, { label: "ξ required" },
   ]);
+  node.id = "code-required-damping-table";
   for (const mode of report.modes) {
     for (const code of codes.filter((c) => hasRequired(mode.codes?.[c]))) {
       const row = body.insertRow();
@@ -33,9 +34,10 @@ function codeAmax(check) {
 export function codeWithTmdTable(modes) {
   const codes = keysWhere({ modes }, hasWithTmd, "codes");
   if (codes.length === 0) return null;
-  const { node, body } = headedTable("results-table remedies-table", "Design codes without → with the damper (the governing case's a_max)", [
+  const { node, body } = headedTable("results-table remedies-table", "Design codes without → with the damper (the governing case's a_max; a lateral mode's UK NA: its stability at ξ_eq)", [
     { label: "Mode" }, { label: "Code" }, { label: "a_max without [m/s²]" }, { label: "with [m/s²]" }, { label: "ξ_eq" }, { label: "Comfort or verdict with" },
   ]);
+  node.id = "code-with-tmd-table";
   for (const mode of modes) {
     for (const code of codes.filter((c) => hasWithTmd(mode.codes?.[c]))) {
       const check = mode.codes[code];

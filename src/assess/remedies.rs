@@ -9,19 +9,23 @@ use super::LoadModel;
 use crate::bridge::{Direction, Mode};
 use crate::guidelines::classes::ComfortClass;
 use crate::guidelines::setra::{self, ComfortLevel, SetraRequest};
-use crate::guidelines::uk_na::{self, UkNaRequest};
+use crate::guidelines::setra_lateral::LOCK_IN_LIMIT_M_S2;
+use crate::guidelines::uk_na::{self, UkNaRequest, UkNaResult};
 use crate::guidelines::uk_na_damper::{self, PeakTransfer};
+use crate::guidelines::uk_na_lateral::{self, LateralStabilityWithDamper};
 use crate::guidelines::{hivoss_lateral, hivoss_rs, hivoss_sdof, lock_in};
 use crate::input::AssessInput;
 use crate::remedies::pedestrian_mass::PedestrianMassResult;
 use crate::remedies::required_damping::{
     required_damping, required_damping_up_to, RequiredDamping, NOT_REACHABLE, SEARCH_RANGE,
 };
+use crate::remedies::target::Target;
 use crate::remedies::tmd::{
     self, DamperReport, SdofWithDamper, SpectralWithDamper, Stroke, TunedMassDamper, Tuning,
 };
 use crate::report::{
     DensityResult, DensitySpectra, LockInWithDamper, SetraCheck, SetraWithDamper, UkNaCheck,
+    UkNaDamped,
 };
 use crate::spectral::{peak, response, ModalForceSpectrum};
 
@@ -108,11 +112,12 @@ pub(super) fn spectra(
 }
 
 /// The Sétra 2006 check of `mode` for `request`, with the required damping
-/// of its case against the input's target (solved on the check itself: the
-/// case's a_max recomputed at trial ξ) and, with a damper, the case's a_max
-/// at the equivalent damping ratio of the 2-DOF system on the mode as Sétra
-/// loads it (M + 70 kg per pedestrian at the class's density), as HiVOSS
-/// SDOF has it. Nothing is added where Sétra requires no case.
+/// of its case against the input's target ([`setra_limit_m_s2`]; solved on
+/// the check itself: the case's a_max recomputed at trial ξ) and, with a
+/// damper, the case's a_max at the equivalent damping ratio of the 2-DOF
+/// system on the mode as Sétra loads it (M + 70 kg per pedestrian at the
+/// class's density), as HiVOSS SDOF has it. Vertical and lateral modes alike;
+/// nothing is added where Sétra requires no case.
 pub(super) fn setra_check(
     input: &AssessInput,
     mode: &Mode,
@@ -131,14 +136,16 @@ pub(super) fn setra_check(
             .first()
             .map_or(0.0, |case| case.a_max_m_s2)
     };
-    // the remedies are the vertical methods' (a lateral mode's check stays as it is)
-    let has_case = !check.cases.is_empty() && mode.direction == Direction::Vertical;
+    let has_case = !check.cases.is_empty();
     let damper = damper.filter(|_| has_case);
-    let required_damping = input
-        .remedies
-        .target
-        .filter(|_| has_case)
-        .map(|target| required_damping(a_max_at, mode.damping_ratio, target.a_limit_m_s2));
+    let required_damping = input.remedies.target.filter(|_| has_case).map(|target| {
+        let limit = setra_limit_m_s2(&target, mode.direction);
+        required_damping(a_max_at, mode.damping_ratio, limit)
+    });
+    let comfort_of = |a: f64| match mode.direction {
+        Direction::Vertical => ComfortLevel::of_acceleration(a),
+        Direction::Lateral => ComfortLevel::of_lateral_acceleration(a),
+    };
     let with_tmd = damper.zip(check.cases.first()).map(|(damper, case)| {
         let loaded = Mode {
             frequency_hz: case.loaded_frequency_hz,
@@ -151,13 +158,27 @@ pub(super) fn setra_check(
         SetraWithDamper {
             a_max_m_s2: a,
             equivalent_damping_ratio: equivalent,
-            comfort: ComfortLevel::of_acceleration(a),
+            comfort: comfort_of(a),
         }
     });
     SetraCheck {
         check,
         required_damping,
         with_tmd,
+    }
+}
+
+/// The peak acceleration Sétra's case must meet for `target` \[m/s²\]: the
+/// target's limit for a vertical mode; for a lateral mode the target's
+/// lateral limit, never above Sétra's lock-in limit of 0.10 m/s² (§2.2),
+/// which fails the check whatever the comfort level (the lock-in limit alone
+/// where the target has no lateral limit).
+pub fn setra_limit_m_s2(target: &Target, direction: Direction) -> f64 {
+    match direction {
+        Direction::Vertical => target.a_limit_m_s2,
+        Direction::Lateral => target
+            .limit_for(Direction::Lateral)
+            .map_or(LOCK_IN_LIMIT_M_S2, |limit| limit.min(LOCK_IN_LIMIT_M_S2)),
     }
 }
 
@@ -169,8 +190,9 @@ pub const UK_NA_NOT_REACHABLE: &str =
 /// governing case against the input's target (solved on the check itself,
 /// up to the end of Figure NA.9) and, with a damper, the check at the
 /// frequency where the mode with its damper responds most
-/// ([`uk_na_damper::with_damper`]). Nothing is added to a lateral mode's
-/// check, nor where the bare check computed no case.
+/// ([`uk_na_damper::with_damper`]); a lateral mode's as
+/// [`uk_na_lateral_check`] has it. Nothing is added where the bare check
+/// computed no case.
 pub(super) fn uk_na_check(
     input: &AssessInput,
     mode: &Mode,
@@ -179,7 +201,10 @@ pub(super) fn uk_na_check(
 ) -> UkNaCheck {
     let bridge = &input.bridge;
     let check = uk_na::assess_mode(bridge, mode, request);
-    let has_case = check.governing_a_max_m_s2().is_some() && mode.direction == Direction::Vertical;
+    if mode.direction == Direction::Lateral {
+        return uk_na_lateral_check(input, mode, request, damper, check);
+    }
+    let has_case = check.governing_a_max_m_s2().is_some();
     let required_damping = input.remedies.target.filter(|_| has_case).map(|target| {
         let a_max_at = |xi: f64| {
             let damped = Mode {
@@ -205,7 +230,60 @@ pub(super) fn uk_na_check(
             transfer_m_s2_per_n: transfer,
             frequency_hz: frequency,
         };
-        uk_na_damper::with_damper(bridge, mode, &check, &system, peak)
+        uk_na_damper::with_damper(bridge, mode, &check, &system, peak).map(UkNaDamped::Vertical)
+    });
+    UkNaCheck {
+        check,
+        required_damping,
+        with_tmd,
+    }
+}
+
+/// The UK NA's lateral stability check `check` of lateral `mode` (NA.2.44.7),
+/// with the damping at which the mode is stable ([`uk_na_lateral::stable_damping_ratio`],
+/// D = D_crit solved for ξ) when the input has a target, and with a damper
+/// the check at the equivalent damping ratio ξ_eq = 1/(2·M·max|H_a|), as
+/// lock-in has it. Nothing is added where the check made no stability check.
+fn uk_na_lateral_check(
+    input: &AssessInput,
+    mode: &Mode,
+    request: &UkNaRequest,
+    damper: Option<&Damper>,
+    check: UkNaResult,
+) -> UkNaCheck {
+    let Some(stability) = check.lateral_stability else {
+        return UkNaCheck {
+            check,
+            required_damping: None,
+            with_tmd: None,
+        };
+    };
+    let required_damping = input.remedies.target.map(|_| {
+        let stable_at = uk_na_lateral::stable_damping_ratio(&stability);
+        if stability.stable {
+            RequiredDamping::reason(STABLE_AT_GIVEN)
+        } else if stable_at > SEARCH_RANGE.1 {
+            RequiredDamping::reason(NOT_REACHABLE)
+        } else {
+            RequiredDamping::ratio(stable_at)
+        }
+    });
+    let with_tmd = damper.and_then(|damper| {
+        let (peak_transfer, _) = damper.device.on(mode).peak_acceleration_transfer();
+        let equivalent = tmd::equivalent_damping_ratio(mode.modal_mass_kg, peak_transfer);
+        let damped = Mode {
+            damping_ratio: equivalent,
+            ..mode.clone()
+        };
+        let at_equivalent = uk_na::assess_mode(&input.bridge, &damped, request);
+        at_equivalent.lateral_stability.map(|s| {
+            UkNaDamped::Lateral(LateralStabilityWithDamper {
+                equivalent_damping_ratio: equivalent,
+                pedestrian_mass_damping_parameter: s.pedestrian_mass_damping_parameter,
+                stable: s.stable,
+                verdict: at_equivalent.verdict,
+            })
+        })
     });
     UkNaCheck {
         check,

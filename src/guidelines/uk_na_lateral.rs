@@ -111,6 +111,26 @@ pub struct LateralStability {
     pub extrapolated: bool,
 }
 
+/// The damping ratio at which D reaches D_crit, ξ = D_crit·m_pedestrians /
+/// m_bridge [-]: NA.2.44.7's D = m_bridge·ξ / m_pedestrians ≥ D_crit solved
+/// for ξ (the smallest damping at which the mode is stable).
+pub fn stable_damping_ratio(stability: &LateralStability) -> f64 {
+    stability.d_crit * stability.pedestrian_mass_per_m_kg / stability.mass_per_m_kg
+}
+
+/// `modes[i].codes.uk_na.with_tmd` of a lateral mode: the NA.2.44.7 check at
+/// the equivalent damping ratio of structure and damper.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LateralStabilityWithDamper {
+    /// ξ_eq = 1/(2·M·max|H_a|), structure and damper together.
+    pub equivalent_damping_ratio: f64,
+    /// D = m_bridge·ξ_eq / m_pedestrians.
+    pub pedestrian_mass_damping_parameter: f64,
+    /// D ≥ D_crit.
+    pub stable: bool,
+    pub verdict: Verdict,
+}
+
 /// Whether `request` needs m_bridge for lateral `mode`: its class has a crowd
 /// and the mode is at or below 1.5 Hz (what the input parser checks).
 pub fn needs_bridge_mass(mode: &Mode, class: UkNaClass) -> bool {

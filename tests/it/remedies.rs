@@ -696,6 +696,102 @@ fn a_lateral_damper_acts_through_its_equivalent_damping() {
     }
 }
 
+/// `lateral_mode` with Sétra class `setra` and UK NA class B, and `extra` at the top.
+fn lateral_codes(extra_mode: &str, setra: &str, extra: &str) -> Value {
+    let codes =
+        format!(r#", "codes": {{"setra": {{"class": "{setra}"}}, "uk_na": {{"class": "B"}}}}"#);
+    lateral_mode(extra_mode, &format!("{codes}{extra}"))
+}
+
+#[test]
+fn lateral_codes_required_damping_against_their_limits() {
+    // Sétra lateral, class I: Case 2, N_eq = 1.85√N independent of ξ, so a ∝ 1/ξ
+    // and ξ_req = ξ·a/a_t; class II: Case 1, N_eq = 10.8√(ξN), a ∝ ξ^-½ and
+    // ξ_req = ξ·(a/a_t)². CL2's lateral 0.3 m/s² is above Sétra's lock-in
+    // limit 0.10, which binds; a lateral limit of 0.05 is below it and binds.
+    let target_cl2 = r#", "target": {"comfort_class": "CL2"}"#;
+    for (class, exponent) in [("I", 1), ("II", 2)] {
+        let setra = &lateral_codes("", class, target_cl2)["modes"][0]["codes"]["setra"];
+        let a = num(&setra["cases"][0]["a_max_m_s2"]);
+        let closed = 0.007 * (a / 0.1).powi(exponent);
+        let xi = num(&setra["required_damping_ratio"]);
+        assert!(
+            (xi / closed - 1.0).abs() < 1e-9,
+            "class {class}: {xi} vs {closed}"
+        );
+    }
+    let tight = r#", "target": {"a_limit_m_s2": 0.7, "lateral_a_limit_m_s2": 0.05}"#;
+    let setra = &lateral_codes("", "II", tight)["modes"][0]["codes"]["setra"];
+    let closed = 0.007 * (num(&setra["cases"][0]["a_max_m_s2"]) / 0.05).powi(2);
+    assert!((num(&setra["required_damping_ratio"]) / closed - 1.0).abs() < 1e-9);
+    // a vertical limit alone: Sétra's lock-in limit is still the lateral one
+    let vertical = r#", "target": {"a_limit_m_s2": 0.7}"#;
+    let setra = &lateral_codes("", "II", vertical)["modes"][0]["codes"]["setra"];
+    let closed = 0.007 * (num(&setra["cases"][0]["a_max_m_s2"]) / 0.1).powi(2);
+    assert!((num(&setra["required_damping_ratio"]) / closed - 1.0).abs() < 1e-9);
+
+    // UK NA class B (0.4 ped/m²): m_pedestrians = 0.4·4·70 = 112 kg/m, m_bridge =
+    // 2M/L = 2·120 000/144 = 1 666.7 kg/m, D = 1 666.7·0.007/112 = 0.1042 below
+    // D_crit: stable from ξ = D_crit·112/1 666.7 (D_crit read from Figure NA.11)
+    let uk = &lateral_codes("", "II", target_cl2)["modes"][0]["codes"]["uk_na"];
+    let stability = &uk["lateral_stability"];
+    assert!(
+        (num(&stability["pedestrian_mass_damping_parameter"]) - 1666.666_666_7 * 0.007 / 112.0)
+            .abs()
+            < 1e-9
+    );
+    assert_eq!(stability["stable"], false);
+    let closed = num(&stability["d_crit"]) * 112.0 / (2.0 * 120_000.0 / 144.0);
+    assert!((num(&uk["required_damping_ratio"]) / closed - 1.0).abs() < 1e-12);
+    // at the given damping already stable when the deck is heavy enough
+    let heavy = r#", "mass_per_m_kg": 20000"#;
+    let r = report(&format!(
+        r#"{{"bridge": {{"length_m": 144, "width_m": 4{heavy}, "modes": [
+            {{"frequency_hz": 0.8, "modal_mass_kg": 120000, "damping_ratio": 0.007, "direction": "lateral"}}]}},
+            "densities_ped_m2": [0.3], "codes": {{"uk_na": {{"class": "B"}}}}{target_cl2}}}"#
+    ));
+    let uk = &r["modes"][0]["codes"]["uk_na"];
+    assert_eq!(uk["lateral_stability"]["stable"], true);
+    assert_eq!(uk["required_damping_reason"], "stable at the given damping");
+}
+
+#[test]
+fn a_lateral_damper_acts_on_the_codes_through_its_equivalent_damping() {
+    let damper = r#", "tmd": {"mass_ratio": 0.02, "position_m": 72, "tuning": "den_hartog"}"#;
+    let r = lateral_codes(damper, "II", "");
+    let mode = &r["modes"][0];
+    let peak = num(&mode["tmd"]["peak_transfer_m_s2_per_n"]);
+    // Sétra Case 1 (a ∝ ξ^-½) at ξ_eq of the mode as Sétra loads it (M + 70 kg per pedestrian)
+    let setra = &mode["codes"]["setra"];
+    let with = &setra["with_tmd"];
+    let xi_eq = num(&with["equivalent_damping_ratio"]);
+    assert!(xi_eq > 0.007, "{xi_eq}");
+    let a = num(&setra["cases"][0]["a_max_m_s2"]) * (0.007 / xi_eq).sqrt();
+    assert!((num(&with["a_max_m_s2"]) / a - 1.0).abs() < 1e-9);
+    // Sétra's lateral levels: maximum up to 0.15 m/s², mean up to 0.3
+    let expected = if a <= 0.15 {
+        "maximum"
+    } else if a <= 0.3 {
+        "mean"
+    } else {
+        "minimum"
+    };
+    assert_eq!(with["comfort"], expected);
+    // UK NA: D at ξ_eq = 1/(2·M·max|H_a|), D ∝ ξ
+    let uk = &mode["codes"]["uk_na"];
+    let with = &uk["with_tmd"];
+    let xi_eq = num(&with["equivalent_damping_ratio"]);
+    assert!((xi_eq - 1.0 / (2.0 * 120_000.0 * peak)).abs() < 1e-15);
+    let d = num(&uk["lateral_stability"]["pedestrian_mass_damping_parameter"]) * xi_eq / 0.007;
+    assert!((num(&with["pedestrian_mass_damping_parameter"]) / d - 1.0).abs() < 1e-12);
+    let stable = d >= num(&uk["lateral_stability"]["d_crit"]);
+    assert_eq!(with["stable"], stable);
+    assert_eq!(
+        with["verdict"]["result"],
+        if stable { "pass" } else { "fail" }
+    );
+}
+
 #[test]
 fn simulate_refuses_a_damper_on_a_lateral_mode() {
     let error = footbridge_crowd::simulate::parse_simulate_json(
