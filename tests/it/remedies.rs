@@ -736,7 +736,8 @@ fn lateral_codes_required_damping_against_their_limits() {
     let uk = &lateral_codes("", "II", target_cl2)["modes"][0]["codes"]["uk_na"];
     let stability = &uk["lateral_stability"];
     assert!(
-        (num(&stability["pedestrian_mass_damping_parameter"]) - 1666.666_666_7 * 0.007 / 112.0)
+        (num(&stability["pedestrian_mass_damping_parameter"])
+            - 2.0 * 120_000.0 / 144.0 * 0.007 / 112.0)
             .abs()
             < 1e-9
     );
