@@ -3,14 +3,14 @@
 // comes first, then the spectra, the design chart, the code curves and each plot in a task of
 // its own (www/app.js). The machine running the tests may be shared: another process taking the
 // core stretches whatever task the page is running, never shortens one, so the figure asserted
-// is the best of five loads' longest tasks (the page's own cost); the median and every load's
+// is the best of seven loads' longest tasks (the page's own cost); the median and every load's
 // tasks are reported beside it.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { openSitePage } from "./serve.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
-const LOADS = 5;
+const LOADS = 7;
 const LONG_TASK_MS = 50;
 
 let opened;

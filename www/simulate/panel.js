@@ -151,8 +151,13 @@ async function redraw(sim) {
 
 async function drawPlots(sim) {
   if (!sim.report) return;
+  const references = await sim.references;
+  if (references.error) {
+    showStatus("sim-status", "invalid", errorText(references.error));
+    return;
+  }
   const { renderSimulationPlots } = await import("./simplots.js");
-  await renderSimulationPlots(sim.report, sim.assessment, sim.speedCurve, Number($("sim-mode").value || 0));
+  await renderSimulationPlots(sim.report, references.assessment, references.speedCurve, Number($("sim-mode").value || 0));
 }
 
 function finish(sim, outcome) {
@@ -199,21 +204,9 @@ export function startSimulation() {
   }
   current?.results?.free();
   const { input, plan } = planned;
-  const assessment = assessInput(coreInput(state), { spectra: true });
-  const curve = assessInput({ bridge: input.bridge, densities_ped_m2: SPEED_CURVE_DENSITIES });
-  const failed = [assessment, curve].find((r) => r.error);
-  if (failed) {
-    showStatus("sim-status", "invalid", errorText(failed.error));
-    return;
-  }
   const sim = {
     input,
     plan,
-    assessment,
-    speedCurve: {
-      density_ped_m2: curve.modes[0].results.map((r) => r.density_ped_m2),
-      speed_m_s: curve.modes[0].results.map((r) => r.mean_speed_m_s),
-    },
     jobs: jobsOf(plan, runSeconds),
     results: simulationResults(input),
     done: 0,
@@ -242,6 +235,28 @@ export function startSimulation() {
   sim.ticker = setInterval(() => showProgress(sim), 1000);
   showProgress(sim);
   sim.pool.finished.then((outcome) => finish(sim, outcome === "done" ? "done" : outcome));
+  sim.references = spectralReferences(coreInput(state), input.bridge);
+}
+
+const nextTask = () => new Promise((resolve) => setTimeout(resolve, 0));
+
+/** What the plots draw beside the runs: the core's assessment with spectra of the calculator's
+ * input and the Eq 11 speed curve of the deck (`assess` at SPEED_CURVE_DENSITIES, ten densities a
+ * task), computed once the workers have started, each part in a task of its own so no task of the
+ * main thread is long. Resolves to { assessment, speedCurve } or to the core's error value. */
+async function spectralReferences(assessDocument, bridge) {
+  await nextTask();
+  const assessment = assessInput(assessDocument, { spectra: true });
+  if (assessment.error) return assessment;
+  const results = [];
+  for (let i = 0; i < SPEED_CURVE_DENSITIES.length; i += 10) {
+    await nextTask();
+    const part = assessInput({ bridge, densities_ped_m2: SPEED_CURVE_DENSITIES.slice(i, i + 10) });
+    if (part.error) return part;
+    results.push(...part.modes[0].results);
+  }
+  const speedCurve = { density_ped_m2: results.map((r) => r.density_ped_m2), speed_m_s: results.map((r) => r.mean_speed_m_s) };
+  return { assessment, speedCurve };
 }
 
 /** Stops every worker at once; the finished runs stay on screen. */
