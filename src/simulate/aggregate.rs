@@ -212,7 +212,13 @@ impl Density<'_> {
                 )
             }),
             calibrated_mgesm: if vertical {
-                calibrated_mgesm(mode, model.mgesm.scale_n2, g, self.histogram)
+                calibrated_mgesm(
+                    mode,
+                    model.mgesm.scale_n2,
+                    g,
+                    self.histogram,
+                    system.as_ref(),
+                )
             } else {
                 None
             },

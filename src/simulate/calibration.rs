@@ -2,14 +2,17 @@
 //! [`crate::spectral::calibrated`]): the M-GESM of Eq 15, 19-21 evaluated with
 //! the simulation's own step frequencies — their Gaussian fit, and their
 //! histogram — for comparison with the Table 4 M-GESM and the simulated
-//! response.
+//! response; with the mode's damper, both also through the exact 2-DOF
+//! transfer function, as the simulated response is.
 
 use crate::bridge::Mode;
+use crate::remedies::two_dof::TwoDof;
 use crate::signal::histogram::Histogram;
 use crate::spectral::calibrated::{
-    gaussian_acceleration_variance_m2_s4, histogram_acceleration_variance_m2_s4, HistogramStepPdf,
+    gaussian_acceleration_variance_m2_s4, histogram_acceleration_variance_m2_s4,
+    histogram_variance, HistogramStepPdf, Resonance, DELTA_PDF_STD_HZ,
 };
-use crate::spectral::GaussianStepPdf;
+use crate::spectral::{GaussianStepPdf, ModalForceSpectrum};
 use serde::Serialize;
 
 /// M-GESM with the simulated Gaussian fit (mean, std) as p_N.
@@ -23,9 +26,9 @@ pub struct CalibratedGaussian {
     pub a_max_m_s2: f64,
 }
 
-/// M-GESM with the simulated histogram (0.01-Hz bins) as p_N.
+/// M-GESM with the simulated histogram (0.01-Hz bins) as p_N, or a variant with the damper.
 #[derive(Debug, Clone, Serialize)]
-pub struct CalibratedHistogram {
+pub struct CalibratedResponse {
     /// Eq 19 [m/s²].
     pub sigma_m_s2: f64,
     /// Eq 20-21 with the M-GESM peak factor [m/s²].
@@ -36,7 +39,17 @@ pub struct CalibratedHistogram {
 #[derive(Debug, Clone, Serialize)]
 pub struct CalibratedMgesm {
     pub gaussian: CalibratedGaussian,
-    pub histogram: CalibratedHistogram,
+    pub histogram: CalibratedResponse,
+    /// With the mode's damper: both variants through the 2-DOF transfer function.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub with_tmd: Option<CalibratedWithDamper>,
+}
+
+/// `calibrated_mgesm.with_tmd`: Eq 19 with |H_a|² of the mode and its damper.
+#[derive(Debug, Clone, Serialize)]
+pub struct CalibratedWithDamper {
+    pub gaussian: CalibratedResponse,
+    pub histogram: CalibratedResponse,
 }
 
 /// The histogram's bins as a pdf [1/Hz] (mass outside the bins, normally
@@ -53,21 +66,30 @@ pub fn histogram_pdf(histogram: &Histogram) -> HistogramStepPdf {
 
 /// The calibrated M-GESM of `mode` for the force scale (αG)² Np ½⟨φ²⟩
 /// `scale_n2` \[N²\] and the M-GESM peak factor `peak_factor`, from the
-/// simulated step frequencies `histogram` (None when it is empty).
+/// simulated step frequencies `histogram` (None when it is empty); with
+/// `system` (the mode with its damper) both variants through it as well.
 pub fn calibrated_mgesm(
     mode: &Mode,
     scale_n2: f64,
     peak_factor: f64,
     histogram: &Histogram,
+    system: Option<&TwoDof>,
 ) -> Option<CalibratedMgesm> {
     let fit = histogram.gaussian_fit()?;
     let pdf = GaussianStepPdf {
         mean_hz: fit.mean,
         std_hz: fit.std,
     };
+    let bins = histogram_pdf(histogram);
+    let response = |variance: f64| CalibratedResponse {
+        sigma_m_s2: variance.sqrt(),
+        a_max_m_s2: peak_factor * variance.sqrt(),
+    };
     let gaussian_sigma = gaussian_acceleration_variance_m2_s4(mode, scale_n2, pdf).sqrt();
-    let histogram_sigma =
-        histogram_acceleration_variance_m2_s4(mode, scale_n2, &histogram_pdf(histogram)).sqrt();
+    let with_tmd = system.map(|system| CalibratedWithDamper {
+        gaussian: response(damped_gaussian_variance_m2_s4(system, scale_n2, pdf)),
+        histogram: response(damped_histogram_variance_m2_s4(system, scale_n2, &bins)),
+    });
     Some(CalibratedMgesm {
         gaussian: CalibratedGaussian {
             mean_step_hz: fit.mean,
@@ -75,9 +97,118 @@ pub fn calibrated_mgesm(
             sigma_m_s2: gaussian_sigma,
             a_max_m_s2: peak_factor * gaussian_sigma,
         },
-        histogram: CalibratedHistogram {
-            sigma_m_s2: histogram_sigma,
-            a_max_m_s2: peak_factor * histogram_sigma,
-        },
+        histogram: response(histogram_acceleration_variance_m2_s4(mode, scale_n2, &bins)),
+        with_tmd,
     })
+}
+
+/// Eq 19 with |H_a|² of `system` and a Gaussian p_N \[(m/s²)²\]: the 2-DOF
+/// variance of [`TwoDof::acceleration_variance_m2_s4`], or scale·|H_a(n_m)|²
+/// for a pdf narrower than [`DELTA_PDF_STD_HZ`] (every pedestrian at n_m).
+fn damped_gaussian_variance_m2_s4(system: &TwoDof, scale_n2: f64, pdf: GaussianStepPdf) -> f64 {
+    if pdf.std_hz.is_nan() || pdf.std_hz <= DELTA_PDF_STD_HZ {
+        return scale_n2 * system.acceleration_transfer(pdf.mean_hz).norm_sqr();
+    }
+    system.acceleration_variance_m2_s4(&ModalForceSpectrum {
+        scale_n2,
+        step_pdf: pdf,
+    })
+}
+
+/// Eq 19 with |H_a|² of `system` and the histogram p_N \[(m/s²)²\], the
+/// panels resolving both of the coupled system's resonances and the
+/// damper's anti-resonance.
+fn damped_histogram_variance_m2_s4(system: &TwoDof, scale_n2: f64, pdf: &HistogramStepPdf) -> f64 {
+    let mut peaks: Vec<Resonance> = system
+        .poles()
+        .iter()
+        .map(|p| Resonance {
+            frequency_hz: p.frequency_hz,
+            damping_ratio: p.damping_ratio,
+        })
+        .collect();
+    peaks.push(Resonance {
+        frequency_hz: system.frequency_ratio * system.frequency_hz,
+        damping_ratio: system.damper_damping_ratio,
+    });
+    histogram_variance(
+        scale_n2,
+        pdf,
+        |n| system.acceleration_transfer(n).norm_sqr(),
+        &peaks,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::numeric::quadrature::uniform;
+    use crate::spectral::response::tests::de_gasperi;
+
+    /// De Gasperi (2.17 Hz, 51 000 kg, ξ 0.005) with a damper of mass ratio
+    /// `mass_ratio` at Den Hartog's optimum (f_T/f = 1/(1+μ), ζ = √(3μ/(8(1+μ))))
+    /// at the antinode.
+    fn damped_de_gasperi(mass_ratio: f64) -> (Mode, TwoDof) {
+        let mode = de_gasperi();
+        let zeta = (3.0 * mass_ratio / (8.0 * (1.0 + mass_ratio))).sqrt();
+        let damper_hz = mode.frequency_hz / (1.0 + mass_ratio);
+        let system = TwoDof::new(&mode, mass_ratio, damper_hz, zeta, 1.0);
+        (mode, system)
+    }
+
+    /// A histogram of the exact bin averages of `pdf` over `bins` bins of `width` from `lower`.
+    fn binned(pdf: GaussianStepPdf, lower: f64, width: f64, bins: usize) -> HistogramStepPdf {
+        HistogramStepPdf {
+            lower_hz: lower,
+            bin_width_hz: width,
+            density_per_hz: (0..bins)
+                .map(|k| {
+                    let a = lower + k as f64 * width;
+                    uniform(a, a + width, 4, |n| pdf.density_per_hz(n)) / width
+                })
+                .collect(),
+        }
+    }
+
+    #[test]
+    fn the_damped_histogram_converges_to_the_damped_gaussian() {
+        // Table 4 at B 2.7 m, ρ 0.3 (1.7894, 0.1042 Hz): the Gaussian's 2-DOF
+        // integral (its own panels) against the histogram's bin-by-bin one;
+        // piecewise-constant bins: error O(width²)
+        let (_, system) = damped_de_gasperi(0.02);
+        let pdf = GaussianStepPdf {
+            mean_hz: 1.7894,
+            std_hz: 0.1042,
+        };
+        let exact = damped_gaussian_variance_m2_s4(&system, 952_560.0, pdf);
+        let error = |width: f64| {
+            let bins = (2.0 / width).round() as usize;
+            let h = binned(pdf, 0.8, width, bins);
+            (damped_histogram_variance_m2_s4(&system, 952_560.0, &h) / exact - 1.0).abs()
+        };
+        let (coarse, medium, fine) = (error(0.04), error(0.01), error(0.0025));
+        assert!(medium < coarse / 8.0, "{coarse} {medium}");
+        assert!(fine < medium / 8.0, "{medium} {fine}");
+        assert!(medium < 5e-3, "0.01-Hz bins within 0.5 %: {medium}");
+    }
+
+    #[test]
+    fn a_vanishing_damper_gives_the_bare_calibrated_values() {
+        // μ = 1e-9: the 2-DOF transfer function is Eq 17's ×(2πn)⁴ to ~1e-9
+        // away from the damper's own frequency, and its effect there is
+        // confined to a band of width ~ζ·f_T with ζ = √(3μ/8) ≈ 2e-5
+        let (mode, system) = damped_de_gasperi(1e-9);
+        let mut histogram = Histogram::new(0.5, 0.01, 300);
+        for k in 0..2000 {
+            histogram.add(1.6 + 0.6 * (k as f64 + 0.5) / 2000.0);
+        }
+        let bare = calibrated_mgesm(&mode, 1e6, 3.5, &histogram, None).unwrap();
+        let damped = calibrated_mgesm(&mode, 1e6, 3.5, &histogram, Some(&system)).unwrap();
+        let with = damped.with_tmd.expect("a damper gives with_tmd");
+        assert!(bare.with_tmd.is_none());
+        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-3;
+        assert!(close(with.gaussian.sigma_m_s2, bare.gaussian.sigma_m_s2));
+        assert!(close(with.histogram.sigma_m_s2, bare.histogram.sigma_m_s2));
+        assert!((with.histogram.a_max_m_s2 - 3.5 * with.histogram.sigma_m_s2).abs() < 1e-15);
+    }
 }

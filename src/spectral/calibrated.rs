@@ -61,29 +61,59 @@ pub fn gaussian_acceleration_variance_m2_s4(
 const RESONANCE_LADDER: [f64; 7] = [0.25, 1.0, 4.0, 16.0, 64.0, 256.0, 1024.0];
 
 /// Eq 19 with Eq 15 and the histogram p_N: σ² = scale ∫ gain(n) p_N(n) dn
-/// [(m/s²)²], p_N constant within each bin, the integral over each bin by
-/// composite Gauss–Legendre with panel edges at the bin edges and on a
-/// geometric ladder around the resonance (the gain varies over ξn_j, often
-/// less than a bin width).
+/// [(m/s²)²] for `mode` ([`histogram_variance`] with Eq 17's gain and the
+/// mode's resonance).
 pub fn histogram_acceleration_variance_m2_s4(
     mode: &Mode,
     scale_n2: f64,
     pdf: &HistogramStepPdf,
+) -> f64 {
+    let resonance = Resonance {
+        frequency_hz: mode.frequency_hz,
+        damping_ratio: mode.damping_ratio,
+    };
+    histogram_variance(
+        scale_n2,
+        pdf,
+        |n| acceleration_gain_per_kg2(mode, n),
+        &[resonance],
+    )
+}
+
+/// A peak of a gain: its frequency \[Hz\] and damping ratio (its half-width
+/// over its frequency) \[-\].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Resonance {
+    pub frequency_hz: f64,
+    pub damping_ratio: f64,
+}
+
+/// σ² = scale ∫ gain(n) p_N(n) dn for a histogram p_N and any `gain` (|H_a|²
+/// \[1/kg²\]: Eq 17's ×(2πn)⁴, or a mode with its damper's), p_N constant
+/// within each bin, the integral over each bin by composite Gauss–Legendre
+/// with panel edges at the bin edges and on a geometric ladder around each
+/// of `resonances` (the gain varies over ξn_j there, often less than a bin
+/// width).
+pub fn histogram_variance(
+    scale_n2: f64,
+    pdf: &HistogramStepPdf,
+    gain: impl Fn(f64) -> f64,
+    resonances: &[Resonance],
 ) -> f64 {
     let bins = pdf.density_per_hz.len();
     if bins == 0 {
         return 0.0;
     }
     let (lo, hi) = (pdf.edge_hz(0).max(0.0), pdf.edge_hz(bins));
-    let mut edges: Vec<f64> = (0..=bins)
-        .map(|k| pdf.edge_hz(k))
-        .filter(|&x| x >= lo)
-        .collect();
-    let half_width = mode.damping_ratio * mode.frequency_hz;
-    edges.push(mode.frequency_hz);
-    for step in RESONANCE_LADDER {
-        edges.push(mode.frequency_hz - step * half_width);
-        edges.push(mode.frequency_hz + step * half_width);
+    let mut edges: Vec<f64> = (0..=bins).map(|k| pdf.edge_hz(k)).collect();
+    for resonance in resonances {
+        let centre = resonance.frequency_hz;
+        let half_width = resonance.damping_ratio.max(1e-6) * centre;
+        edges.push(centre);
+        for step in RESONANCE_LADDER {
+            edges.push(centre - step * half_width);
+            edges.push(centre + step * half_width);
+        }
     }
     edges.retain(|&x| x >= lo && x <= hi);
     edges.sort_unstable_by(f64::total_cmp);
@@ -96,7 +126,7 @@ pub fn histogram_acceleration_variance_m2_s4(
             0.0
         }
     };
-    scale_n2 * quadrature::composite(&edges, |n| acceleration_gain_per_kg2(mode, n) * density(n))
+    scale_n2 * quadrature::composite(&edges, |n| gain(n) * density(n))
 }
 
 #[cfg(test)]

@@ -53,6 +53,25 @@ fn simulated_sigma_with_the_damper_is_the_2dof_eq_19() {
         if m == 1 {
             assert!(bare > 2.0 * spectral);
         }
+        // the calibrated M-GESM with the damper (the simulated step frequencies'
+        // fit and histogram through the 2-DOF |H_a|²) predicts the same σ
+        let calibrated = &result["calibrated_mgesm"];
+        for variant in ["gaussian", "histogram"] {
+            let damped = calibrated["with_tmd"][variant]["sigma_m_s2"]
+                .as_f64()
+                .unwrap();
+            let undamped = calibrated[variant]["sigma_m_s2"].as_f64().unwrap();
+            assert!(
+                (sim / damped - 1.0).abs() < tolerance,
+                "mode {m}: simulated {sim} ± {se} against calibrated {variant} {damped}"
+            );
+            // on the ideal bridge the damper lowers it (on De Gasperi at ρ 0.3 the
+            // resonance is in the pdf's tail, and the lower of the damper's two
+            // peaks lies nearer the crowd's mean step: σ may rise)
+            if m == 1 {
+                assert!(undamped > 2.0 * damped, "{variant}: {damped} vs {undamped}");
+            }
+        }
         // the stroke's rms against its 2-DOF integral: the simulation reports
         // no standard error for it; its run-to-run scatter is the response's,
         // so the same four standard errors and bias, doubled, bound it
