@@ -365,6 +365,16 @@ test("the Simulate panel runs with the damper: the page's simulation equals the 
   close(r.acceleration.a_max_mean_m_s2, n.acceleration.a_max_mean_m_s2, "simulated a_max with the damper");
   close(r.tmd_stroke.rms_m, n.tmd_stroke.rms_m, "simulated stroke rms");
   close(r.mgesm.with_tmd.sigma_m_s2, n.mgesm.with_tmd.sigma_m_s2, "the 2-DOF M-GESM σ beside it");
+  close(r.calibrated_mgesm.with_tmd.histogram.sigma_m_s2, n.calibrated_mgesm.with_tmd.histogram.sigma_m_s2, "the calibrated 2-DOF σ");
+  // the table shows them beside the simulated a_max, and the stroke in mm
+  await page.waitForFunction(() => Number(document.body.dataset.simPlots) >= 1 && document.querySelector("#sim-plot-amax .u-legend"));
+  const cell = async (column) => Number(await page.getAttribute(`#sim-table tbody tr td[data-column="${column}"]`, "data-value"));
+  assert.equal(await cell("mgesm_tmd"), r.mgesm.with_tmd.a_max_m_s2);
+  assert.equal(await cell("calibrated_gaussian_tmd"), r.calibrated_mgesm.with_tmd.gaussian.a_max_m_s2);
+  assert.equal(await cell("calibrated_histogram_tmd"), r.calibrated_mgesm.with_tmd.histogram.a_max_m_s2);
+  assert.equal(await cell("tmd_stroke_rms_mm"), r.tmd_stroke.rms_m * 1000);
+  const labels = await page.$$eval("#sim-plot-amax .u-legend .u-label", (ls) => ls.map((l) => l.textContent));
+  for (const label of ["M-GESM + TMD", "calibrated M-GESM (fit) + TMD"]) assert.ok(labels.includes(label), `a_max plot has ${label}: ${labels}`);
 });
 
 test("a lateral mode's damper and required damping (HiVOSS lateral, lock-in) as the CLI has them; simulate's word on it", async () => {

@@ -72,6 +72,10 @@ function drawAmax(mode, modeIndex, assessment) {
   const spectral = (r) => assessment.modes[modeIndex].results[spectralIndex(assessment, r.density_ped_m2)];
   // the methods the assessment has for this mode (a lateral mode: the HiVOSS SDOF only)
   const methods = METHODS.filter((m) => m.key !== "hivoss_sdof_without_psi" && results.every((r) => hasMethod(m, spectral(r) ?? {})));
+  // with a damper the runs are the 2-DOF system's: the M-GESM and the calibrated curves beside them are too
+  const damper = Boolean(mode.tmd);
+  const withDamper = (label) => (damper ? `${label} + TMD` : label);
+  const calibrated = (r) => (damper ? r.calibrated_mgesm?.with_tmd : r.calibrated_mgesm);
   draw("sim-plot-amax", {
     xLabel: "ρ [ped/m²]",
     yLabel: "a_max [m/s²]",
@@ -81,16 +85,18 @@ function drawAmax(mode, modeIndex, assessment) {
     series: [
       { label: "simulated mean", stroke: "#111", width: 2.5 },
       { label: "simulated 95 %", stroke: "#111", dash: DASHED },
-      { label: "calibrated M-GESM (fit)", stroke: "#16a085", dash: DOTTED },
-      { label: "calibrated M-GESM (pdf)", stroke: "#8e44ad", dash: DOTTED },
+      { label: withDamper("calibrated M-GESM (fit)"), stroke: "#16a085", dash: DOTTED },
+      { label: withDamper("calibrated M-GESM (pdf)"), stroke: "#8e44ad", dash: DOTTED },
+      ...(damper ? [{ label: "M-GESM + TMD", stroke: "#c0392b", width: 2 }] : []),
       ...methods.map((m) => ({ label: m.short, stroke: m.color, dash: m.dash, width: 1.5 })),
     ],
     data: [
       results.map((r) => r.density_ped_m2),
       results.map((r) => r.acceleration.a_max_mean_m_s2),
       results.map((r) => r.acceleration.a_max_p95_m_s2),
-      results.map((r) => r.calibrated_mgesm?.gaussian.a_max_m_s2 ?? null),
-      results.map((r) => r.calibrated_mgesm?.histogram.a_max_m_s2 ?? null),
+      results.map((r) => calibrated(r)?.gaussian.a_max_m_s2 ?? null),
+      results.map((r) => calibrated(r)?.histogram.a_max_m_s2 ?? null),
+      ...(damper ? [results.map((r) => r.mgesm?.with_tmd?.a_max_m_s2 ?? null)] : []),
       ...methods.map((m) => results.map((r) => methodValue(m, spectral(r)) ?? null)),
     ],
   });

@@ -1,10 +1,14 @@
 // The simulated results table: per mode and density the runs, the simulated
 // step-frequency statistics beside Table 4's, the simulated peaks and σ, and
-// the M-GESM beside the calibrated M-GESM (simulated fit, simulated pdf).
+// the M-GESM beside the calibrated M-GESM (simulated fit, simulated pdf), and with a damper
+// the same through the 2-DOF system and the damper's stroke.
 import { formatNumber } from "../methods.js";
 import { el, modeRows } from "../results.js";
 
-/** The table's columns: header, tooltip, value of a simulated density result. */
+const millimetres = (m) => (m === undefined ? undefined : m * 1000);
+
+/** The table's columns: header, tooltip, value of a simulated density result (`crowd`: crowd
+ * traffic only; `damper`: shown when a mode has a damper, whose runs are then the 2-DOF system's). */
 export const SIMULATION_COLUMNS = [
   { key: "runs", head: "runs", value: (r) => r.runs },
   { key: "step_mean", head: "n_m sim [Hz]", title: "mean step frequency, simulated (Gaussian fit)", value: (r) => r.step_frequency.mean_hz },
@@ -19,6 +23,11 @@ export const SIMULATION_COLUMNS = [
   { key: "mgesm", head: "M-GESM a_max", title: "Table 4 Gaussian (Eq 15, 19-21)", value: (r) => r.mgesm?.a_max_m_s2 },
   { key: "calibrated_gaussian", head: "calibrated (fit)", title: "M-GESM with the simulated mean and std", value: (r) => r.calibrated_mgesm?.gaussian.a_max_m_s2 },
   { key: "calibrated_histogram", head: "calibrated (pdf)", title: "M-GESM with the simulated step-frequency pdf itself", value: (r) => r.calibrated_mgesm?.histogram.a_max_m_s2 },
+  { key: "mgesm_tmd", head: "M-GESM + TMD", title: "the Table 4 M-GESM through the 2-DOF transfer function of the mode and its damper", value: (r) => r.mgesm?.with_tmd?.a_max_m_s2, damper: true },
+  { key: "calibrated_gaussian_tmd", head: "calibrated + TMD (fit)", title: "the calibrated M-GESM (simulated mean and std) with the damper", value: (r) => r.calibrated_mgesm?.with_tmd?.gaussian.a_max_m_s2, damper: true },
+  { key: "calibrated_histogram_tmd", head: "calibrated + TMD (pdf)", title: "the calibrated M-GESM (simulated pdf) with the damper", value: (r) => r.calibrated_mgesm?.with_tmd?.histogram.a_max_m_s2, damper: true },
+  { key: "tmd_stroke_rms_mm", head: "stroke rms sim [mm]", title: "the damper's displacement relative to the deck, rms over the runs", value: (r) => millimetres(r.tmd_stroke?.rms_m), damper: true },
+  { key: "tmd_stroke_spectral_rms_mm", head: "stroke rms 2-DOF [mm]", title: "its 2-DOF prediction (Eq 19 with the stroke's transfer function)", value: (r) => millimetres(r.tmd_stroke?.spectral_rms_m), damper: true },
   { key: "crowd_speed", head: "crowd v [m/s]", title: "crowd: mean speed over T_full", value: (r) => r.crowd?.speed_mean_m_s, crowd: true },
   { key: "crowd_density", head: "deck ρ", title: "crowd: mean deck density over T_full [ped/m²]", value: (r) => r.crowd?.deck_density_mean_ped_m2, crowd: true },
   { key: "full_occupancy", head: "T_full [s]", title: "crowd: mean full-occupancy time", value: (r) => r.crowd?.full_occupancy_s, crowd: true },
@@ -26,7 +35,8 @@ export const SIMULATION_COLUMNS = [
 
 /** Renders the simulate `report` (the core's) as a table into `container`. */
 export function renderSimulationTable(container, report) {
-  const columns = SIMULATION_COLUMNS.filter((c) => !c.crowd || report.traffic === "crowd");
+  const damped = report.modes.some((m) => m.tmd);
+  const columns = SIMULATION_COLUMNS.filter((c) => (!c.crowd || report.traffic === "crowd") && (!c.damper || damped));
   const table = el("table", "results-table sim-table");
   const head = table.createTHead().insertRow();
   for (const text of ["Mode", "ρ [ped/m²]"]) head.append(el("th", "", text));
