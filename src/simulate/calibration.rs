@@ -142,7 +142,7 @@ fn damped_histogram_variance_m2_s4(system: &TwoDof, scale_n2: f64, pdf: &Histogr
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::numeric::quadrature::uniform;
+    use crate::spectral::calibrated::tests::gaussian_histogram;
     use crate::spectral::response::tests::de_gasperi;
 
     /// De Gasperi (2.17 Hz, 51 000 kg, ξ 0.005) with a damper of mass ratio
@@ -154,20 +154,6 @@ mod tests {
         let damper_hz = mode.frequency_hz / (1.0 + mass_ratio);
         let system = TwoDof::new(&mode, mass_ratio, damper_hz, zeta, 1.0);
         (mode, system)
-    }
-
-    /// A histogram of the exact bin averages of `pdf` over `bins` bins of `width` from `lower`.
-    fn binned(pdf: GaussianStepPdf, lower: f64, width: f64, bins: usize) -> HistogramStepPdf {
-        HistogramStepPdf {
-            lower_hz: lower,
-            bin_width_hz: width,
-            density_per_hz: (0..bins)
-                .map(|k| {
-                    let a = lower + k as f64 * width;
-                    uniform(a, a + width, 4, |n| pdf.density_per_hz(n)) / width
-                })
-                .collect(),
-        }
     }
 
     #[test]
@@ -183,7 +169,7 @@ mod tests {
         let exact = damped_gaussian_variance_m2_s4(&system, 952_560.0, pdf);
         let error = |width: f64| {
             let bins = (2.0 / width).round() as usize;
-            let h = binned(pdf, 0.8, width, bins);
+            let h = gaussian_histogram(pdf, 0.8, width, bins);
             (damped_histogram_variance_m2_s4(&system, 952_560.0, &h) / exact - 1.0).abs()
         };
         let (coarse, medium, fine) = (error(0.04), error(0.01), error(0.0025));

@@ -130,7 +130,7 @@ pub fn histogram_variance(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::numeric::quadrature::uniform;
     use crate::spectral::response::tests::de_gasperi;
@@ -138,7 +138,7 @@ mod tests {
 
     /// The exact bin averages of a Gaussian: (Φ(b) − Φ(a)) / width, Φ by a fine
     /// independent quadrature of the Gaussian density.
-    fn gaussian_histogram(
+    pub(crate) fn gaussian_histogram(
         pdf: GaussianStepPdf,
         lower: f64,
         width: f64,
