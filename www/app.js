@@ -160,6 +160,10 @@ function resolvedState() {
   return { state, shapeErrors, unread };
 }
 
+/** Reads the form, asks the core and shows the results: the table, warnings and verdicts in this
+ * task, the codes, lateral modes, remedies, calc sheet and Simulate panel in the next (dropped when
+ * a newer update came first), then the plots; `data-state` is "ready" once all but the plots are
+ * on screen. Resolves when the second task has run (at once for an invalid input). */
 function update() {
   const started = performance.now();
   updates += 1;
@@ -187,6 +191,14 @@ function update() {
   renderTable($("results-table"), report);
   renderWarnings($("warnings-panel"), $("warnings"), report);
   renderVerdicts($("verdicts"), byTrafficClass);
+  const generation = updates;
+  const tableMs = performance.now() - started;
+  return nextTask().then(() => generation === updates && showTheRest({ state, input, report, ukNaLimit, tableMs }));
+}
+
+/** The second half of `update`: what follows the table, in a task of its own. */
+function showTheRest({ state, input, report, ukNaLimit, tableMs }) {
+  const started = performance.now();
   renderCodes($("codes-panel"), $("code-verdicts"), $("code-tables"), report);
   renderLateral($("lateral-panel"), $("lateral-table"), $("lateral-legend"), $("lateral-code-tables"), report);
   renderRemedies(report, assessInput(pedestrianMassProbe(input, state)));
@@ -199,8 +211,9 @@ function update() {
   $("plot-mode-label").hidden = report.modes.length < 2;
   fillSelect($("chart-density"), report.modes[0].results.map((r) => `${r.traffic_class ? r.traffic_class + " · " : ""}${formatNumber(r.density_ped_m2)} ped/m²`), true);
   document.body.dataset.state = "ready";
-  // for the browser benchmark and the e2e: from reading the form to the results on screen
-  (window.footbridgeTimings ??= {}).lastResultMs = performance.now() - started;
+  // for the browser benchmark and the e2e: from reading the form to the results on screen (the two
+  // tasks' own time, not the wait between them)
+  (window.footbridgeTimings ??= {}).lastResultMs = tableMs + performance.now() - started;
   valid = true;
   refreshSimulation();
   computePlots(input, updates);
@@ -324,7 +337,7 @@ async function main() {
   await nextTask();
   simulationPlan(simulationInput(state)); // the Simulate panel's estimate
   await nextTask();
-  update();
+  await update();
   if (state.sim.autorun) startSimulation(); // ?run=1: the link starts its simulation
   // for the browser benchmark: from navigation start to the first result on screen
   Object.assign((window.footbridgeTimings ??= {}), { coreLoadedMs, firstResultMs: performance.now() });
