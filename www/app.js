@@ -18,6 +18,7 @@ import { formatNumber } from "./methods.js";
 import { showStatus, errorText, isInternal } from "./status.js";
 import { startOffline } from "./offline.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
+import { nextTask } from "./tasks.js";
 
 const DEBOUNCE_MS = 150;
 const $ = (id) => document.getElementById(id);
@@ -43,9 +44,6 @@ const plotsModule = () => import("./plots.js");
 const exportModule = () => import("./export.js");
 const filesModule = () => import("./files.js");
 
-/** Ends the current task and resumes in a new one, so the page can paint and answer input between
- * two steps of its rendering (scheduler.yield where Chromium has it, else a zero timeout). */
-const nextTask = () => (globalThis.scheduler?.yield ? globalThis.scheduler.yield() : new Promise((resolve) => setTimeout(resolve, 0)));
 
 let drawing = 0; // the latest drawPlots call; an older one stops at its next step
 

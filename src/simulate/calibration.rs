@@ -142,7 +142,7 @@ fn damped_histogram_variance_m2_s4(system: &TwoDof, scale_n2: f64, pdf: &Histogr
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::spectral::calibrated::tests::gaussian_histogram;
+    use crate::spectral::calibrated::tests::{assert_converges_to, TABLE_4_B27_RHO03};
     use crate::spectral::response::tests::de_gasperi;
 
     /// De Gasperi (2.17 Hz, 51 000 kg, ξ 0.005) with a damper of mass ratio
@@ -158,24 +158,13 @@ mod tests {
 
     #[test]
     fn the_damped_histogram_converges_to_the_damped_gaussian() {
-        // Table 4 at B 2.7 m, ρ 0.3 (1.7894, 0.1042 Hz): the Gaussian's 2-DOF
-        // integral (its own panels) against the histogram's bin-by-bin one;
-        // piecewise-constant bins: error O(width²)
+        // the Gaussian's 2-DOF integral (its own panels) against the
+        // histogram's bin-by-bin one, as the bare mode's test has it
         let (_, system) = damped_de_gasperi(0.02);
-        let pdf = GaussianStepPdf {
-            mean_hz: 1.7894,
-            std_hz: 0.1042,
-        };
-        let exact = damped_gaussian_variance_m2_s4(&system, 952_560.0, pdf);
-        let error = |width: f64| {
-            let bins = (2.0 / width).round() as usize;
-            let h = gaussian_histogram(pdf, 0.8, width, bins);
-            (damped_histogram_variance_m2_s4(&system, 952_560.0, &h) / exact - 1.0).abs()
-        };
-        let (coarse, medium, fine) = (error(0.04), error(0.01), error(0.0025));
-        assert!(medium < coarse / 8.0, "{coarse} {medium}");
-        assert!(fine < medium / 8.0, "{medium} {fine}");
-        assert!(medium < 5e-3, "0.01-Hz bins within 0.5 %: {medium}");
+        let exact = damped_gaussian_variance_m2_s4(&system, 952_560.0, TABLE_4_B27_RHO03);
+        assert_converges_to(exact, |h| {
+            damped_histogram_variance_m2_s4(&system, 952_560.0, h)
+        });
     }
 
     #[test]

@@ -138,7 +138,7 @@ pub(crate) mod tests {
 
     /// The exact bin averages of a Gaussian: (Φ(b) − Φ(a)) / width, Φ by a fine
     /// independent quadrature of the Gaussian density.
-    pub(crate) fn gaussian_histogram(
+    fn gaussian_histogram(
         pdf: GaussianStepPdf,
         lower: f64,
         width: f64,
@@ -189,28 +189,35 @@ pub(crate) mod tests {
         assert!((got / white - 1.0).abs() < 0.01, "{got} vs {white}");
     }
 
-    #[test]
-    fn gaussian_histogram_converges_to_the_gaussian() {
-        // Table 4 at B 2.7 m, ρ 0.3 (1.7894, 0.1042 Hz) on De Gasperi: the
-        // resonance 3.6 std above the mean, where a histogram's steps matter most.
-        let mode = de_gasperi();
-        let pdf = GaussianStepPdf {
-            mean_hz: 1.7894,
-            std_hz: 0.1042,
-        };
-        let exact = gaussian_acceleration_variance_m2_s4(&mode, 952_560.0, pdf);
+    /// Table 4 at B 2.7 m, ρ 0.3 on De Gasperi: the resonance 3.6 std above
+    /// the mean, where a histogram's steps matter most.
+    pub(crate) const TABLE_4_B27_RHO03: GaussianStepPdf = GaussianStepPdf {
+        mean_hz: 1.7894,
+        std_hz: 0.1042,
+    };
+
+    /// Asserts that `variance` of the exact bin averages of [`TABLE_4_B27_RHO03`]
+    /// converges to `exact` as a piecewise-constant density does: error
+    /// O(width²), so ÷16 per ÷4 of the width, and 0.01-Hz bins (the
+    /// simulation's) within 0.5 %.
+    pub(crate) fn assert_converges_to(exact: f64, variance: impl Fn(&HistogramStepPdf) -> f64) {
         let error = |width: f64| {
             let bins = (2.0 / width).round() as usize;
-            let h = gaussian_histogram(pdf, 0.8, width, bins);
-            (histogram_acceleration_variance_m2_s4(&mode, 952_560.0, &h) / exact - 1.0).abs()
+            let h = gaussian_histogram(TABLE_4_B27_RHO03, 0.8, width, bins);
+            (variance(&h) / exact - 1.0).abs()
         };
         let (coarse, medium, fine) = (error(0.04), error(0.01), error(0.0025));
-        // piecewise-constant density: error O(width²), so ÷16 per ÷4 of the width
         assert!(medium < coarse / 8.0, "{coarse} {medium}");
         assert!(fine < medium / 8.0, "{medium} {fine}");
-        assert!(
-            medium < 5e-3,
-            "0.01-Hz bins (the simulation's) within 0.5 %: {medium}"
-        );
+        assert!(medium < 5e-3, "0.01-Hz bins within 0.5 %: {medium}");
+    }
+
+    #[test]
+    fn gaussian_histogram_converges_to_the_gaussian() {
+        let mode = de_gasperi();
+        let exact = gaussian_acceleration_variance_m2_s4(&mode, 952_560.0, TABLE_4_B27_RHO03);
+        assert_converges_to(exact, |h| {
+            histogram_acceleration_variance_m2_s4(&mode, 952_560.0, h)
+        });
     }
 }

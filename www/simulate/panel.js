@@ -11,6 +11,7 @@ import { showStatus, errorText, errorValue, isInternal } from "../status.js";
 import { runPool, jobsOf, poolSize } from "./pool.js";
 import { planSeconds, runSeconds, remainingSeconds, clock } from "./estimate.js";
 import { renderSimulationTable } from "./simtable.js";
+import { nextTask } from "../tasks.js";
 
 /** The most runs per density the panel offers (the command line allows 10 000). */
 export const MAX_BROWSER_RUNS = 100;
@@ -136,7 +137,7 @@ async function redraw(sim) {
   }
   sim.report = report;
   // the aggregation and the table in tasks of their own: the main thread stays under 50 ms a task
-  await new Promise((resolve) => setTimeout(resolve, 0));
+  await nextTask();
   if (sim !== current) return;
   renderSimulationTable($("sim-table"), report);
   const modeSelect = $("sim-mode");
@@ -237,8 +238,6 @@ export function startSimulation() {
   sim.pool.finished.then((outcome) => finish(sim, outcome === "done" ? "done" : outcome));
   sim.references = spectralReferences(coreInput(state), input.bridge);
 }
-
-const nextTask = () => new Promise((resolve) => setTimeout(resolve, 0));
 
 /** What the plots draw beside the runs: the core's assessment with spectra of the calculator's
  * input and the Eq 11 speed curve of the deck (`assess` at SPEED_CURVE_DENSITIES, ten densities a
