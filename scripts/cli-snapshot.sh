@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Writes the CLI's JSON for every examples/*.json into OUT_DIR: assess, assess --spectra,
 # chart, and simulate with 2 runs (each example as given, and with the agent-based crowd
-# on a 120-s record). Two snapshots of two builds compare with `diff -r`: a change of
-# layout must leave them byte-identical.
+# on a 120-s record); and for every validation case's input (tests/cases/*.json) assess,
+# assess --spectra and chart. Two snapshots of two builds compare with `diff -r`: a change
+# of layout must leave them byte-identical.
 #   scripts/cli-snapshot.sh path/to/footbridge OUT_DIR
 set -euo pipefail
 bin=$1 out=$2
@@ -34,5 +35,14 @@ PY
     "$bin" simulate "$out/$name.simulate-$traffic.input.json" --quiet \
       > "$out/$name.simulate-$traffic.json" 2>&1 || true
   done
+done
+for case in tests/cases/*.json; do
+  name=case-$(basename "$case" .json)
+  python3 -c 'import json, sys; print(json.dumps(json.load(open(sys.argv[1]))["input"]))' \
+    "$case" > "$out/$name.assess.input.json"
+  "$bin" assess "$out/$name.assess.input.json" > "$out/$name.assess.json" 2>&1 || true
+  "$bin" assess "$out/$name.assess.input.json" --spectra > "$out/$name.spectra.json" 2>&1 || true
+  "$bin" chart "$out/$name.assess.input.json" --from 1 --to 5 --points 41 \
+    > "$out/$name.chart.json" 2>&1 || true
 done
 echo "snapshot of $(ls "$out" | wc -l) files in $out"

@@ -26,6 +26,7 @@ pub mod spectral;
 pub mod study;
 pub mod timedomain;
 pub mod trajectory;
+pub mod warning;
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 

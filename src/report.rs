@@ -1,29 +1,34 @@
 //! The assessment report: what `assess` and `chart` return, serialised with
-//! the field names the CLI, the page and the tests share.
+//! the field names the CLI, the page and the tests share. Every method's and
+//! every code's result is one [`Check`] (its own numbers, its required
+//! damping, its result with the damper), held by key in the order of the
+//! method and code tables, so a new method or code adds no field here.
 
 use crate::bridge::Direction;
 use crate::error::Error;
-use crate::guidelines::classes::{ComfortClass, TrafficClass};
-use crate::guidelines::lock_in::LockInResult;
-use crate::guidelines::setra::{ComfortLevel, SetraResult};
-use crate::guidelines::uk_na::UkNaResult;
-use crate::guidelines::uk_na_damper::UkNaWithDamper;
-use crate::guidelines::uk_na_lateral::LateralStabilityWithDamper;
+use crate::guidelines::classes::TrafficClass;
 use crate::remedies::pedestrian_mass::PedestrianMassResult;
 use crate::remedies::required_damping::RequiredDamping;
-use crate::remedies::tmd::{DamperReport, SdofWithDamper, SpectralWithDamper, Stroke};
+use crate::remedies::tmd::{DamperReport, Stroke};
 use crate::remedies::Target;
-use serde::Serialize;
+use serde::ser::SerializeMap;
+use serde::{Serialize, Serializer};
+use serde_json::Value;
+
+pub use crate::warning::Warning;
 
 /// `assess` output: per mode, per density, every method.
 #[derive(Debug, Clone, Serialize)]
 pub struct Report {
     pub modes: Vec<ModeReport>,
     /// Every distinct warning of the results, once.
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Warning>,
     /// The target the required damping is solved for, when the input gives one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub target: Option<Target>,
+    /// The methods of the assessment, in the order of `results[j]`: what a
+    /// boundary needs to show their columns (key, name, source, unit, direction).
+    pub methods: Vec<MethodInfo>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -41,98 +46,116 @@ pub struct ModeReport {
     pub spectra: Option<ModeSpectra>,
     /// The design codes' checks of this mode, when the input asks for any.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub codes: Option<ModeCodes>,
+    pub codes: Option<Keyed>,
     /// The tuned mass damper on this mode, when the input sets one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tmd: Option<DamperReport>,
 }
 
-/// Each requested design code's check of one mode, with its verdict.
-#[derive(Debug, Clone, Serialize)]
-pub struct ModeCodes {
-    /// Sétra 2006, vertical or lateral as the mode is (with its required
-    /// damping and the damper's effect when the input asks for them).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub setra: Option<SetraCheck>,
-    /// UK NA to BS EN 1991-2, NA.2.44: vertical, or NA.2.44.7 for a lateral
-    /// mode (with its required damping and the damper's effect when the input
-    /// asks for them).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub uk_na: Option<UkNaCheck>,
+/// What the report and the page say of a method: `key` is its field in
+/// `results[j]` and the stem of its chart curves.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MethodInfo {
+    /// The field of `modes[i].results[j]` (`"mgesm"`).
+    pub key: &'static str,
+    /// Its name for a column heading (`"M-GESM"`).
+    pub name: &'static str,
+    /// The equations or clauses it follows (`"Eq 15-21, Table 4"`).
+    pub source: &'static str,
+    /// What it reports, in words.
+    pub quantity: &'static str,
+    /// The unit of its `a_max_m_s2` (empty for a check without an acceleration).
+    pub unit: &'static str,
+    /// The modes it applies to.
+    pub direction: Direction,
+    /// The names of its curves in the design chart (`"mgesm_m_s2"`), in the
+    /// order [`Method::chart_values`] gives their values; none for a method
+    /// the chart leaves out.
+    pub chart_curves: &'static [&'static str],
 }
 
-/// The Sétra check, with what the remedies add to it: nothing unless the
-/// input has a `target` (the required damping) or a damper (`with_tmd`).
+/// One method's or one code's check, with what the remedies add to it:
+/// nothing unless the input has a `target` (the required damping) or a
+/// damper (`with_tmd`).
 #[derive(Debug, Clone, Serialize)]
-pub struct SetraCheck {
+pub struct Check<R, D> {
     #[serde(flatten)]
-    pub check: SetraResult,
-    /// The damping that meets the target, when the input gives one and Sétra requires a case.
-    #[serde(flatten)]
-    pub required_damping: Option<RequiredDamping>,
-    /// With the mode's damper: the case's largest 2-DOF steady-state response and equivalent damping.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub with_tmd: Option<SetraWithDamper>,
-}
-
-/// Lock-in of a lateral mode, with what the remedies add to it: with a
-/// `target`, the damping at which the crowd is the critical number; with a
-/// damper, the critical number at the equivalent damping ratio.
-#[derive(Debug, Clone, Serialize)]
-pub struct LockInCheck {
-    #[serde(flatten)]
-    pub result: LockInResult,
-    /// ξ_L of [`crate::guidelines::lock_in::critical_damping_ratio`], or why there is none.
+    pub result: R,
+    /// The damping that meets the target, when the input gives one.
     #[serde(flatten)]
     pub required_damping: Option<RequiredDamping>,
+    /// With the mode's damper.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub with_tmd: Option<LockInWithDamper>,
+    pub with_tmd: Option<D>,
 }
 
-/// `results[j].lock_in.with_tmd`: Dallard's critical number at the
-/// equivalent damping ratio of structure and damper.
-#[derive(Debug, Clone, Serialize)]
-pub struct LockInWithDamper {
-    pub critical_pedestrians: f64,
-    pub stable: bool,
-    /// ξ_eq = 1/(2·M·max|H_a|).
-    pub equivalent_damping_ratio: f64,
+/// One entry of [`Keyed`]: a method's result at one density (or a code's
+/// check of one mode) under its key, as the report writes it.
+#[derive(Debug, Clone)]
+pub struct KeyedResult {
+    pub key: &'static str,
+    /// The peak acceleration at the mode's damping \[m/s²\]; `None` for a
+    /// check without one (lock-in).
+    pub a_max_m_s2: Option<f64>,
+    /// The whole [`Check`] as JSON.
+    pub body: Value,
 }
 
-/// The UK NA check, with what the remedies add to it: nothing unless the
-/// input has a `target` (the required damping) or a damper (`with_tmd`).
-#[derive(Debug, Clone, Serialize)]
-pub struct UkNaCheck {
-    #[serde(flatten)]
-    pub check: UkNaResult,
-    /// The damping that meets the target, when the input gives one and the
-    /// check computed a case (searched up to the end of Figure NA.9).
-    #[serde(flatten)]
-    pub required_damping: Option<RequiredDamping>,
-    /// With the mode's damper: a vertical mode's loads at the frequency where
-    /// the mode with its damper responds most; a lateral mode's stability at
-    /// the equivalent damping ratio.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub with_tmd: Option<UkNaDamped>,
+impl KeyedResult {
+    /// The entry of `check` under `key`.
+    pub fn new(key: &'static str, a_max_m_s2: Option<f64>, check: &impl Serialize) -> Self {
+        KeyedResult {
+            key,
+            a_max_m_s2,
+            // a serialisation failure (never seen: the checks are plain data)
+            // becomes null, which `to_checked_value` refuses by field
+            body: serde_json::to_value(check).unwrap_or(Value::Null),
+        }
+    }
+
+    /// The value at `path` (`"with_tmd.a_max_m_s2"`), when there is one.
+    pub fn field(&self, path: &str) -> Option<&Value> {
+        path.split('.')
+            .try_fold(&self.body, |value, name| value.get(name))
+    }
+
+    /// The number at `path`, when there is one.
+    pub fn number(&self, path: &str) -> Option<f64> {
+        self.field(path).and_then(Value::as_f64)
+    }
+
+    /// The text at `path` (a comfort class, a verdict's result), when there is one.
+    pub fn text(&self, path: &str) -> Option<&str> {
+        self.field(path).and_then(Value::as_str)
+    }
 }
 
-/// `modes[i].codes.uk_na.with_tmd`, as the mode's direction has it.
-#[derive(Debug, Clone, Serialize)]
-#[serde(untagged)]
-pub enum UkNaDamped {
-    Vertical(UkNaWithDamper),
-    Lateral(LateralStabilityWithDamper),
+/// The results of a table's methods or codes in table order, serialised as
+/// one field each (`"mgesm": {...}`).
+#[derive(Debug, Clone, Default)]
+pub struct Keyed(pub Vec<KeyedResult>);
+
+impl Keyed {
+    /// The entry under `key`.
+    pub fn get(&self, key: &str) -> Option<&KeyedResult> {
+        self.0.iter().find(|r| r.key == key)
+    }
 }
 
-/// `modes[i].codes.setra.with_tmd`.
-#[derive(Debug, Clone, Serialize)]
-pub struct SetraWithDamper {
-    pub a_max_m_s2: f64,
-    /// ξ_eq = 1/(2·M_loaded·max|H_a|), structure and damper together.
-    pub equivalent_damping_ratio: f64,
-    /// Sétra's comfort level of `a_max_m_s2`.
-    pub comfort: ComfortLevel,
+impl Serialize for Keyed {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for entry in &self.0 {
+            map.serialize_entry(entry.key, &entry.body)?;
+        }
+        map.end()
+    }
 }
+
+/// The methods' results at one density.
+pub type MethodResults = Keyed;
+/// The design codes' checks of one mode.
+pub type ModeCodes = Keyed;
 
 #[derive(Debug, Clone, Serialize)]
 pub struct DensityResult {
@@ -146,96 +169,25 @@ pub struct DensityResult {
     /// The crowd's modal mass and the loaded frequency, when the input has `pedestrian_mass`.
     #[serde(flatten)]
     pub pedestrian_mass: Option<PedestrianMassResult>,
-    /// HiVOSS SDOF: vertical, or lateral (35 N, the lateral ψ and classes) for a lateral mode.
-    pub hivoss_sdof: SdofResult,
-    /// Vertical modes only (Table 1 is vertical): absent for a lateral mode.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub hivoss_rs: Option<ResponseSpectraResult>,
-    /// Vertical modes only (the coherence is vertical): absent for a lateral mode.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub gesm: Option<GesmResult>,
-    /// Vertical modes only (Table 4 is vertical): absent for a lateral mode.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub mgesm: Option<MgesmResult>,
-    /// Lateral modes only: lock-in after Dallard et al. (2001).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub lock_in: Option<LockInCheck>,
+    /// Every method of the mode's direction, by key (`hivoss_sdof`, `mgesm`, `lock_in`, …).
+    #[serde(flatten)]
+    pub methods: MethodResults,
     /// The damper's stroke under the M-GESM force, when the mode has a damper.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tmd_stroke: Option<Stroke>,
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Warning>,
 }
 
-#[derive(Debug, Clone, Serialize)]
-pub struct SdofResult {
-    pub a_max_m_s2: f64,
-    /// The paper's printed Eq 23 (ψ omitted), as its Figures 9 and 11 show.
-    pub a_max_without_psi_m_s2: f64,
-    pub psi: f64,
-    pub equivalent_pedestrians_per_m2: f64,
-    /// The vertical comfort class, or the lateral one for a lateral mode.
-    pub comfort_class: ComfortClass,
-    /// Lateral modes only: a_max > 0.1 m/s², whatever the class.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub lock_in_risk: Option<bool>,
-    /// The damping that meets the target, when the input gives one.
-    #[serde(flatten)]
-    pub required_damping: Option<RequiredDamping>,
-    /// With the mode's damper: its largest steady-state response and equivalent damping.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub with_tmd: Option<SdofWithDamper>,
-}
+impl DensityResult {
+    /// The result of the method `key`, when it applies to the mode.
+    pub fn method(&self, key: &str) -> Option<&KeyedResult> {
+        self.methods.get(key)
+    }
 
-#[derive(Debug, Clone, Serialize)]
-pub struct ResponseSpectraResult {
-    pub a_max_m_s2: f64,
-    pub sigma_m_s2: f64,
-    pub peak_factor: f64,
-    pub comfort_class: ComfortClass,
-    /// The damping that meets the target, when the input gives one.
-    #[serde(flatten)]
-    pub required_damping: Option<RequiredDamping>,
-    /// With the mode's damper: Eq 24-25 at the equivalent damping ratio of structure and damper.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub with_tmd: Option<SdofWithDamper>,
-}
-
-#[derive(Debug, Clone, Serialize)]
-pub struct GesmResult {
-    pub a_max_m_s2: f64,
-    pub sigma_m_s2: f64,
-    pub peak_factor: f64,
-    pub mean_step_hz: f64,
-    pub std_step_hz: f64,
-    /// χ of Eq 14 \[m²\].
-    pub admittance_m2: f64,
-    /// C of Eq 12 [1/m].
-    pub coherence_decay_per_m: f64,
-    pub modal_force_variance_n2: f64,
-    pub comfort_class: ComfortClass,
-    /// The damping that meets the target, when the input gives one.
-    #[serde(flatten)]
-    pub required_damping: Option<RequiredDamping>,
-    /// With the mode's damper, through the exact 2-DOF transfer function.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub with_tmd: Option<SpectralWithDamper>,
-}
-
-#[derive(Debug, Clone, Serialize)]
-pub struct MgesmResult {
-    pub a_max_m_s2: f64,
-    pub sigma_m_s2: f64,
-    pub peak_factor: f64,
-    pub mean_step_hz: f64,
-    pub std_step_hz: f64,
-    pub modal_force_variance_n2: f64,
-    pub comfort_class: ComfortClass,
-    /// The damping that meets the target, when the input gives one.
-    #[serde(flatten)]
-    pub required_damping: Option<RequiredDamping>,
-    /// With the mode's damper, through the exact 2-DOF transfer function.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub with_tmd: Option<SpectralWithDamper>,
+    /// The peak acceleration of the method `key` \[m/s²\], when it has one.
+    pub fn a_max_m_s2(&self, key: &str) -> Option<f64> {
+        self.method(key).and_then(|m| m.a_max_m_s2)
+    }
 }
 
 /// One-sided spectra of one mode on a shared frequency grid (`--spectra`).
@@ -270,7 +222,7 @@ pub struct MethodSpectra {
 pub struct ChartReport {
     pub frequency_hz: Vec<f64>,
     pub modes: Vec<ChartMode>,
-    pub warnings: Vec<String>,
+    pub warnings: Vec<Warning>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -283,23 +235,38 @@ pub struct ChartMode {
     #[serde(skip_serializing_if = "Direction::is_vertical")]
     pub direction: Direction,
     pub densities: Vec<ChartDensity>,
-    /// The design codes' curves, when the input asks for codes.
+    /// The design codes' curves (`setra_m_s2`, `uk_na_m_s2`), when the input
+    /// asks for codes: each code's governing a_max at every swept frequency
+    /// \[m/s²\] (each code takes its own crowd from its class, so the curves do
+    /// not depend on the input's densities), 0 where the code requires no
+    /// calculation; a code's curve is absent when its check is `incomplete`
+    /// over the sweep (the chart's warnings say so).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub codes: Option<ChartCodes>,
+    pub codes: Option<Curves>,
 }
 
-/// Each requested design code's governing a_max at every swept frequency
-/// [m/s²] (each code takes its own crowd from its class, so the curves do not
-/// depend on the input's densities): Sétra the case Table 2.5 requires, UK NA
-/// the largest of its walking group, jogging group and crowd; 0 where the code
-/// requires no calculation. `uk_na_m_s2` is absent when the UK NA check is
-/// `incomplete` (a log decrement above Figure NA.9; the chart's warnings say so).
-#[derive(Debug, Clone, Serialize)]
-pub struct ChartCodes {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub setra_m_s2: Option<Vec<f64>>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub uk_na_m_s2: Option<Vec<f64>>,
+/// Named curves over the chart's frequencies, in table order (`"mgesm_m_s2": [...]`).
+#[derive(Debug, Clone, Default)]
+pub struct Curves(pub Vec<(&'static str, Vec<f64>)>);
+
+impl Curves {
+    /// The curve `name`, when there is one.
+    pub fn get(&self, name: &str) -> Option<&[f64]> {
+        self.0
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, c)| c.as_slice())
+    }
+}
+
+impl Serialize for Curves {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for (name, curve) in &self.0 {
+            map.serialize_entry(name, curve)?;
+        }
+        map.end()
+    }
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -307,15 +274,9 @@ pub struct ChartDensity {
     pub density_ped_m2: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub traffic_class: Option<TrafficClass>,
-    pub hivoss_sdof_m_s2: Vec<f64>,
-    pub hivoss_sdof_without_psi_m_s2: Vec<f64>,
-    /// Empty (and left out) for a lateral mode, as the next two.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub hivoss_rs_m_s2: Vec<f64>,
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub gesm_m_s2: Vec<f64>,
-    #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub mgesm_m_s2: Vec<f64>,
+    /// Every method's curves that the mode's direction has (`hivoss_sdof_m_s2`, …).
+    #[serde(flatten)]
+    pub curves: Curves,
 }
 
 /// Every distinct item (a warning), once, in first-seen order.

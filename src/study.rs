@@ -299,9 +299,15 @@ pub fn summarize_response(results: &[JobResult]) -> Vec<ResponseSummary> {
                 continue;
             };
             // the study's bridges are vertical: every spectral method is there
-            let (Some(mgesm), Some(gesm), Some(rs)) =
-                (&spectral.mgesm, &spectral.gesm, &spectral.hivoss_rs)
-            else {
+            let a = |key| spectral.a_max_m_s2(key);
+            let sdof = spectral.method("hivoss_sdof");
+            let (Some(mgesm), Some(gesm), Some(rs), Some(sdof), Some(sdof_without_psi)) = (
+                a("mgesm"),
+                a("gesm"),
+                a("hivoss_rs"),
+                a("hivoss_sdof"),
+                sdof.and_then(|s| s.number("a_max_without_psi_m_s2")),
+            ) else {
                 continue;
             };
             if peaks.is_empty() {
@@ -314,11 +320,11 @@ pub fn summarize_response(results: &[JobResult]) -> Vec<ResponseSummary> {
                 runs: peaks.len(),
                 time_domain_a_max_mean_m_s2: mean,
                 time_domain_a_max_standard_error_m_s2: se,
-                mgesm_a_max_m_s2: mgesm.a_max_m_s2,
-                gesm_a_max_m_s2: gesm.a_max_m_s2,
-                hivoss_sdof_a_max_m_s2: spectral.hivoss_sdof.a_max_m_s2,
-                hivoss_sdof_without_psi_m_s2: spectral.hivoss_sdof.a_max_without_psi_m_s2,
-                hivoss_rs_a_max_m_s2: rs.a_max_m_s2,
+                mgesm_a_max_m_s2: mgesm,
+                gesm_a_max_m_s2: gesm,
+                hivoss_sdof_a_max_m_s2: sdof,
+                hivoss_sdof_without_psi_m_s2: sdof_without_psi,
+                hivoss_rs_a_max_m_s2: rs,
             });
         }
     }

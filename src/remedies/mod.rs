@@ -10,12 +10,14 @@
 //! floor sits beside the guideline and spectral methods and imports nothing
 //! above them (no `assess`, `input`, `simulate`, `study` or `wasm`).
 
+pub mod damper;
 pub mod pedestrian_mass;
 pub mod required_damping;
 pub mod target;
 pub mod tmd;
 pub mod two_dof;
 
+pub use damper::{Damper, DamperOnMode};
 pub use pedestrian_mass::{PedestrianMass, PedestrianMassRule};
 pub use target::Target;
 pub use tmd::{DamperRequest, Tuning};

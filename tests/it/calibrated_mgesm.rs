@@ -18,21 +18,26 @@ fn with_table4_statistics_it_is_the_plain_mgesm() {
         let report = assess(&input, AssessOptions::default());
         for (mode, reported) in input.bridge.modes.iter().zip(&report.modes) {
             for result in &reported.results {
-                let m = result.mgesm.as_ref().unwrap();
+                let m = result.method("mgesm").unwrap();
+                let number = |field| m.number(field).unwrap();
                 let pdf = GaussianStepPdf {
-                    mean_hz: m.mean_step_hz,
-                    std_hz: m.std_step_hz,
+                    mean_hz: number("mean_step_hz"),
+                    std_hz: number("std_step_hz"),
                 };
-                let sigma =
-                    gaussian_acceleration_variance_m2_s4(mode, m.modal_force_variance_n2, pdf)
-                        .sqrt();
+                let sigma = gaussian_acceleration_variance_m2_s4(
+                    mode,
+                    number("modal_force_variance_n2"),
+                    pdf,
+                )
+                .sqrt();
                 assert!(
-                    (sigma / m.sigma_m_s2 - 1.0).abs() < 1e-12,
+                    (sigma / number("sigma_m_s2") - 1.0).abs() < 1e-12,
                     "ρ {}: {sigma} vs {}",
                     result.density_ped_m2,
-                    m.sigma_m_s2
+                    number("sigma_m_s2")
                 );
-                assert!((sigma * m.peak_factor / m.a_max_m_s2 - 1.0).abs() < 1e-12);
+                let a_max = sigma * number("peak_factor");
+                assert!((a_max / number("a_max_m_s2") - 1.0).abs() < 1e-12);
             }
         }
     }

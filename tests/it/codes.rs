@@ -169,7 +169,7 @@ fn incomplete_and_not_required_are_finite_and_worded() {
         .as_array()
         .unwrap()
         .iter()
-        .any(|w| w.as_str().unwrap().contains("held at 2.0")));
+        .any(|w| w["message"].as_str().unwrap().contains("held at 2.0")));
     let second = &v["modes"][1]["codes"];
     assert_eq!(second["uk_na"]["verdict"]["result"], "not_required");
     assert_eq!(second["setra"]["verdict"]["result"], "not_required");
@@ -228,10 +228,14 @@ fn chart_without_a_uk_na_curve_when_incomplete() {
     let text = warren_truss(r#", "codes": {"uk_na": {"class": "B"}}"#).replace("0.006", "0.04");
     let v = chart_value(&text, ChartRange::new(1.0, 5.0, 5).unwrap());
     assert!(v["modes"][0]["codes"].get("uk_na_m_s2").is_none());
-    assert!(v["warnings"].as_array().unwrap().iter().any(|w| w
-        .as_str()
+    assert!(v["warnings"]
+        .as_array()
         .unwrap()
-        .starts_with("UK NA: no curve: log decrement")));
+        .iter()
+        .any(|w| w["message"]
+            .as_str()
+            .unwrap()
+            .starts_with("UK NA: no curve: log decrement")));
 }
 
 proptest! {

@@ -70,11 +70,16 @@ fn a_vertical_and_a_lateral_mode_give_both_results() {
         for method in ["hivoss_rs", "gesm", "mgesm"] {
             assert!(r.get(method).is_none(), "lateral has {method}");
         }
+        // the second mode, numbered from 1 as the user numbers it
+        let first = &r["warnings"][0];
         assert_eq!(
-            r["warnings"][0],
-            "Mode 1 is lateral: GESM, M-GESM and the HiVOSS response spectra are left out \
+            first["message"],
+            "Mode 2 is lateral: GESM, M-GESM and the HiVOSS response spectra are left out \
              (their constants, the coherence of Eq 12, Table 4 and Table 1, are vertical)"
         );
+        assert_eq!(first["code"], "lateral_mode_methods");
+        assert_eq!(first["mode_index"], 1);
+        assert_eq!(first["density_ped_m2"], r["density_ped_m2"]);
     }
     // ρ 0.1: Np = 30, N′ = 10.8·√(0.008·30)/300 = 0.0176363; ψ(0.9) = 1;
     // a = 35·0.0176363·3·(200/π)/(2·0.008·60 000) = 0.1228022 m/s²: CL2, above 0.1: lock-in risk
@@ -140,7 +145,7 @@ fn a_vertical_and_a_lateral_mode_give_both_results() {
         .as_array()
         .unwrap()
         .iter()
-        .any(|w| w.as_str().unwrap().contains("2M/L")));
+        .any(|w| w["message"].as_str().unwrap().contains("2M/L")));
 }
 
 #[test]
@@ -170,7 +175,7 @@ fn uk_na_hand_case_d_0_0357_through_the_report() {
         .as_array()
         .unwrap()
         .iter()
-        .any(|w| w.as_str().unwrap().contains("2M/L = 1000 kg/m")));
+        .any(|w| w["message"].as_str().unwrap().contains("2M/L = 1000 kg/m")));
 }
 
 #[test]
@@ -210,10 +215,14 @@ fn the_chart_of_a_lateral_mode_has_the_lateral_sdof_only() {
     assert_eq!(num(&sdof[0]), 0.0);
     assert!((num(&sdof[1]) - 0.5 * 0.274594).abs() < 1e-6);
     assert!(num(&sdof[7]).abs() < 1e-12);
-    assert!(c["warnings"].as_array().unwrap().iter().any(|w| w
-        .as_str()
+    assert!(c["warnings"]
+        .as_array()
         .unwrap()
-        .starts_with("Mode 1 is lateral: the chart")));
+        .iter()
+        .any(|w| w["message"]
+            .as_str()
+            .unwrap()
+            .starts_with("Mode 2 is lateral: the chart")));
 }
 
 #[test]

@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 /// Every top-level module of `src/` with its floor, lowest first.
 const FLOORS: &[(&str, u32)] = &[
     ("error", 0),
+    ("warning", 0),
     ("numeric", 1),
     ("signal", 1),
     ("parallel", 1),

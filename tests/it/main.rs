@@ -19,6 +19,7 @@ mod crowd_physics;
 mod crowd_table4;
 mod lateral;
 mod layering;
+mod method_table;
 mod native_fixtures;
 mod no_panic;
 mod no_panic_simulate;

@@ -2,7 +2,6 @@
 //! design notes' check value, through the public `assess` entry point.
 
 use crate::common::*;
-use footbridge_crowd::guidelines::classes::ComfortClass;
 use footbridge_crowd::{assess, AssessOptions};
 
 fn a_max(text: &str, method: fn(&footbridge_crowd::report::DensityResult) -> f64) -> Vec<f64> {
@@ -21,14 +20,14 @@ fn strictly_increasing(v: &[f64]) -> bool {
 #[test]
 fn de_gasperi_mgesm_falls_with_density() {
     // Section 4.1: "M-GESM provide a decreasing trend of maximum dynamic response on increasing density"
-    let v = a_max(DE_GASPERI, |r| r.mgesm.as_ref().unwrap().a_max_m_s2);
+    let v = a_max(DE_GASPERI, |r| r.a_max_m_s2("mgesm").unwrap());
     assert!(strictly_decreasing(&v), "{v:?}");
 }
 
 #[test]
 fn ideal_bridge_mgesm_peaks_at_1_1() {
     // Section 4.2: "the dynamic response is maximum for the pedestrian density ρ = 1.1"
-    let v = a_max(IDEAL, |r| r.mgesm.as_ref().unwrap().a_max_m_s2);
+    let v = a_max(IDEAL, |r| r.a_max_m_s2("mgesm").unwrap());
     let peak = v.iter().cloned().fold(f64::MIN, f64::max);
     assert_eq!(peak, v[2], "{v:?}");
 }
@@ -36,8 +35,13 @@ fn ideal_bridge_mgesm_peaks_at_1_1() {
 #[test]
 fn hivoss_sdof_rises_with_density_on_both_bridges() {
     for text in [DE_GASPERI, IDEAL] {
-        let with_psi = a_max(text, |r| r.hivoss_sdof.a_max_m_s2);
-        let without = a_max(text, |r| r.hivoss_sdof.a_max_without_psi_m_s2);
+        let with_psi = a_max(text, |r| r.a_max_m_s2("hivoss_sdof").unwrap());
+        let without = a_max(text, |r| {
+            r.method("hivoss_sdof")
+                .unwrap()
+                .number("a_max_without_psi_m_s2")
+                .unwrap()
+        });
         assert!(strictly_increasing(&with_psi), "{with_psi:?}");
         assert!(strictly_increasing(&without), "{without:?}");
     }
@@ -47,7 +51,7 @@ fn hivoss_sdof_rises_with_density_on_both_bridges() {
 fn gesm_exceeds_mgesm_at_high_density_on_ideal_bridge() {
     let report = assess(&input(IDEAL), AssessOptions::default());
     let last = report.modes[0].results.last().unwrap();
-    assert!(last.gesm.as_ref().unwrap().a_max_m_s2 > last.mgesm.as_ref().unwrap().a_max_m_s2);
+    assert!(last.a_max_m_s2("gesm").unwrap() > last.a_max_m_s2("mgesm").unwrap());
 }
 
 #[test]
@@ -55,7 +59,7 @@ fn hivoss_sdof_overestimates_mgesm_on_de_gasperi() {
     // Section 4.1: "accelerations are greatly overestimated" by the SDOF method
     let report = assess(&input(DE_GASPERI), AssessOptions::default());
     for r in &report.modes[0].results {
-        assert!(r.hivoss_sdof.a_max_m_s2 > 3.0 * r.mgesm.as_ref().unwrap().a_max_m_s2);
+        assert!(r.a_max_m_s2("hivoss_sdof").unwrap() > 3.0 * r.a_max_m_s2("mgesm").unwrap());
     }
 }
 
@@ -63,9 +67,10 @@ fn hivoss_sdof_overestimates_mgesm_on_de_gasperi() {
 fn response_spectra_check_value() {
     // docs/design-readings.md reading 8: ideal footbridge at ρ = 0.3 gives a_max ≈ 0.525 m/s²
     let report = assess(&input(IDEAL), AssessOptions::default());
-    let rs = report.modes[0].results[0].hivoss_rs.as_ref().unwrap();
-    assert!((rs.a_max_m_s2 - 0.525).abs() < 1e-3, "{}", rs.a_max_m_s2);
-    assert_eq!(rs.comfort_class, ComfortClass::CL2);
+    let rs = report.modes[0].results[0].method("hivoss_rs").unwrap();
+    let a = rs.a_max_m_s2.unwrap();
+    assert!((a - 0.525).abs() < 1e-3, "{a}");
+    assert_eq!(rs.text("comfort_class"), Some("CL2"));
 }
 
 #[test]
@@ -75,11 +80,30 @@ fn hivoss_sdof_hand_calculation_de_gasperi() {
     let report = assess(&input(DE_GASPERI), AssessOptions::default());
     let r = &report.modes[0].results[0];
     assert!((r.pedestrians - 48.6).abs() < 1e-12);
-    assert!((r.hivoss_sdof.equivalent_pedestrians_per_m2 - 0.0328633).abs() < 1e-6);
-    assert!((r.hivoss_sdof.psi - 0.65).abs() < 1e-12);
-    assert!((r.hivoss_sdof.a_max_without_psi_m_s2 - 1.860780).abs() < 1e-5);
-    assert!((r.hivoss_sdof.a_max_m_s2 - 1.209507).abs() < 1e-5);
-    assert_eq!(r.hivoss_sdof.comfort_class, ComfortClass::CL3);
+    assert!(
+        (r.method("hivoss_sdof")
+            .unwrap()
+            .number("equivalent_pedestrians_per_m2")
+            .unwrap()
+            - 0.0328633)
+            .abs()
+            < 1e-6
+    );
+    assert!((r.method("hivoss_sdof").unwrap().number("psi").unwrap() - 0.65).abs() < 1e-12);
+    assert!(
+        (r.method("hivoss_sdof")
+            .unwrap()
+            .number("a_max_without_psi_m_s2")
+            .unwrap()
+            - 1.860780)
+            .abs()
+            < 1e-5
+    );
+    assert!((r.a_max_m_s2("hivoss_sdof").unwrap() - 1.209507).abs() < 1e-5);
+    assert_eq!(
+        r.method("hivoss_sdof").unwrap().text("comfort_class"),
+        Some("CL3")
+    );
 }
 
 #[test]
@@ -88,16 +112,16 @@ fn mgesm_uses_table4_for_the_deck_width() {
     let means: Vec<f64> = report.modes[0]
         .results
         .iter()
-        .map(|r| r.mgesm.as_ref().unwrap().mean_step_hz)
+        .map(|r| r.method("mgesm").unwrap().number("mean_step_hz").unwrap())
         .collect();
     assert_eq!(means, vec![1.7894, 1.6732, 1.5822, 1.4831]);
     // Eq 15 variance (αG)²Np/4 = 78400·48.6/4 = 952 560 N²
     assert!(
         (report.modes[0].results[0]
-            .mgesm
-            .as_ref()
+            .method("mgesm")
             .unwrap()
-            .modal_force_variance_n2
+            .number("modal_force_variance_n2")
+            .unwrap()
             - 952_560.0)
             .abs()
             < 1e-6
@@ -108,9 +132,9 @@ fn mgesm_uses_table4_for_the_deck_width() {
 fn gesm_mean_step_from_eq10_and_eq11() {
     // ρ = 0.3: v_m = 1.336738 m/s, n_m = 1.911532 Hz (hand values in pedestrian.rs)
     let report = assess(&input(DE_GASPERI), AssessOptions::default());
-    let g = report.modes[0].results[0].gesm.as_ref().unwrap();
-    assert!((g.mean_step_hz - 1.911532).abs() < 2e-5);
-    assert_eq!(g.std_step_hz, 0.18);
+    let g = report.modes[0].results[0].method("gesm").unwrap();
+    assert!((g.number("mean_step_hz").unwrap() - 1.911532).abs() < 2e-5);
+    assert_eq!(g.number("std_step_hz"), Some(0.18));
 }
 
 #[test]
@@ -129,18 +153,18 @@ fn sampled_sine_agrees_with_analytic_sine() {
     let b = assess(&input(&sampled), AssessOptions::default());
     for (x, y) in a.modes[0].results.iter().zip(&b.modes[0].results) {
         for (p, q) in [
+            (x.a_max_m_s2("gesm").unwrap(), y.a_max_m_s2("gesm").unwrap()),
             (
-                x.gesm.as_ref().unwrap().a_max_m_s2,
-                y.gesm.as_ref().unwrap().a_max_m_s2,
+                x.a_max_m_s2("mgesm").unwrap(),
+                y.a_max_m_s2("mgesm").unwrap(),
             ),
             (
-                x.mgesm.as_ref().unwrap().a_max_m_s2,
-                y.mgesm.as_ref().unwrap().a_max_m_s2,
+                x.a_max_m_s2("hivoss_sdof").unwrap(),
+                y.a_max_m_s2("hivoss_sdof").unwrap(),
             ),
-            (x.hivoss_sdof.a_max_m_s2, y.hivoss_sdof.a_max_m_s2),
             (
-                x.gesm.as_ref().unwrap().admittance_m2,
-                y.gesm.as_ref().unwrap().admittance_m2,
+                x.method("gesm").unwrap().number("admittance_m2").unwrap(),
+                y.method("gesm").unwrap().number("admittance_m2").unwrap(),
             ),
         ] {
             assert!((p / q - 1.0).abs() < 1e-3, "{p} vs {q}");
@@ -171,8 +195,14 @@ fn traffic_classes_give_hivoss_densities() {
 fn clamping_outside_table4_warns() {
     let text = one_mode(1.65, 151000.0, r#", "densities_ped_m2": [2.0]"#);
     let report = assess(&input(&text), AssessOptions::default());
-    assert!(report.warnings.iter().any(|w| w.contains("Table 4")));
-    assert!(report.warnings.iter().any(|w| w.contains("Table 1")));
+    assert!(report
+        .warnings
+        .iter()
+        .any(|w| w.message.contains("Table 4")));
+    assert!(report
+        .warnings
+        .iter()
+        .any(|w| w.message.contains("Table 1")));
 }
 
 #[test]
@@ -188,7 +218,16 @@ fn two_half_wave_mode_has_no_full_coherence_gain() {
          "shape": {"sine_half_waves": 2}}]}, "densities_ped_m2": [2.5]}"#;
     let two = assess(&input(text), AssessOptions::default());
     assert!(
-        two.modes[0].results[0].gesm.as_ref().unwrap().admittance_m2
-            < 0.2 * one.modes[0].results[0].gesm.as_ref().unwrap().admittance_m2
+        two.modes[0].results[0]
+            .method("gesm")
+            .unwrap()
+            .number("admittance_m2")
+            .unwrap()
+            < 0.2
+                * one.modes[0].results[0]
+                    .method("gesm")
+                    .unwrap()
+                    .number("admittance_m2")
+                    .unwrap()
     );
 }

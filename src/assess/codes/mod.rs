@@ -1,0 +1,55 @@
+//! The design codes' checks of a whole mode, one object per code
+//! ([`DesignCode`]), and the standard table `assess` and `chart` walk. A
+//! code's rules live in `guidelines/`; its object here takes the mode and
+//! its damper and returns the check with its required damping and its
+//! result with the damper, one [`Check`](crate::report::Check) each.
+//! A new code is its rules in `guidelines/`, its request in
+//! [`crate::guidelines::DesignCodes`] (validated in `input`), a file here
+//! and one line in [`STANDARD`] (docs/ARCHITECTURE.md, "How to add a code").
+
+mod setra;
+mod uk_na;
+
+pub use setra::{setra_limit_m_s2, Setra, SetraWithDamper};
+pub use uk_na::{UkNa, UkNaDamped, UK_NA_NOT_REACHABLE};
+
+use crate::bridge::Mode;
+use crate::input::AssessInput;
+use crate::remedies::Damper;
+use crate::report::{KeyedResult, Warning};
+
+/// What a code reports of one mode: its check, and its warnings (the
+/// report's warnings list them too).
+pub struct CodeCheck {
+    pub check: KeyedResult,
+    pub warnings: Vec<String>,
+}
+
+/// One design code.
+pub trait DesignCode: Sync {
+    /// The field of `modes[i].codes` and the stem of its chart curve (`"setra"`).
+    fn key(&self) -> &'static str;
+
+    /// The name of its chart curve (`"setra_m_s2"`).
+    fn chart_curve_name(&self) -> &'static str;
+
+    /// The check of `mode` (with its `damper`, if any), when the input asks for this code.
+    fn check(&self, input: &AssessInput, mode: &Mode, damper: Option<&Damper>)
+        -> Option<CodeCheck>;
+
+    /// Its governing a_max \[m/s²\] with the vertical `mode`'s natural
+    /// frequency swept over `frequencies` (0 where the code requires no
+    /// calculation), when the input asks for this code; `None` inside when
+    /// there is no curve, with a warning in `warnings` saying why.
+    fn chart_curve(
+        &self,
+        input: &AssessInput,
+        mode_index: usize,
+        mode: &Mode,
+        frequencies: &[f64],
+        warnings: &mut Vec<Warning>,
+    ) -> Option<Option<Vec<f64>>>;
+}
+
+/// The codes in the order of `modes[i].codes`.
+pub const STANDARD: &[&dyn DesignCode] = &[&Setra, &UkNa];

@@ -1,0 +1,147 @@
+//! Sétra 2006 as a design code of the assessment: the check of a mode
+//! ([`crate::guidelines::setra::assess_mode`]), the required damping of its
+//! case against the input's target (the case's a_max recomputed at trial ξ)
+//! and, with a damper, the case's a_max at the equivalent damping ratio of
+//! the 2-DOF system on the mode as Sétra loads it (M + 70 kg per pedestrian
+//! at the class's density), as HiVOSS SDOF has it. Vertical and lateral
+//! modes alike; nothing is added where Sétra requires no case.
+
+use super::{CodeCheck, DesignCode};
+use crate::bridge::{Direction, Mode};
+use crate::guidelines::setra::{self, ComfortLevel, SetraRequest, SetraResult};
+use crate::guidelines::setra_lateral::LOCK_IN_LIMIT_M_S2;
+use crate::input::AssessInput;
+use crate::remedies::damper::DamperOnMode;
+use crate::remedies::required_damping::required_damping;
+use crate::remedies::{Damper, Target};
+use crate::report::{Check, KeyedResult, Warning};
+use serde::Serialize;
+
+/// Sétra 2006.
+pub struct Setra;
+
+/// `modes[i].codes.setra.with_tmd`.
+#[derive(Debug, Clone, Serialize)]
+pub struct SetraWithDamper {
+    pub a_max_m_s2: f64,
+    /// ξ_eq = 1/(2·M_loaded·max|H_a|), structure and damper together.
+    pub equivalent_damping_ratio: f64,
+    /// Sétra's comfort level of `a_max_m_s2`.
+    pub comfort: ComfortLevel,
+}
+
+/// The peak acceleration Sétra's case must meet for `target` \[m/s²\]: the
+/// target's limit for a vertical mode; for a lateral mode the target's
+/// lateral limit, never above Sétra's lock-in limit of 0.10 m/s² (§2.2),
+/// which fails the check whatever the comfort level (the lock-in limit alone
+/// where the target has no lateral limit).
+pub fn setra_limit_m_s2(target: &Target, direction: Direction) -> f64 {
+    match direction {
+        Direction::Vertical => target.a_limit_m_s2,
+        Direction::Lateral => target
+            .limit_for(Direction::Lateral)
+            .map_or(LOCK_IN_LIMIT_M_S2, |limit| limit.min(LOCK_IN_LIMIT_M_S2)),
+    }
+}
+
+/// The a_max of Sétra's first case for `mode` with damping ratio `xi` \[m/s²\] (0 without a case).
+fn case_a_max_m_s2(input: &AssessInput, mode: &Mode, request: &SetraRequest, xi: f64) -> f64 {
+    let damped = Mode {
+        damping_ratio: xi,
+        ..mode.clone()
+    };
+    setra::assess_mode(&input.bridge, &damped, request)
+        .cases
+        .first()
+        .map_or(0.0, |case| case.a_max_m_s2)
+}
+
+/// The first case's a_max at the equivalent damping ratio of `damper` on the mode as Sétra loads it.
+fn with_damper(
+    input: &AssessInput,
+    mode: &Mode,
+    request: &SetraRequest,
+    check: &SetraResult,
+    damper: &Damper,
+) -> Option<SetraWithDamper> {
+    let case = check.cases.first()?;
+    let loaded = Mode {
+        frequency_hz: case.loaded_frequency_hz,
+        modal_mass_kg: case.loaded_modal_mass_kg,
+        ..mode.clone()
+    };
+    let xi = DamperOnMode::new(damper, &loaded).equivalent_damping_ratio;
+    let a = case_a_max_m_s2(input, mode, request, xi);
+    Some(SetraWithDamper {
+        a_max_m_s2: a,
+        equivalent_damping_ratio: xi,
+        comfort: match mode.direction {
+            Direction::Vertical => ComfortLevel::of_acceleration(a),
+            Direction::Lateral => ComfortLevel::of_lateral_acceleration(a),
+        },
+    })
+}
+
+impl DesignCode for Setra {
+    fn key(&self) -> &'static str {
+        "setra"
+    }
+
+    fn chart_curve_name(&self) -> &'static str {
+        "setra_m_s2"
+    }
+
+    fn check(
+        &self,
+        input: &AssessInput,
+        mode: &Mode,
+        damper: Option<&Damper>,
+    ) -> Option<CodeCheck> {
+        let request = input.codes.setra?;
+        let check = setra::assess_mode(&input.bridge, mode, &request);
+        let has_case = !check.cases.is_empty();
+        let required_damping = input.remedies.target.filter(|_| has_case).map(|target| {
+            let limit = setra_limit_m_s2(&target, mode.direction);
+            required_damping(
+                |xi| case_a_max_m_s2(input, mode, &request, xi),
+                mode.damping_ratio,
+                limit,
+            )
+        });
+        let with_tmd = damper.and_then(|d| with_damper(input, mode, &request, &check, d));
+        let a_max = check.governing_a_max_m_s2();
+        let check = Check {
+            result: check,
+            required_damping,
+            with_tmd,
+        };
+        Some(CodeCheck {
+            check: KeyedResult::new(self.key(), a_max, &check),
+            warnings: Vec::new(),
+        })
+    }
+
+    fn chart_curve(
+        &self,
+        input: &AssessInput,
+        _mode_index: usize,
+        mode: &Mode,
+        frequencies: &[f64],
+        _warnings: &mut Vec<Warning>,
+    ) -> Option<Option<Vec<f64>>> {
+        let request = input.codes.setra?;
+        let curve = frequencies
+            .iter()
+            .map(|&frequency_hz| {
+                let swept = Mode {
+                    frequency_hz,
+                    ..mode.clone()
+                };
+                setra::assess_mode(&input.bridge, &swept, &request)
+                    .governing_a_max_m_s2()
+                    .unwrap_or(0.0)
+            })
+            .collect();
+        Some(Some(curve))
+    }
+}

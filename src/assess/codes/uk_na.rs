@@ -1,0 +1,193 @@
+//! The UK NA to BS EN 1991-2 (NA.2.44) as a design code of the assessment:
+//! the check of a mode ([`crate::guidelines::uk_na::assess_mode`]); for a
+//! vertical mode the required damping of its governing case against the
+//! input's target (solved on the check itself, up to the end of Figure
+//! NA.9) and, with a damper, the check at the frequency where the mode with
+//! its damper responds most ([`uk_na_damper::with_damper`]); for a lateral
+//! mode NA.2.44.7's stability, the damping at which D = D_crit and, with a
+//! damper, the check at the equivalent damping ratio. Nothing is added where
+//! the bare check computed no case.
+
+use super::{CodeCheck, DesignCode};
+use crate::assess::methods::STABLE_AT_GIVEN;
+use crate::bridge::{Direction, Mode};
+use crate::guidelines::uk_na::{self, UkNaRequest, UkNaResult};
+use crate::guidelines::uk_na_damper::{self, PeakTransfer, UkNaWithDamper};
+use crate::guidelines::uk_na_lateral::{self, LateralStabilityWithDamper};
+use crate::guidelines::verdict::VerdictResult;
+use crate::input::AssessInput;
+use crate::remedies::damper::DamperOnMode;
+use crate::remedies::required_damping::{
+    required_damping_up_to, RequiredDamping, NOT_REACHABLE, SEARCH_RANGE,
+};
+use crate::remedies::Damper;
+use crate::report::{Check, KeyedResult, Warning};
+use serde::Serialize;
+
+/// The UK NA.
+pub struct UkNa;
+
+/// Why the UK NA has no required damping: Figure NA.9 ends at δ = 2πξ = 0.2.
+pub const UK_NA_NOT_REACHABLE: &str =
+    "not reachable within Figure NA.9 (δ = 2πξ ≤ 0.2, ξ ≤ 0.0318)";
+
+/// `modes[i].codes.uk_na.with_tmd`, as the mode's direction has it.
+#[derive(Debug, Clone, Serialize)]
+#[serde(untagged)]
+pub enum UkNaDamped {
+    Vertical(UkNaWithDamper),
+    Lateral(LateralStabilityWithDamper),
+}
+
+/// The check of `mode` with damping ratio `xi`.
+fn at_damping(input: &AssessInput, mode: &Mode, request: &UkNaRequest, xi: f64) -> UkNaResult {
+    let damped = Mode {
+        damping_ratio: xi,
+        ..mode.clone()
+    };
+    uk_na::assess_mode(&input.bridge, &damped, request)
+}
+
+/// A vertical mode's required damping and result with its damper.
+fn vertical(
+    input: &AssessInput,
+    mode: &Mode,
+    request: &UkNaRequest,
+    check: &UkNaResult,
+    damper: Option<&Damper>,
+) -> (Option<RequiredDamping>, Option<UkNaDamped>) {
+    let has_case = check.governing_a_max_m_s2().is_some();
+    let required = input.remedies.target.filter(|_| has_case).map(|target| {
+        required_damping_up_to(
+            |xi| {
+                at_damping(input, mode, request, xi)
+                    .governing_a_max_m_s2()
+                    .unwrap_or(f64::INFINITY)
+            },
+            mode.damping_ratio,
+            target.a_limit_m_s2,
+            uk_na::GAMMA_MAX_LOG_DECREMENT / (2.0 * std::f64::consts::PI),
+            UK_NA_NOT_REACHABLE,
+        )
+    });
+    let with_tmd = damper.filter(|_| has_case).and_then(|damper| {
+        let system = damper.device.on(mode);
+        let (transfer, frequency) = system.peak_acceleration_transfer();
+        let peak = PeakTransfer {
+            transfer_m_s2_per_n: transfer,
+            frequency_hz: frequency,
+        };
+        uk_na_damper::with_damper(&input.bridge, mode, check, &system, peak)
+            .map(UkNaDamped::Vertical)
+    });
+    (required, with_tmd)
+}
+
+/// A lateral mode's (NA.2.44.7) damping at which it is stable
+/// ([`uk_na_lateral::stable_damping_ratio`], D = D_crit solved for ξ) and its
+/// stability at the damper's equivalent damping ratio, as lock-in has it.
+fn lateral(
+    input: &AssessInput,
+    mode: &Mode,
+    request: &UkNaRequest,
+    check: &UkNaResult,
+    damper: Option<&Damper>,
+) -> (Option<RequiredDamping>, Option<UkNaDamped>) {
+    let Some(stability) = check.lateral_stability else {
+        return (None, None);
+    };
+    let required = input.remedies.target.map(|_| {
+        let stable_at = uk_na_lateral::stable_damping_ratio(&stability);
+        if stability.stable {
+            RequiredDamping::reason(STABLE_AT_GIVEN)
+        } else if stable_at > SEARCH_RANGE.1 {
+            RequiredDamping::reason(NOT_REACHABLE)
+        } else {
+            RequiredDamping::ratio(stable_at)
+        }
+    });
+    let with_tmd = damper.and_then(|damper| {
+        let xi = DamperOnMode::new(damper, mode).equivalent_damping_ratio;
+        let at_equivalent = at_damping(input, mode, request, xi);
+        at_equivalent.lateral_stability.map(|s| {
+            UkNaDamped::Lateral(LateralStabilityWithDamper {
+                equivalent_damping_ratio: xi,
+                pedestrian_mass_damping_parameter: s.pedestrian_mass_damping_parameter,
+                stable: s.stable,
+                verdict: at_equivalent.verdict,
+            })
+        })
+    });
+    (required, with_tmd)
+}
+
+impl DesignCode for UkNa {
+    fn key(&self) -> &'static str {
+        "uk_na"
+    }
+
+    fn chart_curve_name(&self) -> &'static str {
+        "uk_na_m_s2"
+    }
+
+    fn check(
+        &self,
+        input: &AssessInput,
+        mode: &Mode,
+        damper: Option<&Damper>,
+    ) -> Option<CodeCheck> {
+        let request = input.codes.uk_na?;
+        let check = uk_na::assess_mode(&input.bridge, mode, &request);
+        let (required_damping, with_tmd) = match mode.direction {
+            Direction::Vertical => vertical(input, mode, &request, &check, damper),
+            Direction::Lateral => lateral(input, mode, &request, &check, damper),
+        };
+        let warnings = check.warnings.clone();
+        let a_max = check.governing_a_max_m_s2();
+        let check = Check {
+            result: check,
+            required_damping,
+            with_tmd,
+        };
+        Some(CodeCheck {
+            check: KeyedResult::new(self.key(), a_max, &check),
+            warnings,
+        })
+    }
+
+    fn chart_curve(
+        &self,
+        input: &AssessInput,
+        mode_index: usize,
+        mode: &Mode,
+        frequencies: &[f64],
+        warnings: &mut Vec<Warning>,
+    ) -> Option<Option<Vec<f64>>> {
+        let request = input.codes.uk_na?;
+        let mut curve = Vec::with_capacity(frequencies.len());
+        for &frequency_hz in frequencies {
+            let swept = Mode {
+                frequency_hz,
+                ..mode.clone()
+            };
+            let result = uk_na::assess_mode(&input.bridge, &swept, &request);
+            warnings.extend(
+                result
+                    .warnings
+                    .iter()
+                    .map(|w| Warning::of_mode("uk_na", mode_index, w.clone())),
+            );
+            if result.verdict.result == VerdictResult::Incomplete {
+                // δ = 2πξ does not change with the frequency: the whole curve is outside Figure NA.9
+                warnings.push(Warning::of_mode(
+                    "uk_na_no_curve",
+                    mode_index,
+                    format!("UK NA: no curve: {}", result.verdict.reason),
+                ));
+                return Some(None);
+            }
+            curve.push(result.governing_a_max_m_s2().unwrap_or(0.0));
+        }
+        Some(Some(curve))
+    }
+}

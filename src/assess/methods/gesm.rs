@@ -1,0 +1,77 @@
+//! GESM of a vertical mode (paper Eq 9, 12-14, 16-21): the unrestricted
+//! crowd's modal force psd with the coherence's admittance χ, the response
+//! σ of Eq 19 and the Eq 21 peak factor.
+
+use super::spectral;
+use crate::assess::method::{Method, MethodInfo, MethodInput};
+use crate::bridge::Direction;
+use crate::guidelines::classes::ComfortClass;
+use crate::remedies::damper::DamperOnMode;
+use crate::remedies::tmd::SpectralWithDamper;
+use crate::report::Warning;
+use serde::Serialize;
+
+/// GESM.
+pub struct Gesm;
+
+/// `results[j].gesm`.
+#[derive(Debug, Clone, Serialize)]
+pub struct GesmResult {
+    pub a_max_m_s2: f64,
+    pub sigma_m_s2: f64,
+    pub peak_factor: f64,
+    pub mean_step_hz: f64,
+    pub std_step_hz: f64,
+    /// χ of Eq 14 \[m²\].
+    pub admittance_m2: f64,
+    /// C of Eq 12 [1/m].
+    pub coherence_decay_per_m: f64,
+    pub modal_force_variance_n2: f64,
+    pub comfort_class: ComfortClass,
+}
+
+impl Method for Gesm {
+    type Result = GesmResult;
+    type WithDamper = SpectralWithDamper;
+
+    fn info(&self) -> MethodInfo {
+        MethodInfo {
+            key: "gesm",
+            name: "GESM",
+            source: "Eq 9, 12-14, 16-21",
+            quantity: "peak acceleration",
+            unit: "m/s²",
+            direction: Direction::Vertical,
+            chart_curves: &["gesm_m_s2"],
+        }
+    }
+
+    fn result(&self, at: &MethodInput) -> GesmResult {
+        let force = &at.load.gesm;
+        let sigma = spectral::sigma_m_s2(at, force, at.mode.damping_ratio);
+        let g = spectral::peak_factor(at);
+        GesmResult {
+            a_max_m_s2: g * sigma,
+            sigma_m_s2: sigma,
+            peak_factor: g,
+            mean_step_hz: force.step_pdf.mean_hz,
+            std_step_hz: force.step_pdf.std_hz,
+            admittance_m2: at.load.gesm_admittance_m2,
+            coherence_decay_per_m: at.load.gesm_decay_per_m,
+            modal_force_variance_n2: force.variance_n2(),
+            comfort_class: ComfortClass::of_acceleration(g * sigma),
+        }
+    }
+
+    fn a_max_m_s2(&self, at: &MethodInput, damping_ratio: f64) -> Option<f64> {
+        Some(spectral::sigma_m_s2(at, &at.load.gesm, damping_ratio) * spectral::peak_factor(at))
+    }
+
+    fn with_damper(&self, at: &MethodInput, damper: &DamperOnMode) -> Option<SpectralWithDamper> {
+        Some(spectral::with_damper(at, &at.load.gesm, damper))
+    }
+
+    fn mode_warnings(&self, at: &MethodInput, mode_index: usize) -> Vec<Warning> {
+        spectral::peak_factor_warnings(at, mode_index)
+    }
+}

@@ -1,0 +1,263 @@
+//! The one entry point both boundaries call: a validated [`AssessInput`] →
+//! [`Report`]. For each mode: its damper designed once, then for each
+//! density the methods of the mode's direction walked once from the method
+//! table ([`methods::STANDARD`]): each method object gives the result, the
+//! required damping and the result with the damper; then the design codes'
+//! checks of the mode from the code table ([`codes::STANDARD`]). The design
+//! chart ([`chart()`]) sweeps each mode's natural frequency through the same
+//! objects.
+
+mod chart;
+pub mod codes;
+mod load;
+mod method;
+pub mod methods;
+mod spectra;
+
+pub use crate::remedies::Damper;
+pub use chart::{chart, chart_with, ChartRange, MAX_CHART_POINTS};
+pub use codes::{setra_limit_m_s2, UK_NA_NOT_REACHABLE};
+pub use load::LoadModel;
+pub use method::{Method, MethodInfo, MethodInput, MethodTable, TableMethod, NO_LATERAL_LIMIT};
+pub use methods::STABLE_AT_GIVEN;
+
+use crate::bridge::{Direction, Mode};
+use crate::input::AssessInput;
+use crate::remedies::damper::{self, DamperOnMode};
+use crate::remedies::pedestrian_mass::PedestrianMassResult;
+use crate::remedies::tmd::Stroke;
+use crate::report::{DensityResult, Keyed, ModeReport, Report, Warning};
+use crate::spectral::peak;
+use crate::warning::{distinct, mode_number};
+
+/// Options of an assessment beyond its input.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct AssessOptions {
+    /// Add the one-sided spectra of every mode and density.
+    pub spectra: bool,
+}
+
+/// Every method for every mode and density of `input`.
+pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
+    assess_with(input, options, methods::STANDARD)
+}
+
+/// [`assess`] with the methods of `table`.
+pub fn assess_with(input: &AssessInput, options: AssessOptions, table: MethodTable) -> Report {
+    let modes: Vec<ModeReport> = input
+        .bridge
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(index, mode)| ModePlan::new(input, index, mode).report(options, table))
+        .collect();
+    let result_warnings = modes
+        .iter()
+        .flat_map(|m| m.results.iter().flat_map(|r| r.warnings.iter()));
+    let code_warnings: Vec<Warning> = modes.iter().flat_map(code_warnings).collect();
+    Report {
+        warnings: distinct(result_warnings.chain(code_warnings.iter())),
+        modes,
+        target: input.remedies.target,
+        methods: table.infos(),
+    }
+}
+
+/// The warnings of a mode's code checks (the UK NA's), typed.
+fn code_warnings(mode: &ModeReport) -> Vec<Warning> {
+    let Some(codes) = &mode.codes else {
+        return Vec::new();
+    };
+    codes
+        .0
+        .iter()
+        .filter_map(|c| c.body.get("warnings")?.as_array())
+        .flatten()
+        .filter_map(|w| w.as_str())
+        .map(|w| Warning::of_mode("uk_na", mode.index, w))
+        .collect()
+}
+
+/// Each mode's tuned mass damper as [`assess`] designs it (`None` where the
+/// input sets none): what the time-domain simulation puts on the mode.
+pub fn dampers(input: &AssessInput) -> Vec<Option<Damper>> {
+    input
+        .bridge
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(index, mode)| {
+            input.remedies.damper(index)?;
+            ModePlan::new(input, index, mode).damper
+        })
+        .collect()
+}
+
+/// One mode of an assessment, prepared once: each density's loads and the
+/// mode the methods use there (with the crowd's mass where the input asks;
+/// a lateral mode as given), and the mode's damper designed for them.
+struct ModePlan<'a> {
+    input: &'a AssessInput,
+    index: usize,
+    mode: &'a Mode,
+    loads: Vec<LoadModel>,
+    used: Vec<(Mode, Option<PedestrianMassResult>)>,
+    damper: Option<Damper>,
+}
+
+impl<'a> ModePlan<'a> {
+    fn new(input: &'a AssessInput, index: usize, mode: &'a Mode) -> Self {
+        let loads: Vec<LoadModel> = input
+            .loads
+            .iter()
+            .map(|&load| LoadModel::new(&input.bridge, mode, load, &input.constants))
+            .collect();
+        let vertical = mode.direction == Direction::Vertical;
+        let used: Vec<_> = loads
+            .iter()
+            .map(|l| match vertical {
+                true => input.loaded_mode(mode, l.load.density_ped_m2),
+                false => (mode.clone(), None),
+            })
+            .collect();
+        // the crowd's tuning is of M-GESM, a vertical method (refused on a lateral mode)
+        let crowd: Vec<_> = match vertical {
+            true => used
+                .iter()
+                .zip(&loads)
+                .map(|((m, _), l)| (m.clone(), &l.mgesm))
+                .collect(),
+            false => Vec::new(),
+        };
+        let damper = input
+            .remedies
+            .damper(index)
+            .map(|request| damper::design(mode, request, input.bridge.length_m, &crowd));
+        ModePlan {
+            input,
+            index,
+            mode,
+            loads,
+            used,
+            damper,
+        }
+    }
+
+    fn report(&self, options: AssessOptions, table: MethodTable) -> ModeReport {
+        let mode = self.mode;
+        let vertical = mode.direction == Direction::Vertical;
+        let results = (0..self.loads.len())
+            .map(|d| self.density_result(d, options, table))
+            .collect();
+        let spectra = (options.spectra && vertical)
+            .then(|| spectra::mode_spectra(mode, &self.loads, &self.used, self.damper.as_ref()));
+        let damper = self.damper.as_ref();
+        let codes = self.input.codes.any().then(|| {
+            Keyed(
+                codes::STANDARD
+                    .iter()
+                    .filter_map(|code| code.check(self.input, mode, damper))
+                    .map(|c| c.check)
+                    .collect(),
+            )
+        });
+        ModeReport {
+            index: self.index,
+            frequency_hz: mode.frequency_hz,
+            modal_mass_kg: mode.modal_mass_kg,
+            damping_ratio: mode.damping_ratio,
+            shape: mode.shape.label(),
+            direction: mode.direction,
+            results,
+            spectra,
+            codes,
+            tmd: self.damper.as_ref().map(|d| d.report.clone()),
+        }
+    }
+
+    /// Density `d`'s result: every method of the mode's direction, once.
+    fn density_result(
+        &self,
+        d: usize,
+        options: AssessOptions,
+        table: MethodTable,
+    ) -> DensityResult {
+        let (load, (used, pedestrian_mass)) = (&self.loads[d], &self.used[d]);
+        let input = self.input;
+        let at = MethodInput {
+            bridge: &input.bridge,
+            mode: used,
+            load,
+            constants: &input.constants,
+        };
+        let damper = self.damper.as_ref().map(|d| DamperOnMode::new(d, used));
+        let target = input.remedies.target.as_ref();
+        let methods: Vec<_> = table.for_direction(self.mode.direction).collect();
+        let density = load.load.density_ped_m2;
+        let mut warnings = self.mode_warnings(options);
+        warnings.extend(
+            methods
+                .iter()
+                .flat_map(|m| m.load_warnings(load, self.index)),
+        );
+        warnings.extend(
+            methods
+                .iter()
+                .flat_map(|m| m.mode_warnings(&at, self.index)),
+        );
+        let vertical = self.mode.direction == Direction::Vertical;
+        DensityResult {
+            density_ped_m2: density,
+            traffic_class: load.load.traffic_class,
+            pedestrians: load.pedestrians,
+            mean_speed_m_s: load.mean_speed_m_s,
+            pedestrian_mass: pedestrian_mass.clone(),
+            methods: Keyed(
+                methods
+                    .iter()
+                    .map(|m| m.evaluate(&at, target, damper.as_ref()))
+                    .collect(),
+            ),
+            tmd_stroke: damper.filter(|_| vertical).map(|d| stroke(&at, &d)),
+            warnings: distinct(
+                warnings
+                    .iter()
+                    .map(|w| w.clone().at_density(density))
+                    .collect::<Vec<_>>()
+                    .iter(),
+            ),
+        }
+    }
+
+    /// The warnings of the mode's direction: what a lateral mode leaves out.
+    fn mode_warnings(&self, options: AssessOptions) -> Vec<Warning> {
+        if self.mode.direction == Direction::Vertical {
+            return Vec::new();
+        }
+        let number = mode_number(self.index);
+        let mut warnings = vec![Warning::of_mode(
+            "lateral_mode_methods",
+            self.index,
+            format!("Mode {number} is lateral: GESM, M-GESM and the HiVOSS response spectra are left out (their constants, the coherence of Eq 12, Table 4 and Table 1, are vertical)"),
+        )];
+        if options.spectra {
+            warnings.push(Warning::of_mode(
+                "lateral_mode_no_spectra",
+                self.index,
+                format!("Mode {number} is lateral: no spectra (they are GESM's and M-GESM's, whose constants are vertical)"),
+            ));
+        }
+        warnings
+    }
+}
+
+/// The damper's stroke relative to the deck under the M-GESM force: its
+/// rms, and the rms times the Eq 21 peak factor as its peak.
+fn stroke(at: &MethodInput, damper: &DamperOnMode) -> Stroke {
+    let (g, _) = peak::davenport_peak_factor(at.mode.frequency_hz, at.load.observation_time_s);
+    let rms = damper.system.stroke_variance_m2(&at.load.mgesm).sqrt();
+    Stroke {
+        rms_m: rms,
+        peak_m: g * rms,
+    }
+}
