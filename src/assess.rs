@@ -6,11 +6,10 @@
 
 use crate::bridge::{Direction, Footbridge, Mode};
 use crate::error::Error;
-use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::hivoss::classes::ComfortClass;
+use crate::guidelines::hivoss::{lateral as hivoss_lateral, rs as hivoss_rs, sdof as hivoss_sdof};
 use crate::guidelines::verdict::VerdictResult;
-use crate::guidelines::{
-    hivoss_lateral, hivoss_rs, hivoss_sdof, lock_in, setra, uk_na, DesignCodes,
-};
+use crate::guidelines::{lock_in, setra, uk_na, DesignCodes};
 use crate::input::{AssessInput, Constants, LoadCase, FREQUENCY_RANGE};
 use crate::pedestrian;
 use crate::report::*;

@@ -4,10 +4,10 @@
 
 use crate::bridge::{Direction, Footbridge, Mode, ModeShape};
 use crate::error::{Error, Range};
-use crate::guidelines::classes::TrafficClass;
+use crate::guidelines::hivoss::classes::TrafficClass;
 use crate::guidelines::setra::{self, ComfortLevel, SetraClass, SetraRequest};
 use crate::guidelines::uk_na::{self, UkNaClass, UkNaRequest};
-use crate::guidelines::{lock_in, uk_na_lateral, DesignCodes};
+use crate::guidelines::{lock_in, DesignCodes};
 use crate::pedestrian::JAM_DENSITY_PED_M2;
 use crate::remedies::Remedies;
 use serde::Deserialize;
@@ -253,7 +253,7 @@ fn check_lateral_bridge_mass(bridge: &Footbridge, codes: &DesignCodes) -> Result
     let needing = bridge.modes.iter().position(|mode| {
         mode.direction == Direction::Lateral
             && matches!(mode.shape, ModeShape::Sampled { .. })
-            && uk_na_lateral::needs_bridge_mass(mode, uk_na.class)
+            && uk_na::lateral::needs_bridge_mass(mode, uk_na.class)
     });
     match needing {
         None => Ok(()),

@@ -3,12 +3,12 @@
 
 use crate::bridge::Direction;
 use crate::error::Error;
-use crate::guidelines::classes::{ComfortClass, TrafficClass};
+use crate::guidelines::hivoss::classes::{ComfortClass, TrafficClass};
 use crate::guidelines::lock_in::LockInResult;
 use crate::guidelines::setra::{ComfortLevel, SetraResult};
+use crate::guidelines::uk_na::damper::UkNaWithDamper;
+use crate::guidelines::uk_na::lateral::LateralStabilityWithDamper;
 use crate::guidelines::uk_na::UkNaResult;
-use crate::guidelines::uk_na_damper::UkNaWithDamper;
-use crate::guidelines::uk_na_lateral::LateralStabilityWithDamper;
 use crate::remedies::pedestrian_mass::PedestrianMassResult;
 use crate::remedies::required_damping::RequiredDamping;
 use crate::remedies::tmd::{DamperReport, SdofWithDamper, SpectralWithDamper, Stroke};

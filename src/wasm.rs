@@ -15,7 +15,7 @@
 //! message on the console so the page can show a readable error.
 
 use crate::error::{Error, ErrorEnvelope};
-use crate::guidelines::{self, classes};
+use crate::guidelines::{self, hivoss::classes};
 use crate::input::shape_csv;
 use crate::report::to_checked_json;
 use crate::{AssessInput, AssessOptions, ChartRange};

@@ -7,13 +7,14 @@
 
 use super::LoadModel;
 use crate::bridge::{Direction, Mode};
-use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::hivoss::classes::ComfortClass;
+use crate::guidelines::hivoss::{lateral as hivoss_lateral, rs as hivoss_rs, sdof as hivoss_sdof};
+use crate::guidelines::lock_in;
+use crate::guidelines::setra::lateral::LOCK_IN_LIMIT_M_S2;
 use crate::guidelines::setra::{self, ComfortLevel, SetraRequest};
-use crate::guidelines::setra_lateral::LOCK_IN_LIMIT_M_S2;
+use crate::guidelines::uk_na::damper::{self as uk_na_damper, PeakTransfer};
+use crate::guidelines::uk_na::lateral::{self as uk_na_lateral, LateralStabilityWithDamper};
 use crate::guidelines::uk_na::{self, UkNaRequest, UkNaResult};
-use crate::guidelines::uk_na_damper::{self, PeakTransfer};
-use crate::guidelines::uk_na_lateral::{self, LateralStabilityWithDamper};
-use crate::guidelines::{hivoss_lateral, hivoss_rs, hivoss_sdof, lock_in};
 use crate::input::AssessInput;
 use crate::remedies::pedestrian_mass::PedestrianMassResult;
 use crate::remedies::required_damping::{

@@ -1,22 +1,18 @@
 //! Design-guideline procedures: HiVOSS (Feldmann 2008) SDOF and
 //! response-spectra methods (paper Section 2.3) with the HiVOSS comfort and
-//! traffic classes used to judge every method's result; and the design codes
-//! an engineer signs off against, each with its verdict in words: Sétra 2006
-//! ([`setra`]) and the UK National Annex to BS EN 1991-2, NA.2.44 ([`uk_na`]),
-//! vertical and lateral modes; for lateral modes also the HiVOSS lateral SDOF
-//! ([`hivoss_lateral`]) and lock-in after Dallard et al. 2001 ([`lock_in`]).
+//! traffic classes used to judge every method's result ([`hivoss`]); and the
+//! design codes an engineer signs off against, each with its verdict in words
+//! ([`verdict`]): Sétra 2006 ([`setra`]) and the UK National Annex to
+//! BS EN 1991-2, NA.2.44 ([`uk_na`]), vertical and lateral modes; for lateral
+//! modes also the HiVOSS lateral SDOF ([`hivoss::lateral`]) and lock-in after
+//! Dallard et al. 2001 ([`lock_in`]); EN 1990's comfort limits as a remedy's
+//! targets ([`en1990`]).
 
-pub mod classes;
 pub mod en1990;
-pub mod hivoss_lateral;
-pub mod hivoss_rs;
-pub mod hivoss_sdof;
+pub mod hivoss;
 pub mod lock_in;
 pub mod setra;
-pub mod setra_lateral;
 pub mod uk_na;
-pub mod uk_na_damper;
-pub mod uk_na_lateral;
 pub mod verdict;
 
 use serde::Serialize;

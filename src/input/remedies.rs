@@ -5,7 +5,7 @@
 
 use crate::bridge::{Direction, Footbridge, Mode};
 use crate::error::{Error, Range};
-use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::hivoss::classes::ComfortClass;
 use crate::remedies::pedestrian_mass::{self, PedestrianMassResult, PEDESTRIAN_MASS_KG};
 use crate::remedies::tmd::{TuningPoint, MAX_FREQUENCY_RATIO};
 use crate::remedies::{

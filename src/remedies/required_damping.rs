@@ -96,7 +96,8 @@ pub fn required_damping_up_to(
 mod tests {
     use super::*;
     use crate::bridge::{Mode, ModeShape};
-    use crate::guidelines::{hivoss_rs, hivoss_sdof, setra};
+    use crate::guidelines::hivoss::{rs, sdof};
+    use crate::guidelines::setra::check;
     use crate::spectral::{response, GaussianStepPdf, ModalForceSpectrum};
     use std::f64::consts::PI;
 
@@ -104,9 +105,9 @@ mod tests {
     fn sdof(density: f64) -> impl Fn(f64) -> f64 {
         move |xi: f64| {
             let np = density * 162.0;
-            let n_prime = hivoss_sdof::equivalent_pedestrians_per_m2(density, np, xi, 162.0);
-            let psi = hivoss_sdof::reduction_coefficient(2.17);
-            hivoss_sdof::max_acceleration_m_s2(280.0, n_prime, psi, 2.7, 120.0 / PI, xi, 51_000.0)
+            let n_prime = sdof::equivalent_pedestrians_per_m2(density, np, xi, 162.0);
+            let psi = sdof::reduction_coefficient(2.17);
+            sdof::max_acceleration_m_s2(280.0, n_prime, psi, 2.7, 120.0 / PI, xi, 51_000.0)
         }
     }
 
@@ -176,18 +177,18 @@ mod tests {
             assert_decreasing("Sétra", |xi| {
                 let n = density * 38.85 * 2.5;
                 let n_eq = if sparse {
-                    setra::equivalent_pedestrians_sparse(xi, n)
+                    check::equivalent_pedestrians_sparse(xi, n)
                 } else {
-                    setra::equivalent_pedestrians_dense(n)
+                    check::equivalent_pedestrians_dense(n)
                 };
-                let load = setra::load_n_m2(density, 280.0, n_eq, n, 1.0);
-                setra::peak_acceleration_m_s2(load, 2.5, 2.0 * 38.85 / PI, xi, 31_002.5)
+                let load = check::load_n_m2(density, 280.0, n_eq, n, 1.0);
+                check::peak_acceleration_m_s2(load, 2.5, 2.0 * 38.85 / PI, xi, 31_002.5)
             });
         }
         for (density, frequency) in [(0.3, 1.65), (0.7, 2.17), (1.5, 1.3), (1.2, 2.3)] {
-            let (c, _) = hivoss_rs::coefficients(density);
+            let (c, _) = rs::coefficients(density);
             assert_decreasing("HiVOSS RS", |xi| {
-                hivoss_rs::acceleration_std_m_s2(&c, frequency, xi, 51_000.0, density * 162.0)
+                rs::acceleration_std_m_s2(&c, frequency, xi, 51_000.0, density * 162.0)
             });
         }
         // the spectral σ at resonance, below it and above it

@@ -4,7 +4,7 @@
 //! vibration, and 0.2 m/s² lateral in normal use, 0.4 in crowd conditions).
 
 use crate::bridge::Direction;
-use crate::guidelines::classes::{ComfortClass, COMFORT_LIMITS_M_S2};
+use crate::guidelines::hivoss::classes::{ComfortClass, COMFORT_LIMITS_M_S2};
 use serde::Serialize;
 
 /// A peak-acceleration limit \[m/s²\] for vertical modes and, where set, one

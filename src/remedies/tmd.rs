@@ -11,7 +11,7 @@
 //! tuning, for the same dashpot).
 
 use crate::bridge::Mode;
-use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::hivoss::classes::ComfortClass;
 use crate::numeric::minimise::nelder_mead;
 use crate::remedies::two_dof::TwoDof;
 use serde::Serialize;

@@ -14,7 +14,7 @@ use super::run::{ModeRun, RunResult};
 use crate::assess::{Damper, LoadModel};
 use crate::bridge::{Direction, Mode};
 use crate::crowd::OccupancyStats;
-use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::hivoss::classes::ComfortClass;
 use crate::guidelines::lock_in;
 use crate::remedies::tmd::SpectralWithDamper;
 use crate::signal::ensemble;

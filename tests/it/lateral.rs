@@ -84,7 +84,7 @@ fn a_vertical_and_a_lateral_mode_give_both_results() {
     assert_eq!(sdof["psi"], 1.0);
     assert_eq!(sdof["comfort_class"], "CL2");
     assert_eq!(sdof["lock_in_risk"], true);
-    // ρ 0.5: 0.274594 m/s², ρ 1.5: 0.910867 m/s² (the hand values of hivoss_lateral's tests)
+    // ρ 0.5: 0.274594 m/s², ρ 1.5: 0.910867 m/s² (the hand values of hivoss::lateral's tests)
     assert!((num(&results[1]["hivoss_sdof"]["a_max_m_s2"]) - 0.274594).abs() < 1e-6);
     assert!((num(&results[2]["hivoss_sdof"]["a_max_m_s2"]) - 0.910867).abs() < 1e-6);
     assert_eq!(results[2]["hivoss_sdof"]["comfort_class"], "CL4");
@@ -98,7 +98,7 @@ fn a_vertical_and_a_lateral_mode_give_both_results() {
     assert_eq!(lock_in["stable"], true);
     assert_eq!(results[1]["lock_in"]["stable"], false);
 
-    // Sétra lateral, class II: Case 1 at 0.8 ped/m², 0.304682 m/s² (setra_lateral's hand case):
+    // Sétra lateral, class II: Case 1 at 0.8 ped/m², 0.304682 m/s² (setra::lateral's hand case):
     // minimum comfort (≤ 0.8) but above the lock-in limit 0.10: fail
     let setra = &lateral["codes"]["setra"];
     assert_eq!(setra["frequency_range"], 1);

@@ -2,7 +2,7 @@
 //! design notes' check value, through the public `assess` entry point.
 
 use crate::common::*;
-use footbridge_crowd::guidelines::classes::ComfortClass;
+use footbridge_crowd::guidelines::hivoss::classes::ComfortClass;
 use footbridge_crowd::{assess, AssessOptions};
 
 fn a_max(text: &str, method: fn(&footbridge_crowd::report::DensityResult) -> f64) -> Vec<f64> {

@@ -3,7 +3,7 @@
 //! the preferred velocity and whether the agent is stuck behind the walker
 //! ahead.
 
-use super::scan::ScanReach;
+use super::scan::{ScanReach, MAX_LANES};
 use super::SocialForce;
 use crate::crowd::model::Intent;
 use crate::numeric::select::{clamped, larger, smaller};
@@ -11,18 +11,6 @@ use crate::numeric::select::{clamped, larger, smaller};
 /// How far below its pace a walker's lane must hold it before it presses the
 /// walker ahead [m/s] (a margin, so a walker only just closing up does not).
 pub const STUCK_MARGIN_M_S: f64 = 0.05;
-
-/// Most candidate lanes on each side (bounds the stack array of lane gaps).
-pub const MAX_LANE_CANDIDATES: usize = 8;
-
-/// Most candidate lanes in all, the current one and k on each side.
-pub(super) const MAX_LANES: usize = 2 * MAX_LANE_CANDIDATES + 1;
-
-/// ⌊x⌋ for |x| < 2¹⁰ without a libm call (truncation of a positive number).
-#[inline(always)]
-pub(super) fn floor_small(x: f64) -> i32 {
-    (x + 1024.0) as i32 - 1024
-}
 
 /// The candidate lanes y + jδ, j = −k..=k, of one agent, stored at slot
 /// j + k, with the free gap the neighbour scan finds in each.

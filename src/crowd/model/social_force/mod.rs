@@ -19,7 +19,8 @@ use crate::crowd::grid::CellGrid;
 use crate::crowd::params::CrowdParams;
 use crate::numeric::select::{clamped, larger, smaller};
 
-pub use self::lanes::{MAX_LANE_CANDIDATES, STUCK_MARGIN_M_S};
+pub use self::lanes::STUCK_MARGIN_M_S;
+pub use self::scan::MAX_LANE_CANDIDATES;
 
 /// The social-force crowd of this project (parameters in [`CrowdParams`]).
 ///

@@ -4,13 +4,24 @@
 //! follower in its path (pressure from behind) and the free gap in each
 //! candidate lane.
 
-use super::lanes::{floor_small, MAX_LANES};
 use super::SocialForce;
 use crate::crowd::grid::CellGrid;
 use crate::crowd::model::{AgentState, PairSums};
 use crate::crowd::params::CrowdParams;
 use crate::numeric::portable_exp;
 use crate::numeric::select::{clamped, larger, smaller};
+
+/// Most candidate lanes on each side (bounds the stack array of lane gaps).
+pub const MAX_LANE_CANDIDATES: usize = 8;
+
+/// Most candidate lanes in all, the current one and k on each side.
+pub(super) const MAX_LANES: usize = 2 * MAX_LANE_CANDIDATES + 1;
+
+/// ⌊x⌋ for |x| < 2¹⁰ without a libm call (truncation of a positive number).
+#[inline(always)]
+fn floor_small(x: f64) -> i32 {
+    (x + 1024.0) as i32 - 1024
+}
 
 /// The reach and constants of the scan on one walkway, fixed for a run.
 #[derive(Debug, Clone, Copy)]
@@ -53,7 +64,7 @@ impl ScanReach {
     /// The scan's reach for `p` on a walkway `width_m` wide.
     pub fn new(p: &CrowdParams, width_m: f64) -> Self {
         let d = 2.0 * p.body_radius_m;
-        let k = p.lane_candidates.min(super::lanes::MAX_LANE_CANDIDATES);
+        let k = p.lane_candidates.min(MAX_LANE_CANDIDATES);
         let cutoff = d + 3.0 * p.repulsion_range_m;
         let lateral_reach = k as f64 * p.lane_step_m + d;
         let band = smaller(p.density_band_max_m, width_m);

@@ -1,23 +1,15 @@
 //! Sétra/AFGC 2006 lateral check of a lateral mode (the guide's §2, its
 //! lateral values): the same five stages as the vertical check
-//! ([`super::setra`]: class, comfort level, frequency range, load case of
+//! ([`super::check`]: class, comfort level, frequency range, load case of
 //! Table 2.5, steady resonant response), with the lateral frequency ranges,
 //! the lateral forces (35 N first harmonic, 7 N second), the lateral ψ, the
 //! lateral comfort levels, and the lock-in limit: a lateral acceleration above
 //! 0.10 m/s² fails the check whatever comfort level is required.
-//!
-//! The readings of the vertical check hold (`DESIGN.md`): 70 kg per
-//! pedestrian on the loaded deck, ψ at the loaded frequency, the range the
-//! riskier of the empty and loaded frequencies', a boundary in the riskier
-//! range.
 
-use super::setra::{
-    equivalent_pedestrians_dense, equivalent_pedestrians_sparse, load_n_m2, loaded_frequency_hz,
-    loaded_modal_mass_kg, peak_acceleration_m_s2, required_load_case, CaseResult, ComfortLevel,
-    LoadCase, SetraClass, SetraRequest, SetraResult,
-};
-use super::verdict::{significant, Verdict, VerdictResult};
+use super::check::{assess_mode_in, DirectionValues};
+use super::types::{ComfortLevel, SetraRequest, SetraResult};
 use crate::bridge::{Footbridge, Mode};
+use crate::guidelines::verdict::{significant, Verdict, VerdictResult};
 use crate::numeric::interpolate::piecewise_linear_zero_outside;
 
 /// First-harmonic lateral force of one pedestrian \[N\] (Sétra 2006 §2.4, Cases 1 and 2, lateral).
@@ -49,7 +41,7 @@ pub fn lateral_frequency_range(frequency_hz: f64) -> u8 {
 /// Sétra's lateral ψ for the first harmonic [-] (§2.4, lateral): 0 below
 /// 0.3 Hz, rising linearly to 1 at 0.5 Hz, 1 to 1.1 Hz, falling linearly to
 /// 0 at 1.3 Hz, 0 above. Not HiVOSS's lateral ψ
-/// ([`super::hivoss_lateral::lateral_reduction_coefficient`]).
+/// ([`crate::guidelines::hivoss::lateral::lateral_reduction_coefficient`]).
 pub fn psi_lateral_first_harmonic(frequency_hz: f64) -> f64 {
     const CORNERS: [(f64, f64); 4] = [(0.3, 0.0), (0.5, 1.0), (1.1, 1.0), (1.3, 0.0)];
     piecewise_linear_zero_outside(&CORNERS, frequency_hz)
@@ -61,117 +53,6 @@ pub fn psi_lateral_first_harmonic(frequency_hz: f64) -> f64 {
 pub fn psi_lateral_second_harmonic(frequency_hz: f64) -> f64 {
     const CORNERS: [(f64, f64); 4] = [(1.3, 0.0), (1.7, 1.0), (2.1, 1.0), (2.5, 0.0)];
     piecewise_linear_zero_outside(&CORNERS, frequency_hz)
-}
-
-impl ComfortLevel {
-    /// The level's upper limit of lateral peak acceleration [m/s²] (§2.2,
-    /// lateral): maximum 0.15, mean 0.3, minimum 0.8; ∞ for unacceptable.
-    pub fn lateral_limit_m_s2(self) -> f64 {
-        match self {
-            ComfortLevel::Maximum => 0.15,
-            ComfortLevel::Mean => 0.3,
-            ComfortLevel::Minimum => 0.8,
-            ComfortLevel::Unacceptable => f64::INFINITY,
-        }
-    }
-
-    /// The level a lateral peak acceleration `a_max_m_s2` [m/s²] reaches (§2.2, limits inclusive).
-    pub fn of_lateral_acceleration(a_max_m_s2: f64) -> Self {
-        [
-            ComfortLevel::Maximum,
-            ComfortLevel::Mean,
-            ComfortLevel::Minimum,
-        ]
-        .into_iter()
-        .find(|level| a_max_m_s2 <= level.lateral_limit_m_s2())
-        .unwrap_or(ComfortLevel::Unacceptable)
-    }
-}
-
-/// The Sétra 2006 lateral check of lateral `mode` of `bridge` for `request`.
-pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &SetraRequest) -> SetraResult {
-    let class = request.class;
-    let empty_range = lateral_frequency_range(mode.frequency_hz);
-    let mut result = SetraResult {
-        class,
-        required_comfort: request.required_comfort,
-        frequency_range: empty_range,
-        density_ped_m2: None,
-        loaded_frequency_hz: None,
-        cases: Vec::new(),
-        lock_in_limit_m_s2: Some(LOCK_IN_LIMIT_M_S2),
-        verdict: Verdict::new(
-            VerdictResult::NotRequired,
-            "class IV (seldom used footbridge): Sétra 2006 §2.1 requires no dynamic calculation",
-        ),
-    };
-    let Some(density) = class.density_ped_m2() else {
-        return result;
-    };
-    let loaded_mass = loaded_modal_mass_kg(bridge, mode, density);
-    let loaded_frequency = loaded_frequency_hz(mode.frequency_hz, mode.modal_mass_kg, loaded_mass);
-    let range = empty_range.min(lateral_frequency_range(loaded_frequency));
-    result.frequency_range = range;
-    result.density_ped_m2 = Some(density);
-    result.loaded_frequency_hz = Some(loaded_frequency);
-
-    let Some(case) = required_load_case(class, range) else {
-        let why = if range == 4 {
-            "negligible risk of resonance"
-        } else {
-            "class III is checked in range 1 only"
-        };
-        result.verdict = Verdict::new(
-            VerdictResult::NotRequired,
-            format!(
-                "lateral frequency range {range} ({} Hz empty, {} Hz loaded at {density} ped/m²): {why}; Sétra 2006 Table 2.5 requires no calculation",
-                significant(mode.frequency_hz),
-                significant(loaded_frequency)
-            ),
-        );
-        return result;
-    };
-
-    let pedestrians = bridge.pedestrians(density);
-    let equivalent = match (case, class) {
-        (LoadCase::One, _) | (LoadCase::Three, SetraClass::II) => {
-            equivalent_pedestrians_sparse(mode.damping_ratio, pedestrians)
-        }
-        _ => equivalent_pedestrians_dense(pedestrians),
-    };
-    let (force, psi) = match case {
-        LoadCase::Three => (
-            LATERAL_SECOND_HARMONIC_FORCE_N,
-            psi_lateral_second_harmonic(loaded_frequency),
-        ),
-        _ => (
-            LATERAL_FIRST_HARMONIC_FORCE_N,
-            psi_lateral_first_harmonic(loaded_frequency),
-        ),
-    };
-    let load = load_n_m2(density, force, equivalent, pedestrians, psi);
-    let a_max = peak_acceleration_m_s2(
-        load,
-        bridge.width_m,
-        mode.shape.abs_integral_m(bridge.length_m),
-        mode.damping_ratio,
-        loaded_mass,
-    );
-    result.cases.push(CaseResult {
-        case: case.number(),
-        harmonic: case.harmonic(),
-        density_ped_m2: density,
-        pedestrians,
-        equivalent_pedestrians: equivalent,
-        loaded_frequency_hz: loaded_frequency,
-        loaded_modal_mass_kg: loaded_mass,
-        psi,
-        load_n_m2: load,
-        a_max_m_s2: a_max,
-        comfort: ComfortLevel::of_lateral_acceleration(a_max),
-    });
-    result.verdict = lateral_verdict(case.number(), a_max, request.required_comfort);
-    result
 }
 
 /// Pass when `a_max_m_s2` is within both the required level's lateral limit
@@ -209,14 +90,31 @@ fn lateral_verdict(case: u8, a_max_m_s2: f64, required: ComfortLevel) -> Verdict
     }
 }
 
+/// The lateral values of the check (Sétra 2006 §2.2-§2.4, lateral).
+pub const LATERAL: DirectionValues = DirectionValues {
+    range_name: "lateral frequency range",
+    frequency_range: lateral_frequency_range,
+    first_harmonic_force_n: LATERAL_FIRST_HARMONIC_FORCE_N,
+    second_harmonic_force_n: LATERAL_SECOND_HARMONIC_FORCE_N,
+    psi_first_harmonic: psi_lateral_first_harmonic,
+    psi_second_harmonic: psi_lateral_second_harmonic,
+    comfort_of: ComfortLevel::of_lateral_acceleration,
+    lock_in_limit_m_s2: Some(LOCK_IN_LIMIT_M_S2),
+    verdict: lateral_verdict,
+};
+
+/// The Sétra 2006 lateral check of lateral `mode` of `bridge` for `request`.
+pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &SetraRequest) -> SetraResult {
+    assess_mode_in(&LATERAL, bridge, mode, request)
+}
+
 #[cfg(test)]
 mod tests {
+    use super::super::check::tests::close;
+    use super::super::types::SetraClass;
     use super::*;
     use crate::bridge::{Direction, ModeShape};
-
-    fn close(a: f64, b: f64, tolerance: f64) -> bool {
-        (a - b).abs() <= tolerance
-    }
+    use crate::guidelines::verdict::VerdictResult;
 
     #[test]
     fn lateral_psi_corners() {
@@ -250,26 +148,6 @@ mod tests {
         assert_eq!(lateral_frequency_range(1.31), 3);
         assert_eq!(lateral_frequency_range(2.5), 3);
         assert_eq!(lateral_frequency_range(2.51), 4);
-    }
-
-    #[test]
-    fn lateral_comfort_levels() {
-        assert_eq!(
-            ComfortLevel::of_lateral_acceleration(0.15),
-            ComfortLevel::Maximum
-        );
-        assert_eq!(
-            ComfortLevel::of_lateral_acceleration(0.2),
-            ComfortLevel::Mean
-        );
-        assert_eq!(
-            ComfortLevel::of_lateral_acceleration(0.8),
-            ComfortLevel::Minimum
-        );
-        assert_eq!(
-            ComfortLevel::of_lateral_acceleration(0.81),
-            ComfortLevel::Unacceptable
-        );
     }
 
     /// L 100 m, B 3 m, 0.9 Hz, 60 000 kg, ξ 0.8 %, half-sine, lateral.

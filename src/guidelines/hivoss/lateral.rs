@@ -1,7 +1,7 @@
 //! HiVOSS SDOF method for a lateral mode (HiVOSS 2008, the design steps of
 //! its §4 as for vertical modes, with the lateral load): the same resonant
 //! uniformly distributed load of N′ synchronised pedestrians per m² as
-//! [`super::hivoss_sdof`] (the same N′ rule), with the lateral force
+//! [`super::sdof`] (the same N′ rule), with the lateral force
 //! amplitude αG = 35 N (the lateral force repeats at half the step
 //! frequency), the lateral reduction coefficient ψ, the lateral comfort
 //! classes ([`super::classes::ComfortClass::of_lateral_acceleration`]) and the
@@ -11,18 +11,14 @@
 //! Only the first harmonic of the lateral force is here: a second-harmonic
 //! lateral range of HiVOSS could not be confirmed from a readable source, so
 //! none is used (`docs/lateral.md`). Not the Sétra lateral check
-//! ([`super::setra_lateral`]), whose ψ and limits differ.
+//! ([`crate::guidelines::setra::lateral`]), whose ψ and limits differ.
 
-use super::classes::ComfortClass;
-use super::hivoss_sdof;
+use super::classes::{ComfortClass, LOCK_IN_TRIGGER_M_S2};
+use super::sdof;
 use crate::numeric::interpolate::piecewise_linear_zero_outside;
 
 /// αG for a lateral mode \[N\]: one pedestrian's lateral force amplitude (HiVOSS).
 pub const LATERAL_FORCE_AMPLITUDE_N: f64 = 35.0;
-
-/// A lateral peak acceleration above this is flagged as a risk of lock-in
-/// \[m/s²\] (HiVOSS: the trigger of synchronous lateral excitation).
-pub const LOCK_IN_TRIGGER_M_S2: f64 = 0.1;
 
 /// HiVOSS lateral reduction coefficient ψ [-] at `frequency_hz`: 0 below
 /// 0.5 Hz, rising linearly to 1 at 0.7 Hz, 1 to 1.0 Hz, falling linearly to
@@ -61,13 +57,13 @@ pub fn lateral_sdof(
     modal_mass_kg: f64,
 ) -> LateralSdof {
     let psi = lateral_reduction_coefficient(frequency_hz);
-    let n_prime = hivoss_sdof::equivalent_pedestrians_per_m2(
+    let n_prime = sdof::equivalent_pedestrians_per_m2(
         density_ped_m2,
         pedestrians,
         damping_ratio,
         deck_area_m2,
     );
-    let without_psi = hivoss_sdof::max_acceleration_m_s2(
+    let without_psi = sdof::max_acceleration_m_s2(
         LATERAL_FORCE_AMPLITUDE_N,
         n_prime,
         1.0,
@@ -106,7 +102,7 @@ mod tests {
         assert_eq!(lateral_reduction_coefficient(1.2), 0.0);
         assert_eq!(lateral_reduction_coefficient(1.8), 0.0);
         // not the vertical ψ: vertical is 0 at 0.85 Hz
-        assert_eq!(hivoss_sdof::reduction_coefficient(0.85), 0.0);
+        assert_eq!(sdof::reduction_coefficient(0.85), 0.0);
     }
 
     #[test]

@@ -6,24 +6,21 @@
 //! unstable (lock-in). The check applies to lateral modes of 1.5 Hz and below
 //! (NA.2.44.7; 1.5 Hz itself is checked, the conservative reading). The
 //! figure's test data cover 0.5-1.1 Hz: outside them the curve is an
-//! extrapolation and the verdict says so. Figure NA.11 is a graph in the
-//! annex; its numbers are the digitisation shipped in `uk-na-figures.json`
-//! (`lateral_stability_boundary`, 0.2-1.8 Hz, reading accuracy about 0.02),
-//! interpolated linearly; below 0.2 Hz the check is `incomplete`.
+//! extrapolation and the verdict says so. Figure NA.11 is read from its
+//! digitisation ([`super::figures::d_crit`], `lateral_stability_boundary`,
+//! 0.2-1.8 Hz, reading accuracy about 0.02); below 0.2 Hz the check is
+//! `incomplete`.
 //!
 //! m_bridge is the deck's mass per metre (`bridge.mass_per_m_kg`); without
 //! it, a sine mode gives it as 2M/L (the modal mass of a uniform deck for φ
 //! normalised to 1, M = m·L/2), with a warning that says so. A sampled shape
 //! needs it given (the input parser asks for it).
 
-use super::uk_na::{
-    effective_span_m, lambda, log_decrement, UkNaClass, UkNaRequest, UkNaResult, FIGURES_JSON,
-};
-use super::verdict::{significant, Verdict, VerdictResult};
+use super::figures::d_crit;
+use super::types::{LateralStability, UkNaClass, UkNaRequest, UkNaResult};
 use crate::bridge::{Footbridge, Mode, ModeShape};
-use crate::numeric::interpolate::piecewise_linear_zero_outside;
-use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
+use crate::guidelines::verdict::{significant, Verdict, VerdictResult};
+use serde::Serialize;
 
 /// Lateral modes at or below this frequency need the stability check \[Hz\] (NA.2.44.7).
 pub const LATERAL_CHECK_UP_TO_HZ: f64 = 1.5;
@@ -34,39 +31,6 @@ pub const PEDESTRIAN_MASS_KG: f64 = 70.0;
 /// The frequencies Figure NA.11's test data cover \[Hz\]; outside, the curve is an extrapolation.
 pub const TEST_DATA_FROM_HZ: f64 = 0.5;
 pub const TEST_DATA_TO_HZ: f64 = 1.1;
-
-#[derive(Deserialize)]
-struct FiguresFile {
-    lateral_stability_boundary: BoundaryFile,
-}
-
-#[derive(Deserialize)]
-struct BoundaryFile {
-    frequency_hz: Vec<f64>,
-    d_crit: Vec<f64>,
-}
-
-/// Figure NA.11 as (f \[Hz\], D_crit) points, read once from the shipped JSON.
-fn boundary() -> &'static [(f64, f64)] {
-    static BOUNDARY: OnceLock<Vec<(f64, f64)>> = OnceLock::new();
-    BOUNDARY.get_or_init(|| {
-        // the file is part of the build and its shape is unit-tested
-        let file: FiguresFile =
-            serde_json::from_str(FIGURES_JSON).expect("uk-na-figures.json parses");
-        let b = file.lateral_stability_boundary;
-        b.frequency_hz.into_iter().zip(b.d_crit).collect()
-    })
-}
-
-/// D_crit of Figure NA.11 at `frequency_hz` (digitised, linear between
-/// points); `None` outside the digitised 0.2-1.8 Hz.
-pub fn d_crit(frequency_hz: f64) -> Option<f64> {
-    let points = boundary();
-    let (first, last) = (points[0].0, points[points.len() - 1].0);
-    (first..=last)
-        .contains(&frequency_hz)
-        .then(|| piecewise_linear_zero_outside(points, frequency_hz))
-}
 
 /// m_pedestrians = ρ·b·70 \[kg/m\] (NA.2.44.7), ρ the class's crowd density
 /// (not capped), b the deck width.
@@ -92,23 +56,6 @@ pub fn bridge_mass_per_m_kg(bridge: &Footbridge, mode: &Mode) -> Option<(f64, bo
         (None, ModeShape::Sine { .. }) => Some((2.0 * mode.modal_mass_kg / bridge.length_m, true)),
         (None, ModeShape::Sampled { .. }) => None,
     }
-}
-
-/// The NA.2.44.7 check's numbers.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct LateralStability {
-    /// m_bridge \[kg/m\] (given, or 2M/L for a sine mode).
-    pub mass_per_m_kg: f64,
-    /// m_pedestrians = ρ·b·70 \[kg/m\].
-    pub pedestrian_mass_per_m_kg: f64,
-    /// D = m_bridge·ξ / m_pedestrians.
-    pub pedestrian_mass_damping_parameter: f64,
-    /// D_crit of Figure NA.11 at the mode's frequency.
-    pub d_crit: f64,
-    /// D ≥ D_crit.
-    pub stable: bool,
-    /// The frequency is outside the figure's 0.5-1.1 Hz test data.
-    pub extrapolated: bool,
 }
 
 /// The damping ratio at which D reaches D_crit, ξ = D_crit·m_pedestrians /
@@ -141,26 +88,11 @@ pub fn needs_bridge_mass(mode: &Mode, class: UkNaClass) -> bool {
 /// `not_required`, the stability check of NA.2.44.7 as the verdict.
 pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &UkNaRequest) -> UkNaResult {
     let class = request.class;
-    let effective_span = effective_span_m(&mode.shape, bridge.length_m);
-    let mut result = UkNaResult {
-        class,
-        effective_span_m: effective_span,
-        lambda: lambda(effective_span, bridge.length_m),
-        log_decrement: log_decrement(mode.damping_ratio),
-        k_walking: None,
-        k_jogging: None,
-        walking_group: None,
-        jogging_group: None,
-        crowd: None,
-        a_limit_m_s2: None,
-        vertical_checks: Some(Verdict::new(
-            VerdictResult::NotRequired,
-            "lateral mode: the vertical checks of NA.2.44.4-NA.2.44.6 (groups, crowd, a_limit) apply to vertical modes",
-        )),
-        lateral_stability: None,
-        verdict: Verdict::new(VerdictResult::NotRequired, ""),
-        warnings: Vec::new(),
-    };
+    let mut result = UkNaResult::unchecked(class, bridge, mode);
+    result.vertical_checks = Some(Verdict::new(
+        VerdictResult::NotRequired,
+        "lateral mode: the vertical checks of NA.2.44.4-NA.2.44.6 (groups, crowd, a_limit) apply to vertical modes",
+    ));
     let f = mode.frequency_hz;
     if f > LATERAL_CHECK_UP_TO_HZ {
         result.verdict = Verdict::new(
@@ -205,43 +137,45 @@ pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &UkNaRequest) -> U
     };
     let pedestrian_mass = pedestrian_mass_per_m_kg(density, bridge.width_m);
     let d = pedestrian_mass_damping_parameter(mass_per_m, mode.damping_ratio, pedestrian_mass);
-    let stable = d >= critical;
-    let extrapolated = !(TEST_DATA_FROM_HZ..=TEST_DATA_TO_HZ).contains(&f);
-    result.lateral_stability = Some(LateralStability {
+    let stability = LateralStability {
         mass_per_m_kg: mass_per_m,
         pedestrian_mass_per_m_kg: pedestrian_mass,
         pedestrian_mass_damping_parameter: d,
         d_crit: critical,
-        stable,
-        extrapolated,
-    });
-    let (result_word, sign, outcome) = if stable {
+        stable: d >= critical,
+        extrapolated: !(TEST_DATA_FROM_HZ..=TEST_DATA_TO_HZ).contains(&f),
+    };
+    result.lateral_stability = Some(stability);
+    result.verdict = stability_verdict(&stability, f);
+    result
+}
+
+/// `pass` if `stability` is stable at `frequency_hz`, else `fail` (lock-in),
+/// saying where Figure NA.11 is an extrapolation.
+fn stability_verdict(stability: &LateralStability, frequency_hz: f64) -> Verdict {
+    let (result_word, sign, outcome) = if stability.stable {
         (VerdictResult::Pass, "≥", "stable")
     } else {
         (VerdictResult::Fail, "<", "unstable (lock-in)")
     };
     let mut reason = format!(
         "lateral stability: D = {} {sign} D_crit {} at {} Hz (Figure NA.11): {outcome}",
-        significant(d),
-        significant(critical),
-        significant(f)
+        significant(stability.pedestrian_mass_damping_parameter),
+        significant(stability.d_crit),
+        significant(frequency_hz)
     );
-    if extrapolated {
+    if stability.extrapolated {
         reason
             .push_str("; outside the figure's 0.5-1.1 Hz test data the curve is an extrapolation");
     }
-    result.verdict = Verdict::new(result_word, reason);
-    result
+    Verdict::new(result_word, reason)
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::types::tests::close;
     use super::*;
     use crate::bridge::Direction;
-
-    fn close(a: f64, b: f64, tolerance: f64) -> bool {
-        (a - b).abs() <= tolerance
-    }
 
     fn request(class: UkNaClass) -> UkNaRequest {
         UkNaRequest {
@@ -269,22 +203,6 @@ mod tests {
             mass_per_m_kg: mass_per_m,
         };
         (bridge, mode)
-    }
-
-    #[test]
-    fn figure_na_11_is_the_shipped_boundary() {
-        // table points: 0.2 Hz 1.6, 1.0 Hz 0.34, 1.8 Hz 0; between 0.9 (0.40) and 1.0 (0.34): 0.37
-        assert_eq!(d_crit(0.2), Some(1.6));
-        assert_eq!(d_crit(1.0), Some(0.34));
-        assert_eq!(d_crit(1.8), Some(0.0));
-        assert!(close(d_crit(0.95).unwrap(), 0.37, 1e-12));
-        assert_eq!(d_crit(0.1), None);
-        assert_eq!(d_crit(1.9), None);
-        // decreasing in f: a stiffer mode needs less damping
-        let points = boundary();
-        assert!(points
-            .windows(2)
-            .all(|w| w[1].1 <= w[0].1 && w[1].0 > w[0].0));
     }
 
     #[test]

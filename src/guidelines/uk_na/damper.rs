@@ -17,10 +17,11 @@
 //! The frequency and the peak of |H_a| come from the caller (they are the
 //! two-degree-of-freedom transfer function's, a floor above).
 
-use super::uk_na::{governing_case, Crossing, UkNaResult};
-use super::verdict::Verdict;
+use super::crossing::Crossing;
+use super::types::{governing_case, GroupResult, UkNaResult};
 use crate::bridge::{Footbridge, Mode};
 use crate::dynamics::two_dof::{ExactTwoDof, TwoDof, TwoDofState};
+use crate::guidelines::verdict::Verdict;
 use serde::Serialize;
 
 /// `modes[i].codes.uk_na.with_tmd`: the check with the mode's damper.
@@ -61,7 +62,7 @@ pub fn with_damper(
 ) -> Option<UkNaWithDamper> {
     bare.governing_a_max_m_s2()?;
     let a_limit = bare.a_limit_m_s2?;
-    let group = |pedestrians: Option<&super::uk_na::GroupResult>| {
+    let group = |pedestrians: Option<&GroupResult>| {
         pedestrians.map(|g| {
             let crossing = Crossing {
                 bridge,
@@ -109,13 +110,15 @@ pub fn with_damper(
 
 #[cfg(test)]
 mod tests {
+    use super::super::types::{UkNaClass, UkNaRequest};
+    use super::super::{types, vertical};
     use super::*;
-    use crate::guidelines::uk_na::{self, UkNaClass, UkNaRequest};
+    use crate::guidelines::verdict::VerdictResult;
     use std::f64::consts::PI;
 
     /// The UK NA's validation bridge (L 30 m, b 2.5 m, 15 000 kg, 2.0 Hz, ξ 0.5 %), class C.
     fn thirty_metre() -> (Footbridge, Mode, UkNaResult) {
-        let (bridge, mode) = uk_na::tests::thirty_metre();
+        let (bridge, mode) = types::tests::thirty_metre();
         let request = UkNaRequest {
             class: UkNaClass::parse("C").unwrap(),
             k1: 1.0,
@@ -123,7 +126,7 @@ mod tests {
             k3: 1.0,
             k4: 1.0,
         };
-        let bare = uk_na::assess_mode(&bridge, &mode, &request);
+        let bare = vertical::assess_mode(&bridge, &mode, &request);
         (bridge, mode, bare)
     }
 
@@ -171,10 +174,7 @@ mod tests {
         let crowd = bare.crowd.as_ref().unwrap().a_max_m_s2;
         let expected = crowd * 6.665e-4 / (1.0 / (2.0 * 0.005 * 15_000.0));
         assert!((with.crowd_a_max_m_s2.unwrap() / expected - 1.0).abs() < 1e-12);
-        assert_eq!(
-            with.verdict.result,
-            super::super::verdict::VerdictResult::Pass
-        );
+        assert_eq!(with.verdict.result, VerdictResult::Pass);
     }
 
     /// RK4 of the two masses in physical units (M, k = Mω₁², c = 2ξMω₁; the

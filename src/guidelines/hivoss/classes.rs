@@ -22,6 +22,11 @@ pub const COMFORT_LIMITS_M_S2: [f64; 3] = [0.5, 1.0, 2.5];
 /// comfort classes): CL1 ≤ 0.1, CL2 ≤ 0.3, CL3 ≤ 0.8, CL4 above.
 pub const LATERAL_COMFORT_LIMITS_M_S2: [f64; 3] = [0.1, 0.3, 0.8];
 
+/// A lateral peak acceleration above this is flagged as a risk of lock-in
+/// \[m/s²\] (HiVOSS: the trigger of synchronous lateral excitation), whatever
+/// its lateral comfort class.
+pub const LOCK_IN_TRIGGER_M_S2: f64 = 0.1;
+
 impl ComfortClass {
     /// Every comfort class, best first.
     pub const ALL: [ComfortClass; 4] = [
@@ -33,12 +38,7 @@ impl ComfortClass {
 
     /// The upper acceleration limit of the class [m/s²]; `None` for CL4, which has none.
     pub fn upper_limit_m_s2(self) -> Option<f64> {
-        match self {
-            ComfortClass::CL1 => Some(COMFORT_LIMITS_M_S2[0]),
-            ComfortClass::CL2 => Some(COMFORT_LIMITS_M_S2[1]),
-            ComfortClass::CL3 => Some(COMFORT_LIMITS_M_S2[2]),
-            ComfortClass::CL4 => None,
-        }
+        self.limit_in(&COMFORT_LIMITS_M_S2)
     }
 
     /// The class a peak vertical acceleration `a_max_m_s2` [m/s²] falls in.
@@ -48,12 +48,7 @@ impl ComfortClass {
 
     /// The upper lateral acceleration limit of the class [m/s²]; `None` for CL4.
     pub fn lateral_upper_limit_m_s2(self) -> Option<f64> {
-        match self {
-            ComfortClass::CL1 => Some(LATERAL_COMFORT_LIMITS_M_S2[0]),
-            ComfortClass::CL2 => Some(LATERAL_COMFORT_LIMITS_M_S2[1]),
-            ComfortClass::CL3 => Some(LATERAL_COMFORT_LIMITS_M_S2[2]),
-            ComfortClass::CL4 => None,
-        }
+        self.limit_in(&LATERAL_COMFORT_LIMITS_M_S2)
     }
 
     /// The class a peak lateral acceleration `a_max_m_s2` [m/s²] falls in
@@ -62,6 +57,17 @@ impl ComfortClass {
         Self::of_limits(&LATERAL_COMFORT_LIMITS_M_S2, a_max_m_s2)
     }
 
+    /// The class's entry of `limits` (CL1, CL2, CL3 upper limits); `None` for CL4.
+    fn limit_in(self, limits: &[f64; 3]) -> Option<f64> {
+        match self {
+            ComfortClass::CL1 => Some(limits[0]),
+            ComfortClass::CL2 => Some(limits[1]),
+            ComfortClass::CL3 => Some(limits[2]),
+            ComfortClass::CL4 => None,
+        }
+    }
+
+    /// The first class whose entry of `limits` holds `a_max_m_s2` (inclusive), else CL4.
     fn of_limits(limits: &[f64; 3], a_max_m_s2: f64) -> Self {
         match a_max_m_s2 {
             a if a <= limits[0] => ComfortClass::CL1,
@@ -153,26 +159,25 @@ pub struct ReferenceClasses {
     pub traffic_classes: Vec<TrafficClassLoad>,
 }
 
+/// Every comfort class, best first, with its upper limit as `upper_of` gives it.
+fn class_limits(upper_of: fn(ComfortClass) -> Option<f64>) -> Vec<ComfortClassLimit> {
+    ComfortClass::ALL
+        .into_iter()
+        .map(|name| ComfortClassLimit {
+            name,
+            upper_m_s2: upper_of(name),
+        })
+        .collect()
+}
+
 /// Every comfort class with its upper limit and every traffic class with
 /// what it puts on the deck: the data [`ComfortClass::of_acceleration`] and
 /// [`TrafficClass::density_ped_m2`] use.
 pub fn reference_classes() -> ReferenceClasses {
     ReferenceClasses {
-        comfort_classes: ComfortClass::ALL
-            .into_iter()
-            .map(|name| ComfortClassLimit {
-                name,
-                upper_m_s2: name.upper_limit_m_s2(),
-            })
-            .collect(),
-        lateral_comfort_classes: ComfortClass::ALL
-            .into_iter()
-            .map(|name| ComfortClassLimit {
-                name,
-                upper_m_s2: name.lateral_upper_limit_m_s2(),
-            })
-            .collect(),
-        lateral_lock_in_trigger_m_s2: super::hivoss_lateral::LOCK_IN_TRIGGER_M_S2,
+        comfort_classes: class_limits(ComfortClass::upper_limit_m_s2),
+        lateral_comfort_classes: class_limits(ComfortClass::lateral_upper_limit_m_s2),
+        lateral_lock_in_trigger_m_s2: LOCK_IN_TRIGGER_M_S2,
         traffic_classes: TrafficClass::ALL
             .into_iter()
             .map(|name| TrafficClassLoad {

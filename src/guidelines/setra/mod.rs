@@ -1,0 +1,32 @@
+//! Sétra/AFGC 2006, *Footbridges: assessment of vibrational behaviour of
+//! footbridges under pedestrian loading*: the comfort check of one mode, a
+//! vertical mode by [`vertical`], a lateral one by [`lateral`], both through
+//! the same stages ([`check`]) with the classes, comfort levels and results
+//! of [`types`].
+//!
+//! The check relies on these readings of the guide (docs/design-readings.md,
+//! the design codes' reading 1): the load per m² follows the sign of the mode
+//! shape, so every part of the deck adds to the modal force; the loaded deck
+//! carries 70 kg per pedestrian (700 N/m² at 1 ped/m²); ψ is read at the
+//! loaded frequency; a mode's frequency range is the riskier of its empty and
+//! loaded frequencies'; a frequency on a range boundary takes the riskier
+//! range.
+
+pub mod check;
+pub mod lateral;
+pub mod types;
+pub mod vertical;
+
+pub use self::types::*;
+
+use crate::bridge::{Direction, Footbridge, Mode};
+
+/// The Sétra 2006 check of `mode` of `bridge` for `request`: the vertical
+/// check ([`vertical::assess_mode`]), or the lateral one
+/// ([`lateral::assess_mode`]) for a lateral mode.
+pub fn assess_mode(bridge: &Footbridge, mode: &Mode, request: &SetraRequest) -> SetraResult {
+    match mode.direction {
+        Direction::Lateral => lateral::assess_mode(bridge, mode, request),
+        Direction::Vertical => vertical::assess_mode(bridge, mode, request),
+    }
+}

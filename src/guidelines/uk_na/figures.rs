@@ -1,0 +1,298 @@
+//! The UK NA's figures and their reading: Figure NA.8 (k(f_v) of walking and
+//! jogging), Figure NA.9 (γ, groups as corrected by PD 6688-2:2011 Figure 2,
+//! and the crowd line) and Figure NA.11 (the lateral stability boundary
+//! D_crit(f)) are graphs in the annex; their numbers here are the third-party
+//! digitisation shipped in `uk-na-figures.json` beside this file (a copy of
+//! the project's `codes/uk-na-figures.json`: an open-source
+//! structural-dynamics package and an open-source UK NA browser checker, which
+//! agree within 0.02-0.03; reading accuracy about 0.02), interpolated as that
+//! file's "about" says: linearly, bilinearly for the group γ; k = 0 outside
+//! its frequency range; γ held at the edge for effective spans below 10 m or
+//! above 300 m (the caller warns); a log decrement above 0.2 is outside
+//! Figure NA.9 and gives no γ, never a guess; D_crit is linear between points
+//! over the digitised 0.2-1.8 Hz and not given outside.
+
+use crate::numeric::interpolate::{bracket, mix, piecewise_linear_zero_outside};
+use serde::Deserialize;
+use std::sync::OnceLock;
+
+/// The digitised figures, as read once from the shipped JSON.
+struct Figures {
+    k_walking: Vec<(f64, f64)>,
+    k_jogging: Vec<(f64, f64)>,
+    group_log_decrement: Vec<f64>,
+    group_effective_span_m: Vec<f64>,
+    /// γ[δ row][S_eff column].
+    group_gamma: Vec<Vec<f64>>,
+    crowd_log_decrement: Vec<f64>,
+    crowd_gamma: Vec<f64>,
+    /// Figure NA.11 as (f \[Hz\], D_crit) points.
+    lateral_stability_boundary: Vec<(f64, f64)>,
+}
+
+/// The shipped copy of `codes/uk-na-figures.json` (see the module doc).
+const FIGURES_JSON: &str = include_str!("uk-na-figures.json");
+
+#[derive(Deserialize)]
+struct FiguresFile {
+    k_fv: KFile,
+    gamma_group: GammaGroupFile,
+    gamma_crowd: GammaCrowdFile,
+    lateral_stability_boundary: BoundaryFile,
+}
+
+#[derive(Deserialize)]
+struct KFile {
+    frequency_hz: Vec<f64>,
+    walking: Vec<f64>,
+    jogging: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+struct GammaGroupFile {
+    log_decrement: Vec<f64>,
+    effective_span_m: Vec<f64>,
+    gamma: Vec<Vec<f64>>,
+}
+
+#[derive(Deserialize)]
+struct GammaCrowdFile {
+    log_decrement: Vec<f64>,
+    gamma: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+struct BoundaryFile {
+    frequency_hz: Vec<f64>,
+    d_crit: Vec<f64>,
+}
+
+fn figures() -> &'static Figures {
+    static FIGURES: OnceLock<Figures> = OnceLock::new();
+    FIGURES.get_or_init(|| {
+        // the file is part of the build and its shape is unit-tested
+        let file: FiguresFile =
+            serde_json::from_str(FIGURES_JSON).expect("uk-na-figures.json parses");
+        let boundary = &file.lateral_stability_boundary;
+        let pairs = |values: &[f64]| -> Vec<(f64, f64)> {
+            file.k_fv
+                .frequency_hz
+                .iter()
+                .copied()
+                .zip(values.iter().copied())
+                .collect()
+        };
+        Figures {
+            k_walking: pairs(&file.k_fv.walking),
+            k_jogging: pairs(&file.k_fv.jogging),
+            group_log_decrement: file.gamma_group.log_decrement.clone(),
+            group_effective_span_m: file.gamma_group.effective_span_m.clone(),
+            group_gamma: file.gamma_group.gamma.clone(),
+            crowd_log_decrement: file.gamma_crowd.log_decrement.clone(),
+            crowd_gamma: file.gamma_crowd.gamma.clone(),
+            lateral_stability_boundary: boundary
+                .frequency_hz
+                .iter()
+                .copied()
+                .zip(boundary.d_crit.iter().copied())
+                .collect(),
+        }
+    })
+}
+
+/// Combined population and harmonic factor k(f_v) of walking [-] (Figure NA.8,
+/// digitised), linear between points, 0 outside 0.2-9 Hz.
+pub fn k_walking(frequency_hz: f64) -> f64 {
+    piecewise_linear_zero_outside(&figures().k_walking, frequency_hz)
+}
+
+/// Combined population and harmonic factor k(f_v) of jogging [-] (Figure NA.8,
+/// digitised), linear between points, 0 outside 0.2-9 Hz.
+pub fn k_jogging(frequency_hz: f64) -> f64 {
+    piecewise_linear_zero_outside(&figures().k_jogging, frequency_hz)
+}
+
+/// γ read from Figure NA.9, or why it cannot be.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum GammaReading {
+    /// γ [-]; `span_held` says the effective span was outside 10-300 m and γ
+    /// was read at the nearer edge.
+    Read { gamma: f64, span_held: bool },
+    /// δ is above the figure (0.2): no value.
+    AboveFigure,
+}
+
+/// Largest log decrement Figure NA.9 covers.
+pub const GAMMA_MAX_LOG_DECREMENT: f64 = 0.2;
+
+/// Reduction factor γ for groups [-] (Figure NA.9 as corrected by PD 6688-2:2011
+/// Figure 2, digitised), bilinear in the log decrement δ and the effective span.
+pub fn gamma_group(log_decrement: f64, effective_span_m: f64) -> GammaReading {
+    if log_decrement > GAMMA_MAX_LOG_DECREMENT {
+        return GammaReading::AboveFigure;
+    }
+    let f = figures();
+    let row = bracket(&f.group_log_decrement, log_decrement);
+    let column = bracket(&f.group_effective_span_m, effective_span_m);
+    let at_row = |i: usize| mix(&f.group_gamma[i], column);
+    let lower = at_row(row.lower);
+    let gamma = if row.upper_weight == 0.0 {
+        lower
+    } else {
+        lower * (1.0 - row.upper_weight) + at_row(row.lower + 1) * row.upper_weight
+    };
+    GammaReading::Read {
+        gamma,
+        span_held: column.clamped,
+    }
+}
+
+/// Reduction factor γ for a crowd [-] (Figure NA.9, crowd line, digitised),
+/// linear in δ; `None` above δ = 0.2.
+pub fn gamma_crowd(log_decrement: f64) -> Option<f64> {
+    if log_decrement > GAMMA_MAX_LOG_DECREMENT {
+        return None;
+    }
+    let f = figures();
+    Some(mix(
+        &f.crowd_gamma,
+        bracket(&f.crowd_log_decrement, log_decrement),
+    ))
+}
+
+/// D_crit of Figure NA.11 at `frequency_hz` (digitised, linear between
+/// points); `None` outside the digitised 0.2-1.8 Hz.
+pub fn d_crit(frequency_hz: f64) -> Option<f64> {
+    let points = &figures().lateral_stability_boundary[..];
+    let (first, last) = (points[0].0, points[points.len() - 1].0);
+    (first..=last)
+        .contains(&frequency_hz)
+        .then(|| piecewise_linear_zero_outside(points, frequency_hz))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::types::tests::close;
+    use super::super::types::{
+        UkNaClass, JOGGING, K1_RANGE, K1_SITE_USAGE, K2_RANGE, K2_ROUTE_REDUNDANCY, K3_HEIGHT,
+        K3_RANGE, WALKING,
+    };
+    use super::*;
+
+    #[test]
+    fn shipped_figures_parse_and_tables_match_the_file() {
+        let f = figures();
+        assert_eq!(f.k_walking.len(), 30);
+        assert_eq!(f.group_gamma.len(), f.group_log_decrement.len());
+        assert!(f
+            .group_gamma
+            .iter()
+            .all(|row| row.len() == f.group_effective_span_m.len()));
+        assert_eq!(f.crowd_gamma.len(), f.crowd_log_decrement.len());
+        let file: serde_json::Value = serde_json::from_str(FIGURES_JSON).unwrap();
+        for (name, class) in [
+            ("A", UkNaClass::A),
+            ("B", UkNaClass::B),
+            ("C", UkNaClass::C),
+            ("D", UkNaClass::D),
+        ] {
+            let row = &file["classes"][name];
+            assert_eq!(row["walkers"], class.walkers());
+            assert_eq!(row["joggers"], class.joggers());
+            assert_eq!(row["crowd_density_ped_m2"], class.crowd_density_ped_m2());
+        }
+        for (name, activity) in [("walking", WALKING), ("jogging", JOGGING)] {
+            let row = &file["loads"][name];
+            assert_eq!(row["force_amplitude_n"], activity.force_amplitude_n);
+            assert_eq!(row["speed_m_s"], activity.speed_m_s);
+        }
+    }
+
+    #[test]
+    fn comfort_factor_rows_are_the_tables_of_the_file() {
+        let file: serde_json::Value = serde_json::from_str(FIGURES_JSON).unwrap();
+        let tables = [
+            ("k1", &K1_SITE_USAGE[..], K1_RANGE),
+            ("k2", &K2_ROUTE_REDUNDANCY[..], K2_RANGE),
+            ("k3", &K3_HEIGHT[..], K3_RANGE),
+        ];
+        for (field, rows, range) in tables {
+            let theirs = file["comfort_factors"][field].as_object().unwrap();
+            let mut values: Vec<f64> = theirs.values().map(|v| v.as_f64().unwrap()).collect();
+            values.dedup();
+            let ours: Vec<f64> = rows.iter().map(|r| r.value).collect();
+            // every row of the table, in its order, one row per value (the file's two 0.8 rows are one)
+            assert_eq!(ours, values, "{field}");
+            for (name, value) in theirs {
+                let row = rows
+                    .iter()
+                    .find(|r| r.value == value.as_f64().unwrap())
+                    .unwrap();
+                let first_word = name.split([' ', ',']).next().unwrap();
+                assert!(
+                    row.name.contains(first_word),
+                    "{field}: {name} in {}",
+                    row.name
+                );
+            }
+            // the rows span the allowed range, ends included
+            assert_eq!(
+                (range.min, range.max),
+                (ours[0], *ours.last().unwrap()),
+                "{field}"
+            );
+        }
+    }
+
+    #[test]
+    fn k_and_gamma_read_the_figures() {
+        // table points: k_walk(2.0) = 0.997, k_jog(2.0) = 0.87; between 1.8 (1.0) and 2.0 (0.997): 0.9985
+        assert!(close(k_walking(2.0), 0.997, 1e-12));
+        assert!(close(k_jogging(2.0), 0.87, 1e-12));
+        assert!(close(k_walking(1.9), 0.9985, 1e-12));
+        // zero outside 0.2-9 Hz
+        assert_eq!(k_walking(0.1), 0.0);
+        assert_eq!(k_jogging(9.5), 0.0);
+        // bilinear: δ 0.03 between rows 0.02 and 0.04, S 25 between columns 20 and 30:
+        // row 0.02: (0.455 + 0.343)/2 = 0.399; row 0.04: (0.476 + 0.372)/2 = 0.424; mean 0.4115
+        match gamma_group(0.03, 25.0) {
+            GammaReading::Read { gamma, span_held } => {
+                assert!(close(gamma, 0.4115, 1e-12), "{gamma}");
+                assert!(!span_held);
+            }
+            other => panic!("{other:?}"),
+        }
+        // below 10 m the 10 m column: δ 0 → 0.685, held
+        match gamma_group(0.0, 5.0) {
+            GammaReading::Read { gamma, span_held } => {
+                assert!(close(gamma, 0.685, 1e-12));
+                assert!(span_held);
+            }
+            other => panic!("{other:?}"),
+        }
+        assert_eq!(gamma_group(0.21, 30.0), GammaReading::AboveFigure);
+        // δ 0.2 is the figure's edge, still inside: 0.575 at 30 m
+        assert!(
+            matches!(gamma_group(0.2, 30.0), GammaReading::Read { gamma, .. } if close(gamma, 0.575, 1e-12))
+        );
+        // crowd line: δ 0.02 midway between 0 (0) and 0.04 (0.052): 0.026
+        assert!(close(gamma_crowd(0.02).unwrap(), 0.026, 1e-12));
+        assert_eq!(gamma_crowd(0.25), None);
+    }
+
+    #[test]
+    fn figure_na_11_is_the_shipped_boundary() {
+        // table points: 0.2 Hz 1.6, 1.0 Hz 0.34, 1.8 Hz 0; between 0.9 (0.40) and 1.0 (0.34): 0.37
+        assert_eq!(d_crit(0.2), Some(1.6));
+        assert_eq!(d_crit(1.0), Some(0.34));
+        assert_eq!(d_crit(1.8), Some(0.0));
+        assert!(close(d_crit(0.95).unwrap(), 0.37, 1e-12));
+        assert_eq!(d_crit(0.1), None);
+        assert_eq!(d_crit(1.9), None);
+        // decreasing in f: a stiffer mode needs less damping
+        let points = &figures().lateral_stability_boundary;
+        assert!(points
+            .windows(2)
+            .all(|w| w[1].1 <= w[0].1 && w[1].0 > w[0].0));
+    }
+}

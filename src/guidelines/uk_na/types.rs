@@ -1,0 +1,446 @@
+//! What the UK NA check (NA.2.44) asks and answers, in either direction: the
+//! bridge classes (Table NA.7) and loads (Table NA.8), the designer's request
+//! with its comfort factors (NA.2.44.6, Tables NA.9-NA.11), the choices as
+//! data for a boundary to offer, the span quantities both directions report
+//! (δ, S_eff, λ), and the result of one mode. Tables NA.7 and NA.8 are exact
+//! values, written out here and checked against the shipped figures' file
+//! ([`super::figures`]).
+
+use crate::bridge::{Footbridge, Mode, ModeShape};
+use crate::error::Range;
+use crate::guidelines::verdict::{Verdict, VerdictResult};
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// The constant of S_eff and λ in NA+A1:2020 (0.637 ≈ 2/π, the mean of |sin| over a half-wave).
+pub const SPAN_CONSTANT: f64 = 0.637;
+
+/// Bounds of a_limit [m/s²] (NA.2.44.6).
+pub const A_LIMIT_MIN_M_S2: f64 = 0.5;
+pub const A_LIMIT_MAX_M_S2: f64 = 2.0;
+
+/// Bridge class of Table NA.7, by the use the bridge will see: A rural, B
+/// suburban, C urban routes, D busy urban areas and stadia.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum UkNaClass {
+    A,
+    B,
+    C,
+    D,
+}
+
+impl UkNaClass {
+    /// The class named `text` ("A" to "D").
+    pub fn parse(text: &str) -> Option<Self> {
+        match text {
+            "A" => Some(UkNaClass::A),
+            "B" => Some(UkNaClass::B),
+            "C" => Some(UkNaClass::C),
+            "D" => Some(UkNaClass::D),
+            _ => None,
+        }
+    }
+
+    /// Walking group size N (Table NA.7): 2, 4, 8, 16.
+    pub fn walkers(self) -> u32 {
+        match self {
+            UkNaClass::A => 2,
+            UkNaClass::B => 4,
+            UkNaClass::C => 8,
+            UkNaClass::D => 16,
+        }
+    }
+
+    /// Jogging group size N (Table NA.7): 0, 1, 2, 4.
+    pub fn joggers(self) -> u32 {
+        match self {
+            UkNaClass::A => 0,
+            UkNaClass::B => 1,
+            UkNaClass::C => 2,
+            UkNaClass::D => 4,
+        }
+    }
+
+    /// Crowd density ρ [ped/m²] (Table NA.7): 0, 0.4, 0.8, 1.5.
+    pub fn crowd_density_ped_m2(self) -> f64 {
+        match self {
+            UkNaClass::A => 0.0,
+            UkNaClass::B => 0.4,
+            UkNaClass::C => 0.8,
+            UkNaClass::D => 1.5,
+        }
+    }
+}
+
+/// A pedestrian activity of Table NA.8: its force amplitude F₀ and speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Activity {
+    /// F₀ \[N\].
+    pub force_amplitude_n: f64,
+    /// Speed over the deck [m/s].
+    pub speed_m_s: f64,
+}
+
+/// Walking (Table NA.8): F₀ = 280 N at 1.7 m/s.
+pub const WALKING: Activity = Activity {
+    force_amplitude_n: 280.0,
+    speed_m_s: 1.7,
+};
+
+/// Jogging (Table NA.8): F₀ = 910 N at 3.0 m/s.
+pub const JOGGING: Activity = Activity {
+    force_amplitude_n: 910.0,
+    speed_m_s: 3.0,
+};
+
+/// What the designer asks of the UK NA check: the class and k₁-k₄ (NA.2.44.6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct UkNaRequest {
+    pub class: UkNaClass,
+    /// Site usage (Table NA.9): 0.6-1.6.
+    pub k1: f64,
+    /// Route redundancy (Table NA.10): 0.7-1.3.
+    pub k2: f64,
+    /// Structure height (Table NA.11): 0.7-1.1.
+    pub k3: f64,
+    /// Exposure: 0.8-1.2, 1 by default.
+    pub k4: f64,
+}
+
+/// Allowed k₁ (site usage, Table NA.9): the table's rows span 0.6-1.6.
+pub const K1_RANGE: Range = Range::closed(0.6, 1.6, "");
+/// Allowed k₂ (route redundancy, Table NA.10): 0.7-1.3.
+pub const K2_RANGE: Range = Range::closed(0.7, 1.3, "");
+/// Allowed k₃ (structure height, Table NA.11): 0.7-1.1.
+pub const K3_RANGE: Range = Range::closed(0.7, 1.1, "");
+/// Allowed k₄ (exposure, NA.2.44.6): 0.8-1.2.
+pub const K4_RANGE: Range = Range::closed(0.8, 1.2, "");
+/// k₁-k₄ when the input leaves one out (NA.2.44.6: k₄ is 1 unless the designer says otherwise).
+pub const FACTOR_DEFAULT: f64 = 1.0;
+
+/// One named row of a comfort-factor table: its name and its k.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FactorRow {
+    pub name: &'static str,
+    pub value: f64,
+}
+
+const fn row(name: &'static str, value: f64) -> FactorRow {
+    FactorRow { name, value }
+}
+
+/// k₁, site usage (Table NA.9; the school and the stadium or high-usage
+/// primary routes share 0.8 and one row here, so a value names one row).
+pub const K1_SITE_USAGE: [FactorRow; 5] = [
+    row("hospital or high-sensitivity primary route", 0.6),
+    row("school, stadium or high-usage primary route", 0.8),
+    row("major urban centre", 1.0),
+    row("suburban crossing", 1.3),
+    row("rural environment", 1.6),
+];
+
+/// k₂, route redundancy (Table NA.10).
+pub const K2_ROUTE_REDUNDANCY: [FactorRow; 3] = [
+    row("sole means of access", 0.7),
+    row("primary route", 1.0),
+    row("alternative routes readily available", 1.3),
+];
+
+/// k₃, structure height (Table NA.11).
+pub const K3_HEIGHT: [FactorRow; 3] = [
+    row("greater than 8 m", 0.7),
+    row("4 m to 8 m", 1.0),
+    row("less than 4 m", 1.1),
+];
+
+/// One comfort factor as a boundary offers it: its field (`k1`), what it
+/// stands for, its table, its allowed range and default, and the table's rows
+/// by name (none for k₄, a number the designer chooses).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FactorOptions {
+    pub field: &'static str,
+    pub label: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub table: Option<&'static str>,
+    pub min: f64,
+    pub max: f64,
+    pub default: f64,
+    #[serde(skip_serializing_if = "no_rows")]
+    pub rows: &'static [FactorRow],
+}
+
+fn no_rows(rows: &&[FactorRow]) -> bool {
+    rows.is_empty()
+}
+
+/// One bridge class of Table NA.7 as data.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ClassOption {
+    pub name: UkNaClass,
+    pub walkers: u32,
+    pub joggers: u32,
+    pub crowd_density_ped_m2: f64,
+}
+
+/// What the UK NA check offers a designer: the classes (Table NA.7), k₁-k₄
+/// (NA.2.44.6, Tables NA.9-NA.11) and the bounds a_limit is held within.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct UkNaOptions {
+    pub classes: Vec<ClassOption>,
+    pub factors: Vec<FactorOptions>,
+    pub a_limit_bounds_m_s2: [f64; 2],
+}
+
+/// The UK NA's choices as data, for a boundary to offer (the page's selects).
+pub fn options() -> UkNaOptions {
+    let factor = |field, label, table, range: Range, rows| FactorOptions {
+        field,
+        label,
+        table,
+        min: range.min,
+        max: range.max,
+        default: FACTOR_DEFAULT,
+        rows,
+    };
+    UkNaOptions {
+        classes: [UkNaClass::A, UkNaClass::B, UkNaClass::C, UkNaClass::D]
+            .into_iter()
+            .map(|name| ClassOption {
+                name,
+                walkers: name.walkers(),
+                joggers: name.joggers(),
+                crowd_density_ped_m2: name.crowd_density_ped_m2(),
+            })
+            .collect(),
+        factors: vec![
+            factor(
+                "k1",
+                "site usage",
+                Some("NA.9"),
+                K1_RANGE,
+                &K1_SITE_USAGE[..],
+            ),
+            factor(
+                "k2",
+                "route redundancy",
+                Some("NA.10"),
+                K2_RANGE,
+                &K2_ROUTE_REDUNDANCY[..],
+            ),
+            factor(
+                "k3",
+                "structure height",
+                Some("NA.11"),
+                K3_RANGE,
+                &K3_HEIGHT[..],
+            ),
+            factor("k4", "exposure", None, K4_RANGE, &[]),
+        ],
+        a_limit_bounds_m_s2: [A_LIMIT_MIN_M_S2, A_LIMIT_MAX_M_S2],
+    }
+}
+
+/// Logarithmic decrement of damping δ = 2πξ [-] (NA.2.44.4, the abscissa of Figure NA.9).
+pub fn log_decrement(damping_ratio: f64) -> f64 {
+    2.0 * PI * damping_ratio
+}
+
+/// Effective span S_eff = ∫|φ|dx / (0.637·max|φ|) \[m\] (NA+A1:2020, NA.2.44.4);
+/// φ is normalised to max |φ| = 1. A half-sine gives L·(2/π)/0.637 ≈ 0.9994 L.
+pub fn effective_span_m(shape: &ModeShape, span_m: f64) -> f64 {
+    shape.abs_integral_m(span_m) / SPAN_CONSTANT
+}
+
+/// λ = 0.637·S_eff/S [-], the fraction of the span that contributes to the
+/// crowd response (NA.2.44.5, NA+A1:2020), S the span.
+pub fn lambda(effective_span_m: f64, span_m: f64) -> f64 {
+    SPAN_CONSTANT * effective_span_m / span_m
+}
+
+/// One group's crossing.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GroupResult {
+    pub pedestrians: u32,
+    pub speed_m_s: f64,
+    pub gamma: f64,
+    /// F₀·k·√(1 + γ(N − 1)) \[N\].
+    pub force_amplitude_n: f64,
+    pub a_max_m_s2: f64,
+}
+
+/// The crowd load's steady response.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CrowdResult {
+    /// The class's density (Table NA.7).
+    pub density_ped_m2: f64,
+    /// The density inside the load, capped at 1.0.
+    pub density_in_load_ped_m2: f64,
+    /// N = ρ_load·S·b.
+    pub pedestrians: f64,
+    pub gamma: f64,
+    pub load_n_m2: f64,
+    pub a_max_m_s2: f64,
+}
+
+/// The NA.2.44.7 check's numbers.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LateralStability {
+    /// m_bridge \[kg/m\] (given, or 2M/L for a sine mode).
+    pub mass_per_m_kg: f64,
+    /// m_pedestrians = ρ·b·70 \[kg/m\].
+    pub pedestrian_mass_per_m_kg: f64,
+    /// D = m_bridge·ξ / m_pedestrians.
+    pub pedestrian_mass_damping_parameter: f64,
+    /// D_crit of Figure NA.11 at the mode's frequency.
+    pub d_crit: f64,
+    /// D ≥ D_crit.
+    pub stable: bool,
+    /// The frequency is outside the figure's 0.5-1.1 Hz test data.
+    pub extrapolated: bool,
+}
+
+/// The UK NA check of one mode.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct UkNaResult {
+    pub class: UkNaClass,
+    pub effective_span_m: f64,
+    pub lambda: f64,
+    pub log_decrement: f64,
+    /// k(f_v) of walking (vertical modes only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub k_walking: Option<f64>,
+    /// k(f_v) of jogging (vertical modes only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub k_jogging: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub walking_group: Option<GroupResult>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub jogging_group: Option<GroupResult>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub crowd: Option<CrowdResult>,
+    /// The comfort limit (vertical modes only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub a_limit_m_s2: Option<f64>,
+    /// Lateral modes: the vertical checks (NA.2.44.4-NA.2.44.6), `not_required`, and why.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub vertical_checks: Option<Verdict>,
+    /// Lateral modes: the stability check of NA.2.44.7 (Figure NA.11), when made.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lateral_stability: Option<LateralStability>,
+    pub verdict: Verdict,
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
+}
+
+impl UkNaResult {
+    /// The result of a mode of `bridge` for `class` before any check: its
+    /// span quantities (S_eff, λ, δ), nothing computed, the verdict still to
+    /// be given.
+    pub fn unchecked(class: UkNaClass, bridge: &Footbridge, mode: &Mode) -> Self {
+        let effective_span = effective_span_m(&mode.shape, bridge.length_m);
+        UkNaResult {
+            class,
+            effective_span_m: effective_span,
+            lambda: lambda(effective_span, bridge.length_m),
+            log_decrement: log_decrement(mode.damping_ratio),
+            k_walking: None,
+            k_jogging: None,
+            walking_group: None,
+            jogging_group: None,
+            crowd: None,
+            a_limit_m_s2: None,
+            vertical_checks: None,
+            lateral_stability: None,
+            verdict: Verdict::new(VerdictResult::NotRequired, ""),
+            warnings: Vec::new(),
+        }
+    }
+
+    /// The largest peak acceleration of the walking group, the jogging group and
+    /// the crowd [m/s²], the one the verdict judges; `None` when none was computed
+    /// (`not_required`, `incomplete`).
+    pub fn governing_a_max_m_s2(&self) -> Option<f64> {
+        [
+            self.walking_group.as_ref().map(|g| g.a_max_m_s2),
+            self.jogging_group.as_ref().map(|g| g.a_max_m_s2),
+            self.crowd.as_ref().map(|c| c.a_max_m_s2),
+        ]
+        .into_iter()
+        .flatten()
+        .reduce(f64::max)
+    }
+}
+
+/// The case the verdict judges: the largest a_max \[m/s²\] of the cases
+/// computed (walking group, jogging group, crowd, named), the first on a tie.
+pub fn governing_case(cases: [(&'static str, Option<f64>); 3]) -> (&'static str, f64) {
+    cases
+        .into_iter()
+        .filter_map(|(name, a)| a.map(|a| (name, a)))
+        .fold(("walking group", f64::NEG_INFINITY), |best, case| {
+            if case.1 > best.1 {
+                case
+            } else {
+                best
+            }
+        })
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use crate::bridge::Direction;
+
+    pub(crate) fn close(a: f64, b: f64, tolerance: f64) -> bool {
+        (a - b).abs() <= tolerance
+    }
+
+    /// The open checker's validation bridge: L 30 m, b 2.5 m, 15 000 kg, 2.0 Hz, ξ 0.5 %.
+    pub(crate) fn thirty_metre() -> (Footbridge, Mode) {
+        let mode = Mode {
+            direction: Direction::Vertical,
+            frequency_hz: 2.0,
+            modal_mass_kg: 15_000.0,
+            damping_ratio: 0.005,
+            shape: ModeShape::Sine { half_waves: 1 },
+        };
+        let bridge = Footbridge {
+            mass_per_m_kg: None,
+            length_m: 30.0,
+            width_m: 2.5,
+            modes: vec![mode.clone()],
+        };
+        (bridge, mode)
+    }
+
+    #[test]
+    fn options_serialise_as_the_boundaries_hand_them_out() {
+        let json = serde_json::to_value(options()).unwrap();
+        assert_eq!(
+            json["classes"][2],
+            serde_json::json!({"name": "C", "walkers": 8, "joggers": 2, "crowd_density_ped_m2": 0.8})
+        );
+        assert_eq!(
+            json["factors"][1],
+            serde_json::json!({"field": "k2", "label": "route redundancy", "table": "NA.10",
+                "min": 0.7, "max": 1.3, "default": 1.0, "rows": [
+                    {"name": "sole means of access", "value": 0.7},
+                    {"name": "primary route", "value": 1.0},
+                    {"name": "alternative routes readily available", "value": 1.3}]})
+        );
+        assert_eq!(
+            json["factors"][3],
+            serde_json::json!({"field": "k4", "label": "exposure", "min": 0.8, "max": 1.2, "default": 1.0})
+        );
+        assert_eq!(json["a_limit_bounds_m_s2"], serde_json::json!([0.5, 2.0]));
+    }
+
+    #[test]
+    fn half_sine_effective_span_and_lambda() {
+        // S_eff = (2L/π)/0.637 = 30·0.636620/0.637 = 29.98210 m; λ = 0.637·S_eff/S = 2/π
+        let s_eff = effective_span_m(&ModeShape::Sine { half_waves: 1 }, 30.0);
+        assert!(close(s_eff, 30.0 * (2.0 / PI) / 0.637, 1e-12));
+        assert!(close(s_eff, 29.98210, 1e-4));
+        assert!(close(lambda(s_eff, 30.0), 2.0 / PI, 1e-12));
+    }
+}
