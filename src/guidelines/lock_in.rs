@@ -85,6 +85,7 @@ pub fn frequency_warning(frequency_hz: f64) -> Option<String> {
 mod tests {
     use super::*;
     use crate::bridge::{Direction, ModeShape};
+    use crate::guidelines::fixtures::deck_of;
     use crate::numeric::quadrature::composite;
 
     fn lateral(shape: ModeShape) -> Mode {
@@ -155,12 +156,7 @@ mod tests {
         // L 144 m, B 4 m: N_L = 56.297 → 0.097738 ped/m²; ρ 0.05 → 28.8 walkers, stable;
         // ρ 0.1 → 57.6 > 56.3, not stable
         let mode = lateral(ModeShape::Sine { half_waves: 1 });
-        let bridge = Footbridge {
-            length_m: 144.0,
-            width_m: 4.0,
-            modes: vec![mode.clone()],
-            mass_per_m_kg: None,
-        };
+        let bridge = deck_of(144.0, 4.0, &mode);
         let low = assess(&bridge, &mode, 0.05, 300.0);
         assert!((low.critical_density_ped_m2 - 56.297_34 / 576.0).abs() < 1e-7);
         assert!((low.pedestrians - 28.8).abs() < 1e-12);

@@ -9,6 +9,8 @@
 //! targets ([`en1990`]).
 
 pub mod en1990;
+#[cfg(test)]
+pub(crate) mod fixtures;
 pub mod hivoss;
 pub mod lock_in;
 pub mod setra;

@@ -256,26 +256,19 @@ mod tests {
     #[test]
     fn lateral_class_boundaries_are_inclusive() {
         // HiVOSS lateral: CL1 ≤ 0.1, CL2 ≤ 0.3, CL3 ≤ 0.8, CL4 above
-        assert_eq!(
-            ComfortClass::of_lateral_acceleration(0.1),
-            ComfortClass::CL1
-        );
-        assert_eq!(
-            ComfortClass::of_lateral_acceleration(0.100_001),
-            ComfortClass::CL2
-        );
-        assert_eq!(
-            ComfortClass::of_lateral_acceleration(0.3),
-            ComfortClass::CL2
-        );
-        assert_eq!(
-            ComfortClass::of_lateral_acceleration(0.8),
-            ComfortClass::CL3
-        );
-        assert_eq!(
-            ComfortClass::of_lateral_acceleration(0.81),
-            ComfortClass::CL4
-        );
+        for (a_m_s2, class) in [
+            (0.1, ComfortClass::CL1),
+            (0.100_001, ComfortClass::CL2),
+            (0.3, ComfortClass::CL2),
+            (0.8, ComfortClass::CL3),
+            (0.81, ComfortClass::CL4),
+        ] {
+            assert_eq!(
+                ComfortClass::of_lateral_acceleration(a_m_s2),
+                class,
+                "{a_m_s2}"
+            );
+        }
         // 0.4 m/s² is CL1 vertically, CL3 laterally
         assert_eq!(ComfortClass::of_acceleration(0.4), ComfortClass::CL1);
         assert_eq!(

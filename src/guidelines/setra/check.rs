@@ -41,6 +41,24 @@ impl LoadCase {
     }
 }
 
+/// The frequency range of `frequency_hz` (Sétra 2006 §2.3, Stage 3) among
+/// the range bounds `[a, b, c, d, e]` \[Hz\]: 1 in b-c (maximum risk of
+/// resonance), 2 in a-b and c-d (medium), 3 in d-e (low), 4 below a or above
+/// e (negligible). A frequency on a boundary takes the riskier
+/// (lower-numbered) range.
+pub fn frequency_range_within(bounds_hz: &[f64; 5], frequency_hz: f64) -> u8 {
+    let [a, b, c, d, e] = *bounds_hz;
+    if (b..=c).contains(&frequency_hz) {
+        1
+    } else if (a..=d).contains(&frequency_hz) {
+        2
+    } else if frequency_hz > d && frequency_hz <= e {
+        3
+    } else {
+        4
+    }
+}
+
 /// The load case Table 2.5 (Sétra 2006) requires for `class` in frequency
 /// `range` (1-4): class III: Case 1 in range 1; class II: Case 1 in ranges 1-2,
 /// Case 3 in range 3; class I: Case 2 in ranges 1-2, Case 3 in range 3;
@@ -277,27 +295,16 @@ fn case_numbers(
 #[cfg(test)]
 pub(super) mod tests {
     use super::*;
-    use crate::bridge::{Direction, ModeShape};
+    use crate::bridge::Direction;
+    use crate::guidelines::fixtures::{deck_of, half_sine};
     use std::f64::consts::PI;
 
     /// The Sétra guide's worked example (annex): simply supported Warren-truss
     /// footbridge, L 38.85 m, B 2.5 m, ξ 0.6 %, 2.16 Hz empty, 1 456 kg/m so
     /// M = 1456·38.85/2 = 28 282.8 kg for the half-sine.
     pub(in crate::guidelines::setra) fn warren_truss() -> (Footbridge, Mode) {
-        let mode = Mode {
-            direction: Direction::Vertical,
-            frequency_hz: 2.16,
-            modal_mass_kg: 28_283.0,
-            damping_ratio: 0.006,
-            shape: ModeShape::Sine { half_waves: 1 },
-        };
-        let bridge = Footbridge {
-            mass_per_m_kg: None,
-            length_m: 38.85,
-            width_m: 2.5,
-            modes: vec![mode.clone()],
-        };
-        (bridge, mode)
+        let mode = half_sine(Direction::Vertical, 2.16, 28_283.0, 0.006);
+        (deck_of(38.85, 2.5, &mode), mode)
     }
 
     pub(in crate::guidelines::setra) fn close(a: f64, b: f64, tolerance: f64) -> bool {

@@ -6,7 +6,7 @@
 //! lateral comfort levels, and the lock-in limit: a lateral acceleration above
 //! 0.10 m/s² fails the check whatever comfort level is required.
 
-use super::check::{assess_mode_in, DirectionValues};
+use super::check::{assess_mode_in, frequency_range_within, DirectionValues};
 use super::types::{ComfortLevel, SetraRequest, SetraResult};
 use crate::bridge::{Footbridge, Mode};
 use crate::guidelines::verdict::{significant, Verdict, VerdictResult};
@@ -22,20 +22,15 @@ pub const LATERAL_SECOND_HARMONIC_FORCE_N: f64 = 7.0;
 /// §2.2): the check fails whatever comfort level is required.
 pub const LOCK_IN_LIMIT_M_S2: f64 = 0.10;
 
+/// The bounds of the lateral frequency ranges \[Hz\] (Sétra 2006 §2.3, Stage 3, lateral).
+pub const LATERAL_RANGE_BOUNDS_HZ: [f64; 5] = [0.3, 0.5, 1.1, 1.3, 2.5];
+
 /// Lateral frequency range of `frequency_hz` (Sétra 2006 §2.3, Stage 3,
 /// lateral): 1 = 0.5-1.1 Hz (maximum risk), 2 = 0.3-0.5 and 1.1-1.3 Hz
 /// (medium), 3 = 1.3-2.5 Hz (low), 4 = below 0.3 or above 2.5 Hz
 /// (negligible). A boundary takes the riskier (lower-numbered) range.
 pub fn lateral_frequency_range(frequency_hz: f64) -> u8 {
-    if (0.5..=1.1).contains(&frequency_hz) {
-        1
-    } else if (0.3..=1.3).contains(&frequency_hz) {
-        2
-    } else if frequency_hz > 1.3 && frequency_hz <= 2.5 {
-        3
-    } else {
-        4
-    }
+    frequency_range_within(&LATERAL_RANGE_BOUNDS_HZ, frequency_hz)
 }
 
 /// Sétra's lateral ψ for the first harmonic [-] (§2.4, lateral): 0 below
@@ -113,7 +108,8 @@ mod tests {
     use super::super::check::tests::close;
     use super::super::types::SetraClass;
     use super::*;
-    use crate::bridge::{Direction, ModeShape};
+    use crate::bridge::Direction;
+    use crate::guidelines::fixtures::{deck_of, half_sine};
     use crate::guidelines::verdict::VerdictResult;
 
     #[test]
@@ -152,20 +148,8 @@ mod tests {
 
     /// L 100 m, B 3 m, 0.9 Hz, 60 000 kg, ξ 0.8 %, half-sine, lateral.
     fn deck() -> (Footbridge, Mode) {
-        let mode = Mode {
-            frequency_hz: 0.9,
-            modal_mass_kg: 60_000.0,
-            damping_ratio: 0.008,
-            shape: ModeShape::Sine { half_waves: 1 },
-            direction: Direction::Lateral,
-        };
-        let bridge = Footbridge {
-            length_m: 100.0,
-            width_m: 3.0,
-            modes: vec![mode.clone()],
-            mass_per_m_kg: None,
-        };
-        (bridge, mode)
+        let mode = half_sine(Direction::Lateral, 0.9, 60_000.0, 0.008);
+        (deck_of(100.0, 3.0, &mode), mode)
     }
 
     #[test]

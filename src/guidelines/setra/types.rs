@@ -280,21 +280,18 @@ mod tests {
 
     #[test]
     fn lateral_comfort_levels() {
-        assert_eq!(
-            ComfortLevel::of_lateral_acceleration(0.15),
-            ComfortLevel::Maximum
-        );
-        assert_eq!(
-            ComfortLevel::of_lateral_acceleration(0.2),
-            ComfortLevel::Mean
-        );
-        assert_eq!(
-            ComfortLevel::of_lateral_acceleration(0.8),
-            ComfortLevel::Minimum
-        );
-        assert_eq!(
-            ComfortLevel::of_lateral_acceleration(0.81),
-            ComfortLevel::Unacceptable
-        );
+        // §2.2, lateral: maximum ≤ 0.15, mean ≤ 0.3, minimum ≤ 0.8 m/s², above: unacceptable
+        for (a_m_s2, level) in [
+            (0.15, ComfortLevel::Maximum),
+            (0.2, ComfortLevel::Mean),
+            (0.8, ComfortLevel::Minimum),
+            (0.81, ComfortLevel::Unacceptable),
+        ] {
+            assert_eq!(
+                ComfortLevel::of_lateral_acceleration(a_m_s2),
+                level,
+                "{a_m_s2}"
+            );
+        }
     }
 }

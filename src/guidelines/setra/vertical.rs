@@ -6,7 +6,7 @@
 //! acceleration at the antinode, judged against the comfort level the owner
 //! requires. The stages are [`super::check`]'s; the vertical values are here.
 
-use super::check::{assess_mode_in, DirectionValues};
+use super::check::{assess_mode_in, frequency_range_within, DirectionValues};
 use super::types::{ComfortLevel, SetraRequest, SetraResult};
 use crate::bridge::{Footbridge, Mode};
 use crate::guidelines::verdict::Verdict;
@@ -18,20 +18,15 @@ pub const FIRST_HARMONIC_FORCE_N: f64 = 280.0;
 /// Second-harmonic vertical force of one pedestrian \[N\] (Sétra 2006 §2.4, Stage 4, Case 3).
 pub const SECOND_HARMONIC_FORCE_N: f64 = 70.0;
 
+/// The bounds of the vertical frequency ranges \[Hz\] (Sétra 2006 §2.3, Stage 3).
+pub const RANGE_BOUNDS_HZ: [f64; 5] = [1.0, 1.7, 2.1, 2.6, 5.0];
+
 /// Vertical frequency range of `frequency_hz` (Sétra 2006 §2.3, Stage 3):
 /// 1 = 1.7-2.1 Hz (maximum risk of resonance), 2 = 1.0-1.7 and 2.1-2.6 Hz
 /// (medium), 3 = 2.6-5.0 Hz (low), 4 = below 1.0 or above 5.0 Hz (negligible).
 /// A frequency on a boundary takes the riskier (lower-numbered) range.
 pub fn frequency_range(frequency_hz: f64) -> u8 {
-    if (1.7..=2.1).contains(&frequency_hz) {
-        1
-    } else if (1.0..=2.6).contains(&frequency_hz) {
-        2
-    } else if frequency_hz > 2.6 && frequency_hz <= 5.0 {
-        3
-    } else {
-        4
-    }
+    frequency_range_within(&RANGE_BOUNDS_HZ, frequency_hz)
 }
 
 /// Sétra's reduction coefficient ψ for the first harmonic of walking [-]

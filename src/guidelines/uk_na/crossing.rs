@@ -146,6 +146,8 @@ mod tests {
     use super::super::types::tests::thirty_metre;
     use super::super::types::{JOGGING, WALKING};
     use super::*;
+    use crate::bridge::Direction;
+    use crate::guidelines::fixtures::{deck_of, half_sine};
 
     /// p̈ + 2ξωṗ + ω²p = F(t)φ(vt)/M by classical RK4 at `steps_per_period`, the
     /// exact continuous force, the largest |p̈| at the nodes.
@@ -195,18 +197,10 @@ mod tests {
             .map(|i| (2.0 * PI * i as f64 / 20.0).sin())
             .collect();
         let sampled = Mode {
-            direction: crate::bridge::Direction::Vertical,
-            frequency_hz: 3.1,
-            modal_mass_kg: 40_000.0,
-            damping_ratio: 0.012,
             shape: ModeShape::sampled_normalised(&values),
+            ..half_sine(Direction::Vertical, 3.1, 40_000.0, 0.012)
         };
-        let wide = Footbridge {
-            mass_per_m_kg: None,
-            length_m: 55.0,
-            width_m: 3.0,
-            modes: vec![sampled.clone()],
-        };
+        let wide = deck_of(55.0, 3.0, &sampled);
         let ours = group_peak_acceleration_m_s2(&wide, &sampled, 1.7, 400.0);
         let reference = rk4_peak(&wide, &sampled, 1.7, 400.0, 2000);
         assert!(
@@ -220,19 +214,8 @@ mod tests {
         // ξ 2 % at 2 Hz: the response settles in 1/(ξω) = 4 s; a crossing of
         // hundreds of seconds follows the load's envelope, peaking just below
         // the steady resonant F/(2ξM) = 500/(2·0.02·15 000) = 0.8333 m/s².
-        let mode = Mode {
-            direction: crate::bridge::Direction::Vertical,
-            frequency_hz: 2.0,
-            modal_mass_kg: 15_000.0,
-            damping_ratio: 0.02,
-            shape: ModeShape::Sine { half_waves: 1 },
-        };
-        let bridge = Footbridge {
-            mass_per_m_kg: None,
-            length_m: 300.0,
-            width_m: 2.5,
-            modes: vec![mode.clone()],
-        };
+        let mode = half_sine(Direction::Vertical, 2.0, 15_000.0, 0.02);
+        let bridge = deck_of(300.0, 2.5, &mode);
         let steady = 500.0 / (2.0 * 0.02 * 15_000.0);
         let mut previous = 0.0;
         for speed in [3.0, 1.0, 0.3] {

@@ -110,7 +110,8 @@ pub fn with_damper(
 
 #[cfg(test)]
 mod tests {
-    use super::super::types::{UkNaClass, UkNaRequest};
+    use super::super::types::tests::request;
+    use super::super::types::UkNaClass;
     use super::super::{types, vertical};
     use super::*;
     use crate::guidelines::verdict::VerdictResult;
@@ -119,13 +120,7 @@ mod tests {
     /// The UK NA's validation bridge (L 30 m, b 2.5 m, 15 000 kg, 2.0 Hz, ξ 0.5 %), class C.
     fn thirty_metre() -> (Footbridge, Mode, UkNaResult) {
         let (bridge, mode) = types::tests::thirty_metre();
-        let request = UkNaRequest {
-            class: UkNaClass::parse("C").unwrap(),
-            k1: 1.0,
-            k2: 1.0,
-            k3: 1.0,
-            k4: 1.0,
-        };
+        let request = request(UkNaClass::parse("C").unwrap());
         let bare = vertical::assess_mode(&bridge, &mode, &request);
         (bridge, mode, bare)
     }

@@ -173,34 +173,17 @@ fn stability_verdict(stability: &LateralStability, frequency_hz: f64) -> Verdict
 
 #[cfg(test)]
 mod tests {
-    use super::super::types::tests::close;
+    use super::super::types::tests::{close, request};
     use super::*;
     use crate::bridge::Direction;
-
-    fn request(class: UkNaClass) -> UkNaRequest {
-        UkNaRequest {
-            class,
-            k1: 1.0,
-            k2: 1.0,
-            k3: 1.0,
-            k4: 1.0,
-        }
-    }
+    use crate::guidelines::fixtures::{deck_of, half_sine};
 
     /// L 50 m, b 2.5 m, a lateral half-sine at `f`, ξ 0.5 %, m 1 000 kg/m given.
     fn deck(f: f64, mass_per_m: Option<f64>) -> (Footbridge, Mode) {
-        let mode = Mode {
-            frequency_hz: f,
-            modal_mass_kg: 25_000.0,
-            damping_ratio: 0.005,
-            shape: ModeShape::Sine { half_waves: 1 },
-            direction: Direction::Lateral,
-        };
+        let mode = half_sine(Direction::Lateral, f, 25_000.0, 0.005);
         let bridge = Footbridge {
-            length_m: 50.0,
-            width_m: 2.5,
-            modes: vec![mode.clone()],
             mass_per_m_kg: mass_per_m,
+            ..deck_of(50.0, 2.5, &mode)
         };
         (bridge, mode)
     }

@@ -390,6 +390,7 @@ pub fn governing_case(cases: [(&'static str, Option<f64>); 3]) -> (&'static str,
 pub(crate) mod tests {
     use super::*;
     use crate::bridge::Direction;
+    use crate::guidelines::fixtures::{deck_of, half_sine};
 
     pub(crate) fn close(a: f64, b: f64, tolerance: f64) -> bool {
         (a - b).abs() <= tolerance
@@ -397,20 +398,19 @@ pub(crate) mod tests {
 
     /// The open checker's validation bridge: L 30 m, b 2.5 m, 15 000 kg, 2.0 Hz, ξ 0.5 %.
     pub(crate) fn thirty_metre() -> (Footbridge, Mode) {
-        let mode = Mode {
-            direction: Direction::Vertical,
-            frequency_hz: 2.0,
-            modal_mass_kg: 15_000.0,
-            damping_ratio: 0.005,
-            shape: ModeShape::Sine { half_waves: 1 },
-        };
-        let bridge = Footbridge {
-            mass_per_m_kg: None,
-            length_m: 30.0,
-            width_m: 2.5,
-            modes: vec![mode.clone()],
-        };
-        (bridge, mode)
+        let mode = half_sine(Direction::Vertical, 2.0, 15_000.0, 0.005);
+        (deck_of(30.0, 2.5, &mode), mode)
+    }
+
+    /// A request of `class` with k₁-k₄ all 1.
+    pub(crate) fn request(class: UkNaClass) -> UkNaRequest {
+        UkNaRequest {
+            class,
+            k1: 1.0,
+            k2: 1.0,
+            k3: 1.0,
+            k4: 1.0,
+        }
     }
 
     #[test]

@@ -225,7 +225,7 @@ fn vertical_verdict(result: &UkNaResult, a_limit_m_s2: f64) -> Verdict {
 
 #[cfg(test)]
 mod tests {
-    use super::super::types::tests::{close, thirty_metre};
+    use super::super::types::tests::{close, request, thirty_metre};
     use super::super::types::{effective_span_m, lambda, UkNaClass};
     use super::*;
 
@@ -285,13 +285,7 @@ mod tests {
         // the illustration: δ = 0.0314, γ_group ≈ 0.36, γ_crowd = 0.0314/0.04·0.052 = 0.0408,
         // W₀ = 1.8·280/75·0.997·√(0.0408·60/0.63662) = 13.14 N/m², a = 13.14·2.5·19.0986/150 = 4.18
         let (bridge, mode) = thirty_metre();
-        let request = UkNaRequest {
-            class: UkNaClass::C,
-            k1: 1.0,
-            k2: 1.0,
-            k3: 1.0,
-            k4: 1.0,
-        };
+        let request = request(UkNaClass::C);
         let r = assess_mode(&bridge, &mode, &request);
         assert!(close(r.log_decrement, 0.031416, 1e-6));
         let crowd = r.crowd.as_ref().unwrap();
@@ -313,13 +307,7 @@ mod tests {
     #[test]
     fn triggers_incomplete_and_class_a() {
         let (bridge, mode) = thirty_metre();
-        let request = UkNaRequest {
-            class: UkNaClass::A,
-            k1: 1.0,
-            k2: 1.0,
-            k3: 1.0,
-            k4: 1.0,
-        };
+        let request = request(UkNaClass::A);
         let a = assess_mode(&bridge, &mode, &request);
         assert!(a.jogging_group.is_none() && a.crowd.is_none());
         assert!(a.walking_group.is_some());

@@ -2,7 +2,9 @@
 //! the count in its density window, the pair terms of Eq 27 it is the rear
 //! partner of (added to both partners' sums), the strongest wish of a close
 //! follower in its path (pressure from behind) and the free gap in each
-//! candidate lane.
+//! candidate lane; with the bound on the candidate lanes
+//! ([`MAX_LANE_CANDIDATES`]) that sizes the lanes' arrays, which the lane
+//! choice ([`super::lanes`]) reads from here.
 
 use super::SocialForce;
 use crate::crowd::grid::CellGrid;
