@@ -61,7 +61,7 @@ pkg/footbridge_crowd_bg.wasm: $(shell find src -name '*.rs') Cargo.toml Cargo.lo
 # the npm package around it: pkg-config/ applied (wasm-pack rewrites pkg/package.json) and the
 # embeddable element with the page's modules it imports (pkg/embed/)
 pkg/embed/footbridge-calculator.js: pkg/footbridge_crowd_bg.wasm pkg-config/package.json pkg-config/README.md \
-		scripts/apply-pkg-config.mjs $(wildcard www/*.js www/*.css) node_modules/.package-lock.json
+		scripts/apply-pkg-config.mjs $(shell find www -name '*.js' -o -name '*.css') node_modules/.package-lock.json
 	node scripts/apply-pkg-config.mjs pkg
 
 # the page's main thread: the same core without `simulate_run` (feature simulate-run), so without

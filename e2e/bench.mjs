@@ -35,7 +35,7 @@ try {
   await page.goto(site.url);
   await page.waitForFunction(() => window.footbridgeTimings?.firstResultMs);
   const calls = await page.evaluate(async () => {
-    const core = await import("./core.js");
+    const core = await import("./core/core.js");
     const input = JSON.parse(JSON.stringify({
       bridge: { length_m: 60, width_m: 2.7, modes: [{ frequency_hz: 2.17, modal_mass_kg: 51000, damping_ratio: 0.005, shape: { sine_half_waves: 1 } }] },
       densities_ped_m2: [0.3, 0.7, 1.1, 1.5],

@@ -175,7 +175,7 @@ test("the design chart gains the codes' curves, the core's numbers (`footbridge 
   const input = warrenInput(CHOSEN_CODES);
   const expected = runCli(["chart", "-", "--from", "1", "--to", "5", "--points", "41"], JSON.stringify(input));
   const { chart, pkgOptions, pageOptions } = await page.evaluate(async (doc) => {
-    const core = await import("./core.js");
+    const core = await import("./core/core.js");
     // the workers' package (pkg/) exports the codes' choices too
     const full = await import("./pkg/footbridge_crowd.js");
     await full.default();

@@ -263,7 +263,7 @@ test("served under a deeper path, embed.html finds the module, its styles and it
   assertTableMatches(await readTable("ideal"), cliAssess(example("ideal-footbridge.json")), "ideal footbridge, deeper path");
   assert.deepEqual(wasmRequests, [`${site.url}${prefix}pkg-page/footbridge_crowd_bg.wasm`]);
   const linked = await page.evaluate(() => [...document.getElementById("ideal").shadowRoot.querySelectorAll("link")].map((l) => [l.href, Boolean(l.sheet)]));
-  assert.deepEqual(linked.map(([href]) => href.slice(href.lastIndexOf("/footbridge/") + 12)), ["footbridge-calculator.css", "vendor/uPlot.min.css", "style.css"]);
+  assert.deepEqual(linked.map(([href]) => href.slice(href.lastIndexOf("/footbridge/") + 12)), ["embed/element.css", "vendor/uPlot.min.css", "style.css"]);
   assert.ok(linked.every(([, loaded]) => loaded), "every stylesheet of the element loaded");
   // the full view's plots (plots.js and uPlot, imported when the numbers are shown) come from there too
   await page.waitForFunction(() => document.getElementById("ideal").shadowRoot.querySelector(".fc").dataset.plots);

@@ -206,7 +206,7 @@ test("the design chart's sweep takes in the lateral mode below 1 Hz: the core's 
   const input = expectedInput();
   const lateral = input.bridge.modes.find((m) => m.direction === "lateral").frequency_hz;
   assert.ok(lateral < 1, "the lateral mode lies below the default 1 Hz");
-  const chart = await page.evaluate(async (doc) => (await import("./designchart.js")).chartOf(doc), input);
+  const chart = await page.evaluate(async (doc) => (await import("./plots/designchart.js")).chartOf(doc), input);
   const from = Math.round(0.75 * lateral * 100) / 100;
   assert.equal(chart.frequency_hz[0], from);
   assert.equal(chart.frequency_hz.at(-1), 5);

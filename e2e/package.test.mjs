@@ -87,7 +87,7 @@ test("pkg/embed/ holds the element and every file its modules refer to; its core
     }
   };
   visit("footbridge-calculator.js");
-  for (const file of ["core.js", "state.js", "results.js", "plots.js", "style.css", "vendor/uPlot.esm.js", "vendor/uPlot.min.css", "pkg-page/footbridge_crowd.js"]) {
+  for (const file of ["core/core.js", "state/state.js", "results/results.js", "plots/plots.js", "style.css", "vendor/uPlot.esm.js", "vendor/uPlot.min.css", "pkg-page/footbridge_crowd.js"]) {
     assert.ok(seen.has(file), `the element reaches ${file}`);
   }
   assert.deepEqual(readdirSync(join(embed, "pkg-page")), ["footbridge_crowd.js"], "no second wasm in the package");

@@ -212,7 +212,7 @@ test("the URL round-trips the remedies: the same controls and the same tables", 
   assert.equal(await other.evaluate(text), await page.evaluate(text), "the same tables");
   // the simulation's input, built from the page state as the Simulate panel builds it, has the damper
   const simInput = await other.evaluate(async () => {
-    const { stateFromQuery, simulationInput } = await import("./state.js");
+    const { stateFromQuery, simulationInput } = await import("./state/state.js");
     const state = stateFromQuery(location.search);
     state.sim.runs = "1";
     return simulationInput(state);
@@ -237,7 +237,7 @@ test("a given tuning, the Sétra and UK NA targets and a custom one, each as the
   assertThreeDigits(damper.cells.dashpot_n_s_m, expected.modes[0].tmd.dashpot_n_s_m, "c_T of a given ζ");
 
   // the Sétra comfort level's limit, from the core's code_options()
-  const { setra } = await page.evaluate(async () => (await import("./core.js")).codeOptions());
+  const { setra } = await page.evaluate(async () => (await import("./core/core.js")).codeOptions());
   const level = setra.comfort_levels.find((l) => l.name === "maximum");
   await page.selectOption("#target", "setra:maximum");
   await urlHas("target", "setra:maximum");

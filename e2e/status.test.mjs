@@ -1,11 +1,11 @@
-// The page's error texts (www/status.js, plain ES module, no DOM on import):
+// The page's error texts (www/core/status.js, plain ES module, no DOM on import):
 // input, usage and I/O errors read "field: message" as they always have, an
 // error value without a kind too; an internal error says it is a defect to
 // report (once); a trap or thrown error becomes an internal error value.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 
-const { errorText, errorValue, guarded, isInternal } = await import(new URL("../www/status.js", import.meta.url).href);
+const { errorText, errorValue, guarded, isInternal } = await import(new URL("../www/core/status.js", import.meta.url).href);
 
 test("input, usage and I/O errors, and errors without a kind, read field: message", () => {
   const message = "0.5 is out of range: allowed [0.0001, 0.2]";

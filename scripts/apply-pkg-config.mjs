@@ -19,7 +19,7 @@ copyFileSync("pkg-config/LICENSE", join(pkgDir, "LICENSE"));
 
 /** The element's module, relative to the site (www/) and to pkg/embed/. */
 const ELEMENT = "footbridge-calculator.js";
-/** The page's wasm build, which the element's core.js imports. */
+/** The page's wasm build, which the element's core/core.js imports. */
 const PAGE_CORE = "pkg-page/footbridge_crowd.js";
 /** In the package, PAGE_CORE is the package's own build, two folders up from pkg/embed/pkg-page/. */
 const PAGE_CORE_IN_PACKAGE = `// The page's core in the npm package: the package's own build, which finds its wasm beside itself.

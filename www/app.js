@@ -1,24 +1,24 @@
 // The calculator page: form → core input → the core (wasm) → table, verdicts,
 // warnings, plots; the URL mirrors the form. Wiring only: no physics here.
 // The plots (uPlot) and the export load after the first result, off its path.
-import { loadCore, assessInput, simulationPlan } from "./core.js";
-import { addCodeCurves, chartOf, chartParts, joinCharts } from "./designchart.js";
-import { EXAMPLES, exampleState } from "./examples.js";
-import { stateFromQuery, queryFromState, coreInput, simulationInput, trafficClassInput, stateFromInput, pedestrianMassProbe, targetNeedsUkNaLimit } from "./state.js";
-import { writeForm, readForm, markErrors, labelCodeFields, showShapes } from "./form.js";
-import { resolveShapes, isCsvShape } from "./shape.js";
-import { inputErrors } from "./validation.js";
-import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
-import { renderCodes } from "./codes.js";
-import { renderLateral } from "./lateral.js";
-import { renderCalcSheet } from "./calcsheet.js";
-import { renderRemedies, clearRemedies, ukNaLimitOf } from "./remedies.js";
-import { writeRemedies, readRemedies, syncDampers, wireRemedies, renderTargetChoices } from "./remedies-form.js";
-import { formatNumber } from "./methods.js";
-import { showStatus, errorText, isInternal } from "./status.js";
-import { startOffline } from "./offline.js";
+import { loadCore, assessInput, simulationPlan } from "./core/core.js";
+import { addCodeCurves, chartOf, chartParts, joinCharts } from "./plots/designchart.js";
+import { EXAMPLES, exampleState } from "./state/examples.js";
+import { stateFromQuery, queryFromState, coreInput, simulationInput, trafficClassInput, stateFromInput, pedestrianMassProbe, targetNeedsUkNaLimit } from "./state/state.js";
+import { writeForm, readForm, markErrors, labelCodeFields, showShapes } from "./form/form.js";
+import { resolveShapes, isCsvShape } from "./shape/shape.js";
+import { inputErrors } from "./form/validation.js";
+import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results/results.js";
+import { renderCodes } from "./codes/codes.js";
+import { renderLateral } from "./results/lateral.js";
+import { renderCalcSheet } from "./calcsheet/calcsheet.js";
+import { renderRemedies, clearRemedies, ukNaLimitOf } from "./remedies/remedies.js";
+import { writeRemedies, readRemedies, syncDampers, wireRemedies, renderTargetChoices } from "./remedies/form.js";
+import { formatNumber } from "./results/methods.js";
+import { showStatus, errorText, isInternal } from "./core/status.js";
+import { startOffline } from "./offline/offline.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
-import { nextTask } from "./tasks.js";
+import { nextTask } from "./core/tasks.js";
 
 const DEBOUNCE_MS = 150;
 const $ = (id) => document.getElementById(id);
@@ -40,9 +40,9 @@ function fillSelect(select, labels, keep) {
   select.value = previous !== "" && labels[Number(previous)] !== undefined ? previous : "0";
 }
 
-const plotsModule = () => import("./plots.js");
-const exportModule = () => import("./export.js");
-const filesModule = () => import("./files.js");
+const plotsModule = () => import("./plots/plots.js");
+const exportModule = () => import("./results/export.js");
+const filesModule = () => import("./form/files.js");
 
 
 let drawing = 0; // the latest drawPlots call; an older one stops at its next step

@@ -1,18 +1,18 @@
 // <footbridge-calculator>: the calculator as a custom element for other pages (documentation
 // sites), in a shadow root so no page style reaches in and none of its own leaks out. Its
-// attributes are the URL's parameters (embed-attributes.js → the page's stateFromQuery), `view`
+// attributes are the URL's parameters (embed/attributes.js → the page's stateFromQuery), `view`
 // chooses what it shows; it renders with the page's own modules and the page's wasm core, loaded
 // once for every element of the page and found beside this module (import.meta.url), so the
 // element works from any path. Wiring only: every number is the core's.
-import { loadCore, assessInput } from "./core.js";
-import { stateFromQuery, coreInput, trafficClassInput } from "./state.js";
-import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
-import { renderCodes } from "./codes.js";
-import { renderLateral } from "./lateral.js";
-import { inputErrors } from "./validation.js";
-import { errorText, isInternal } from "./status.js";
-import { addCodeCurves, methodsChart } from "./designchart.js";
-import { OBSERVED_ATTRIBUTES, queryFromAttributes, attributeOfField } from "./embed-attributes.js";
+import { loadCore, assessInput } from "./core/core.js";
+import { stateFromQuery, coreInput, trafficClassInput } from "./state/state.js";
+import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results/results.js";
+import { renderCodes } from "./codes/codes.js";
+import { renderLateral } from "./results/lateral.js";
+import { inputErrors } from "./form/validation.js";
+import { errorText, isInternal } from "./core/status.js";
+import { addCodeCurves, methodsChart } from "./plots/designchart.js";
+import { OBSERVED_ATTRIBUTES, queryFromAttributes, attributeOfField } from "./embed/attributes.js";
 
 /** How long the element waits after an attribute changes before it recomputes [ms] (several
  * attributes set in a row give one result). */
@@ -21,7 +21,7 @@ const DEBOUNCE_MS = 100;
 /** The stylesheets inside the shadow root, beside this module: the element's own (first: it resets
  * what the host page would pass on by inheritance), uPlot's, and the page's. */
 const STYLESHEETS = [
-  new URL("./footbridge-calculator.css", import.meta.url),
+  new URL("./embed/element.css", import.meta.url),
   new URL("./vendor/uPlot.min.css", import.meta.url),
   new URL("./style.css", import.meta.url),
 ];
@@ -82,7 +82,7 @@ function viewMarkup(view) {
   ].join("");
 }
 
-const plotsModule = () => import("./plots.js");
+const plotsModule = () => import("./plots/plots.js");
 
 export class FootbridgeCalculator extends HTMLElement {
   static observedAttributes = OBSERVED_ATTRIBUTES;

@@ -5,7 +5,7 @@
 // against its hash and fills the build's own cache; one missing or changed file fails the install,
 // so a cache never holds files of two builds. Requests are answered cache-first from that cache
 // only. Activation deletes the caches of this scope's other builds. A new build waits until the page
-// asks it to take over (its "Reload" notice, www/offline.js) or every tab of the old one is closed.
+// asks it to take over (its "Reload" notice, www/offline/offline.js) or every tab of the old one is closed.
 // Relative URLs only: the scope is the folder the site is served from, whatever the host.
 const BUILD = { build_id: "unbuilt", files: [] };
 

@@ -4,14 +4,14 @@
 // densities are the calculator's; the input is frozen when a simulation
 // starts. Orchestration only: the workers run the core's runs, the core
 // collects and reports them (SimulationResults), the page draws.
-import { assessInput, simulationPlan, simulationResults } from "../core.js";
-import { simulationInput, coreInput, hasLateral, SIMULATION_DEFAULTS } from "../state.js";
-import { formatNumber } from "../methods.js";
-import { showStatus, errorText, errorValue, isInternal } from "../status.js";
+import { assessInput, simulationPlan, simulationResults } from "../core/core.js";
+import { simulationInput, coreInput, hasLateral, SIMULATION_DEFAULTS } from "../state/state.js";
+import { formatNumber } from "../results/methods.js";
+import { showStatus, errorText, errorValue, isInternal } from "../core/status.js";
 import { runPool, jobsOf, poolSize } from "./pool.js";
 import { planSeconds, runSeconds, remainingSeconds, clock } from "./estimate.js";
 import { renderSimulationTable } from "./simtable.js";
-import { nextTask } from "../tasks.js";
+import { nextTask } from "../core/tasks.js";
 
 /** The most runs per density the panel offers (the command line allows 10 000). */
 export const MAX_BROWSER_RUNS = 100;
@@ -266,7 +266,7 @@ export function cancelSimulation() {
 }
 
 const exportModule = () => import("./simexport.js");
-const jsonExportModule = () => import("../export.js");
+const jsonExportModule = () => import("../results/export.js");
 
 /** Wires the panel; `state()` is the calculator's state with the panel's settings, or null if invalid. */
 export function wireSimulation({ state, onSettingsChange }) {

@@ -4,7 +4,7 @@
 // depends only on (seed, density index, run index), so the results do not
 // depend on how many workers there are or which one ran what. Cancel
 // terminates every worker at once; runs already handed back are kept by the caller.
-import { errorValue } from "../status.js";
+import { errorValue } from "../core/status.js";
 
 /** Workers for this machine: one per logical processor, at least one. */
 export function poolSize() {

@@ -2,7 +2,7 @@
 // table's numbers at full precision). Its JSON export is the calculator's
 // (export.js exportJson: the simulate input and the core's report exactly as
 // `footbridge simulate` prints it for that input).
-import { download, csvText } from "../export.js";
+import { download, csvText } from "../results/export.js";
 import { SIMULATION_COLUMNS } from "./simtable.js";
 
 /** The simulated results as CSV text. */

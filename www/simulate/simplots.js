@@ -5,8 +5,8 @@
 // report, and the assessment (with spectra) of the same input. Each plot is
 // drawn in its own task so no main-thread task grows long while workers run.
 import uPlot from "../vendor/uPlot.esm.js";
-import { draw, densityColor } from "../plots.js";
-import { METHODS, formatNumber, hasMethod, methodValue } from "../methods.js";
+import { draw, densityColor } from "../plots/plots.js";
+import { METHODS, formatNumber, hasMethod, methodValue } from "../results/methods.js";
 
 const rhoLabel = (rho) => `ρ ${formatNumber(rho)}`;
 const DASHED = [6, 4];

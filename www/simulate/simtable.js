@@ -2,8 +2,8 @@
 // step-frequency statistics beside Table 4's, the simulated peaks and σ, and
 // the M-GESM beside the calibrated M-GESM (simulated fit, simulated pdf), and with a damper
 // the same through the 2-DOF system and the damper's stroke.
-import { formatNumber } from "../methods.js";
-import { el, modeRows } from "../results.js";
+import { formatNumber } from "../results/methods.js";
+import { el, modeRows } from "../results/results.js";
 
 const millimetres = (m) => (m === undefined ? undefined : m * 1000);
 

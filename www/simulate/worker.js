@@ -2,7 +2,7 @@
 // and computes whole Monte Carlo runs on request. No physics here either:
 // `simulate_run` is the core's, the same code as `footbridge simulate`.
 import init, { simulate_run } from "../pkg/footbridge_crowd.js";
-import { guarded, errorValue } from "../status.js";
+import { guarded, errorValue } from "../core/status.js";
 
 const ready = init();
 

@@ -4,10 +4,10 @@
 // loaded frequency, whether included, and HiVOSS's 5 % rule). Generic: every method result that
 // carries `required_damping_ratio` / `required_damping_reason` or `with_tmd` gets its columns, so
 // a method the core adds them to appears here unchanged. Shape only: every number is the core's.
-import { formatNumber, isLateral } from "./methods.js";
-import { el, comfortBadge, densityLabel, headedTable, numberCell, scrollBox } from "./results.js";
-import { codeDampingTable, codeWithTmdTable } from "./remedies-codes.js";
-import { dampingCell, hasWithTmd, hasRequired, keysWhere, labelOf, shortOf } from "./remedies-fields.js";
+import { formatNumber, isLateral } from "../results/methods.js";
+import { el, comfortBadge, densityLabel, headedTable, numberCell, scrollBox } from "../results/results.js";
+import { codeDampingTable, codeWithTmdTable } from "./codes.js";
+import { dampingCell, hasWithTmd, hasRequired, keysWhere, labelOf, shortOf } from "./fields.js";
 
 function modeCell(row, mode, first) {
   const cell = row.insertCell();

@@ -16,7 +16,7 @@
 // ), the core's input documents built from it, and the way back from such a document (an opened
 // file) to a state. Only shape, no physics.
 import { exampleState, DEFAULT_EXAMPLE } from "./examples.js";
-import { trafficClassNames, codeOptions } from "./core.js";
+import { trafficClassNames, codeOptions } from "../core/core.js";
 
 const MODE_KEYS = ["f", "M", "xi", "k"];
 

@@ -2,7 +2,7 @@
 // (state.js): which URL parameter each attribute sets, the URL query of an element's attributes
 // (read by the page's own stateFromQuery), and which attribute set the field a core error names.
 // Names only: no number, range or class here (those are the core's).
-import { fieldPath } from "./validation.js";
+import { fieldPath } from "../form/validation.js";
 
 /** Each attribute → its URL parameter. HTML lowercases attribute names, so `L`, `B` and `M` arrive
  * as `l`, `b` and `m`; `span` and `width` are the long forms of `L` and `B` (listed first: when an

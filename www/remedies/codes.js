@@ -1,8 +1,8 @@
 // The Remedies panel's tables of the design codes: the damping each code's check requires
 // (`modes[i].codes.<code>.required_damping_*`) and its check without → with the mode's damper
 // (`modes[i].codes.<code>.with_tmd`), for every code that reports them. Shape only.
-import { headedTable, numberCell } from "./results.js";
-import { dampingCell, hasRequired, hasWithTmd, isObject, keysWhere, labelOf } from "./remedies-fields.js";
+import { headedTable, numberCell } from "../results/results.js";
+import { dampingCell, hasRequired, hasWithTmd, isObject, keysWhere, labelOf } from "./fields.js";
 
 /** The codes' required damping, a row per mode and code that has it. */
 export function codeDampingTable(report) {

@@ -1,8 +1,8 @@
 // The footbridge-crowd core, compiled to WebAssembly: loads it once and calls
 // it. Every number on the page comes from here; nothing is computed in JS.
 // The page's lean build (pkg-page/: no simulate_run, so no crowd or time-domain engine);
-// the simulation workers load the full one (pkg/, see simulate/worker.js).
-import init, { assess, chart, simulate_estimate, reference_classes, code_options, version, mode_shape_from_csv, shape_csv_limits, SimulationResults } from "./pkg-page/footbridge_crowd.js";
+// the simulation workers load the full one (pkg/, see ../simulate/worker.js).
+import init, { assess, chart, simulate_estimate, reference_classes, code_options, version, mode_shape_from_csv, shape_csv_limits, SimulationResults } from "../pkg-page/footbridge_crowd.js";
 import { guarded } from "./status.js";
 
 let ready = null;

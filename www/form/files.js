@@ -1,7 +1,7 @@
 // Input files: Save writes the page's input as the CLI's JSON document (the file `footbridge assess`
 // reads, sampled mode shapes included); Open reads such a file back, as data only (JSON.parse, a size
 // limit, errors named), for state.js stateFromInput to turn into the form. No physics here.
-import { download } from "./export.js";
+import { download } from "../results/export.js";
 
 /** The largest input file Open reads [bytes]: 2 MiB (20 modes of 1 001 samples take about 0.4 MiB). */
 export const MAX_INPUT_FILE_BYTES = 2 * 1024 * 1024;

@@ -2,8 +2,8 @@
 // (mode_shape_from_csv: x_m, phi or phi per line, line-numbered errors, resampling)
 // and this module keeps its samples per mode, checks a file's size before reading it,
 // and draws the normalised shape the core returns as a small SVG (no style attributes).
-import { shapeFromCsv, shapeCsvLimits } from "./core.js";
-import { errorValue } from "./status.js";
+import { shapeFromCsv, shapeCsvLimits } from "../core/core.js";
+import { errorValue } from "../core/status.js";
 
 const SVG = "http://www.w3.org/2000/svg";
 const PLOT = { width: 240, height: 64, pad: 4 };

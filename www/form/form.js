@@ -1,11 +1,11 @@
 // The input form: fields for the deck, the modes (add/remove), the crowd, the
 // design codes; reads the page state from them and marks the fields the core rejects.
-import { referenceClasses, codeOptions } from "./core.js";
-import { classNumber } from "./methods.js";
+import { referenceClasses, codeOptions } from "../core/core.js";
+import { classNumber } from "../results/methods.js";
 import { fieldPath } from "./validation.js";
-import { codeDefaults, DIRECTIONS, LOCK_IN_DEFAULT, hasLateral, CARRIED_KEYS } from "./state.js";
-import { drawShape, shapeSummary, readShapeFile, clearFileProblem } from "./shape.js";
-import { remediesFieldOf } from "./remedies-form.js";
+import { codeDefaults, DIRECTIONS, LOCK_IN_DEFAULT, hasLateral, CARRIED_KEYS } from "../state/state.js";
+import { drawShape, shapeSummary, readShapeFile, clearFileProblem } from "../shape/shape.js";
+import { remediesFieldOf } from "../remedies/form.js";
 
 /** How the page names the HiVOSS traffic classes; what each puts on the deck is the core's. */
 const TC_NAMES = { TC1: "very weak", TC2: "weak", TC3: "dense", TC4: "very dense", TC5: "exceptionally dense" };

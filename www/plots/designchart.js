@@ -1,7 +1,7 @@
 // The design chart the page and the embedded calculator plot: the core's `chart` swept from 1 to
 // 5 Hz (wider where a mode lies outside), and the design codes' curves of the plotted mode only.
 // Shape only: every point is the core's.
-import { chartInput } from "./core.js";
+import { chartInput } from "../core/core.js";
 
 /** The sweep of the design chart: natural frequency from `fromHz` to `toHz` [Hz], `points` points. */
 export const DESIGN_CHART = { fromHz: 1, toHz: 5, points: 400 };

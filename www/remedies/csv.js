@@ -2,7 +2,7 @@
 // target, each method's required damping (ratio or reason) and its `with_tmd` fields, the
 // damper's stroke and parameters, the pedestrians' mass, and the codes' required damping and
 // `with_tmd` (repeated on the mode's rows). Generic over the methods and fields the core reports.
-import { hasRequired, hasWithTmd, isObject, keysWhere } from "./remedies-fields.js";
+import { hasRequired, hasWithTmd, isObject, keysWhere } from "./fields.js";
 
 /** Every key of the objects `of(mode, result)` across the report, in the report's order. */
 function fieldsOf(report, of) {

@@ -1,8 +1,8 @@
 // Every invalid field at once, each with the core's own message: the core
 // reports the first error it meets, so the field it names is set aside (given
 // a placeholder the core accepts) and the core is asked again.
-import { assessInput } from "./core.js";
-import { isInternal } from "./status.js";
+import { assessInput } from "../core/core.js";
+import { isInternal } from "../core/status.js";
 
 const MAX_ERRORS = 12;
 const PLACEHOLDERS = {

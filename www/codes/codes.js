@@ -3,9 +3,9 @@
 // the core's reason, coloured as the comfort classes are), a table per code,
 // the CSV columns and the design chart's curves. Shape only: every number is
 // the core's, every limit and name too (code_options).
-import { codeOptions } from "./core.js";
-import { classNumber, formatNumber, isLateral } from "./methods.js";
-import { el, headedTable, numberCell, scrollBox } from "./results.js";
+import { codeOptions } from "../core/core.js";
+import { classNumber, formatNumber, isLateral } from "../results/methods.js";
+import { el, headedTable, numberCell, scrollBox } from "../results/results.js";
 
 /** How the page words and colours a verdict: the comfort classes' colours (pass as CL1, fail as
  * CL4, incomplete with CL3's border), the badge text white on a colour of at least 4.5:1. */

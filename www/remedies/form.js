@@ -3,9 +3,9 @@
 // limit), a damper designer per mode (on/off, mass ratio, position, tuning) and the
 // pedestrians' mass (exclude / include / auto, kg per pedestrian); read into and written from the
 // page state's `remedies`. Shape only: every limit is the core's.
-import { referenceClasses, codeOptions } from "./core.js";
-import { classNumber, formatNumber } from "./methods.js";
-import { TUNINGS, remediesDefaults } from "./state.js";
+import { referenceClasses, codeOptions } from "../core/core.js";
+import { classNumber, formatNumber } from "../results/methods.js";
+import { TUNINGS, remediesDefaults } from "../state/state.js";
 
 const $ = (id) => document.getElementById(id);
 

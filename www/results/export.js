@@ -3,9 +3,9 @@
 // their own, repeated on the mode's rows; the remedies' columns last, where the report has them) and JSON (the input and the core's
 // report as it came, codes included; the Simulate panel's JSON export is this one too).
 import { METHODS, methodValue } from "./methods.js";
-import { codeCsvColumns } from "./codes.js";
+import { codeCsvColumns } from "../codes/codes.js";
 import { lateralCsvColumns } from "./lateral.js";
-import { remediesCsvColumns } from "./remedies-csv.js";
+import { remediesCsvColumns } from "../remedies/csv.js";
 
 /** Offers `text` as a file download. */
 export function download(filename, type, text) {

@@ -3,10 +3,10 @@
 // force psd, the acceleration psd and the step-frequency pdf; and the Remedies panel's psd with and
 // without the damper. Each plot goes into the element of its id inside a root (the page's document,
 // or an embedded calculator's shadow root); a root without that element does not get that plot.
-import uPlot from "./vendor/uPlot.esm.js";
-import { METHODS, comfortBands, formatNumber, hasMethod, isLateral } from "./methods.js";
-import { chartCodeSeries } from "./codes.js";
-import { referenceClasses } from "./core.js";
+import uPlot from "../vendor/uPlot.esm.js";
+import { METHODS, comfortBands, formatNumber, hasMethod, isLateral } from "../results/methods.js";
+import { chartCodeSeries } from "../codes/codes.js";
+import { referenceClasses } from "../core/core.js";
 
 const DENSITY_COLORS = ["#1f5fa8", "#c0392b", "#1e8449", "#8e44ad", "#e67e22", "#16a085", "#7f8c8d", "#d35400"];
 export const densityColor = (i) => DENSITY_COLORS[i % DENSITY_COLORS.length];

@@ -2,9 +2,9 @@
 // and code checks that carry `required_damping_ratio` / `required_damping_reason` or `with_tmd`
 // (found, not listed, so that a method the core adds them to appears unchanged), how the page
 // names them, and the cell of a required damping ratio.
-import { METHODS, formatNumber } from "./methods.js";
-import { CODE_NAMES } from "./codes.js";
-import { numberCell } from "./results.js";
+import { METHODS, formatNumber } from "../results/methods.js";
+import { CODE_NAMES } from "../codes/codes.js";
+import { numberCell } from "../results/results.js";
 
 /** How the page names a method or a code (the key itself for one it does not know). */
 const LABELS = { ...Object.fromEntries(METHODS.map((m) => [m.key, m.label])), lock_in: "Lock-in (Dallard)" };

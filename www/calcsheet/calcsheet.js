@@ -3,10 +3,10 @@
 // modes as the core receives them, the methods with their equations and clauses and the limits
 // the results are held to; after the page's results, verdicts, warnings and plots, a block for
 // the signatures. Shape only: numbers and limits are the input's and the core's.
-import { codeOptions, coreVersion, referenceClasses } from "./core.js";
-import { METHODS, classNumber } from "./methods.js";
-import { CODE_NAMES, setraLimit } from "./codes.js";
-import { el } from "./results.js";
+import { codeOptions, coreVersion, referenceClasses } from "../core/core.js";
+import { METHODS, classNumber } from "../results/methods.js";
+import { CODE_NAMES, setraLimit } from "../codes/codes.js";
+import { el } from "../results/results.js";
 
 /** Where each method comes from: equations of Venuti & Tubino, HiVOSS, the codes' clauses. */
 const METHOD_REFERENCES = {

@@ -1,7 +1,7 @@
 // The methods the report carries, how the page names them, and where in a
 // density result their numbers are (`comfort` null: the core gives no class). Shared by the table, the plots and the export.
 // Also how the page names and colours the comfort classes; the classes and their limits are the core's.
-import { referenceClasses } from "./core.js";
+import { referenceClasses } from "../core/core.js";
 
 export const METHODS = [
   { key: "hivoss_sdof", label: "HiVOSS SDOF", short: "SDOF (ψ)", color: "#1f5fa8",

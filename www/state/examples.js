@@ -1,6 +1,6 @@
 // The paper's two example footbridges, as page states (see state.js), every
 // traffic class of the core ticked for when the crowd is given by class.
-import { trafficClassNames } from "./core.js";
+import { trafficClassNames } from "../core/core.js";
 
 const PAPER_DENSITIES = "0.3, 0.7, 1.1, 1.5";
 

@@ -2,9 +2,9 @@
 // each computed live by the page's core (core.js assessInput) and held to its published or hand
 // value (case-check.js); cases that need the Monte Carlo are listed as checked by the native test
 // suite. For the e2e: each row's data-case and data-status, body data-state "ready" when all ran.
-import { loadCore, assessInput, coreVersion } from "./core.js";
+import { loadCore, assessInput, coreVersion } from "../core/core.js";
 import { checkCase } from "./case-check.js";
-import { el } from "./results.js";
+import { el } from "../results/results.js";
 
 const $ = (id) => document.getElementById(id);
 
