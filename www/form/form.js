@@ -28,52 +28,51 @@ const $ = (selector, root = document) => root.querySelector(selector);
 /** What an opened file holds that the form has no field for (CARRIED_KEYS), written back as it came. */
 let carried = {};
 
-function fieldBlock(name, label, unit, value) {
+/** A form field's element: `<div class="field" data-field=name>` holding `html`. */
+function fieldElement(name, html, className = "field") {
   const block = document.createElement("div");
-  block.className = "field";
+  block.className = className;
   block.dataset.field = name;
-  block.innerHTML = `<label for="${name}"></label>
+  block.innerHTML = html;
+  return block;
+}
+
+/** A number field: its label, the input holding `value`, its unit. */
+function fieldBlock(name, label, unit, value) {
+  const block = fieldElement(name, `<label for="${name}"></label>
     <div class="with-unit"><input id="${name}" name="${name}" inputmode="decimal"><span class="unit"></span></div>
-    <p class="field-error" role="alert"></p>`;
+    <p class="field-error" role="alert"></p>`);
   $("label", block).textContent = label;
   $(".unit", block).textContent = unit;
   $("input", block).value = value;
   return block;
 }
 
+/** A field of one labelled select, its `choices` ([value, text]) with `value` chosen. */
+function selectBlock(name, label, choices, value) {
+  const block = fieldElement(name, `<label for="${name}"></label><select id="${name}" name="${name}"></select>
+    <p class="field-error" role="alert"></p>`);
+  $("label", block).textContent = label;
+  fillChoices($("select", block), choices, value);
+  return block;
+}
+
 /** A mode's direction: a labelled select (Vertical / Lateral; a letter from a link that is neither
  * gets an option of its own, so the core sees it and names what is wrong). */
 function directionBlock(index, value) {
-  const name = `dir${index}`;
-  const block = document.createElement("div");
-  block.className = "field";
-  block.dataset.field = name;
-  block.innerHTML = `<label for="${name}">Direction</label><select id="${name}" name="${name}"></select>
-    <p class="field-error" role="alert"></p>`;
   const choices = Object.entries(DIRECTIONS).map(([letter, word]) => [letter, word[0].toUpperCase() + word.slice(1)]);
-  fillChoices($("select", block), choices, value || "v");
-  return block;
+  return selectBlock(`dir${index}`, "Direction", choices, value || "v");
 }
 
 /** A mode's shape choice: sine half-waves (the k field) or from CSV (the CSV block). */
 function shapeChoiceBlock(index, value) {
-  const name = `shape${index}`;
-  const block = document.createElement("div");
-  block.className = "field";
-  block.dataset.field = name;
-  block.innerHTML = `<label for="${name}">Mode shape</label><select id="${name}" name="${name}"></select>
-    <p class="field-error" role="alert"></p>`;
-  fillChoices($("select", block), [["sine", "sine"], ["csv", "from CSV"]], value || "sine");
-  return block;
+  return selectBlock(`shape${index}`, "Mode shape", [["sine", "sine"], ["csv", "from CSV"]], value || "sine");
 }
 
 /** A mode's CSV shape: the text to paste, a file to load into it, what the core read and its plot. */
 function csvBlock(index, text) {
   const name = `csv${index}`;
-  const block = document.createElement("div");
-  block.className = "field shape-csv";
-  block.dataset.field = name;
-  block.innerHTML = `<label for="${name}">Mode shape CSV: <code>x_m, phi</code> or <code>phi</code> per line</label>
+  const block = fieldElement(name, `<label for="${name}">Mode shape CSV: <code>x_m, phi</code> or <code>phi</code> per line</label>
     <textarea id="${name}" name="${name}" rows="5" spellcheck="false" aria-describedby="${name}-hint ${name}-info"></textarea>
     <div class="shape-file"><label for="${name}-file">Load a CSV file</label>
       <input type="file" id="${name}-file" accept=".csv,.txt,.dat,text/csv,text/plain"></div>
@@ -81,7 +80,7 @@ function csvBlock(index, text) {
       <code>#</code> comments and a header line allowed.</p>
     <p class="shape-info" id="${name}-info"></p>
     <svg class="shape-plot" id="${name}-plot" role="img" aria-label="mode ${index + 1} shape, normalised"></svg>
-    <p class="field-error" role="alert"></p>`;
+    <p class="field-error" role="alert"></p>`, "field shape-csv");
   $("textarea", block).value = text ?? "";
   $("textarea", block).addEventListener("input", () => clearFileProblem(index));
   const file = $('input[type="file"]', block);
