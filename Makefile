@@ -15,7 +15,7 @@ TARGET_DIR = $(or $(CARGO_TARGET_DIR),$(shell $(CARGO) metadata --format-version
 	| python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])'))
 FOOTBRIDGE = $(TARGET_DIR)/release/footbridge
 
-.PHONY: all serve site test test-native test-wasm test-wasm-node test-wasm-chrome test-wasm-worker test-e2e \
+.PHONY: all serve site test test-native test-js test-wasm test-wasm-node test-wasm-chrome test-wasm-worker test-e2e \
 	bench bench-wasm bench-web fixtures fuzz screenshot cli tools-wasm tools-chromium fmt lint clean
 
 all: cli
@@ -87,8 +87,9 @@ tools-chromium:
 	@test -x $(CHROMIUM) && test -x $(CHROMEDRIVER) \
 		|| (apt-get update && apt-get install -y --no-install-recommends chromium chromium-driver)
 
-## Every test: native (unit, integration, CLI, property), wasm in Node and Chromium, end to end
-test: test-native test-wasm test-e2e
+## Every test: native (unit, integration, CLI, property), the page's modules in Node, wasm in Node
+## and Chromium, end to end
+test: test-native test-js test-wasm test-e2e
 
 # Property tests draw from a fixed seed so every run checks the same cases;
 # `make test-native PROPTEST_RNG_SEED=$$RANDOM` explores new ones.
@@ -97,6 +98,11 @@ export PROPTEST_RNG_SEED
 
 test-native:
 	$(CARGO) test --profile ci
+
+## The page's URL ⇄ state ⇄ input module (tests/js/) under Node's test runner, as site/ ships it,
+## with the page's wasm core beside it
+test-js: site
+	node --test tests/js/
 
 test-wasm: test-wasm-node test-wasm-chrome test-wasm-worker
 

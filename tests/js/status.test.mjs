@@ -5,7 +5,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 
-const { errorText, errorValue, guarded, isInternal } = await import(new URL("../www/core/status.js", import.meta.url).href);
+const { errorText, errorValue, guarded, isInternal } = await import(new URL("../../www/core/status.js", import.meta.url).href);
 
 test("input, usage and I/O errors, and errors without a kind, read field: message", () => {
   const message = "0.5 is out of range: allowed [0.0001, 0.2]";
