@@ -4,14 +4,15 @@
 // invalid input, a lateral mode, both design codes on; every input has a label; and the main
 // flow works from the keyboard alone: Tab to an input and type (the results change, as the
 // native CLI says they should), choose a paper example, export with Enter, start a simulation.
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ROOT, openSitePage } from "./serve.mjs";
+import { ROOT, openForTests, openSitePage } from "./serve.mjs";
 import { runCli } from "./cli.mjs";
+import { AXE_SCRIPT, seriousViolations } from "./axe.mjs";
+import { download } from "./compare.mjs";
 
-const AXE = join(ROOT, "node_modules/axe-core/axe.min.js");
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 const STATES = {
   "results shown": DE_GASPERI_URL,
@@ -25,23 +26,7 @@ const SHORT_URL = "?L=30&B=2&f=1.8&M=20000&xi=0.01&k=1&rho=0.4,0.8&traffic=crowd
 let site;
 let page;
 let problems;
-let opened;
-
-before(async () => {
-  opened = await openSitePage();
-  ({ site, page, problems } = opened);
-  await page.addInitScript({ path: AXE });
-});
-
-after(async () => opened?.close());
-
-/** axe-core's serious and critical violations of the page as it is, one line each. */
-async function seriousViolations(on = page) {
-  const { violations } = await on.evaluate(() => window.axe.run(document, { resultTypes: ["violations"] }));
-  return violations
-    .filter((v) => v.impact === "serious" || v.impact === "critical")
-    .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")} — ${n.failureSummary.split("\n").slice(1).join(" ")}`));
-}
+openForTests({ initScripts: [{ path: AXE_SCRIPT }], setup: (opened) => ({ site, page, problems } = opened) });
 
 const ready = () => page.waitForFunction(() => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) >= 1);
 
@@ -127,8 +112,7 @@ test("keyboard only: Tab to the span and type, choose an example, export with En
 
   // export: Tab to the button, Enter downloads the CSV
   await tabTo("#export-csv");
-  const [download] = await Promise.all([page.waitForEvent("download"), page.keyboard.press("Enter")]);
-  assert.match(download.suggestedFilename(), /\.csv$/);
+  assert.match((await download(page, { key: "Enter" }, "keyboard-export.csv")).suggested, /\.csv$/);
 
   // simulate: a short run started with the keyboard
   await page.goto(site.url + SHORT_URL);

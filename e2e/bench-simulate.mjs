@@ -9,24 +9,14 @@
 import { loadavg } from "node:os";
 import { readFileSync, readdirSync } from "node:fs";
 import { chromium } from "playwright-core";
-import { serveSite } from "./serve.mjs";
+import { CHROMIUM, CHROMIUM_ARGS, serveSite } from "./serve.mjs";
+import { longestTask, recordLongTasks } from "./longtasks.mjs";
 
-const CHROMIUM_ARGS = [
-  "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-  "--disable-background-networking", "--disable-component-update", "--disable-sync",
-];
 const DE_GASPERI = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&k=1&rho=0.3,0.7,1.1,1.5";
 const CASES = [
   { name: "crowd", query: `${DE_GASPERI}&traffic=crowd&runs=10&seed=1` },
   { name: "unrestricted", query: `${DE_GASPERI}&traffic=unrestricted&runs=2&seed=1` },
 ];
-
-function watchLongTasks() {
-  window.__longTasks = [];
-  new PerformanceObserver((list) => {
-    for (const entry of list.getEntries()) window.__longTasks.push({ start: entry.startTime, duration: entry.duration });
-  }).observe({ type: "longtask", buffered: true });
-}
 
 /** CPU seconds (user + system) used so far by process `root` and all its descendants (Linux /proc). */
 function treeCpuSeconds(root) {
@@ -51,7 +41,7 @@ function treeCpuSeconds(root) {
 const site = await serveSite();
 // a tag on the command line finds this browser's process (its renderers are its descendants)
 const TAG = `--footbridge-bench=${process.pid}`;
-const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium", args: [...CHROMIUM_ARGS, TAG] });
+const browser = await chromium.launch({ executablePath: CHROMIUM, args: [...CHROMIUM_ARGS, TAG] });
 const browserPid = Number(readdirSync("/proc").find((name) => {
   try {
     return /^\d+$/.test(name) && readFileSync(`/proc/${name}/cmdline`, "utf8").split("\0").includes(TAG) && !readFileSync(`/proc/${name}/cmdline`, "utf8").includes("--type=");
@@ -65,7 +55,7 @@ const measured = {};
 try {
   for (const { name, query } of CASES) {
     const page = await browser.newPage();
-    await page.addInitScript(watchLongTasks);
+    await page.addInitScript(recordLongTasks);
     await page.goto(site.url + query);
     // the calculator's own plots (spectra, design chart) first: they are not the simulation's
     await page.waitForFunction(() => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) >= 1);
@@ -74,11 +64,7 @@ try {
     await page.click("#sim-start");
     await page.waitForFunction(() => document.body.dataset.simulation === "done", null, { timeout: 900_000, polling: 1000 });
     const cpuS = treeCpuSeconds(browserPid) - cpuBefore;
-    measured[name] = await page.evaluate((from) => ({
-      ...window.footbridgeSimulation,
-      longestTaskMs: Math.max(0, ...window.__longTasks.filter((t) => t.start >= from).map((t) => t.duration)),
-    }), startedAt);
-    measured[name].cpuS = cpuS;
+    measured[name] = { ...(await page.evaluate(() => window.footbridgeSimulation)), longestTaskMs: await longestTask(page, startedAt), cpuS };
     await page.close();
   }
 } finally {

@@ -1,32 +1,55 @@
 // Browser benchmarks of the served calculator (`make bench-web`; not a test):
 // one assess, a 400-point design chart and an assess with spectra through the
 // wasm boundary in headless Chromium, the same assess and chart with both design
-// codes (Sétra II, UK NA C), the wasm size gzipped, and the time from
-// navigation start to the first result on screen. Prints a Markdown table.
+// codes (Sétra II, UK NA C), the wasm size gzipped, the time from navigation
+// start to the first result on screen and the longest main-thread task of a
+// load (to the five plots drawn), and the result and design chart after an
+// edit with both codes, as the page times them. Prints a Markdown table.
 import { readFileSync } from "node:fs";
 import { gzipSync } from "node:zlib";
 import { join } from "node:path";
 import { chromium } from "playwright-core";
-import { ROOT, serveSite } from "./serve.mjs";
+import { CHROMIUM, CHROMIUM_ARGS, ROOT, serveSite } from "./serve.mjs";
+import { longestTask, recordLongTasks } from "./longtasks.mjs";
 
-const CHROMIUM_ARGS = [
-  "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-  "--disable-background-networking", "--disable-component-update", "--disable-sync",
-];
 const PAGE_LOADS = 7;
+/** The edits of the frequency with both codes on, each a result and a design chart. */
+const EDITS = ["2.1", "2.11", "2.12", "2.13", "2.14", "2.15", "2.16"];
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
 const site = await serveSite();
-const browser = await chromium.launch({ executablePath: process.env.CHROMIUM ?? "/usr/bin/chromium", args: CHROMIUM_ARGS });
+const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
 try {
-  // first result after page load: a fresh context (empty cache) per load
+  // first result after page load and the load's longest task: a fresh context (empty cache) per load
   const firstResults = [];
+  const loadTasks = [];
   for (let i = 0; i < PAGE_LOADS; i += 1) {
     const context = await browser.newContext();
     const page = await context.newPage();
+    await page.addInitScript(recordLongTasks);
     await page.goto(site.url);
     await page.waitForFunction(() => window.footbridgeTimings?.firstResultMs);
     firstResults.push(await page.evaluate(() => window.footbridgeTimings.firstResultMs));
+    await page.waitForFunction(() => Number(document.body.dataset.plots) >= 1 && document.querySelectorAll(".plots .uplot").length >= 5);
+    loadTasks.push(await longestTask(page));
+    await context.close();
+  }
+
+  // an edit with both codes: the page's result (two assessments) and its 400-point design chart
+  const edits = { result: [], chart: [] };
+  {
+    const context = await browser.newContext();
+    const page = await context.newPage();
+    await page.goto(site.url + "?setra=II&ukna=C");
+    await page.waitForFunction(() => Number(document.body.dataset.plots) >= 1);
+    for (const f of EDITS) {
+      const plotsBefore = await page.evaluate(() => Number(document.body.dataset.plots));
+      await page.fill("#f0", f);
+      await page.waitForFunction((g) => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) > g, plotsBefore);
+      const { lastResultMs, lastChartMs } = await page.evaluate(() => window.footbridgeTimings);
+      edits.result.push(lastResultMs);
+      edits.chart.push(lastChartMs);
+    }
     await context.close();
   }
 
@@ -79,11 +102,15 @@ try {
     ["page wasm (pkg-page/), gzipped (raw " + (wasm.length / 1024).toFixed(0) + " KB)", "< 250 KB", gzipKB, gzipKB, "KB"],
     ["simulation workers' wasm (pkg/), gzipped (raw " + (workerWasm.length / 1024).toFixed(0) + " KB)", "", workerGzipKB, workerGzipKB, "KB"],
     [`first result after page load (navigation start → table, empty cache, ${PAGE_LOADS} loads)`, "< 500 ms", median(firstResults), Math.min(...firstResults), "ms"],
+    [`longest main-thread task of a load, navigation start → the five plots drawn (${PAGE_LOADS} loads)`, "≤ 50 ms", median(loadTasks), Math.min(...loadTasks), "ms"],
+    [`result after an edit, both codes (form read → results on screen, the page's two tasks; ${EDITS.length} edits)`, "< 50 ms", median(edits.result), Math.min(...edits.result), "ms"],
+    [`the page's 400-point design chart after that edit, both codes (in the core, one density per task)`, "", median(edits.chart), Math.min(...edits.chart), "ms"],
   ];
   const fmt = (x) => (x < 1 ? x.toFixed(3) : x < 10 ? x.toFixed(2) : x.toFixed(1));
   console.log(`| benchmark | target | median | best |\n|---|---|---|---|`);
   for (const [what, target, med, best, unit] of rows) console.log(`| ${what} | ${target} | ${fmt(med)} ${unit} | ${fmt(best)} ${unit} |`);
-  console.log(`\nChromium ${browser.version()}, load average ${(await import("node:os")).loadavg().map((x) => x.toFixed(2)).join(" ")}`);
+  console.log("\nA longest task of 0 ms: none over 50 ms (the threshold of Chromium's long-task entries).");
+  console.log(`Chromium ${browser.version()}, load average ${(await import("node:os")).loadavg().map((x) => x.toFixed(2)).join(" ")}`);
 } finally {
   await browser.close();
   site.stop();

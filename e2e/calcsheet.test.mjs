@@ -3,13 +3,13 @@
 // PDF's text read back with pdfjs-dist: it holds the inputs, each code's verdict and reason as the
 // native CLI gives them for the same input, the tool's version (the CLI's --version), the build id,
 // the date and the signature block. The screen shows none of the sheet's own parts.
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { execFileSync } from "node:child_process";
 import { writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { getDocument } from "pdfjs-dist/legacy/build/pdf.mjs";
-import { ARTIFACTS, openSitePage } from "./serve.mjs";
+import { ARTIFACTS, openForTests } from "./serve.mjs";
 import { cliPath, runCli } from "./cli.mjs";
 
 // the Sétra guide's Warren truss (examples/setra-warren-truss.json's bridge) at two densities
@@ -17,13 +17,7 @@ const WARREN_URL = "?L=38.85&B=2.5&f=2.16&M=28283&xi=0.006&rho=0.5,0.8";
 const TITLE = "Footbridge over the Rhône, stage 2";
 const REFERENCE = "FB-2026-017 rev B";
 
-let opened;
-
-before(async () => {
-  opened = await openSitePage();
-});
-
-after(async () => opened?.close());
+const opened = openForTests();
 
 /** Every text item of every page of a PDF, joined with spaces and whitespace collapsed. */
 async function pdfText(bytes) {

@@ -4,13 +4,13 @@
 // edit that changes table and URL, the comfort legend and traffic-class choices
 // (the core's classes), invalid input, CSV export, no console
 // error, no request leaving 127.0.0.1, and a screenshot (e2e/artifacts/).
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
+import { ARTIFACTS, ROOT, openForTests } from "./serve.mjs";
 import { runCli } from "./cli.mjs";
-import { assertTableMatches, assertThreeDigits, readResultsTable } from "./compare.mjs";
+import { assertTableMatches, assertThreeDigits, download, readResultsTable } from "./compare.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 
@@ -27,14 +27,7 @@ function cliAssess(input) {
 const settle = (generation) =>
   page.waitForFunction((g) => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) >= g, generation);
 
-let opened;
-
-before(async () => {
-  opened = await openSitePage();
-  ({ site, browser, page, problems } = opened);
-});
-
-after(async () => opened?.close());
+openForTests({ setup: (opened) => ({ site, browser, page, problems } = opened) });
 
 test("a De Gasperi link shows the native CLI's numbers to 3 significant digits", async () => {
   await page.goto(site.url + DE_GASPERI_URL);
@@ -126,11 +119,9 @@ test("the paper-examples menu loads the ideal footbridge", async () => {
 test("Export CSV and JSON download the table's numbers", async () => {
   await page.goto(site.url + DE_GASPERI_URL);
   await page.waitForFunction(() => document.body.dataset.state === "ready");
-  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
-  assert.equal(download.suggestedFilename(), "footbridge-report.csv");
-  const path = join(ARTIFACTS, "footbridge-report.csv");
-  await download.saveAs(path);
-  const [header, ...rows] = readFileSync(path, "utf8").trim().split("\n");
+  const csv = await download(page, "#export-csv", "footbridge-report.csv");
+  assert.equal(csv.suggested, "footbridge-report.csv");
+  const [header, ...rows] = csv.text.trim().split("\n");
   assert.equal(rows.length, 4);
   const columns = header.split(",");
   const expected = cliAssess(JSON.parse(readFileSync(join(ROOT, "examples/de-gasperi.json"), "utf8")));
@@ -138,10 +129,7 @@ test("Export CSV and JSON download the table's numbers", async () => {
   assertThreeDigits(first[columns.indexOf("mgesm_a_max_m_s2")], expected.modes[0].results[0].mgesm.a_max_m_s2, "CSV M-GESM");
   assert.equal(first[columns.indexOf("hivoss_rs_comfort_class")], expected.modes[0].results[0].hivoss_rs.comfort_class);
 
-  const [json] = await Promise.all([page.waitForEvent("download"), page.click("#export-json")]);
-  const jsonPath = join(ARTIFACTS, "footbridge-report.json");
-  await json.saveAs(jsonPath);
-  const exported = JSON.parse(readFileSync(jsonPath, "utf8"));
+  const exported = JSON.parse((await download(page, "#export-json", "footbridge-report.json")).text);
   assert.equal(exported.input.bridge.modes[0].frequency_hz, 2.17);
   assert.equal(exported.report.modes[0].results.length, 4);
   assertThreeDigits(String(exported.report.modes[0].results[3].gesm.a_max_m_s2), expected.modes[0].results[3].gesm.a_max_m_s2, "JSON GESM");

@@ -7,13 +7,13 @@
 // chart`; the plotted mode's, another's when it is chosen); the URL round trip; a factor out of range marked with the core's
 // message; CSV and JSON export; the printed calc sheet; the verdict badges' contrast;
 // no console error. Screenshots go to e2e/artifacts/.
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ARTIFACTS, ROOT, openSitePage, watchPage } from "./serve.mjs";
+import { ARTIFACTS, ROOT, openForTests, watchPage } from "./serve.mjs";
 import { runCli } from "./cli.mjs";
-import { assertThreeDigits, parseCsv } from "./compare.mjs";
+import { assertThreeDigits, download, parseCsv } from "./compare.mjs";
 
 // the Sétra guide's example (L 38.85 m, B 2.5 m, 2.16 Hz, 28 283 kg, ξ 0.6 %), as examples/setra-warren-truss.json
 const WARREN_URL = "?L=38.85&B=2.5&f=2.16&M=28283&xi=0.006&rho=0.5,0.8,1";
@@ -119,14 +119,7 @@ function contrast(a, b) {
 
 const settled = () => page.waitForFunction(() => document.body.dataset.state === "ready");
 
-let opened;
-
-before(async () => {
-  opened = await openSitePage();
-  ({ site, browser, page, problems } = opened);
-});
-
-after(async () => opened?.close());
+openForTests({ setup: (opened) => ({ site, browser, page, problems } = opened) });
 
 test("choosing Sétra II and UK NA C (k₁ by name) shows the CLI's verdicts and numbers to 3 significant digits", async () => {
   await page.goto(site.url + WARREN_URL);
@@ -167,7 +160,7 @@ test("choosing Sétra II and UK NA C (k₁ by name) shows the CLI's verdicts and
   await page.screenshot({ path: join(ARTIFACTS, "codes.png"), fullPage: true });
 });
 
-test("the design chart gains the codes' curves, the core's numbers (`footbridge chart`), quickly", async () => {
+test("the design chart gains the codes' curves, the core's numbers (`footbridge chart`)", async () => {
   await page.waitForFunction(() => Number(document.body.dataset.plots) >= 1 && document.querySelector("#plot-design .u-legend"));
   await page.waitForFunction(() => [...document.querySelectorAll("#plot-design .u-legend .u-label")].some((l) => l.textContent === "UK NA C"));
   const labels = await page.$$eval("#plot-design .u-legend .u-label", (ls) => ls.map((l) => l.textContent));
@@ -188,21 +181,15 @@ test("the design chart gains the codes' curves, the core's numbers (`footbridge 
     assert.equal(ours[key].length, 41);
     ours[key].forEach((a, i) => assert.ok(Math.abs(a - theirs[key][i]) <= 1e-9 * Math.max(1, Math.abs(a)), `${key}[${i}]: ${a} vs ${theirs[key][i]}`));
   }
-  // an edit: the results (two assessments, both codes) and the 400-point chart (both codes), timed
-  // by the page; the best of up to three edits (another process on the machine only lengthens one)
-  const results = [];
-  for (const f of ["2.1", "2.11", "2.12"]) {
-    const plotsBefore = await page.evaluate(() => Number(document.body.dataset.plots));
-    await page.fill("#f0", f);
-    await page.waitForFunction((v) => new URL(location.href).searchParams.get("f") === v, f);
-    await settled();
-    await page.waitForFunction((g) => Number(document.body.dataset.plots) > g, plotsBefore);
-    const timings = await page.evaluate(() => window.footbridgeTimings);
-    console.log(`# page, both codes: result ${timings.lastResultMs.toFixed(1)} ms after an edit; design chart (400 points) ${timings.lastChartMs.toFixed(0)} ms`);
-    results.push(timings.lastResultMs);
-    if (timings.lastResultMs < 50) break;
-  }
-  assert.ok(Math.min(...results) < 50, `the result ${results.map((ms) => ms.toFixed(1)).join(", ")} ms after an edit`);
+  // an edit redraws the plots, the codes' curves with them (how long the result and the chart take
+  // after an edit: `make bench-web`)
+  const plotsBefore = await page.evaluate(() => Number(document.body.dataset.plots));
+  await page.fill("#f0", "2.1");
+  await page.waitForFunction(() => new URL(location.href).searchParams.get("f") === "2.1");
+  await settled();
+  await page.waitForFunction((g) => Number(document.body.dataset.plots) > g, plotsBefore);
+  const redrawn = await page.$$eval("#plot-design .u-legend .u-label", (ls) => ls.map((l) => l.textContent));
+  for (const label of ["Sétra II", "UK NA C"]) assert.ok(redrawn.includes(label), `legend after the edit has ${label}: ${redrawn}`);
   await page.fill("#f0", "2.16");
   await page.waitForFunction(() => new URL(location.href).searchParams.get("f") === "2.16");
   await settled();
@@ -249,10 +236,7 @@ test("a factor out of range is marked with the core's message; Sétra off leaves
 
 test("Export CSV and JSON carry the codes", async () => {
   const report = runCli(["assess", "-"], JSON.stringify(warrenInput(CHOSEN_CODES)));
-  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
-  const path = join(ARTIFACTS, "footbridge-codes-report.csv");
-  await download.saveAs(path);
-  const [header, ...rows] = parseCsv(readFileSync(path, "utf8"));
+  const [header, ...rows] = parseCsv((await download(page, "#export-csv", "footbridge-codes-report.csv")).text);
   assert.equal(rows.length, 3, "one row per density");
   const at = (row, name) => {
     assert.ok(header.includes(name), `CSV has ${name}`);
@@ -269,10 +253,7 @@ test("Export CSV and JSON carry the codes", async () => {
     assert.equal(at(row, "uk_na_a_limit_m_s2"), String(codes.uk_na.a_limit_m_s2));
     assert.equal(at(row, "uk_na_result"), codes.uk_na.verdict.result);
   }
-  const [json] = await Promise.all([page.waitForEvent("download"), page.click("#export-json")]);
-  const jsonPath = join(ARTIFACTS, "footbridge-codes-report.json");
-  await json.saveAs(jsonPath);
-  const exported = JSON.parse(readFileSync(jsonPath, "utf8"));
+  const exported = JSON.parse((await download(page, "#export-json", "footbridge-codes-report.json")).text);
   assert.deepEqual(exported.input.codes, CHOSEN_CODES);
   assert.equal(exported.report.modes[0].codes.uk_na.verdict.reason, codes.uk_na.verdict.reason);
   assertThreeDigits(String(exported.report.modes[0].codes.setra.cases[0].load_n_m2), codes.setra.cases[0].load_n_m2, "JSON Sétra load");

@@ -1,8 +1,12 @@
 // What the e2e files compare the page with the native CLI by: a shown number against the CLI's to
-// 3 significant digits, the results table (every mode, density and method) read and checked
-// against the CLI's report, and the page's CSV exports read back.
+// 3 significant digits, the results table (every mode, density and method; the page's or an
+// element's, inside its shadow root) read and checked against the CLI's report, and the page's
+// downloads (CSV and JSON exports, saved inputs) read back.
 import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
+import { join } from "node:path";
 import { METHOD_VALUES } from "./cli.mjs";
+import { ARTIFACTS } from "./serve.mjs";
 
 /** `shown` agrees with `expected` to 3 significant digits (within half a unit of the third); a
  * zero expected must be shown as zero. */
@@ -14,10 +18,12 @@ export function assertThreeDigits(shown, expected, what) {
   assert.ok(Math.abs(value - expected) <= halfUnit, `${what}: shown ${shown}, CLI ${expected}`);
 }
 
-/** Every number of the page's results table as shown: [{mode, density, method, shown, comfort}]. */
-export function readResultsTable(page) {
-  return page.$$eval("table.results-table tbody tr", (rows) =>
-    rows.flatMap((row) =>
+/** Every number of the results table as shown: [{mode, density, method, shown, comfort}]; the
+ * page's, or with `elementId` that of the `<footbridge-calculator>` of that id, inside its shadow root. */
+export function readResultsTable(page, elementId = null) {
+  return page.evaluate((id) => {
+    const root = id === null ? document : document.getElementById(id).shadowRoot;
+    return [...root.querySelectorAll("table.results-table tbody tr")].flatMap((row) =>
       [...row.querySelectorAll("td[data-method]")].map((cell) => ({
         mode: Number(row.dataset.mode),
         density: Number(row.dataset.density),
@@ -25,22 +31,33 @@ export function readResultsTable(page) {
         shown: cell.querySelector(".value").textContent,
         comfort: cell.querySelector(".cl")?.textContent ?? null,
       })),
-    ),
-  );
+    );
+  }, elementId);
 }
 
 /** The table's `cells` are the CLI's `report`: one per mode, density and method, each to 3
- * significant digits, with its comfort class. */
-export function assertTableMatches(cells, report) {
+ * significant digits, with its comfort class; `what` names the table in the messages. */
+export function assertTableMatches(cells, report, what = "the table") {
   const expectedCells = report.modes.reduce((n, m) => n + m.results.length, 0) * Object.keys(METHOD_VALUES).length;
-  assert.equal(cells.length, expectedCells, "one cell per mode, density and method");
+  assert.equal(cells.length, expectedCells, `${what}: one cell per mode, density and method`);
   for (const cell of cells) {
     const result = report.modes[cell.mode].results.find((r) => Math.abs(r.density_ped_m2 - cell.density) < 1e-12);
-    assert.ok(result, `CLI has mode ${cell.mode} density ${cell.density}`);
-    const what = `mode ${cell.mode + 1}, ρ ${cell.density}, ${cell.method}`;
-    assertThreeDigits(cell.shown, METHOD_VALUES[cell.method](result), what);
-    if (cell.method !== "hivoss_sdof_without_psi") assert.equal(cell.comfort, result[cell.method].comfort_class, what);
+    assert.ok(result, `${what}: the CLI has mode ${cell.mode} density ${cell.density}`);
+    const where = `${what}, mode ${cell.mode + 1}, ρ ${cell.density}, ${cell.method}`;
+    assertThreeDigits(cell.shown, METHOD_VALUES[cell.method](result), where);
+    if (cell.method !== "hivoss_sdof_without_psi") assert.equal(cell.comfort, result[cell.method].comfort_class, where);
   }
+}
+
+/** Clicks `selector` (or presses `key` on the focused element: `{ key }`) and saves the download it
+ * starts as e2e/artifacts/`name`: `{ text, path, suggested }`, the file's text, where it is and the
+ * name the page gave it. */
+export async function download(page, selector, name) {
+  const act = typeof selector === "string" ? page.click(selector) : page.keyboard.press(selector.key);
+  const [file] = await Promise.all([page.waitForEvent("download"), act]);
+  const path = join(ARTIFACTS, name);
+  await file.saveAs(path);
+  return { text: readFileSync(path, "utf8"), path, suggested: file.suggestedFilename() };
 }
 
 /** Minimal CSV reader: quoted fields with "" escapes, one record a line. */

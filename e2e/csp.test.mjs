@@ -5,11 +5,11 @@
 // and reported), and assigning CSSOM properties (element.style.width = ..., as uPlot does to size
 // and place its canvas, cursor and legend) is not refused by style-src 'self'. Every other e2e
 // file fails on any violation too (openSitePage in serve.mjs listens for them).
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync, readdirSync } from "node:fs";
 import { join, relative } from "node:path";
-import { ROOT, openSitePage } from "./serve.mjs";
+import { ROOT, openForTests } from "./serve.mjs";
 
 export const CSP =
   "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data: blob:; worker-src 'self'; connect-src 'self'; object-src 'none'; base-uri 'none'";
@@ -55,13 +55,7 @@ test("no script of the site sets a style attribute", () => {
   }
 });
 
-let opened;
-
-before(async () => {
-  opened = await openSitePage();
-});
-
-after(async () => opened?.close());
+const opened = openForTests();
 
 test("in Chromium: a style attribute set by a script is refused and reported; a CSSOM assignment is not", async () => {
   const { page, site, problems } = opened;

@@ -5,14 +5,14 @@
 // attribute shows the core's error (the CLI's field and message) with the attribute's name; the
 // page's rules do not reach inside the element and its rules do not reach the page; and the
 // element works from a page elsewhere on the site and with the site served under a deeper path.
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { execFileSync } from "node:child_process";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
-import { METHOD_VALUES, cliPath, runCli } from "./cli.mjs";
-import { assertThreeDigits } from "./compare.mjs";
+import { ARTIFACTS, ROOT, openForTests } from "./serve.mjs";
+import { cliPath, runCli } from "./cli.mjs";
+import { assertTableMatches, readResultsTable } from "./compare.mjs";
 
 const example = (name) => JSON.parse(readFileSync(join(ROOT, "examples", name), "utf8"));
 const cliAssess = (input) => runCli(["assess", "-"], JSON.stringify(input));
@@ -28,61 +28,34 @@ function cliError(input) {
   throw new Error("the CLI accepted the input");
 }
 
-let opened;
 let page;
 let site;
 let problems;
 /** The wasm files the page fetched. */
 let wasmRequests = [];
 
-before(async () => {
-  opened = await openSitePage();
-  ({ page, site, problems } = opened);
-  page.on("request", (request) => {
-    if (request.url().endsWith(".wasm")) wasmRequests.push(request.url());
-  });
-  // every Content-Security-Policy violation, and every element's results (events bubble out of the shadow roots)
-  await page.addInitScript(() => {
-    window.cspViolations = [];
-    document.addEventListener("securitypolicyviolation", (e) => window.cspViolations.push(`${e.violatedDirective}: ${e.blockedURI}`));
-    window.renders = {};
-    document.addEventListener("footbridge-result", (e) => (window.renders[e.target.id] = (window.renders[e.target.id] ?? 0) + 1));
-  });
+openForTests({
+  setup: async (opened) => {
+    ({ page, site, problems } = opened);
+    page.on("request", (request) => {
+      if (request.url().endsWith(".wasm")) wasmRequests.push(request.url());
+    });
+    // every Content-Security-Policy violation, and every element's results (events bubble out of the shadow roots)
+    await page.addInitScript(() => {
+      window.cspViolations = [];
+      document.addEventListener("securitypolicyviolation", (e) => window.cspViolations.push(`${e.violatedDirective}: ${e.blockedURI}`));
+      window.renders = {};
+      document.addEventListener("footbridge-result", (e) => (window.renders[e.target.id] = (window.renders[e.target.id] ?? 0) + 1));
+    });
+  },
 });
-
-after(async () => opened?.close());
 
 /** Waits until element `id` shows results (`state` "ready") or an error ("invalid"). */
 const settled = (id, state = "ready") =>
   page.waitForFunction(([id, state]) => document.getElementById(id)?.shadowRoot?.querySelector(".fc")?.dataset.state === state, [id, state]);
 
 /** Every number of element `id`'s results table, read inside its shadow root. */
-function readTable(id) {
-  return page.evaluate((id) => {
-    const root = document.getElementById(id).shadowRoot;
-    return [...root.querySelectorAll("table.results-table tbody tr")].flatMap((row) =>
-      [...row.querySelectorAll("td[data-method]")].map((cell) => ({
-        mode: Number(row.dataset.mode),
-        density: Number(row.dataset.density),
-        method: cell.dataset.method,
-        shown: cell.querySelector(".value").textContent,
-        comfort: cell.querySelector(".cl")?.textContent ?? null,
-      })),
-    );
-  }, id);
-}
-
-function assertTableMatches(cells, report, what) {
-  const expectedCells = report.modes.reduce((n, m) => n + m.results.length, 0) * Object.keys(METHOD_VALUES).length;
-  assert.equal(cells.length, expectedCells, `${what}: one cell per mode, density and method`);
-  for (const cell of cells) {
-    const result = report.modes[cell.mode].results.find((r) => Math.abs(r.density_ped_m2 - cell.density) < 1e-12);
-    assert.ok(result, `${what}: the CLI has mode ${cell.mode} density ${cell.density}`);
-    const where = `${what}, mode ${cell.mode + 1}, ρ ${cell.density}, ${cell.method}`;
-    assertThreeDigits(cell.shown, METHOD_VALUES[cell.method](result), where);
-    if (cell.method !== "hivoss_sdof_without_psi") assert.equal(cell.comfort, result[cell.method].comfort_class, where);
-  }
-}
+const readTable = (id) => readResultsTable(page, id);
 
 /** Sets attribute `name` of element `id` and waits for its next result or error. */
 function setAttribute(id, name, value) {

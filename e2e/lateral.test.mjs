@@ -7,13 +7,13 @@
 // lateral tables Sétra lateral and the UK NA D against D_crit); the URL round trip of dir=, mpm=;
 // the a_max plot's lock-in marks; CSV export; an out-of-range k and an unknown direction marked with
 // the core's messages; no console error. Screenshot in e2e/artifacts/.
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
+import { ARTIFACTS, ROOT, openForTests } from "./serve.mjs";
 import { METHOD_VALUES, runCli } from "./cli.mjs";
-import { assertThreeDigits } from "./compare.mjs";
+import { assertThreeDigits, download } from "./compare.mjs";
 
 const VERTICAL_URL = "?L=100&B=3&f=2&M=60000&xi=0.008&rho=0.1,0.5,1.5&setra=II&setra_comfort=minimum&ukna=C";
 
@@ -138,14 +138,7 @@ function assertPageMatches(shown, report) {
   assert.ok(ur.verdict.shown.includes(lateral.codes.uk_na.verdict.reason), "UK NA reason, the core's");
 }
 
-let opened;
-
-before(async () => {
-  opened = await openSitePage();
-  ({ site, browser, page, problems } = opened);
-});
-
-after(async () => opened?.close());
+openForTests({ setup: (opened) => ({ site, browser, page, problems } = opened) });
 
 let lateralUrl;
 
@@ -216,10 +209,7 @@ test("the design chart's sweep takes in the lateral mode below 1 Hz: the core's 
 });
 
 test("CSV export has the lateral columns; the vertical-only methods are empty for the lateral mode", async () => {
-  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
-  const path = join(ARTIFACTS, "lateral-report.csv");
-  await download.saveAs(path);
-  const [columns, ...rows] = csvRows(readFileSync(path, "utf8"));
+  const [columns, ...rows] = csvRows((await download(page, "#export-csv", "lateral-report.csv")).text);
   const report = runCli(["assess", "-"], JSON.stringify(expectedInput()));
   const at = (row, name) => row[columns.indexOf(name)];
   assert.equal(rows.length, 6);
@@ -260,10 +250,7 @@ test("the Simulate panel sends Dallard's feedback k for a lateral mode: the page
   await page.waitForFunction(() => !document.getElementById("sim-start").disabled);
   await page.click("#sim-start");
   await page.waitForFunction(() => document.body.dataset.simulation === "done", null, { timeout: 120_000 });
-  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#sim-export-json")]);
-  const path = join(ARTIFACTS, "footbridge-lateral-feedback-simulation.json");
-  await download.saveAs(path);
-  const { input, report } = JSON.parse(readFileSync(path, "utf8"));
+  const { input, report } = JSON.parse((await download(page, "#sim-export-json", "footbridge-lateral-feedback-simulation.json")).text);
   assert.equal(input.lateral_feedback_n_s_m, 300);
   const native = runCli(["simulate", "-", "--quiet"], JSON.stringify(input));
   const [ours, theirs] = [report.modes[0].results[0], native.modes[0].results[0]];

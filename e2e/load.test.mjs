@@ -1,51 +1,61 @@
-// No jank at load, in headless Chromium: from navigation to the five plots drawn, no main-thread
-// task exceeds 50 ms (PerformanceObserver "longtask", buffered from navigation start). The table
-// comes first, then the spectra, the design chart, the code curves and each plot in a task of
-// its own (www/app.js). The machine running the tests may be shared: another process taking the
-// core stretches whatever task the page is running, never shortens one, so the figure asserted
-// is the best of seven loads' longest tasks (the page's own cost); the median and every load's
-// tasks are reported beside it.
-import { test, before, after } from "node:test";
+// The load's work in tasks of its own (www/app.js), in headless Chromium, seen without a clock: a
+// MutationObserver, whose callbacks run at the end of each task's script and so between any two
+// tasks, notes what is on the page each time the page changes. The table, warnings and verdicts
+// come in one task, the rest of the first result (the codes, lateral modes, remedies, calc sheet,
+// the plots' menus and `data-state="ready"`) in a later one; then each of the five plots is drawn
+// in a task of its own. How long those tasks take is measured by `make bench-web` (e2e/bench.mjs,
+// docs/benchmarks.md), never asserted here: another process on the machine lengthens them.
+import { test } from "node:test";
 import assert from "node:assert/strict";
-import { openSitePage } from "./serve.mjs";
+import { openForTests } from "./serve.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
-const LOADS = 7;
-const LONG_TASK_MS = 50;
+const PLOT_IDS = ["plot-amax", "plot-design", "plot-force", "plot-accel", "plot-pdf"];
 
-let opened;
+const opened = openForTests();
 
-before(async () => {
-  opened = await openSitePage();
-});
-
-after(async () => opened?.close());
-
-/** Records every long task from navigation start (buffered), before the page's scripts run. */
-function recordLongTasks() {
-  window.__longTasks = [];
-  new PerformanceObserver((list) => {
-    for (const entry of list.getEntries()) window.__longTasks.push({ start: entry.startTime, duration: entry.duration });
-  }).observe({ type: "longtask", buffered: true });
+/** Runs before the page's scripts: every batch of mutations (the end of a task's script, or of a
+ * microtask run) records whether the table has rows, the page's state, how many densities the
+ * design chart's menu offers and which plots are drawn, whenever one of these changed. */
+function recordSteps(plotIds) {
+  window.__steps = [];
+  const look = () => ({
+    table: Boolean(document.querySelector("#results-table tbody tr")),
+    state: document.body?.dataset.state ?? null,
+    chartDensities: document.getElementById("chart-density")?.options.length ?? 0,
+    plots: plotIds.filter((id) => document.querySelector(`#${id} .uplot`)),
+  });
+  new MutationObserver(() => {
+    const now = look();
+    if (JSON.stringify(now) !== JSON.stringify(window.__steps.at(-1))) window.__steps.push(now);
+  }).observe(document, { subtree: true, childList: true, attributes: true });
 }
 
-test(`loading the calculator: in the best of ${LOADS} loads no main-thread task exceeds ${LONG_TASK_MS} ms`, async (t) => {
-  const longest = [];
-  for (let i = 0; i < LOADS; i += 1) {
-    const page = await opened.browser.context.newPage();
-    await page.addInitScript(recordLongTasks);
-    await page.goto(opened.site.url + DE_GASPERI_URL);
-    await page.waitForFunction(() => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) >= 1);
-    assert.equal(await page.locator(".plots canvas").count() >= 5, true, "five plots drawn");
-    const { tasks, firstResultMs } = await page.evaluate(() => ({ tasks: window.__longTasks, firstResultMs: window.footbridgeTimings.firstResultMs }));
-    const worst = Math.max(0, ...tasks.map((task) => task.duration));
-    longest.push(worst);
-    t.diagnostic(`load ${i + 1}: first result at ${firstResultMs.toFixed(0)} ms; long tasks ${tasks.map((task) => `${task.duration.toFixed(0)} ms at ${task.start.toFixed(0)}`).join(", ") || "none"}`);
-    await page.close();
-  }
-  const sorted = [...longest].sort((a, b) => a - b);
-  const [best, median] = [sorted[0], sorted[Math.floor(LOADS / 2)]];
-  const figures = `longest task per load: ${longest.map((ms) => ms.toFixed(0)).join(", ")} ms; best ${best.toFixed(0)} ms, median ${median.toFixed(0)} ms`;
-  t.diagnostic(figures);
-  assert.ok(best <= LONG_TASK_MS, figures);
+test("the first result comes in two tasks, then each plot in a task of its own", async () => {
+  const page = await opened.browser.context.newPage();
+  await page.addInitScript(recordSteps, PLOT_IDS);
+  await page.goto(opened.site.url + DE_GASPERI_URL);
+  await page.waitForFunction((n) => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) >= 1 && document.querySelectorAll(".plots .uplot").length >= n, PLOT_IDS.length);
+  const steps = await page.evaluate(() => window.__steps);
+
+  // the table on screen at the end of a task that did not render the rest of the result
+  const firstTable = steps.find((s) => s.table);
+  assert.ok(firstTable, "the table appeared");
+  assert.notEqual(firstTable.state, "ready", `the table came before the rest: ${JSON.stringify(firstTable)}`);
+  assert.equal(firstTable.chartDensities, 0, "the plots' menus came in a later task");
+  assert.deepEqual(firstTable.plots, [], "no plot in the table's task");
+  const ready = steps.find((s) => s.state === "ready");
+  assert.equal(ready.chartDensities, 4, "the rest: one design-chart density per density of the link");
+  assert.deepEqual(ready.plots, [], "the plots after the result");
+
+  // the plots one at a time, in their order, every one of the five
+  const drawn = steps.map((s) => s.plots.length);
+  drawn.slice(1).forEach((n, i) => assert.ok(n - drawn[i] <= 1, `at most one plot more between two looks: ${drawn.join(" → ")}`));
+  assert.deepEqual(steps.at(-1).plots, PLOT_IDS);
+  assert.deepEqual(
+    [...new Set(steps.flatMap((s) => s.plots.at(-1) ?? []))],
+    PLOT_IDS,
+    "drawn in the page's order: a_max, the design chart, the force and acceleration psds, the pdf",
+  );
+  await page.close();
 });

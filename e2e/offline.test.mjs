@@ -5,32 +5,27 @@
 // workers (the full wasm core from the cache). Then a second build (a copy of site/ with one file
 // changed, stamped again by scripts/site-build.mjs) is served on the same origin: the page offers
 // it, takes it on Reload, reports its build id and only its cache remains.
-import { test, before, after } from "node:test";
+import { test, after } from "node:test";
 import assert from "node:assert/strict";
 import { execFileSync } from "node:child_process";
 import { appendFileSync, cpSync, mkdtempSync, readFileSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
-import { ROOT, openSitePage, serveSite } from "./serve.mjs";
+import { ROOT, openForTests, serveSite } from "./serve.mjs";
 
 /** The fixture's short crowd (tests/fixtures/crowd_short.input.json): 2 runs × 2 densities. */
 const SHORT_URL = "?L=30&B=2&f=1.8&M=20000&xi=0.01&k=1&rho=0.4,0.8&traffic=crowd&runs=2&seed=3";
 
-let opened;
 let page;
 let problems;
 let secondSite = null;
 let secondDir = null;
 
-before(async () => {
-  opened = await openSitePage();
-  ({ page, problems } = opened);
-});
+const opened = openForTests({ setup: (o) => ({ page, problems } = o) });
 
 after(async () => {
   await secondSite?.stop();
   if (secondDir) rmSync(secondDir, { recursive: true, force: true });
-  await opened?.close();
 });
 
 const built = JSON.parse(readFileSync(join(ROOT, "site/build.json"), "utf8"));

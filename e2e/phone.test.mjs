@@ -2,25 +2,18 @@
 // mobile viewport, touch): no horizontal scroll of the page, wide tables scroll within themselves,
 // the inputs and buttons are at least 44 px tall, axe-core finds no serious or critical violation
 // there either, and a screenshot of the whole page is left in e2e/artifacts/phone.png.
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { join } from "node:path";
-import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
+import { ARTIFACTS, openForTests } from "./serve.mjs";
+import { AXE_SCRIPT, seriousViolations } from "./axe.mjs";
 
 const PHONE = { viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true };
 const TAP_PX = 44;
 const CODES_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5&setra=II&setra_comfort=minimum&ukna=C";
 
-let opened;
 let page;
-
-before(async () => {
-  opened = await openSitePage(PHONE);
-  page = opened.page;
-  await page.addInitScript({ path: join(ROOT, "node_modules/axe-core/axe.min.js") });
-});
-
-after(async () => opened?.close());
+const opened = openForTests({ browser: PHONE, initScripts: [{ path: AXE_SCRIPT }], setup: (o) => (page = o.page) });
 
 test("at 390 × 844: no horizontal scroll, tables scroll within themselves, 44 px tap targets, axe clean", async () => {
   await page.goto(opened.site.url + CODES_URL);
@@ -46,9 +39,7 @@ test("at 390 × 844: no horizontal scroll, tables scroll within themselves, 44 p
     controls.filter((c) => c.offsetParent !== null && c.getBoundingClientRect().height < min).map((c) => `${c.id || c.name || c.textContent.trim()} ${c.getBoundingClientRect().height.toFixed(0)} px`), TAP_PX);
   assert.deepEqual(small, [], `controls under ${TAP_PX} px tall`);
 
-  const { violations } = await page.evaluate(() => window.axe.run(document, { resultTypes: ["violations"] }));
-  const serious = violations.filter((v) => v.impact === "serious" || v.impact === "critical").flatMap((v) => v.nodes.map((n) => `${v.id}: ${n.target.join(" ")}`));
-  assert.deepEqual(serious, []);
+  assert.deepEqual(await seriousViolations(page), []);
   await page.screenshot({ path: join(ARTIFACTS, "phone.png"), fullPage: true });
 });
 

@@ -9,14 +9,14 @@
 // core's message; CSV export; the printed panel; a lateral mode's damper and required damping
 // (HiVOSS lateral, lock-in, and the codes' lateral checks) against the CLI; Open and Save of a document with all three; no console
 // error. Screenshots: e2e/artifacts/.
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ARTIFACTS, ROOT, openSitePage, watchPage } from "./serve.mjs";
+import { ARTIFACTS, ROOT, openForTests, watchPage } from "./serve.mjs";
 import { spawnSync } from "node:child_process";
 import { cliPath, runCli } from "./cli.mjs";
-import { assertThreeDigits, parseCsv } from "./compare.mjs";
+import { assertThreeDigits, download, parseCsv } from "./compare.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 const DAMPER = { mass_ratio: 0.02, position_m: 30, tuning: "warburton" };
@@ -25,7 +25,6 @@ let site;
 let browser;
 let page;
 let problems;
-let opened;
 
 /** De Gasperi as examples/de-gasperi.json has it, with `extra` (and its mode with `tmd`). */
 function deGasperi(extra = {}, tmd = DAMPER) {
@@ -60,12 +59,7 @@ const resultAt = (report, row) => report.modes[Number(row.mode)].results.find((r
 const settled = () => page.waitForFunction(() => document.body.dataset.state === "ready");
 const urlHas = (key, value) => page.waitForFunction(([k, v]) => new URL(location.href).searchParams.get(k) === v, [key, value]);
 
-before(async () => {
-  opened = await openSitePage();
-  ({ site, browser, page, problems } = opened);
-});
-
-after(async () => opened?.close());
+openForTests({ setup: (opened) => ({ site, browser, page, problems } = opened) });
 
 test("a damper designed like a user: its parameters and a_max with it per method, as the CLI has them", async () => {
   await page.goto(site.url + DE_GASPERI_URL);
@@ -307,10 +301,7 @@ test("out of range: the field is marked with the core's message and the panel st
 test("Export CSV carries the remedies' columns; the JSON the input's remedies", async () => {
   const input = deGasperi({ target: { a_limit_m_s2: 0.85 } }, { ...DAMPER, tuning: { frequency_ratio: 0.95, damping_ratio: 0.07 } });
   const report = cliAssess(input);
-  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#export-csv")]);
-  const path = join(ARTIFACTS, "footbridge-remedies-report.csv");
-  await download.saveAs(path);
-  const [header, ...rows] = parseCsv(readFileSync(path, "utf8"));
+  const [header, ...rows] = parseCsv((await download(page, "#export-csv", "footbridge-remedies-report.csv")).text);
   assert.equal(rows.length, 4);
   const at = (row, name) => {
     assert.ok(header.includes(name), `CSV has ${name}: ${header}`);
@@ -325,10 +316,7 @@ test("Export CSV carries the remedies' columns; the JSON the input's remedies", 
     assertThreeDigits(at(rows[i], "tmd_stiffness_n_m"), report.modes[0].tmd.stiffness_n_m, "CSV k_T");
     assert.equal(at(rows[i], "target_a_limit_m_s2"), "0.85");
   });
-  const [json] = await Promise.all([page.waitForEvent("download"), page.click("#export-json")]);
-  const jsonPath = join(ARTIFACTS, "footbridge-remedies-report.json");
-  await json.saveAs(jsonPath);
-  const exported = JSON.parse(readFileSync(jsonPath, "utf8"));
+  const exported = JSON.parse((await download(page, "#export-json", "footbridge-remedies-report.json")).text);
   assert.deepEqual(exported.input.bridge.modes[0].tmd, input.bridge.modes[0].tmd);
   assert.deepEqual(exported.input.target, input.target);
 });
@@ -350,10 +338,7 @@ test("the Simulate panel runs with the damper: the page's simulation equals the 
   await page.waitForFunction(() => document.body.dataset.state === "ready" && !document.getElementById("sim-start").disabled);
   await page.click("#sim-start");
   await page.waitForFunction(() => document.body.dataset.simulation === "done", null, { timeout: 120_000 });
-  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#sim-export-json")]);
-  const path = join(ARTIFACTS, "footbridge-remedies-simulation.json");
-  await download.saveAs(path);
-  const { input, report } = JSON.parse(readFileSync(path, "utf8"));
+  const { input, report } = JSON.parse((await download(page, "#sim-export-json", "footbridge-remedies-simulation.json")).text);
   assert.deepEqual(input.bridge.modes[0].tmd, { mass_ratio: 0.02, position_m: 15, tuning: "den_hartog" }, "the panel simulated the damper");
   const native = cliSimulate(input);
   const [ours, theirs] = [report.modes[0], native.modes[0]];
@@ -487,10 +472,7 @@ test("Open puts a file's target, damper and pedestrians' mass into the panel; Sa
   const report = cliAssess(doc);
   const [damper] = await readTable("damper-table");
   assertThreeDigits(damper.cells.frequency_hz, report.modes[0].tmd.frequency_hz, "the opened damper's f_T");
-  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#save-input")]);
-  const saved = join(ARTIFACTS, "footbridge-remedies-input.json");
-  await download.saveAs(saved);
-  assert.deepEqual(JSON.parse(readFileSync(saved, "utf8")), doc, "Save after Open writes the same document");
+  assert.deepEqual(JSON.parse((await download(page, "#save-input", "footbridge-remedies-input.json")).text), doc, "Save after Open writes the same document");
 });
 
 test("every control of the panel has its label; no console error, no request leaving 127.0.0.1", async () => {

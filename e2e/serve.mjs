@@ -6,13 +6,15 @@ import { mkdirSync, mkdtempSync, rmSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join, dirname } from "node:path";
 import { fileURLToPath } from "node:url";
+import { before, after } from "node:test";
 import { chromium } from "playwright-core";
 
 export const ROOT = join(dirname(fileURLToPath(import.meta.url)), "..");
 /** Where the tests leave screenshots, downloads and PDFs. */
 export const ARTIFACTS = join(ROOT, "e2e", "artifacts");
-const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
-const CHROMIUM_ARGS = [
+export const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
+/** Chromium's command line for the tests and the benchmarks: headless, nothing in the background. */
+export const CHROMIUM_ARGS = [
   "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
   "--disable-background-networking", "--disable-component-update", "--disable-sync",
 ];
@@ -111,4 +113,21 @@ export async function openSitePage(browserOptions = {}) {
       if (cspViolations.length) throw new Error(`Content-Security-Policy violations: ${JSON.stringify(cspViolations)}`);
     },
   };
+}
+
+/**
+ * openSitePage for a test file's tests: opened in node:test's `before` (with `browser`, startBrowser's
+ * options; the page given `initScripts`, playwright's addInitScript arguments, to run before the
+ * page's own; then `setup(opened)`, e.g. to keep its page in the file's variables), closed in
+ * `after`. Returns the object openSitePage gives, filled in once `before` has run.
+ */
+export function openForTests({ browser = {}, initScripts = [], setup } = {}) {
+  const opened = {};
+  before(async () => {
+    Object.assign(opened, await openSitePage(browser));
+    for (const script of initScripts) await opened.page.addInitScript(script);
+    await setup?.(opened);
+  });
+  after(async () => opened.close?.());
+  return opened;
 }

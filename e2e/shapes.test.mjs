@@ -5,38 +5,23 @@
 // CSV names its line; a CSV file loads through the file input; Save writes the document
 // `footbridge assess` reads, and Open of it reproduces the form, the URL and the tables exactly.
 // axe-core (as in a11y.test.mjs) finds no serious violation with a CSV shape shown or in error.
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
-import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
+import { ARTIFACTS, openForTests } from "./serve.mjs";
 import { runCli } from "./cli.mjs";
-import { assertTableMatches, assertThreeDigits, readResultsTable } from "./compare.mjs";
+import { AXE_SCRIPT, seriousViolations } from "./axe.mjs";
+import { assertTableMatches, download, readResultsTable } from "./compare.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 const SPAN_M = 60;
-const AXE = join(ROOT, "node_modules/axe-core/axe.min.js");
 
-let opened;
 let site;
 let page;
 let problems;
 
-before(async () => {
-  opened = await openSitePage();
-  ({ site, page, problems } = opened);
-  await page.addInitScript({ path: AXE });
-});
-
-/** axe-core's serious and critical violations of the page as it is, one line each. */
-async function seriousViolations() {
-  const { violations } = await page.evaluate(() => window.axe.run(document, { resultTypes: ["violations"] }));
-  return violations
-    .filter((v) => v.impact === "serious" || v.impact === "critical")
-    .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")}`));
-}
-
-after(async () => opened?.close());
+openForTests({ initScripts: [{ path: AXE_SCRIPT }], setup: (opened) => ({ site, page, problems } = opened) });
 
 /**
  * The first mode of a continuous beam over two equal spans l = L/2 on pinned supports: each span
@@ -161,11 +146,10 @@ test("Save writes the CLI's document; Open of it reproduces the view exactly", a
   await pasteCsv(1, twoSpanCsv(xs));
   const saved = await view();
 
-  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#save-input")]);
-  assert.equal(download.suggestedFilename(), "footbridge-input.json");
-  const path = join(ARTIFACTS, "footbridge-input.json");
-  await download.saveAs(path);
-  const document = JSON.parse(readFileSync(path, "utf8"));
+  const file = await download(page, "#save-input", "footbridge-input.json");
+  assert.equal(file.suggested, "footbridge-input.json");
+  const { path } = file;
+  const document = JSON.parse(file.text);
   assert.equal(document.bridge.modes[1].shape.samples.length, 1001, "the resampled shape travels in the file");
   assert.deepEqual(document.codes.setra.class, "II");
   // the file is what `footbridge assess` reads: its numbers are the page's
@@ -184,10 +168,7 @@ test("Save writes the CLI's document; Open of it reproduces the view exactly", a
   assert.deepEqual(textOf(reopened), textOf(saved));
   assert.equal(reopened.query, saved.query);
   assert.deepEqual(reopened.tables, saved.tables);
-  const [again] = await Promise.all([page.waitForEvent("download"), page.click("#save-input")]);
-  const againPath = join(ARTIFACTS, "footbridge-input-again.json");
-  await again.saveAs(againPath);
-  assert.deepEqual(JSON.parse(readFileSync(againPath, "utf8")), document, "Save after Open writes the same document");
+  assert.deepEqual(JSON.parse((await download(page, "#save-input", "footbridge-input-again.json")).text), document, "Save after Open writes the same document");
 });
 
 test("Open reports what the form cannot show and refuses a file that is not an input", async () => {

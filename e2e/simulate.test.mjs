@@ -1,22 +1,23 @@
 // The Simulate panel driven like a user in headless Chromium: a short crowd
 // simulation (2 runs × 2 densities on a 30 m deck, the input of
 // tests/fixtures/crowd_short.input.json) runs in a pool of workers, the
-// progress advances run by run and the plots appear, no main-thread task
-// longer than 50 ms happens while the workers run (PerformanceObserver
-// longtask), and the exported report equals the native CLI's `simulate` of
-// the same input and seed. Then a `run=1` link auto-starts a longer one, it
-// is cancelled: the workers are gone, the finished runs stay, the page works.
-import { test, before, after } from "node:test";
+// progress advances run by run and the plots appear, the runs are the
+// workers' (the main thread's core has no `simulate_run`), and the exported
+// report equals the native CLI's `simulate` of the same input and seed. Then a
+// `run=1` link auto-starts a longer one, it is cancelled: the workers are gone,
+// the finished runs stay, the page works. The main thread's longest task while
+// the workers run is measured by `make bench-web` (e2e/bench-simulate.mjs).
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
+import { ARTIFACTS, ROOT, openForTests } from "./serve.mjs";
 import { runCli } from "./cli.mjs";
+import { download } from "./compare.mjs";
 
 const INPUT_FILE = join(ROOT, "tests/fixtures/crowd_short.input.json");
 // the same document as the fixture file, as calculator and panel settings
 const SHORT_URL = "?L=30&B=2&f=1.8&M=20000&xi=0.01&k=1&rho=0.4,0.8&traffic=crowd&runs=2&seed=3";
-const LONG_TASK_MS = 50;
 /** wasm's libm vs glibc in the crowd's exp/powf (see tests/web_worker.rs): relative to each number or spectrum */
 const CLI_TOLERANCE = 1e-9;
 
@@ -25,14 +26,9 @@ let browser;
 let page;
 let problems;
 
-/** Records long tasks and every progress value the page shows, from before its scripts run. */
+/** Records every progress value the page shows, from before its scripts run. */
 function instrument() {
-  window.__longTasks = [];
   window.__progress = [];
-  window.__longTaskSupported = PerformanceObserver.supportedEntryTypes.includes("longtask");
-  new PerformanceObserver((list) => {
-    for (const entry of list.getEntries()) window.__longTasks.push({ start: entry.startTime, duration: entry.duration });
-  }).observe({ type: "longtask", buffered: true });
   document.addEventListener("DOMContentLoaded", () => {
     new MutationObserver(() => {
       const { simRuns, simulation } = document.body.dataset;
@@ -67,68 +63,41 @@ function worstDifference(a, b, path = "") {
   return { worst: 0, at: path };
 }
 
-let opened;
+openForTests({ initScripts: [instrument], setup: (opened) => ({ site, browser, page, problems } = opened) });
 
-before(async () => {
-  opened = await openSitePage();
-  ({ site, browser, page, problems } = opened);
-  await page.addInitScript(instrument);
-});
-
-after(async () => opened?.close());
-
-/** Opens SHORT_URL, runs its simulation to the end and its plots: the workers started and closed,
- * the progress the page showed, and the main thread's long tasks from Start to the plots drawn. */
-async function simulateOnce() {
-  await page.goto(site.url + SHORT_URL);
-  // the calculator's own plots (spectra, 400-point design chart) are drawn before the simulation starts
-  await page.waitForFunction(() => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) >= 1);
-  const workers = { started: 0, closed: 0 };
+/** Runs the simulation of the page (SHORT_URL, opened) to the end and its plots: the workers'
+ * scripts, how many closed, and the progress the page showed. */
+async function simulate() {
+  const workers = { scripts: [], closed: 0 };
   const countWorker = (worker) => {
-    workers.started += 1;
+    workers.scripts.push(new URL(worker.url()).pathname);
     worker.on("close", () => (workers.closed += 1));
   };
   page.on("worker", countWorker);
-  const startedAt = await page.evaluate(() => performance.now());
   await page.click("#sim-start");
   await page.waitForFunction(() => document.body.dataset.simulation === "done", null, { timeout: 120_000 });
-  for (let i = 0; i < 50 && workers.closed < workers.started; i += 1) await page.waitForTimeout(100);
+  for (let i = 0; i < 50 && workers.closed < workers.scripts.length; i += 1) await page.waitForTimeout(100);
   page.off("worker", countWorker);
   await page.waitForFunction(() => Number(document.body.dataset.simPlots) >= 1 && !document.querySelector("#sim-plots").hidden);
-  const endedAt = await page.evaluate(() => performance.now());
-  const { progress, longTasks } = await page.evaluate(() => ({ progress: window.__progress, longTasks: window.__longTasks }));
-  return { workers, progress, longTasks: longTasks.filter((task) => task.start >= startedAt && task.start <= endedAt) };
+  return { workers, progress: await page.evaluate(() => window.__progress) };
 }
 
-/** Simulations of SHORT_URL until one has no main-thread task over 50 ms, at most three: another
- * process on the machine stretches whatever task the page is running, never shortens one, so the
- * best of three is the page's own cost (as e2e/load.test.mjs has it for the load). */
-async function simulateWithFreeMainThread(t) {
-  const longest = [];
-  let last;
-  for (let attempt = 0; attempt < 3; attempt += 1) {
-    last = await simulateOnce();
-    longest.push(Math.max(0, ...last.longTasks.map((task) => task.duration)));
-    t.diagnostic(`simulation ${attempt + 1}: long tasks while running: ${last.longTasks.map((task) => task.duration.toFixed(0)).join(", ") || "none"}`);
-    if (longest.at(-1) <= LONG_TASK_MS) break;
-  }
-  assert.ok(Math.min(...longest) <= LONG_TASK_MS, `no main-thread task over ${LONG_TASK_MS} ms in the best simulation: longest per simulation ${longest.map((ms) => ms.toFixed(0)).join(", ")} ms`);
-  return last;
-}
-
-test("a short crowd simulation runs in workers, shows progress and plots, never blocks the page, and equals the CLI", async (t) => {
+test("a short crowd simulation runs in workers, shows progress and plots, and equals the CLI", async (t) => {
   await page.goto(site.url + SHORT_URL);
-  await page.waitForFunction(() => document.body.dataset.state === "ready");
+  // the calculator's own plots (spectra, 400-point design chart) are drawn before the simulation starts
+  await page.waitForFunction(() => document.body.dataset.state === "ready" && Number(document.body.dataset.plots) >= 1);
   assert.equal(await page.inputValue("#sim-traffic"), "crowd");
   assert.equal(await page.inputValue("#sim-runs"), "2");
   assert.match(await page.textContent("#sim-estimate"), /^4 runs \(2 × 2 densities, crowd traffic\) on \d+ workers?: (about \d+:\d\d|under a second) \(estimated/);
-  assert.ok(await page.evaluate(() => window.__longTaskSupported), "Chromium reports long tasks");
   const cores = await page.evaluate(() => navigator.hardwareConcurrency);
 
-  // the main thread stays free while the workers run
-  const { workers, progress } = await simulateWithFreeMainThread(t);
-  assert.equal(workers.started, Math.min(Math.max(1, cores), 4), "one worker per logical processor (no more than the 4 jobs)");
-  assert.equal(workers.closed, workers.started, "the pool ends its workers when the runs are done");
+  // every run is a worker's: the main thread's lean core cannot run one
+  const mainThreadCore = await page.evaluate(async () => Object.keys(await import("./pkg-page/footbridge_crowd.js")));
+  assert.ok(mainThreadCore.includes("simulate_estimate") && !mainThreadCore.includes("simulate_run"), "pkg-page/ has the estimate, not simulate_run");
+  const { workers, progress } = await simulate();
+  assert.equal(workers.scripts.length, Math.min(Math.max(1, cores), 4), "one worker per logical processor (no more than the 4 jobs)");
+  assert.ok(workers.scripts.every((path) => path === "/simulate/worker.js"), `the pool's workers: ${workers.scripts}`);
+  assert.equal(workers.closed, workers.scripts.length, "the pool ends its workers when the runs are done");
 
   // progress advanced run by run: 1, 2, 3 while running, then 4 and done
   const runningCounts = progress.filter((p) => p.state === "running").map((p) => Number(p.runs));
@@ -144,11 +113,9 @@ test("a short crowd simulation runs in workers, shows progress and plots, never 
   assert.equal(await page.locator("#sim-table tbody tr").count(), 2);
 
   // the exported report is the native CLI's for the same input and seed
-  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#sim-export-json")]);
-  assert.equal(download.suggestedFilename(), "footbridge-simulation.json");
-  const path = join(ARTIFACTS, "footbridge-simulation.json");
-  await download.saveAs(path);
-  const exported = JSON.parse(readFileSync(path, "utf8"));
+  const json = await download(page, "#sim-export-json", "footbridge-simulation.json");
+  assert.equal(json.suggested, "footbridge-simulation.json");
+  const exported = JSON.parse(json.text);
   assert.deepEqual(exported.input, JSON.parse(readFileSync(INPUT_FILE, "utf8")), "the page simulated the fixture's input");
   const native = runCli(["simulate", INPUT_FILE, "--quiet"]);
   const { worst, at } = worstDifference(exported.report, native);
@@ -158,10 +125,7 @@ test("a short crowd simulation runs in workers, shows progress and plots, never 
   const shown = Number(await page.getAttribute('#sim-table tr[data-density="0.8"] td[data-column="a_max_mean"]', "data-value"));
   assert.equal(shown, exported.report.modes[0].results[1].acceleration.a_max_mean_m_s2);
 
-  const [csv] = await Promise.all([page.waitForEvent("download"), page.click("#sim-export-csv")]);
-  const csvPath = join(ARTIFACTS, "footbridge-simulation.csv");
-  await csv.saveAs(csvPath);
-  const [header, ...rows] = readFileSync(csvPath, "utf8").trim().split("\n");
+  const [header, ...rows] = (await download(page, "#sim-export-csv", "footbridge-simulation.csv")).text.trim().split("\n");
   assert.equal(rows.length, 2);
   const column = header.split(",").indexOf("calibrated_histogram");
   assert.equal(Number(rows[0].split(",")[column]), native.modes[0].results[0].calibrated_mgesm.histogram.a_max_m_s2);

@@ -2,23 +2,17 @@
 // compute shown as passing (computed in this browser: each row's value is checked here against
 // its case file's expected value too, independently of the page's verdict), the Monte Carlo cases
 // listed as checked by the native test suite; linked from the calculator; no console error.
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
-import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
+import { ARTIFACTS, ROOT, openForTests } from "./serve.mjs";
 
 const CASES = readdirSync(join(ROOT, "tests/cases"))
   .filter((f) => f.endsWith(".json"))
   .map((f) => JSON.parse(readFileSync(join(ROOT, "tests/cases", f), "utf8")));
 
-let opened;
-
-before(async () => {
-  opened = await openSitePage();
-});
-
-after(async () => opened?.close());
+const opened = openForTests();
 
 test("the validation page lists every case file and each computed case passes", async () => {
   const { page, site, problems } = opened;
