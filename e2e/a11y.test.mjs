@@ -37,14 +37,14 @@ for (const [state, url] of Object.entries(STATES)) {
     else await ready();
     if (state === "a lateral mode") assert.equal(await page.isHidden("#lateral-panel"), false, "the lateral panel shows");
     if (state === "both design codes on") assert.equal(await page.isHidden("#codes-panel"), false, "the codes panel shows");
-    assert.deepEqual(await seriousViolations(), []);
+    assert.deepEqual(await seriousViolations(page), []);
   });
 }
 
 test("axe-core: no serious or critical violation on the validation page, every case computed", async () => {
   await page.goto(site.url + "validation.html");
   await page.waitForFunction(() => document.body.dataset.state === "ready", null, { timeout: 60_000 });
-  assert.deepEqual(await seriousViolations(), []);
+  assert.deepEqual(await seriousViolations(page), []);
 });
 
 test("axe-core: no serious or critical violation on the embed page, both elements drawn", async () => {
@@ -52,7 +52,7 @@ test("axe-core: no serious or critical violation on the embed page, both element
   // this page is audited with the CSP bypassed (every other e2e file holds the page to its CSP)
   const embed = await openSitePage({ bypassCSP: true });
   try {
-    await embed.page.addInitScript({ path: AXE });
+    await embed.page.addInitScript({ path: AXE_SCRIPT });
     await embed.page.goto(embed.site.url + "embed.html");
     await embed.page.waitForFunction(() => {
       const elements = [...document.querySelectorAll("footbridge-calculator")];

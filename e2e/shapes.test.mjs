@@ -74,7 +74,7 @@ test("a two-span beam's first mode pasted at equal stations gives the CLI's numb
   const points = await page.getAttribute("#csv0-plot polyline", "points");
   assert.equal(points.split(" ").length, 41, "the plot draws the 41 samples the core returned");
   await page.locator("#modes").screenshot({ path: join(ARTIFACTS, "shapes-csv-mode.png") });
-  assert.deepEqual(await seriousViolations(), [], "axe-core with a CSV shape shown");
+  assert.deepEqual(await seriousViolations(page), [], "axe-core with a CSV shape shown");
 });
 
 test("the same mode at unequal stations is resampled as `footbridge shape` does", async () => {
@@ -103,7 +103,7 @@ test("a malformed CSV names its line, and a file loads into the field", async ()
   assert.equal(message, 'line 7: "abc" is not a number');
   assert.equal(await page.getAttribute("#csv0", "aria-invalid"), "true");
   assert.equal(await page.locator("table.results-table").count(), 0, "no table from an unreadable shape");
-  assert.deepEqual(await seriousViolations(), [], "axe-core with a CSV error shown");
+  assert.deepEqual(await seriousViolations(page), [], "axe-core with a CSV error shown");
 
   await afterUpdate(() => page.fill("#csv0", "0, 0\n30, 1\n50, 0\n"), "invalid");
   assert.match(await page.textContent('.field[data-field="csv0"] .field-error'), /^line 3: the last station x = 50 m is not the span L = 60 m/);
