@@ -153,8 +153,9 @@ FUZZ_SEED ?= 1
 fuzz:
 	$(CARGO) run --release --example fuzz -- --documents $(FUZZ_DOCUMENTS) --seed $(FUZZ_SEED)
 
-## Browser benchmarks on the served site (not a test): the calculator, then the Simulate panel's
-## reduced Monte Carlo (~2 min); figures recorded in the README
+## Browser benchmarks on the served site (not a test): the calculator (a load's longest main-thread
+## task and the result after an edit among them), then the Simulate panel's reduced Monte Carlo
+## (~2 min); figures recorded in docs/benchmarks.md
 bench-web: site tools-chromium
 	node e2e/bench.mjs
 	node e2e/bench-simulate.mjs
