@@ -6,7 +6,7 @@
 
 use crate::bridge::Direction;
 use crate::error::Error;
-use crate::guidelines::classes::TrafficClass;
+use crate::guidelines::hivoss::classes::TrafficClass;
 use crate::remedies::pedestrian_mass::PedestrianMassResult;
 use crate::remedies::required_damping::RequiredDamping;
 use crate::remedies::tmd::{DamperReport, Stroke};

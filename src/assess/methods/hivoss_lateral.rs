@@ -1,12 +1,12 @@
 //! HiVOSS SDOF of a lateral mode: αG = 35 N, the lateral ψ (0.5-1.2 Hz), the
 //! lateral comfort classes and the lock-in trigger of 0.1 m/s²
-//! ([`crate::guidelines::hivoss_lateral`]). It is `results[j].hivoss_sdof`
+//! ([`crate::guidelines::hivoss::lateral`]). It is `results[j].hivoss_sdof`
 //! of a lateral mode.
 
 use super::hivoss_sdof::SdofResult;
 use crate::assess::method::{Method, MethodInfo, MethodInput};
 use crate::bridge::Direction;
-use crate::guidelines::hivoss_lateral::{self, LateralSdof};
+use crate::guidelines::hivoss::lateral::{self as hivoss_lateral, LateralSdof};
 use crate::remedies::damper::DamperOnMode;
 use crate::remedies::tmd::SdofWithDamper;
 use crate::report::Warning;

@@ -4,8 +4,8 @@
 use crate::assess::method::{Method, MethodInfo, MethodInput};
 use crate::assess::LoadModel;
 use crate::bridge::Direction;
-use crate::guidelines::classes::ComfortClass;
-use crate::guidelines::hivoss_rs;
+use crate::guidelines::hivoss::classes::ComfortClass;
+use crate::guidelines::hivoss::rs as hivoss_rs;
 use crate::remedies::damper::DamperOnMode;
 use crate::remedies::tmd::SdofWithDamper;
 use crate::report::Warning;

@@ -3,8 +3,8 @@
 
 use crate::assess::method::{Method, MethodInfo, MethodInput};
 use crate::bridge::Direction;
-use crate::guidelines::classes::ComfortClass;
-use crate::guidelines::hivoss_sdof;
+use crate::guidelines::hivoss::classes::ComfortClass;
+use crate::guidelines::hivoss::sdof as hivoss_sdof;
 use crate::remedies::damper::DamperOnMode;
 use crate::remedies::tmd::SdofWithDamper;
 use crate::report::Warning;

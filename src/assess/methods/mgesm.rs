@@ -6,7 +6,7 @@ use super::spectral;
 use crate::assess::method::{Method, MethodInfo, MethodInput};
 use crate::assess::LoadModel;
 use crate::bridge::Direction;
-use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::hivoss::classes::ComfortClass;
 use crate::remedies::damper::DamperOnMode;
 use crate::remedies::tmd::SpectralWithDamper;
 use crate::report::Warning;

@@ -3,7 +3,7 @@
 //! 2-DOF transfer function, and the peak factor's warning.
 
 use crate::assess::method::MethodInput;
-use crate::guidelines::classes::ComfortClass;
+use crate::guidelines::hivoss::classes::ComfortClass;
 use crate::remedies::damper::DamperOnMode;
 use crate::remedies::tmd::SpectralWithDamper;
 use crate::report::Warning;
