@@ -187,15 +187,26 @@ impl Range {
     pub fn check_whole(&self, field: &str, value: Option<f64>) -> Result<u64, Error> {
         let whole = || format!("must be a whole number in {}", self.describe());
         match value {
-            Some(v) if v.is_finite() && v.fract() == 0.0 && v >= 0.0 && self.contains(v) => {
-                Ok(v as u64)
-            }
-            Some(v) if v.is_finite() => Err(Error::input(
-                field,
-                format!("{v} is out of range: {}", whole()),
-            )),
+            Some(v) if v.is_finite() => whole_number(field, v)
+                .ok()
+                .filter(|_| self.contains(v))
+                .ok_or_else(|| Error::input(field, format!("{v} is out of range: {}", whole()))),
             _ => Err(Error::input(field, whole())),
         }
+    }
+}
+
+/// `value` if it is a whole number (finite, without a fraction, not negative), as a
+/// count; otherwise an input error naming `field`. Above 2⁶⁴ it saturates at
+/// `u64::MAX`, which every range a caller checks after it refuses.
+pub fn whole_number(field: &str, value: f64) -> Result<u64, Error> {
+    if value.is_finite() && value.fract() == 0.0 && value >= 0.0 {
+        Ok(value as u64)
+    } else {
+        Err(Error::input(
+            field,
+            format!("{value} is not a whole number"),
+        ))
     }
 }
 
@@ -237,6 +248,20 @@ mod tests {
         assert!(runs.check_whole("runs", None).is_err());
         let index = Range::closed(0.0, 3.0, "");
         assert_eq!(index.check_whole("i", Some(0.0)), Ok(0));
+    }
+
+    #[test]
+    fn whole_number_takes_counts_only() {
+        assert_eq!(whole_number("points", 0.0), Ok(0));
+        assert_eq!(whole_number("points", 400.0), Ok(400));
+        // 2^53 is exact in f64 and in u64
+        assert_eq!(whole_number("seed", 9_007_199_254_740_992.0), Ok(1 << 53));
+        for bad in [2.5, -1.0, -0.5, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let error = whole_number("points", bad).unwrap_err();
+            assert_eq!(error.kind, ErrorKind::Input);
+            assert_eq!(error.field, "points");
+            assert_eq!(error.message, format!("{bad} is not a whole number"));
+        }
     }
 
     #[test]

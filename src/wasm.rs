@@ -14,7 +14,7 @@
 //! An escaped panic would trap; the panic hook installed at start-up puts its
 //! message on the console so the page can show a readable error.
 
-use crate::error::{Error, ErrorEnvelope};
+use crate::error::{whole_number, Error, ErrorEnvelope};
 use crate::guidelines::{self, classes};
 use crate::input::shape_csv;
 use crate::report::to_checked_json;
@@ -146,13 +146,12 @@ fn parse_input(input: JsValue) -> Result<AssessInput, Error> {
 }
 
 fn chart_range(from_hz: f64, to_hz: f64, points: f64) -> Result<ChartRange, Error> {
-    if !(points.is_finite() && points.fract() == 0.0 && points >= 0.0) {
-        return Err(Error::input(
-            "points",
-            format!("{points} is not a whole number"),
-        ));
-    }
-    ChartRange::new(from_hz, to_hz, points as usize)
+    let points = whole_number("points", points)?;
+    ChartRange::new(
+        from_hz,
+        to_hz,
+        usize::try_from(points).unwrap_or(usize::MAX),
+    )
 }
 
 /// A JS value → JSON value through serde-wasm-bindgen (NaN and ±∞, which JSON
