@@ -1,5 +1,5 @@
 //! Running the `footbridge` binary as a user does, for the CLI tests
-//! in `tests/it/`: its output, and the one-line JSON error.
+//! in `tests/it/`: its output, its JSON report, and the one-line JSON error.
 #![allow(dead_code)]
 
 use std::io::Write;
@@ -20,6 +20,16 @@ pub fn footbridge(args: &[&str], stdin: Option<&str>) -> Output {
         drop(child.stdin.take());
     }
     child.wait_with_output().unwrap()
+}
+
+/// The JSON report on stdout of a run that succeeded (its stderr in the failure).
+pub fn report_of(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
 }
 
 pub fn error_of(out: &Output) -> (String, String) {

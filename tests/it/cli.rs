@@ -1,7 +1,7 @@
 //! The `footbridge` command line as a user runs it: report JSON on stdout,
 //! errors as one JSON line on stderr with exit status 2.
 
-use crate::common::cli_runner::{error_of, footbridge};
+use crate::common::cli_runner::{error_of, footbridge, report_of};
 
 const GOOD: &str = r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [
     {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005}]}}"#;
@@ -9,8 +9,7 @@ const GOOD: &str = r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [
 #[test]
 fn assess_file_prints_report() {
     let out = footbridge(&["assess", "examples/de-gasperi.json"], None);
-    assert!(out.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = report_of(&out);
     let r = &v["modes"][0]["results"][0];
     assert_eq!(r["density_ped_m2"], 0.3);
     for method in ["hivoss_sdof", "hivoss_rs", "gesm", "mgesm"] {
@@ -27,8 +26,7 @@ fn assess_file_prints_report() {
 #[test]
 fn assess_stdin_defaults_to_the_papers_densities() {
     let out = footbridge(&["assess", "-", "--compact"], Some(GOOD));
-    assert!(out.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = report_of(&out);
     let densities: Vec<f64> = v["modes"][0]["results"]
         .as_array()
         .unwrap()
@@ -46,8 +44,7 @@ fn spectra_integrate_to_the_reported_sigma() {
         &["assess", "examples/ideal-footbridge.json", "--spectra"],
         None,
     );
-    assert!(out.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = report_of(&out);
     let mode = &v["modes"][0];
     let grid: Vec<f64> = mode["spectra"]["frequency_hz"]
         .as_array()
@@ -99,12 +96,7 @@ fn chart_sweeps_frequency() {
         ],
         None,
     );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = report_of(&out);
     let f = v["frequency_hz"].as_array().unwrap();
     assert_eq!(f.len(), 401);
     assert_eq!(f[0], 1.0);
@@ -202,8 +194,16 @@ fn range_message_states_the_allowed_interval() {
 
 #[test]
 fn bad_command_lines_are_errors_too() {
-    assert_eq!(error_of(&footbridge(&["frobnicate"], None)).0, "command");
-    assert_eq!(error_of(&footbridge(&[], None)).0, "command");
+    // both name every command: the six of the help's usage lines
+    let help = String::from_utf8(footbridge(&["--help"], None).stdout).unwrap();
+    for args in [&["frobnicate"][..], &[]] {
+        let (field, message) = error_of(&footbridge(args, None));
+        assert_eq!(field, "command");
+        for command in ["assess", "chart", "simulate", "shape", "study", "merge"] {
+            assert!(message.contains(command), "{message}");
+            assert!(help.contains(&format!("  footbridge {command} ")), "{help}");
+        }
+    }
     assert_eq!(error_of(&footbridge(&["assess"], None)).0, "FILE");
     assert_eq!(
         error_of(&footbridge(&["assess", "no/such/file.json"], None)).0,
@@ -239,8 +239,7 @@ fn assess_carries_the_design_codes() {
         {"frequency_hz": 2.0, "modal_mass_kg": 15000, "damping_ratio": 0.005}]},
         "codes": {"setra": {"class": "II"}, "uk_na": {"class": "C"}}}"#;
     let out = footbridge(&["assess", "-", "--compact"], Some(text));
-    assert!(out.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = report_of(&out);
     let codes = &v["modes"][0]["codes"];
     assert_eq!(codes["setra"]["verdict"]["result"], "fail");
     // crowd: W₀ = 1.8·280/75·0.997·√(0.0408·60/0.6366) = 13.14 N/m², a = 13.14·2.5·19.099/150 = 4.18
@@ -260,8 +259,7 @@ fn shape_reads_a_csv_into_the_inputs_samples() {
         &["shape", "-", "--length", "60", "--compact"],
         Some("x_m;phi\n0;0\n15;2\n30;0\n45;-2\n60;0\n"),
     );
-    assert!(out.status.success());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = report_of(&out);
     assert_eq!(
         v["shape"],
         serde_json::json!({"samples": [0.0, 1.0, 0.0, -1.0, 0.0]})

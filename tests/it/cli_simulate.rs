@@ -1,7 +1,7 @@
 //! `footbridge simulate` as a user runs it: the report's fields, progress on
 //! stderr, and errors by field with exit status 2.
 
-use crate::common::cli_runner::{error_of, footbridge};
+use crate::common::cli_runner::{error_of, footbridge, report_of};
 
 fn input(extra: &str) -> String {
     format!(
@@ -19,12 +19,7 @@ fn prints_every_issue_field_and_progress() {
             r#", "traffic": {"model": "unrestricted"}, "runs": 2, "seed": 1, "duration_s": 60"#,
         )),
     );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = report_of(&out);
     assert_eq!(v["modes"][0]["frequency_hz"], 2.17);
     let results = v["modes"][0]["results"].as_array().unwrap();
     assert_eq!(results.len(), 2);
@@ -107,9 +102,8 @@ fn quiet_and_defaults() {
         &["simulate", "-", "--quiet", "--compact"],
         Some(&input(r#", "runs": 1, "duration_s": 60"#)),
     );
-    assert!(out.status.success());
     assert!(out.stderr.is_empty());
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = report_of(&out);
     assert_eq!(v["traffic"], "unrestricted");
     assert_eq!(v["seed"], 1);
     assert_eq!(v["force_step_s"], 0.01);
@@ -159,12 +153,7 @@ fn crowd_model_feeds_the_time_domain() {
         {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005}]},
         "densities_ped_m2": [0.3, 1.5], "traffic": {"model": "crowd"}, "runs": 1}"#;
     let out = footbridge(&["simulate", "-", "--quiet"], Some(text));
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let v = report_of(&out);
     assert_eq!(v["traffic"], "crowd");
     let results = v["modes"][0]["results"].as_array().unwrap();
     let speed = |k: usize| results[k]["crowd"]["speed_mean_m_s"].as_f64().unwrap();

@@ -3,19 +3,10 @@
 //! CLI as built now, so they never drift from the core. Regenerate them with
 //! `make fixtures`.
 
-use std::process::Command;
+use crate::common::cli_runner::{footbridge, report_of};
 
 fn cli_json(args: &[&str]) -> serde_json::Value {
-    let out = Command::new(env!("CARGO_BIN_EXE_footbridge"))
-        .args(args)
-        .output()
-        .expect("binary runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
+    report_of(&footbridge(args, None))
 }
 
 fn fixture(name: &str) -> serde_json::Value {

@@ -1,22 +1,14 @@
 //! `study` and `merge` arms: argument checks, files and progress; the work
 //! is in `footbridge_crowd::study`, the files' text in [`super::render`].
 
+use super::args::{cores, Args};
 use super::render::{markdown, table4_csv};
-use super::Args;
 use footbridge_crowd::crowd::CrowdParams;
-use footbridge_crowd::error::{Error, Range};
+use footbridge_crowd::error::Error;
 use footbridge_crowd::study::{run_jobs, shard, study_jobs, summarize, JobResult};
 use serde_json::{json, Value};
 use std::path::Path;
 use std::time::Instant;
-
-/// A whole-number option `name` in [lo, hi] (default `default`), or an error naming it.
-pub fn whole(args: &Args, name: &str, default: f64, lo: f64, hi: f64) -> Result<u64, Error> {
-    let v = args.number(name, default)?;
-    Range::closed(lo, hi, "")
-        .check_whole(name, Some(v))
-        .map_err(|e| Error::usage(e.field, e.message))
-}
 
 fn write(dir: &Path, name: &str, text: &str) -> Result<String, Error> {
     let path = dir.join(name);
@@ -50,36 +42,18 @@ fn write_summary(dir: &Path, results: &[JobResult], elapsed_s: f64) -> Result<Va
     }))
 }
 
-/// The cores of this machine: the default number of threads.
-pub fn cores() -> f64 {
-    std::thread::available_parallelism()
-        .map(|n| n.get())
-        .unwrap_or(1) as f64
-}
-
 pub fn run_study(args: &Args) -> Result<Value, Error> {
-    let runs = whole(args, "--runs", 100.0, 1.0, 10_000.0)? as usize;
-    let threads = whole(args, "--threads", cores(), 1.0, 256.0)? as usize;
-    let seed = whole(args, "--seed", 1.0, 0.0, 1e15)?;
-    let out = args
-        .value("--out")
-        .ok_or_else(|| Error::usage("--out", "give the output directory"))?;
+    let runs = args.whole("--runs", 100.0, 1.0, 10_000.0)? as usize;
+    let threads = args.whole("--threads", cores(), 1.0, 256.0)? as usize;
+    let seed = args.whole("--seed", 1.0, 0.0, 1e15)?;
+    let out = args.required("--out", "give the output directory")?;
     let dir = Path::new(out);
     std::fs::create_dir_all(dir)
         .map_err(|e| Error::io("--out", format!("cannot create {out}: {e}")))?;
     let all = study_jobs(runs, seed);
-    let (jobs, shard_name) = match args.value("--shard") {
+    let (jobs, shard_name) = match args.shard("--shard")? {
         None => (all, None),
-        Some(text) => {
-            let bad = || Error::usage("--shard", format!("'{text}' is not I/N with 0 ≤ I < N"));
-            let (i, n) = text.split_once('/').ok_or_else(bad)?;
-            let (i, n): (usize, usize) =
-                (i.parse().map_err(|_| bad())?, n.parse().map_err(|_| bad())?);
-            if n == 0 || i >= n {
-                return Err(bad());
-            }
-            (shard(&all, i, n), Some(format!("shard-{i}-of-{n}.json")))
-        }
+        Some((i, n)) => (shard(&all, i, n), Some(format!("shard-{i}-of-{n}.json"))),
     };
     let params = CrowdParams::default();
     let started = Instant::now();
