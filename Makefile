@@ -116,7 +116,7 @@ test-wasm-worker: tools-wasm tools-chromium
 test-e2e: site cli tools-chromium
 	node --test e2e/
 
-## Writes the native CLI's reports that tests/web.rs expects (tests/native_fixtures.rs checks them)
+## Writes the native CLI's reports that tests/web.rs expects (tests/it/native_fixtures.rs checks them)
 fixtures: cli
 	"$(FOOTBRIDGE)" assess examples/de-gasperi.json > tests/fixtures/native/de-gasperi.assess.json
 	"$(FOOTBRIDGE)" assess examples/ideal-footbridge.json > tests/fixtures/native/ideal-footbridge.assess.json

@@ -1,7 +1,12 @@
-//! footbridge-crowd: vertical vibration serviceability of footbridges under
-//! pedestrian crowds, after Venuti & Tubino, "Human-induced loading and
-//! dynamic response of footbridges in the vertical direction due to
-//! restricted pedestrian traffic".
+//! footbridge-crowd: vibration serviceability of footbridges under
+//! pedestrians, for vertical and lateral modes. The vertical methods are
+//! those of Venuti & Tubino, "Human-induced loading and dynamic response of
+//! footbridges in the vertical direction due to restricted pedestrian
+//! traffic" (HiVOSS SDOF and response spectra, GESM, M-GESM, and the
+//! time-domain Monte Carlo with an agent-based crowd); beside them the design
+//! codes (Sétra 2006, the UK NA to BS EN 1991-2), for lateral modes the HiVOSS
+//! lateral check and lock-in, and the remedies (the required damping, tuned
+//! mass dampers, the pedestrians' mass).
 //!
 //! The crate is the pure domain core (no wasm or CLI types below `wasm` and
 //! `bin/`): [`input`] parses and validates, [`assess::assess`] computes every

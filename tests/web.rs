@@ -4,8 +4,8 @@
 //! and bad input comes back as an error value naming the field.
 //!
 //! The expected reports in `tests/fixtures/native/` are the native CLI's output
-//! (`make fixtures`); `tests/native_fixtures.rs` checks natively that they still
-//! are, so they cannot drift from the core.
+//! (`make fixtures`); `tests/it/native_fixtures.rs` checks natively that they
+//! still are, so they cannot drift from the core.
 #![cfg(target_arch = "wasm32")]
 
 use footbridge_crowd::wasm;

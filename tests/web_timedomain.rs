@@ -1,7 +1,8 @@
 //! The wasm half of the native/wasm agreement check (see
-//! `tests/timedomain_fixture.rs` for how the fixture is made): the core's
+//! `tests/it/timedomain_fixture.rs` for how the fixture is made): the core's
 //! `simulate` computed inside wasm32 must give the report a native run
-//! wrote. Run with
+//! wrote. Run by `make test-wasm-node` and `make test-wasm-chrome` (with
+//! `tests/web.rs`), or alone with
 //!
 //!     CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
 //!       cargo test --target wasm32-unknown-unknown --test web_timedomain

@@ -1,7 +1,7 @@
 //! One short crowd run through the browser boundary (`wasm::simulate::simulate_run`)
 //! inside a dedicated Web Worker — where the page's worker pool runs it — must
 //! give the run the native code wrote (`tests/fixtures/crowd_short.run-1-1.json`,
-//! checked natively by `tests/timedomain_fixture.rs`), and the runs collected
+//! checked natively by `tests/it/timedomain_fixture.rs`), and the runs collected
 //! by `SimulationResults` must report like `simulate`. Run by
 //! `scripts/test-wasm.sh worker` (headless Chromium, WASM_BINDGEN_USE_DEDICATED_WORKER=1);
 //! the test itself fails unless its global scope is a DedicatedWorkerGlobalScope.

@@ -3,7 +3,7 @@
 //! `timedomain_small.input.json` (3 modes: sine, two half-waves, sampled;
 //! 2 densities × 2 runs of 60 s) written by a native run:
 //!
-//!     UPDATE_FIXTURES=1 cargo test --release --test timedomain_fixture
+//!     UPDATE_FIXTURES=1 cargo test --release --test it timedomain_fixture
 //!
 //! (which also rewrites `crowd_short.run-1-1.json`, one crowd run that
 //! `tests/web_worker.rs` recomputes inside a dedicated Web Worker)
