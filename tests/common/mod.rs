@@ -1,12 +1,13 @@
 //! What the integration tests share: the paper's two example bridges, the
-//! CLI runner (native only), and the JSON comparison of the fixture tests
-//! (native and wasm). `tests/it/` (every native integration test, one
+//! CLI runner (native only), the JSON comparison of the fixture tests
+//! (native and wasm), and the check that a report's psd integrates to its σ². `tests/it/` (every native integration test, one
 //! binary) and the wasm tests `tests/web*.rs` include it as `mod common`.
 #![allow(dead_code)]
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli_runner;
 pub mod json_compare;
+pub mod spectra;
 
 use footbridge_crowd::{parse_assess_json, AssessInput};
 

@@ -2,6 +2,7 @@
 //! errors as one JSON line on stderr with exit status 2.
 
 use crate::common::cli_runner::{error_of, footbridge, report_of};
+use crate::common::spectra::assert_psd_integrates_to_sigma;
 
 const GOOD: &str = r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [
     {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005}]}}"#;
@@ -45,39 +46,11 @@ fn spectra_integrate_to_the_reported_sigma() {
         None,
     );
     let v = report_of(&out);
-    let mode = &v["modes"][0];
-    let grid: Vec<f64> = mode["spectra"]["frequency_hz"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_f64().unwrap())
-        .collect();
-    for (i, d) in mode["spectra"]["densities"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .enumerate()
-    {
-        for method in ["gesm", "mgesm"] {
-            let psd: Vec<f64> = d[method]["acceleration_psd_m2_s4_per_hz"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|x| x.as_f64().unwrap())
-                .collect();
-            let area: f64 = grid
-                .windows(2)
-                .zip(psd.windows(2))
-                .map(|(x, y)| 0.5 * (y[0] + y[1]) * (x[1] - x[0]))
-                .sum();
-            let sigma = mode["results"][i][method]["sigma_m_s2"].as_f64().unwrap();
-            assert!(
-                (area / (sigma * sigma) - 1.0).abs() < 0.01,
-                "{method} {i}: {area} vs {}",
-                sigma * sigma
-            );
-        }
-    }
+    assert_psd_integrates_to_sigma(
+        &v["modes"][0],
+        "acceleration_psd_m2_s4_per_hz",
+        &["sigma_m_s2"],
+    );
 }
 
 #[test]

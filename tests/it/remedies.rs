@@ -5,6 +5,7 @@
 //! output pasted back).
 
 use crate::common::cli_runner;
+use crate::common::spectra::assert_psd_integrates_to_sigma;
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::{assess, parse_assess_json, AssessOptions};
 use proptest::prelude::*;
@@ -380,39 +381,11 @@ fn spectra_with_the_damper_integrate_to_its_variance() {
     // the grid is 0.01 Hz and the damped peaks are ≈ 0.2 Hz wide)
     let input = parse_assess_json(&de_gasperi(DEN_HARTOG, "")).unwrap();
     let r = to_checked_value(&assess(&input, AssessOptions { spectra: true })).unwrap();
-    let mode = &r["modes"][0];
-    let grid: Vec<f64> = mode["spectra"]["frequency_hz"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(num)
-        .collect();
-    for (j, density) in mode["spectra"]["densities"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .enumerate()
-    {
-        for method in ["gesm", "mgesm"] {
-            let psd: Vec<f64> = density[method]["acceleration_psd_with_tmd_m2_s4_per_hz"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(num)
-                .collect();
-            let area: f64 = grid
-                .windows(2)
-                .zip(psd.windows(2))
-                .map(|(f, s)| 0.5 * (s[0] + s[1]) * (f[1] - f[0]))
-                .sum();
-            let sigma = num(&mode["results"][j][method]["with_tmd"]["sigma_m_s2"]);
-            assert!(
-                (area / (sigma * sigma) - 1.0).abs() < 0.01,
-                "{method} {j}: {area} vs {}",
-                sigma * sigma
-            );
-        }
-    }
+    assert_psd_integrates_to_sigma(
+        &r["modes"][0],
+        "acceleration_psd_with_tmd_m2_s4_per_hz",
+        &["with_tmd", "sigma_m_s2"],
+    );
     // without a damper the field is absent
     let bare = parse_assess_json(&de_gasperi("", "")).unwrap();
     let text = to_checked_value(&assess(&bare, AssessOptions { spectra: true }))
@@ -425,12 +398,7 @@ fn spectra_with_the_damper_integrate_to_its_variance() {
 fn the_remedies_example_through_the_command_line() {
     // examples/de-gasperi-remedies.json: the CLI's report is the core's
     let out = cli_runner::footbridge(&["assess", "examples/de-gasperi-remedies.json"], None);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let cli: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let cli = cli_runner::report_of(&out);
     let text = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/examples/de-gasperi-remedies.json"

@@ -1,56 +1,154 @@
 //! The study's summary as the files `study` and `merge` write: Table 4 as
 //! CSV, and a Markdown page with Table 4, the speed-density relation
-//! (Figure 2, Eq 11) and the time-domain response (Figures 9, 11).
+//! (Figure 2, Eq 11) and the time-domain response (Figures 9, 11). Each
+//! table is a list of columns (heading, cell of a row), written as Markdown
+//! or CSV by one function each.
 
-use footbridge_crowd::study::StudySummary;
+use footbridge_crowd::study::{CellSummary, ResponseSummary, StudySummary};
+
+/// One column of a table: its heading and the text of its cell in a row.
+struct Column<T> {
+    heading: &'static str,
+    cell: fn(&T) -> String,
+}
+
+/// Shorthand for a column.
+const fn column<T>(heading: &'static str, cell: fn(&T) -> String) -> Column<T> {
+    Column { heading, cell }
+}
+
+/// The cells of `row`, column by column.
+fn cells<T>(columns: &[Column<T>], row: &T) -> Vec<String> {
+    columns.iter().map(|c| (c.cell)(row)).collect()
+}
+
+/// A Markdown table: the headings, the `|---|` line, one line per row.
+fn markdown_table<T>(columns: &[Column<T>], rows: &[T]) -> String {
+    let line = |cells: Vec<String>| format!("| {} |\n", cells.join(" | "));
+    let mut md = line(columns.iter().map(|c| c.heading.to_string()).collect());
+    md.push_str(&format!("|{}\n", "---|".repeat(columns.len())));
+    for row in rows {
+        md.push_str(&line(cells(columns, row)));
+    }
+    md
+}
+
+/// A CSV table: the headings, one line per row.
+fn csv_table<T>(columns: &[Column<T>], rows: &[T]) -> String {
+    let line = |cells: Vec<String>| format!("{}\n", cells.join(","));
+    let mut csv = line(columns.iter().map(|c| c.heading.to_string()).collect());
+    for row in rows {
+        csv.push_str(&line(cells(columns, row)));
+    }
+    csv
+}
+
+/// The time-domain response beside the methods of `assess` (Figures 9, 11).
+const RESPONSE: &[Column<ResponseSummary>] = &[
+    column("bridge", |r| r.bridge.clone()),
+    column("ρ [ped/m²]", |r| r.density_ped_m2.to_string()),
+    column("runs", |r| r.runs.to_string()),
+    column("time domain a_max [m/s²]", |r| {
+        format!(
+            "{:.3} ± {:.3}",
+            r.time_domain_a_max_mean_m_s2, r.time_domain_a_max_standard_error_m_s2
+        )
+    }),
+    column("M-GESM", |r| format!("{:.3}", r.mgesm_a_max_m_s2)),
+    column("GESM", |r| format!("{:.3}", r.gesm_a_max_m_s2)),
+    column("HiVOSS SDOF", |r| {
+        format!("{:.3}", r.hivoss_sdof_a_max_m_s2)
+    }),
+    column("HiVOSS SDOF without ψ (paper's Eq 23)", |r| {
+        format!("{:.3}", r.hivoss_sdof_without_psi_m_s2)
+    }),
+    column("HiVOSS RS", |r| format!("{:.3}", r.hivoss_rs_a_max_m_s2)),
+];
+
+/// Table 4 as CSV, ours beside the paper's.
+const TABLE4_CSV: &[Column<CellSummary>] = &[
+    column("width_m", |c| c.width_m.to_string()),
+    column("density_ped_m2", |c| c.density_ped_m2.to_string()),
+    column("runs", |c| c.runs.to_string()),
+    column("step_mean_hz", |c| format!("{:.4}", c.step_mean_hz)),
+    column("paper_step_mean_hz", |c| c.paper_step_mean_hz.to_string()),
+    column("step_std_hz", |c| format!("{:.4}", c.step_std_hz)),
+    column("paper_step_std_hz", |c| c.paper_step_std_hz.to_string()),
+    column("speed_mean_m_s", |c| format!("{:.4}", c.speed_mean_m_s)),
+    column("paper_speed_m_s", |c| format!("{:.4}", c.paper_speed_m_s)),
+    column("eq11_speed_m_s", |c| format!("{:.4}", c.eq11_speed_m_s)),
+    column("deck_density_mean_ped_m2", |c| {
+        format!("{:.4}", c.deck_density_mean_ped_m2)
+    }),
+    column("full_occupancy_mean_s", |c| {
+        format!("{:.1}", c.full_occupancy_mean_s)
+    }),
+];
+
+/// n_m ours − paper's [Hz].
+fn step_mean_difference_hz(c: &CellSummary) -> f64 {
+    c.step_mean_hz - c.paper_step_mean_hz
+}
+
+/// n_std ours / paper's.
+fn step_std_ratio(c: &CellSummary) -> f64 {
+    c.step_std_hz / c.paper_step_std_hz
+}
+
+/// Whether a cell meets Table 4 within ±0.03 Hz on n_m and ±25 % on n_std, with some run at T_full.
+fn within_table4(c: &CellSummary) -> bool {
+    step_mean_difference_hz(c).abs() <= 0.03
+        && (step_std_ratio(c) - 1.0).abs() <= 0.25
+        && c.runs_without_full_occupancy < c.runs
+}
+
+/// Table 4 in Markdown: step frequency over T_full, ours beside the paper's.
+const TABLE4_MARKDOWN: &[Column<CellSummary>] = &[
+    column("B [m]", |c| c.width_m.to_string()),
+    column("ρ [ped/m²]", |c| c.density_ped_m2.to_string()),
+    column("runs", |c| c.runs.to_string()),
+    column("n_m ours [Hz]", |c| format!("{:.4}", c.step_mean_hz)),
+    column("n_m paper", |c| format!("{:.4}", c.paper_step_mean_hz)),
+    column("Δ [Hz]", |c| format!("{:+.4}", step_mean_difference_hz(c))),
+    column("n_std ours [Hz]", |c| format!("{:.4}", c.step_std_hz)),
+    column("n_std paper", |c| format!("{:.4}", c.paper_step_std_hz)),
+    column("ratio", |c| format!("{:.2}", step_std_ratio(c))),
+    column("within ±0.03 Hz / ±25 %", |c| {
+        String::from(if within_table4(c) { "yes" } else { "no" })
+    }),
+];
+
+/// Figure 2: the speed–density relation over T_full beside Eq 11.
+const SPEED_DENSITY: &[Column<CellSummary>] = &[
+    column("B [m]", |c| c.width_m.to_string()),
+    column("ρ target", |c| c.density_ped_m2.to_string()),
+    column("deck ρ ours [ped/m²]", |c| {
+        format!("{:.3}", c.deck_density_mean_ped_m2)
+    }),
+    column("v ours [m/s]", |c| format!("{:.3}", c.speed_mean_m_s)),
+    column("v paper (Eq 10 inverse of Table 4 n_m)", |c| {
+        format!("{:.3}", c.paper_speed_m_s)
+    }),
+    column("v Eq 11", |c| format!("{:.3}", c.eq11_speed_m_s)),
+    column("T_full [s]", |c| format!("{:.0}", c.full_occupancy_mean_s)),
+    column("runs without T_full", |c| {
+        c.runs_without_full_occupancy.to_string()
+    }),
+];
 
 /// Markdown table of the response summary (Figures 9, 11), or None when no run gave one.
 pub fn response_markdown(summary: &StudySummary) -> Option<String> {
     if summary.response.is_empty() {
         return None;
     }
-    let mut md = String::from("Time-domain a_max: maximum |antinode acceleration| over T_full of each B = 2.7 m crowd run (Eq 3, 6, 7, αG 280 N), mean of the runs ± standard error; beside the methods of `assess`.\n\n| bridge | ρ [ped/m²] | runs | time domain a_max [m/s²] | M-GESM | GESM | HiVOSS SDOF | HiVOSS SDOF without ψ (paper's Eq 23) | HiVOSS RS |\n|---|---|---|---|---|---|---|---|---|\n");
-    for r in &summary.response {
-        md.push_str(&format!(
-            "| {} | {} | {} | {:.3} ± {:.3} | {:.3} | {:.3} | {:.3} | {:.3} | {:.3} |\n",
-            r.bridge,
-            r.density_ped_m2,
-            r.runs,
-            r.time_domain_a_max_mean_m_s2,
-            r.time_domain_a_max_standard_error_m_s2,
-            r.mgesm_a_max_m_s2,
-            r.gesm_a_max_m_s2,
-            r.hivoss_sdof_a_max_m_s2,
-            r.hivoss_sdof_without_psi_m_s2,
-            r.hivoss_rs_a_max_m_s2
-        ));
-    }
+    let mut md = String::from("Time-domain a_max: maximum |antinode acceleration| over T_full of each B = 2.7 m crowd run (Eq 3, 6, 7, αG 280 N), mean of the runs ± standard error; beside the methods of `assess`.\n\n");
+    md.push_str(&markdown_table(RESPONSE, &summary.response));
     Some(md)
 }
 
 /// CSV of Table 4, ours beside the paper's.
 pub fn table4_csv(summary: &StudySummary) -> String {
-    let mut out = String::from(
-        "width_m,density_ped_m2,runs,step_mean_hz,paper_step_mean_hz,step_std_hz,paper_step_std_hz,speed_mean_m_s,paper_speed_m_s,eq11_speed_m_s,deck_density_mean_ped_m2,full_occupancy_mean_s\n",
-    );
-    for c in &summary.cells {
-        out.push_str(&format!(
-            "{},{},{},{:.4},{},{:.4},{},{:.4},{:.4},{:.4},{:.4},{:.1}\n",
-            c.width_m,
-            c.density_ped_m2,
-            c.runs,
-            c.step_mean_hz,
-            c.paper_step_mean_hz,
-            c.step_std_hz,
-            c.paper_step_std_hz,
-            c.speed_mean_m_s,
-            c.paper_speed_m_s,
-            c.eq11_speed_m_s,
-            c.deck_density_mean_ped_m2,
-            c.full_occupancy_mean_s
-        ));
-    }
-    out
+    csv_table(TABLE4_CSV, &summary.cells)
 }
 
 /// Markdown summary: Table 4 beside the paper's and the speed–density relation beside Eq 11.
@@ -61,46 +159,36 @@ pub fn markdown(summary: &StudySummary, response: Option<&str>) -> String {
         summary.runs_total, summary.agent_seconds_total, summary.worst_mean_error_hz, summary.worst_std_ratio_error
     ));
     md.push_str("## Table 4: step frequency over T_full, ours beside the paper's\n\n");
-    md.push_str("| B [m] | ρ [ped/m²] | runs | n_m ours [Hz] | n_m paper | Δ [Hz] | n_std ours [Hz] | n_std paper | ratio | within ±0.03 Hz / ±25 % |\n|---|---|---|---|---|---|---|---|---|---|\n");
-    for c in &summary.cells {
-        let dm = c.step_mean_hz - c.paper_step_mean_hz;
-        let ratio = c.step_std_hz / c.paper_step_std_hz;
-        let ok = dm.abs() <= 0.03
-            && (ratio - 1.0).abs() <= 0.25
-            && c.runs_without_full_occupancy < c.runs;
-        md.push_str(&format!(
-            "| {} | {} | {} | {:.4} | {:.4} | {:+.4} | {:.4} | {:.4} | {:.2} | {} |\n",
-            c.width_m,
-            c.density_ped_m2,
-            c.runs,
-            c.step_mean_hz,
-            c.paper_step_mean_hz,
-            dm,
-            c.step_std_hz,
-            c.paper_step_std_hz,
-            ratio,
-            if ok { "yes" } else { "no" }
-        ));
-    }
+    md.push_str(&markdown_table(TABLE4_MARKDOWN, &summary.cells));
     md.push_str("\n## Figure 2: speed–density over T_full beside Eq 11\n\n");
-    md.push_str("| B [m] | ρ target | deck ρ ours [ped/m²] | v ours [m/s] | v paper (Eq 10 inverse of Table 4 n_m) | v Eq 11 | T_full [s] | runs without T_full |\n|---|---|---|---|---|---|---|---|\n");
-    for c in &summary.cells {
-        md.push_str(&format!(
-            "| {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:.0} | {} |\n",
-            c.width_m,
-            c.density_ped_m2,
-            c.deck_density_mean_ped_m2,
-            c.speed_mean_m_s,
-            c.paper_speed_m_s,
-            c.eq11_speed_m_s,
-            c.full_occupancy_mean_s,
-            c.runs_without_full_occupancy
-        ));
-    }
+    md.push_str(&markdown_table(SPEED_DENSITY, &summary.cells));
     md.push_str("\n## Time-domain response (Figures 9, 11)\n\n");
     let computed = response_markdown(summary);
     md.push_str(response.or(computed.as_deref()).unwrap_or(
         "No B = 2.7 m run reached full occupancy, so there is no time-domain response.\n",
     ));
     md
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Pair(f64, &'static str);
+
+    const PAIR: &[Column<Pair>] = &[
+        column("x [m]", |p| format!("{:.1}", p.0)),
+        column("name", |p| p.1.to_string()),
+    ];
+
+    #[test]
+    fn tables_are_written_row_by_row() {
+        let rows = [Pair(1.26, "a"), Pair(2.0, "b")];
+        assert_eq!(
+            markdown_table(PAIR, &rows),
+            "| x [m] | name |\n|---|---|\n| 1.3 | a |\n| 2.0 | b |\n"
+        );
+        assert_eq!(csv_table(PAIR, &rows), "x [m],name\n1.3,a\n2.0,b\n");
+        assert_eq!(markdown_table(PAIR, &[]), "| x [m] | name |\n|---|---|\n");
+    }
 }

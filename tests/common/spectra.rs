@@ -1,0 +1,48 @@
+//! The check that an `assess --spectra` report's acceleration psd is the
+//! variance it reports: shared by the CLI test and the remedies test.
+
+use serde_json::Value;
+
+/// The numbers of a JSON array.
+pub fn numbers(array: &Value) -> Vec<f64> {
+    array
+        .as_array()
+        .expect("an array")
+        .iter()
+        .map(|x| x.as_f64().expect("a number"))
+        .collect()
+}
+
+/// ∫ y dx by the trapezoid rule on the samples (x, y).
+pub fn trapezoid(x: &[f64], y: &[f64]) -> f64 {
+    x.windows(2)
+        .zip(y.windows(2))
+        .map(|(x, y)| 0.5 * (y[0] + y[1]) * (x[1] - x[0]))
+        .sum()
+}
+
+/// For every density of `mode` (a mode of a report with spectra) and for GESM
+/// and M-GESM, the acceleration psd `psd_key`, integrated by the trapezoid
+/// rule on the report's own grid, is σ² of the result at `sigma_path` below
+/// the method (`["sigma_m_s2"]`, or `["with_tmd", "sigma_m_s2"]`), to 1 %: the
+/// grid resolves the resonance, so the rule's error is far below that.
+pub fn assert_psd_integrates_to_sigma(mode: &Value, psd_key: &str, sigma_path: &[&str]) {
+    let grid = numbers(&mode["spectra"]["frequency_hz"]);
+    let densities = mode["spectra"]["densities"].as_array().expect("densities");
+    assert!(!densities.is_empty());
+    for (j, density) in densities.iter().enumerate() {
+        for method in ["gesm", "mgesm"] {
+            let area = trapezoid(&grid, &numbers(&density[method][psd_key]));
+            let sigma = sigma_path
+                .iter()
+                .fold(&mode["results"][j][method], |v, key| &v[key])
+                .as_f64()
+                .expect("σ");
+            assert!(
+                (area / (sigma * sigma) - 1.0).abs() < 0.01,
+                "{method} {j}: {area} vs {}",
+                sigma * sigma
+            );
+        }
+    }
+}
