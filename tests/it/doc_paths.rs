@@ -20,6 +20,7 @@
 //! `pkg/`, ...) and the few files that live beside the repository are listed
 //! below and skipped.
 
+use crate::common::rust_files;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
@@ -240,17 +241,6 @@ fn missing_in(
         .filter(|(_, kind, text)| !exists(root, naming, *kind, text, names))
         .map(|(line, _, text)| format!("{}:{line}: {text}", naming.display()))
         .collect()
-}
-
-fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for entry in std::fs::read_dir(dir).expect("readable source folder") {
-        let path = entry.expect("directory entry").path();
-        if path.is_dir() {
-            rust_files(&path, out);
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            out.push(path);
-        }
-    }
 }
 
 /// The documents this test reads, relative to the root: Markdown first, then `src/`.

@@ -5,8 +5,9 @@
 //! not count; `crate::Name` re-exported at the crate root counts as the
 //! module it comes from.
 
+use crate::common::rust_files;
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 /// Every top-level module of `src/` with its floor, lowest first.
 const FLOORS: &[(&str, u32)] = &[
@@ -33,17 +34,6 @@ const FLOORS: &[(&str, u32)] = &[
 
 fn floor_of(module: &str) -> Option<u32> {
     FLOORS.iter().find(|(m, _)| *m == module).map(|(_, f)| *f)
-}
-
-fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for entry in std::fs::read_dir(dir).expect("readable source folder") {
-        let path = entry.expect("directory entry").path();
-        if path.is_dir() {
-            rust_files(&path, out);
-        } else if path.extension().is_some_and(|e| e == "rs") {
-            out.push(path);
-        }
-    }
 }
 
 /// The top-level module a source file belongs to (`src/crowd/model.rs` → crowd).

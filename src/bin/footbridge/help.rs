@@ -21,7 +21,7 @@ pub struct Command {
 }
 
 /// Every command of the CLI, in the help's order.
-const COMMANDS: &[Command] = &[
+static COMMANDS: &[Command] = &[
     Command {
         name: "assess",
         arguments: "FILE.json [--spectra] [--compact]",

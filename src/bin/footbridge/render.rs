@@ -85,7 +85,7 @@ const TABLE4_CSV: &[Column<CellSummary>] = &[
     }),
 ];
 
-/// n_m ours − paper's [Hz].
+/// n_m ours − paper's \[Hz\].
 fn step_mean_difference_hz(c: &CellSummary) -> f64 {
     c.step_mean_hz - c.paper_step_mean_hz
 }
