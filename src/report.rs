@@ -53,25 +53,40 @@ pub struct ModeReport {
 }
 
 /// What the report and the page say of a method: `key` is its field in
-/// `results[j]` and the stem of its chart curves.
+/// `results[j]`; its columns are what a table or a chart shows of it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MethodInfo {
     /// The field of `modes[i].results[j]` (`"mgesm"`).
     pub key: &'static str,
-    /// Its name for a column heading (`"M-GESM"`).
+    /// Its name (`"M-GESM"`).
     pub name: &'static str,
     /// The equations or clauses it follows (`"Eq 15-21, Table 4"`).
     pub source: &'static str,
     /// What it reports, in words.
     pub quantity: &'static str,
-    /// The unit of its `a_max_m_s2` (empty for a check without an acceleration).
-    pub unit: &'static str,
     /// The modes it applies to.
     pub direction: Direction,
-    /// The names of its curves in the design chart (`"mgesm_m_s2"`), in the
-    /// order [`Method::chart_values`] gives their values; none for a method
-    /// the chart leaves out.
-    pub chart_curves: &'static [&'static str],
+    /// Its numbers a table shows and the chart sweeps, in the order
+    /// `Method::chart_values` gives them; none for a check without an
+    /// acceleration (lock-in).
+    pub columns: &'static [MethodColumn],
+}
+
+/// One number of a method that a table shows and the design chart sweeps.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MethodColumn {
+    /// Its curve's field in a `chart` density (`"mgesm_m_s2"`).
+    pub curve: &'static str,
+    /// The field of the method's result it is (`"a_max_m_s2"`).
+    pub field: &'static str,
+    /// Its name in a legend (`"HiVOSS SDOF without ψ (Eq 23 as printed)"`).
+    pub label: &'static str,
+    /// Its name in a column heading (`"SDOF no ψ"`).
+    pub short: &'static str,
+    /// Its unit.
+    pub unit: &'static str,
+    /// Whether the method's `comfort_class` goes with it.
+    pub comfort: bool,
 }
 
 /// One method's or one code's check, with what the remedies add to it:

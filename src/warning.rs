@@ -17,6 +17,9 @@ pub struct Warning {
     /// The density it concerns \[ped/m²\], when it concerns one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub density_ped_m2: Option<f64>,
+    /// The keys of the methods it concerns (`results[j]`'s fields), when it concerns some.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub methods: Vec<&'static str>,
 }
 
 impl Warning {
@@ -27,7 +30,16 @@ impl Warning {
             message: message.into(),
             mode_index: Some(mode_index),
             density_ped_m2: None,
+            methods: Vec::new(),
         }
+    }
+
+    /// The same warning about the method `key`.
+    pub fn for_method(mut self, key: &'static str) -> Self {
+        if !self.methods.contains(&key) {
+            self.methods.push(key);
+        }
+        self
     }
 
     /// The same warning at `density_ped_m2`.
@@ -67,13 +79,18 @@ mod tests {
 
     #[test]
     fn distinct_merges_densities_and_keeps_order() {
-        let a = Warning::of_mode("a", 0, "first").at_density(0.3);
-        let a_dense = Warning::of_mode("a", 0, "first").at_density(1.5);
+        let a = Warning::of_mode("a", 0, "first")
+            .at_density(0.3)
+            .for_method("gesm");
+        let a_dense = Warning::of_mode("a", 0, "first")
+            .at_density(1.5)
+            .for_method("mgesm");
         let b = Warning::of_mode("b", 1, "second").at_density(0.3);
         let out = distinct([a.clone(), b.clone(), a_dense, b.clone()].iter());
         assert_eq!(out.len(), 2);
         assert_eq!(out[0].code, "a");
         assert_eq!(out[0].density_ped_m2, None, "seen at 0.3 and 1.5");
+        assert_eq!(out[0].methods, ["gesm", "mgesm"]);
         assert_eq!(out[1], b, "seen twice at 0.3: kept as it is");
         assert_eq!(mode_number(0), 1);
     }

@@ -14,7 +14,7 @@ import { renderLateral } from "./results/lateral.js";
 import { renderCalcSheet } from "./calcsheet/calcsheet.js";
 import { renderRemedies, clearRemedies, ukNaLimitOf } from "./remedies/remedies.js";
 import { writeRemedies, readRemedies, syncDampers, wireRemedies, renderTargetChoices } from "./remedies/form.js";
-import { formatNumber } from "./results/methods.js";
+import { formatNumber, useMethods } from "./results/methods.js";
 import { showStatus, errorText, isInternal } from "./core/status.js";
 import { startOffline } from "./offline/offline.js";
 import { wireSimulation, readSimulationForm, writeSimulationForm, refreshSimulation, startSimulation } from "./simulate/panel.js";
@@ -176,6 +176,7 @@ function update() {
     return;
   }
   const report = assessInput(input);
+  useMethods(report);
   const byTrafficClass = report.error ? report : assessInput(trafficClassInput(input));
   if (report.error || byTrafficClass.error) {
     const internal = [report, byTrafficClass].find((r) => isInternal(r.error))?.error;

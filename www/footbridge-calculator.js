@@ -7,6 +7,7 @@
 import { loadCore, assessInput } from "./core/core.js";
 import { stateFromQuery, coreInput, trafficClassInput } from "./state/state.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results/results.js";
+import { useMethods } from "./results/methods.js";
 import { renderCodes } from "./codes/codes.js";
 import { renderLateral } from "./results/lateral.js";
 import { inputErrors } from "./form/validation.js";
@@ -164,6 +165,7 @@ export class FootbridgeCalculator extends HTMLElement {
     this.#showView(view);
     const input = coreInput(stateFromQuery(queryFromAttributes(this)));
     const report = assessInput(input);
+    useMethods(report);
     const byTrafficClass = report.error ? report : assessInput(trafficClassInput(input));
     if (report.error || byTrafficClass.error) {
       const internal = [report, byTrafficClass].find((r) => isInternal(r.error))?.error;

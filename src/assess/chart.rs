@@ -102,7 +102,13 @@ fn chart_mode(
         .map(|&load| {
             let model = LoadModel::new(&input.bridge, mode, load, &input.constants);
             for method in table.for_direction(mode.direction) {
-                warnings.extend(method.load_warnings(&model, index));
+                let key = method.info().key;
+                warnings.extend(
+                    method
+                        .load_warnings(&model, index)
+                        .into_iter()
+                        .map(|w| w.for_method(key)),
+                );
             }
             ChartDensity {
                 density_ped_m2: load.density_ped_m2,
@@ -145,7 +151,7 @@ fn method_curves(
     let methods: Vec<_> = table.for_direction(mode.direction).collect();
     let names: Vec<&'static str> = methods
         .iter()
-        .flat_map(|m| m.info().chart_curves.iter().copied())
+        .flat_map(|m| m.info().columns.iter().map(|c| c.curve))
         .collect();
     let mut curves: Vec<Vec<f64>> = vec![Vec::with_capacity(frequencies.len()); names.len()];
     let mut values = Vec::with_capacity(names.len());

@@ -16,8 +16,8 @@ use crate::input::Constants;
 use crate::remedies::damper::DamperOnMode;
 use crate::remedies::required_damping::{required_damping, RequiredDamping};
 use crate::remedies::Target;
-pub use crate::report::MethodInfo;
 use crate::report::{Check, KeyedResult, Warning};
+pub use crate::report::{MethodColumn, MethodInfo};
 use serde::Serialize;
 
 /// Where a method is evaluated: one mode at one density.
@@ -89,7 +89,7 @@ pub trait Method: Sync {
         Vec::new()
     }
 
-    /// The values of its chart curves at `at` (one per [`MethodInfo::chart_curves`]).
+    /// The values of its columns at `at` (one per [`MethodInfo::columns`]).
     fn chart_values(&self, at: &MethodInput, values: &mut Vec<f64>) {
         if let Some(a) = self.a_max_m_s2(at, at.mode.damping_ratio) {
             values.push(a);

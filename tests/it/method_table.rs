@@ -6,7 +6,8 @@
 use crate::common;
 use footbridge_crowd::assess::methods::{Gesm, HivossRs, HivossSdof, Mgesm};
 use footbridge_crowd::assess::{
-    assess_with, chart_with, Method, MethodInfo, MethodInput, MethodTable, TableMethod,
+    assess_with, chart_with, Method, MethodColumn, MethodInfo, MethodInput, MethodTable,
+    TableMethod,
 };
 use footbridge_crowd::bridge::Direction;
 use footbridge_crowd::remedies::damper::DamperOnMode;
@@ -35,9 +36,15 @@ impl Method for Constant {
             name: "Constant (demonstration)",
             source: "none",
             quantity: "peak acceleration",
-            unit: "m/s²",
             direction: Direction::Vertical,
-            chart_curves: &["constant_demo_m_s2"],
+            columns: &[MethodColumn {
+                curve: "constant_demo_m_s2",
+                field: "a_max_m_s2",
+                label: "Constant (demonstration)",
+                short: "Constant",
+                unit: "m/s²",
+                comfort: false,
+            }],
         }
     }
 

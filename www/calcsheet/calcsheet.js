@@ -4,22 +4,11 @@
 // the results are held to; after the page's results, verdicts, warnings and plots, a block for
 // the signatures. Shape only: numbers and limits are the input's and the core's.
 import { codeOptions, coreVersion, referenceClasses } from "../core/core.js";
-import { METHODS, classNumber } from "../results/methods.js";
+import { classNumber } from "../results/methods.js";
 import { CODE_NAMES, setraLimit } from "../codes/codes.js";
 import { el } from "../results/results.js";
 
 /** Where each method comes from: equations of Venuti & Tubino, HiVOSS, the codes' clauses. */
-const METHOD_REFERENCES = {
-  hivoss_sdof: "with the reduction coefficient ψ (HiVOSS 2008): Eq 22 (N′ = 10.8√(ξNp)/S below 1 ped/m², 1.85√Np/S from 1), Eq 23",
-  hivoss_sdof_without_psi: "the paper's printed Eq 23, without ψ (its Figures 9 and 11)",
-  hivoss_rs: "Eq 24-25 with Table 1 (k₁, k₂, k_F, C, k_a,d)",
-  gesm: "Eq 9, 12-14 (step frequency Eq 10 from the speed of Eq 11), response Eq 16-19, peak factor Eq 20-21",
-  mgesm: "Eq 15 with the step-frequency pdf of Table 4, response Eq 16-19, peak factor Eq 20-21",
-};
-const LATERAL_REFERENCES = [
-  ["HiVOSS lateral SDOF", "Eq 22-23 with the lateral ψ and αG = 35 N, at half the step frequency"],
-  ["Lock-in", "Dallard et al. (2001): critical number of walkers N_L = 8πξfM/k for a half-sine (k in N·s/m)"],
-];
 const CODE_REFERENCES = {
   setra: "classes §2.1, comfort levels §2.2, frequency ranges §2.3, load cases 1-3 §2.4 and Table 2.5; lateral: the lock-in limit",
   uk_na: "the National Annex to BS EN 1991-2, NA.2.44.4 (walking and jogging groups, Figures NA.8-NA.9, Table NA.8), NA.2.44.5 (crowd), NA.2.44.6 (a_limit = k₁k₂k₃k₄, Tables NA.9-NA.11), NA.2.44.7 (lateral stability)",
@@ -104,19 +93,13 @@ function bridgePart(input) {
 
 /** The methods with their equations and clauses, and the limits the results are held to. */
 function methodsPart(input, report) {
-  const lateral = input.bridge.modes.some((m) => m.direction === "lateral");
+  // the report's methods of the directions its modes have, each with its equations (the core's)
+  const directions = new Set(input.bridge.modes.map((m) => m.direction ?? "vertical"));
   const list = el("ul", "sheet-methods");
-  for (const method of METHODS) {
+  for (const method of (report.methods ?? []).filter((m) => directions.has(m.direction))) {
     const li = el("li");
-    li.append(el("strong", "", method.label), document.createTextNode(`: ${METHOD_REFERENCES[method.key]}`));
+    li.append(el("strong", "", method.name), document.createTextNode(`: ${method.source}`));
     list.append(li);
-  }
-  if (lateral) {
-    for (const [label, reference] of LATERAL_REFERENCES) {
-      const li = el("li");
-      li.append(el("strong", "", label), document.createTextNode(`: ${reference}`));
-      list.append(li);
-    }
   }
   for (const code of Object.keys(input.codes ?? {})) {
     const li = el("li");

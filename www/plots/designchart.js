@@ -41,6 +41,10 @@ export function chartParts(input) {
   return methodsOnly.densities_ped_m2.map((rho) => ({ ...methodsOnly, densities_ped_m2: [rho] }));
 }
 
+/** Each of the core's warnings once (the same code, message and mode). */
+const distinctWarnings = (warnings) =>
+  warnings.filter((w, i) => warnings.findIndex((v) => v.code === w.code && v.message === w.message && v.mode_index === w.mode_index) === i);
+
 /** The design charts of [`chartParts`] as one: every mode's densities in order, the warnings once
  * (the core's numbers, only put side by side). The first error, if any. */
 export function joinCharts(parts) {
@@ -50,7 +54,7 @@ export function joinCharts(parts) {
   return {
     ...first,
     modes: first.modes.map((mode, i) => ({ ...mode, densities: parts.flatMap((part) => part.modes[i].densities) })),
-    warnings: [...new Set(parts.flatMap((part) => part.warnings))],
+    warnings: distinctWarnings(parts.flatMap((part) => part.warnings)),
   };
 }
 
@@ -65,6 +69,6 @@ export function addCodeCurves(chart, input, index) {
   const alone = chartInput({ ...input, bridge: { ...input.bridge, modes: [input.bridge.modes[index]] } }, fromHz, toHz, points);
   if (alone.error) return alone;
   mode.codes = alone.modes[0].codes;
-  chart.warnings = [...new Set([...chart.warnings, ...alone.warnings])];
+  chart.warnings = distinctWarnings([...chart.warnings, ...alone.warnings]);
   return null;
 }

@@ -7,11 +7,11 @@ import { CODE_NAMES } from "../codes/codes.js";
 import { numberCell } from "../results/results.js";
 
 /** How the page names a method or a code (the key itself for one it does not know). */
-const LABELS = { ...Object.fromEntries(METHODS.map((m) => [m.key, m.label])), lock_in: "Lock-in (Dallard)" };
-export const labelOf = (key) => LABELS[key] ?? CODE_NAMES[key] ?? key;
+const OTHER_LABELS = { lock_in: "Lock-in (Dallard)" };
+export const labelOf = (key) => METHODS.find((m) => m.key === key)?.label ?? OTHER_LABELS[key] ?? CODE_NAMES[key] ?? key;
 /** The shorter name of a method in a table's header (the table's own short names; the label else). */
-const SHORT = { ...Object.fromEntries(METHODS.map((m) => [m.key, m.short])), lock_in: "Lock-in" };
-export const shortOf = (key) => SHORT[key] ?? labelOf(key);
+const OTHER_SHORT = { lock_in: "Lock-in" };
+export const shortOf = (key) => METHODS.find((m) => m.key === key)?.short ?? OTHER_SHORT[key] ?? labelOf(key);
 export const isObject = (v) => v !== null && typeof v === "object" && !Array.isArray(v);
 export const hasRequired = (v) => isObject(v) && ("required_damping_ratio" in v || "required_damping_reason" in v);
 export const hasWithTmd = (v) => isObject(v) && isObject(v.with_tmd);

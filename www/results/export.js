@@ -45,7 +45,7 @@ export function reportCsv(report) {
       // a method the report has not (GESM, M-GESM, HiVOSS RS of a lateral mode): empty fields
       ...METHODS.flatMap((m) => (m.comfort ? [methodValue(m, r) ?? "", methodValue(m, r) === undefined ? "" : m.comfort(r)] : [methodValue(m, r) ?? ""])),
       ...lateral.map(([, value]) => value(mode, r)),
-      r.warnings.join(" | "),
+      r.warnings.map((w) => w.message).join(" | "),
       ...codes.map(([, value]) => value(mode)),
       ...remedies.map(([, value]) => value(mode, r)),
     ]),

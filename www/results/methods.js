@@ -1,24 +1,49 @@
-// The methods the report carries, how the page names them, and where in a
-// density result their numbers are (`comfort` null: the core gives no class). Shared by the table, the plots and the export.
+// The methods the report carries (its `methods` list: names, columns, sources, from the core) as
+// the page's columns, with the page's colours. Shared by the table, the plots and the export.
 // Also how the page names and colours the comfort classes; the classes and their limits are the core's.
 import { referenceClasses } from "../core/core.js";
 
-export const METHODS = [
-  { key: "hivoss_sdof", label: "HiVOSS SDOF", short: "SDOF (ψ)", color: "#1f5fa8",
-    value: (r) => r.hivoss_sdof.a_max_m_s2, comfort: (r) => r.hivoss_sdof.comfort_class, chart: "hivoss_sdof_m_s2" },
-  { key: "hivoss_sdof_without_psi", label: "HiVOSS SDOF without ψ (Eq 23 as printed)", short: "SDOF no ψ", color: "#7aa6d6",
-    value: (r) => r.hivoss_sdof.a_max_without_psi_m_s2, comfort: null, chart: "hivoss_sdof_without_psi_m_s2", dash: [6, 4] },
-  { key: "hivoss_rs", label: "HiVOSS response spectra", short: "HiVOSS RS", color: "#c0392b",
-    value: (r) => r.hivoss_rs.a_max_m_s2, comfort: (r) => r.hivoss_rs.comfort_class, chart: "hivoss_rs_m_s2" },
-  { key: "gesm", label: "GESM", short: "GESM", color: "#e67e22",
-    value: (r) => r.gesm.a_max_m_s2, comfort: (r) => r.gesm.comfort_class, chart: "gesm_m_s2" },
-  { key: "mgesm", label: "M-GESM", short: "M-GESM", color: "#1e8449",
-    value: (r) => r.mgesm.a_max_m_s2, comfort: (r) => r.mgesm.comfort_class, chart: "mgesm_m_s2" },
-];
+/** The page's colours of the methods' columns, by column id; a column the page has not seen
+ * takes the next colour of `SPARE_COLORS`. Presentation only: what a column is comes from the core. */
+const COLORS = {
+  hivoss_sdof: "#1f5fa8", hivoss_sdof_without_psi: "#7aa6d6", hivoss_rs: "#c0392b", gesm: "#e67e22", mgesm: "#1e8449",
+};
+const SPARE_COLORS = ["#8e44ad", "#16a085", "#7f8c8d", "#d35400", "#2c3e50"];
+
+/** The report's method list (`report.methods`) of the methods that give an acceleration, as the
+ * page's columns: one per column of each vertical method, in the report's order. A column's `key`
+ * is its method's key for its first column (`mgesm`) and its curve's stem for the others
+ * (`hivoss_sdof_without_psi`); `method` is its method's key (the field of a density result);
+ * `value(r)` its number and `comfort(r)` its class (null: the core gives none). */
+export function methodColumns(methods) {
+  let spare = 0;
+  return methods
+    .filter((m) => m.direction === "vertical")
+    .flatMap((m) =>
+      m.columns.map((c, i) => {
+        const key = i === 0 ? m.key : c.curve.replace(/_m_s2$/, "");
+        return {
+          key, method: m.key, label: c.label, short: c.short, source: m.source, unit: c.unit, chart: c.curve,
+          color: COLORS[key] ?? SPARE_COLORS[spare++ % SPARE_COLORS.length],
+          dash: i === 0 ? undefined : [6, 4],
+          value: (r) => r[m.key][c.field],
+          comfort: c.comfort ? (r) => r[m.key].comfort_class : null,
+        };
+      }),
+    );
+}
+
+/** The columns of the last report shown (`useMethods`): every table, plot and export reads them. */
+export let METHODS = [];
+
+/** Makes `report.methods` the page's methods (called with every report before it is shown). */
+export function useMethods(report) {
+  if (report?.methods) METHODS = methodColumns(report.methods);
+}
 
 /** Whether the report has `method` for a density result (GESM, M-GESM and the HiVOSS response
  * spectra are absent for a lateral mode). */
-export const hasMethod = (method, result) => result[method.key === "hivoss_sdof_without_psi" ? "hivoss_sdof" : method.key] !== undefined;
+export const hasMethod = (method, result) => result[method.method] !== undefined;
 
 /** A method's value, or undefined where the report has none. */
 export const methodValue = (method, result) => (hasMethod(method, result) ? method.value(result) : undefined);
@@ -26,13 +51,10 @@ export const methodValue = (method, result) => (hasMethod(method, result) ? meth
 /** Whether a report's mode is lateral (the core writes `direction` for lateral modes only). */
 export const isLateral = (mode) => mode.direction === "lateral";
 
-/** Which methods a core warning is about, from the warning's prefix. */
+/** The columns a core warning is about: those of the methods it names (`warning.methods`). */
 export function methodsWarned(warning) {
-  if (warning.startsWith("HiVOSS SDOF")) return ["hivoss_sdof", "hivoss_sdof_without_psi"];
-  if (warning.startsWith("HiVOSS response spectra")) return ["hivoss_rs"];
-  if (warning.startsWith("M-GESM")) return ["mgesm"];
-  if (warning.startsWith("Peak factor")) return ["gesm", "mgesm"];
-  return [];
+  const methods = warning.methods ?? [];
+  return METHODS.filter((m) => methods.includes(m.method)).map((m) => m.key);
 }
 
 export const COMFORT_NAMES = { CL1: "maximum comfort", CL2: "medium comfort", CL3: "minimum comfort", CL4: "unacceptable" };

@@ -83,8 +83,9 @@ export function renderTable(container, report) {
   const head = table.createTHead().insertRow();
   const headers = ["Mode", "ρ [ped/m²]", "Np", ...METHODS.map((m) => `${m.short} [m/s²]`)];
   for (const text of headers) head.append(el("th", "", text));
-  head.children[3].title = "HiVOSS SDOF with the reduction coefficient ψ";
-  head.children[4].title = "HiVOSS SDOF without ψ, the paper's printed Eq 23 (its Figures 9 and 11)";
+  METHODS.forEach((m, i) => {
+    head.children[3 + i].title = `${m.label}: ${m.source}`;
+  });
   modeRows(table.createTBody(), report, (row, mode, result, first) => {
     const modeCell = row.insertCell();
     if (first) {
@@ -94,8 +95,9 @@ export function renderTable(container, report) {
     row.insertCell().textContent = formatNumber(result.pedestrians);
     const warned = new Map();
     for (const warning of result.warnings) {
+      const note = notes.findIndex((n) => n.code === warning.code && n.message === warning.message && n.mode_index === warning.mode_index) + 1;
       for (const key of methodsWarned(warning)) {
-        warned.set(key, [...(warned.get(key) ?? []), notes.indexOf(warning) + 1]);
+        warned.set(key, [...(warned.get(key) ?? []), note]);
       }
     }
     for (const method of METHODS) {
@@ -110,7 +112,7 @@ export function renderTable(container, report) {
       const marks = warned.get(method.key);
       if (marks) {
         const mark = el("sup", "warn-mark", `⚠${marks.join(",")}`);
-        mark.title = marks.map((n) => notes[n - 1]).join("\n");
+        mark.title = marks.map((n) => notes[n - 1]?.message).join("\n");
         cell.append(mark);
       }
     }
@@ -121,7 +123,7 @@ export function renderTable(container, report) {
 /** The warnings, numbered as the table's marks. */
 export function renderWarnings(panel, list, report) {
   panel.hidden = report.warnings.length === 0;
-  list.replaceChildren(...report.warnings.map((w, i) => el("li", "", `⚠${i + 1} ${w}`)));
+  list.replaceChildren(...report.warnings.map((w, i) => el("li", "", `⚠${i + 1} ${w.message}`)));
 }
 
 /** The comfort-class legend: each class with its limit, from the core (`lateral`: the lateral limits). */

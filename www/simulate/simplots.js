@@ -71,7 +71,7 @@ function drawAmax(mode, modeIndex, assessment) {
   const results = [...mode.results].sort((a, b) => a.density_ped_m2 - b.density_ped_m2);
   const spectral = (r) => assessment.modes[modeIndex].results[spectralIndex(assessment, r.density_ped_m2)];
   // the methods the assessment has for this mode (a lateral mode: the HiVOSS SDOF only)
-  const methods = METHODS.filter((m) => m.key !== "hivoss_sdof_without_psi" && results.every((r) => hasMethod(m, spectral(r) ?? {})));
+  const methods = METHODS.filter((m) => m.key === m.method && results.every((r) => hasMethod(m, spectral(r) ?? {})));
   // with a damper the runs are the 2-DOF system's: the M-GESM and the calibrated curves beside them are too
   const damper = Boolean(mode.tmd);
   const withDamper = (label) => (damper ? `${label} + TMD` : label);

@@ -8,8 +8,8 @@
 
 use super::{CodeCheck, DesignCode};
 use crate::bridge::{Direction, Mode};
-use crate::guidelines::setra::{self, ComfortLevel, SetraRequest, SetraResult};
 use crate::guidelines::setra::lateral::LOCK_IN_LIMIT_M_S2;
+use crate::guidelines::setra::{self, ComfortLevel, SetraRequest, SetraResult};
 use crate::input::AssessInput;
 use crate::remedies::damper::DamperOnMode;
 use crate::remedies::required_damping::required_damping;

@@ -11,9 +11,9 @@
 use super::{CodeCheck, DesignCode};
 use crate::assess::methods::STABLE_AT_GIVEN;
 use crate::bridge::{Direction, Mode};
-use crate::guidelines::uk_na::{self, UkNaRequest, UkNaResult};
 use crate::guidelines::uk_na::damper::{self as uk_na_damper, PeakTransfer, UkNaWithDamper};
 use crate::guidelines::uk_na::lateral::{self as uk_na_lateral, LateralStabilityWithDamper};
+use crate::guidelines::uk_na::{self, UkNaRequest, UkNaResult};
 use crate::guidelines::verdict::VerdictResult;
 use crate::input::AssessInput;
 use crate::remedies::damper::DamperOnMode;

@@ -3,7 +3,7 @@
 //! σ of Eq 19 and the Eq 21 peak factor.
 
 use super::spectral;
-use crate::assess::method::{Method, MethodInfo, MethodInput};
+use crate::assess::method::{Method, MethodColumn, MethodInfo, MethodInput};
 use crate::bridge::Direction;
 use crate::guidelines::hivoss::classes::ComfortClass;
 use crate::remedies::damper::DamperOnMode;
@@ -38,11 +38,17 @@ impl Method for Gesm {
         MethodInfo {
             key: "gesm",
             name: "GESM",
-            source: "Eq 9, 12-14, 16-21",
+            source: "Eq 9, 12-14 (step frequency Eq 10 from the speed of Eq 11), response Eq 16-19, peak factor Eq 20-21",
             quantity: "peak acceleration",
-            unit: "m/s²",
             direction: Direction::Vertical,
-            chart_curves: &["gesm_m_s2"],
+            columns: &[MethodColumn {
+                curve: "gesm_m_s2",
+                field: "a_max_m_s2",
+                label: "GESM",
+                short: "GESM",
+                unit: "m/s²",
+                comfort: true,
+            }],
         }
     }
 

@@ -4,7 +4,7 @@
 //! of a lateral mode.
 
 use super::hivoss_sdof::SdofResult;
-use crate::assess::method::{Method, MethodInfo, MethodInput};
+use crate::assess::method::{Method, MethodColumn, MethodInfo, MethodInput};
 use crate::bridge::Direction;
 use crate::guidelines::hivoss::lateral::{self as hivoss_lateral, LateralSdof};
 use crate::remedies::damper::DamperOnMode;
@@ -38,12 +38,28 @@ impl Method for HivossLateral {
     fn info(&self) -> MethodInfo {
         MethodInfo {
             key: "hivoss_sdof",
-            name: "HiVOSS SDOF (lateral)",
-            source: "HiVOSS 2008 §4.4 (lateral), Eq 22-23 with αG = 35 N",
+            name: "HiVOSS lateral SDOF",
+            source: "Eq 22-23 with the lateral ψ and αG = 35 N, at half the step frequency",
             quantity: "peak acceleration",
-            unit: "m/s²",
             direction: Direction::Lateral,
-            chart_curves: &["hivoss_sdof_m_s2", "hivoss_sdof_without_psi_m_s2"],
+            columns: &[
+                MethodColumn {
+                    curve: "hivoss_sdof_m_s2",
+                    field: "a_max_m_s2",
+                    label: "HiVOSS SDOF (lateral)",
+                    short: "SDOF (ψ)",
+                    unit: "m/s²",
+                    comfort: true,
+                },
+                MethodColumn {
+                    curve: "hivoss_sdof_without_psi_m_s2",
+                    field: "a_max_without_psi_m_s2",
+                    label: "HiVOSS SDOF (lateral) without ψ",
+                    short: "SDOF no ψ",
+                    unit: "m/s²",
+                    comfort: false,
+                },
+            ],
         }
     }
 

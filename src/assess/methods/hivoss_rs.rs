@@ -1,7 +1,7 @@
 //! HiVOSS response spectra of a vertical mode (paper Eq 24-25, Table 1):
 //! σ of the peak-point acceleration from Table 1's fits, times its peak factor.
 
-use crate::assess::method::{Method, MethodInfo, MethodInput};
+use crate::assess::method::{Method, MethodColumn, MethodInfo, MethodInput};
 use crate::assess::LoadModel;
 use crate::bridge::Direction;
 use crate::guidelines::hivoss::classes::ComfortClass;
@@ -49,11 +49,17 @@ impl Method for HivossRs {
         MethodInfo {
             key: "hivoss_rs",
             name: "HiVOSS response spectra",
-            source: "Eq 24-25, Table 1 (HiVOSS 2008)",
+            source: "Eq 24-25 with Table 1 (k₁, k₂, k_F, C, k_a,d)",
             quantity: "peak acceleration",
-            unit: "m/s²",
             direction: Direction::Vertical,
-            chart_curves: &["hivoss_rs_m_s2"],
+            columns: &[MethodColumn {
+                curve: "hivoss_rs_m_s2",
+                field: "a_max_m_s2",
+                label: "HiVOSS response spectra",
+                short: "HiVOSS RS",
+                unit: "m/s²",
+                comfort: true,
+            }],
         }
     }
 

@@ -1,7 +1,7 @@
 //! HiVOSS SDOF of a vertical mode (paper Eq 22-23): the equivalent number of
 //! synchronised pedestrians N′ on the mode's resonance, reduced by ψ.
 
-use crate::assess::method::{Method, MethodInfo, MethodInput};
+use crate::assess::method::{Method, MethodColumn, MethodInfo, MethodInput};
 use crate::bridge::Direction;
 use crate::guidelines::hivoss::classes::ComfortClass;
 use crate::guidelines::hivoss::sdof as hivoss_sdof;
@@ -59,11 +59,27 @@ impl Method for HivossSdof {
         MethodInfo {
             key: "hivoss_sdof",
             name: "HiVOSS SDOF",
-            source: "Eq 22-23 (HiVOSS 2008)",
+            source: "with the reduction coefficient ψ (HiVOSS 2008): Eq 22 (N′ = 10.8√(ξNp)/S below 1 ped/m², 1.85√Np/S from 1), Eq 23; without ψ, the paper's printed Eq 23 (its Figures 9 and 11)",
             quantity: "peak acceleration",
-            unit: "m/s²",
             direction: Direction::Vertical,
-            chart_curves: &["hivoss_sdof_m_s2", "hivoss_sdof_without_psi_m_s2"],
+            columns: &[
+                MethodColumn {
+                    curve: "hivoss_sdof_m_s2",
+                    field: "a_max_m_s2",
+                    label: "HiVOSS SDOF",
+                    short: "SDOF (ψ)",
+                    unit: "m/s²",
+                    comfort: true,
+                },
+                MethodColumn {
+                    curve: "hivoss_sdof_without_psi_m_s2",
+                    field: "a_max_without_psi_m_s2",
+                    label: "HiVOSS SDOF without ψ (Eq 23 as printed)",
+                    short: "SDOF no ψ",
+                    unit: "m/s²",
+                    comfort: false,
+                },
+            ],
         }
     }
 

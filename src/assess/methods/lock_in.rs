@@ -36,12 +36,11 @@ impl Method for LockIn {
     fn info(&self) -> MethodInfo {
         MethodInfo {
             key: "lock_in",
-            name: "Lock-in (Dallard et al. 2001)",
-            source: "N_L = 8πξfM/(k∫φ²/L)",
+            name: "Lock-in",
+            source: "Dallard et al. (2001): critical number of walkers N_L = 8πξfM/k for a half-sine (k in N·s/m)",
             quantity: "critical number of walkers",
-            unit: "",
             direction: Direction::Lateral,
-            chart_curves: &[],
+            columns: &[],
         }
     }
 

@@ -3,7 +3,7 @@
 //! the response σ of Eq 19 and the Eq 21 peak factor.
 
 use super::spectral;
-use crate::assess::method::{Method, MethodInfo, MethodInput};
+use crate::assess::method::{Method, MethodColumn, MethodInfo, MethodInput};
 use crate::assess::LoadModel;
 use crate::bridge::Direction;
 use crate::guidelines::hivoss::classes::ComfortClass;
@@ -35,11 +35,17 @@ impl Method for Mgesm {
         MethodInfo {
             key: "mgesm",
             name: "M-GESM",
-            source: "Eq 15-21, Table 4",
+            source: "Eq 15 with the step-frequency pdf of Table 4, response Eq 16-19, peak factor Eq 20-21",
             quantity: "peak acceleration",
-            unit: "m/s²",
             direction: Direction::Vertical,
-            chart_curves: &["mgesm_m_s2"],
+            columns: &[MethodColumn {
+                curve: "mgesm_m_s2",
+                field: "a_max_m_s2",
+                label: "M-GESM",
+                short: "M-GESM",
+                unit: "m/s²",
+                comfort: true,
+            }],
         }
     }
 
