@@ -62,14 +62,31 @@ pub struct MethodInfo {
     pub name: &'static str,
     /// The equations or clauses it follows (`"Eq 15-21, Table 4"`).
     pub source: &'static str,
-    /// What it reports, in words.
-    pub quantity: &'static str,
     /// The modes it applies to.
     pub direction: Direction,
     /// Its numbers a table shows and the chart sweeps, in the order
     /// `Method::chart_values` gives them; none for a check without an
     /// acceleration (lock-in).
     pub columns: &'static [MethodColumn],
+}
+
+impl MethodInfo {
+    /// A method of the modes of `direction` with `columns`.
+    pub const fn new(
+        key: &'static str,
+        name: &'static str,
+        source: &'static str,
+        direction: Direction,
+        columns: &'static [MethodColumn],
+    ) -> Self {
+        MethodInfo {
+            key,
+            name,
+            source,
+            direction,
+            columns,
+        }
+    }
 }
 
 /// One number of a method that a table shows and the design chart sweeps.
@@ -87,6 +104,27 @@ pub struct MethodColumn {
     pub unit: &'static str,
     /// Whether the method's `comfort_class` goes with it.
     pub comfort: bool,
+}
+
+impl MethodColumn {
+    /// A peak acceleration \[m/s²\]: the result's `field`, the chart's `curve`,
+    /// with the method's comfort class or not.
+    pub const fn acceleration(
+        curve: &'static str,
+        field: &'static str,
+        label: &'static str,
+        short: &'static str,
+        comfort: bool,
+    ) -> Self {
+        MethodColumn {
+            curve,
+            field,
+            label,
+            short,
+            unit: "m/s²",
+            comfort,
+        }
+    }
 }
 
 /// One method's or one code's check, with what the remedies add to it:

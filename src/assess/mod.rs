@@ -195,16 +195,23 @@ impl<'a> ModePlan<'a> {
         let methods: Vec<_> = table.for_direction(self.mode.direction).collect();
         let density = load.load.density_ped_m2;
         let mut warnings = self.mode_warnings(options);
-        warnings.extend(
-            methods
-                .iter()
-                .flat_map(|m| m.load_warnings(load, self.index)),
-        );
-        warnings.extend(
-            methods
-                .iter()
-                .flat_map(|m| m.mode_warnings(&at, self.index)),
-        );
+        // each method's warnings of the load first, then of the mode's frequency
+        for m in &methods {
+            let key = m.info().key;
+            warnings.extend(
+                m.load_warnings(load, self.index)
+                    .into_iter()
+                    .map(|w| w.for_method(key)),
+            );
+        }
+        for m in &methods {
+            let key = m.info().key;
+            warnings.extend(
+                m.mode_warnings(&at, self.index)
+                    .into_iter()
+                    .map(|w| w.for_method(key)),
+            );
+        }
         let vertical = self.mode.direction == Direction::Vertical;
         DensityResult {
             density_ped_m2: density,
@@ -221,8 +228,8 @@ impl<'a> ModePlan<'a> {
             tmd_stroke: damper.filter(|_| vertical).map(|d| stroke(&at, &d)),
             warnings: distinct(
                 warnings
-                    .iter()
-                    .map(|w| w.clone().at_density(density))
+                    .into_iter()
+                    .map(|w| w.at_density(density))
                     .collect::<Vec<_>>()
                     .iter(),
             ),

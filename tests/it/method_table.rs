@@ -26,26 +26,29 @@ struct ConstantResult {
     a_max_m_s2: f64,
 }
 
+/// The equations it follows, as the report and the calc sheet cite them.
+const SOURCE: &str = "none";
+/// What a table shows of it and the design chart sweeps.
+const COLUMNS: &[MethodColumn] = &[MethodColumn::acceleration(
+    "constant_demo_m_s2",
+    "a_max_m_s2",
+    "Constant (demonstration)",
+    "Constant",
+    false,
+)];
+
 impl Method for Constant {
     type Result = ConstantResult;
     type WithDamper = ConstantResult;
 
     fn info(&self) -> MethodInfo {
-        MethodInfo {
-            key: "constant_demo",
-            name: "Constant (demonstration)",
-            source: "none",
-            quantity: "peak acceleration",
-            direction: Direction::Vertical,
-            columns: &[MethodColumn {
-                curve: "constant_demo_m_s2",
-                field: "a_max_m_s2",
-                label: "Constant (demonstration)",
-                short: "Constant",
-                unit: "m/s²",
-                comfort: false,
-            }],
-        }
+        MethodInfo::new(
+            "constant_demo",
+            "Constant (demonstration)",
+            SOURCE,
+            Direction::Vertical,
+            COLUMNS,
+        )
     }
 
     fn result(&self, _at: &MethodInput) -> ConstantResult {

@@ -4,7 +4,7 @@
 // the results are held to; after the page's results, verdicts, warnings and plots, a block for
 // the signatures. Shape only: numbers and limits are the input's and the core's.
 import { codeOptions, coreVersion, referenceClasses } from "../core/core.js";
-import { classNumber } from "../results/methods.js";
+import { METHOD_LIST, classNumber } from "../results/methods.js";
 import { CODE_NAMES, setraLimit } from "../codes/codes.js";
 import { el } from "../results/results.js";
 
@@ -96,7 +96,7 @@ function methodsPart(input, report) {
   // the report's methods of the directions its modes have, each with its equations (the core's)
   const directions = new Set(input.bridge.modes.map((m) => m.direction ?? "vertical"));
   const list = el("ul", "sheet-methods");
-  for (const method of (report.methods ?? []).filter((m) => directions.has(m.direction))) {
+  for (const method of (report?.methods ?? METHOD_LIST).filter((m) => directions.has(m.direction))) {
     const li = el("li");
     li.append(el("strong", "", method.name), document.createTextNode(`: ${method.source}`));
     list.append(li);
@@ -110,7 +110,7 @@ function methodsPart(input, report) {
   const classes = referenceClasses();
   const bands = (list) => list.map((c) => (c.upper_m_s2 === undefined || c.upper_m_s2 === null ? `${c.name} above` : `${c.name} ≤ ${classNumber(c.upper_m_s2)}`)).join(", ");
   limits.append(el("li", "", `HiVOSS comfort classes, vertical [m/s²]: ${bands(classes.comfort_classes)}`));
-  if (lateral) limits.append(el("li", "", `HiVOSS comfort classes, lateral [m/s²]: ${bands(classes.lateral_comfort_classes)}`));
+  if (directions.has("lateral")) limits.append(el("li", "", `HiVOSS comfort classes, lateral [m/s²]: ${bands(classes.lateral_comfort_classes)}`));
   if (report?.target) limits.append(el("li", "", `Target: a_limit ${classNumber(report.target.a_limit_m_s2)} m/s²`));
   for (const mode of report?.modes ?? []) {
     const setra = mode.codes?.setra;

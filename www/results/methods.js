@@ -35,10 +35,14 @@ export function methodColumns(methods) {
 
 /** The columns of the last report shown (`useMethods`): every table, plot and export reads them. */
 export let METHODS = [];
+/** The last report's method list as the core gave it (what a calc sheet of an invalid input cites). */
+export let METHOD_LIST = [];
 
 /** Makes `report.methods` the page's methods (called with every report before it is shown). */
 export function useMethods(report) {
-  if (report?.methods) METHODS = methodColumns(report.methods);
+  if (!report?.methods) return;
+  METHOD_LIST = report.methods;
+  METHODS = methodColumns(report.methods);
 }
 
 /** Whether the report has `method` for a density result (GESM, M-GESM and the HiVOSS response

@@ -16,13 +16,30 @@ pub use uk_na::{UkNa, UkNaDamped, UK_NA_NOT_REACHABLE};
 use crate::bridge::Mode;
 use crate::input::AssessInput;
 use crate::remedies::Damper;
-use crate::report::{KeyedResult, Warning};
+use crate::report::{Check, KeyedResult, Warning};
+use serde::Serialize;
 
 /// What a code reports of one mode: its check, and its warnings (the
 /// report's warnings list them too).
 pub struct CodeCheck {
     pub check: KeyedResult,
     pub warnings: Vec<String>,
+}
+
+impl CodeCheck {
+    /// The check of code `key`: its own result `check` (whose governing a_max
+    /// is `a_max_m_s2`), with what the remedies add and its warnings.
+    pub fn new<R: Serialize, D: Serialize>(
+        key: &'static str,
+        a_max_m_s2: Option<f64>,
+        check: Check<R, D>,
+        warnings: Vec<String>,
+    ) -> Self {
+        CodeCheck {
+            check: KeyedResult::new(key, a_max_m_s2, &check),
+            warnings,
+        }
+    }
 }
 
 /// One design code.

@@ -14,7 +14,7 @@ use crate::input::AssessInput;
 use crate::remedies::damper::DamperOnMode;
 use crate::remedies::required_damping::required_damping;
 use crate::remedies::{Damper, Target};
-use crate::report::{Check, KeyedResult, Warning};
+use crate::report::{Check, Warning};
 use serde::Serialize;
 
 /// Sétra 2006.
@@ -115,10 +115,7 @@ impl DesignCode for Setra {
             required_damping,
             with_tmd,
         };
-        Some(CodeCheck {
-            check: KeyedResult::new(self.key(), a_max, &check),
-            warnings: Vec::new(),
-        })
+        Some(CodeCheck::new(self.key(), a_max, check, Vec::new()))
     }
 
     fn chart_curve(

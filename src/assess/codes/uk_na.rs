@@ -21,7 +21,7 @@ use crate::remedies::required_damping::{
     required_damping_up_to, RequiredDamping, NOT_REACHABLE, SEARCH_RANGE,
 };
 use crate::remedies::Damper;
-use crate::report::{Check, KeyedResult, Warning};
+use crate::report::{Check, Warning};
 use serde::Serialize;
 
 /// The UK NA.
@@ -149,10 +149,7 @@ impl DesignCode for UkNa {
             required_damping,
             with_tmd,
         };
-        Some(CodeCheck {
-            check: KeyedResult::new(self.key(), a_max, &check),
-            warnings,
-        })
+        Some(CodeCheck::new(self.key(), a_max, check, warnings))
     }
 
     fn chart_curve(

@@ -30,26 +30,23 @@ pub struct GesmResult {
     pub comfort_class: ComfortClass,
 }
 
+/// The equations it follows, as the report and the calc sheet cite them.
+const SOURCE: &str = "Eq 9, 12-14 (step frequency Eq 10 from the speed of Eq 11), response Eq 16-19, peak factor Eq 20-21";
+/// What a table shows of it and the design chart sweeps.
+const COLUMNS: &[MethodColumn] = &[MethodColumn::acceleration(
+    "gesm_m_s2",
+    "a_max_m_s2",
+    "GESM",
+    "GESM",
+    true,
+)];
+
 impl Method for Gesm {
     type Result = GesmResult;
     type WithDamper = SpectralWithDamper;
 
     fn info(&self) -> MethodInfo {
-        MethodInfo {
-            key: "gesm",
-            name: "GESM",
-            source: "Eq 9, 12-14 (step frequency Eq 10 from the speed of Eq 11), response Eq 16-19, peak factor Eq 20-21",
-            quantity: "peak acceleration",
-            direction: Direction::Vertical,
-            columns: &[MethodColumn {
-                curve: "gesm_m_s2",
-                field: "a_max_m_s2",
-                label: "GESM",
-                short: "GESM",
-                unit: "m/s²",
-                comfort: true,
-            }],
-        }
+        MethodInfo::new("gesm", "GESM", SOURCE, Direction::Vertical, COLUMNS)
     }
 
     fn result(&self, at: &MethodInput) -> GesmResult {
@@ -70,7 +67,7 @@ impl Method for Gesm {
     }
 
     fn a_max_m_s2(&self, at: &MethodInput, damping_ratio: f64) -> Option<f64> {
-        Some(spectral::sigma_m_s2(at, &at.load.gesm, damping_ratio) * spectral::peak_factor(at))
+        Some(spectral::a_max_m_s2(at, &at.load.gesm, damping_ratio))
     }
 
     fn with_damper(&self, at: &MethodInput, damper: &DamperOnMode) -> Option<SpectralWithDamper> {

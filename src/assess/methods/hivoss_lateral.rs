@@ -31,36 +31,38 @@ impl HivossLateral {
     }
 }
 
+/// The equations it follows, as the report and the calc sheet cite them.
+const SOURCE: &str = "Eq 22-23 with the lateral ψ and αG = 35 N, at half the step frequency";
+/// What a table shows of it and the design chart sweeps.
+const COLUMNS: &[MethodColumn] = &[
+    MethodColumn::acceleration(
+        "hivoss_sdof_m_s2",
+        "a_max_m_s2",
+        "HiVOSS SDOF (lateral)",
+        "SDOF (ψ)",
+        true,
+    ),
+    MethodColumn::acceleration(
+        "hivoss_sdof_without_psi_m_s2",
+        "a_max_without_psi_m_s2",
+        "HiVOSS SDOF (lateral) without ψ",
+        "SDOF no ψ",
+        false,
+    ),
+];
+
 impl Method for HivossLateral {
     type Result = SdofResult;
     type WithDamper = SdofWithDamper;
 
     fn info(&self) -> MethodInfo {
-        MethodInfo {
-            key: "hivoss_sdof",
-            name: "HiVOSS lateral SDOF",
-            source: "Eq 22-23 with the lateral ψ and αG = 35 N, at half the step frequency",
-            quantity: "peak acceleration",
-            direction: Direction::Lateral,
-            columns: &[
-                MethodColumn {
-                    curve: "hivoss_sdof_m_s2",
-                    field: "a_max_m_s2",
-                    label: "HiVOSS SDOF (lateral)",
-                    short: "SDOF (ψ)",
-                    unit: "m/s²",
-                    comfort: true,
-                },
-                MethodColumn {
-                    curve: "hivoss_sdof_without_psi_m_s2",
-                    field: "a_max_without_psi_m_s2",
-                    label: "HiVOSS SDOF (lateral) without ψ",
-                    short: "SDOF no ψ",
-                    unit: "m/s²",
-                    comfort: false,
-                },
-            ],
-        }
+        MethodInfo::new(
+            "hivoss_sdof",
+            "HiVOSS lateral SDOF",
+            SOURCE,
+            Direction::Lateral,
+            COLUMNS,
+        )
     }
 
     fn result(&self, at: &MethodInput) -> SdofResult {

@@ -1,6 +1,7 @@
 //! HiVOSS response spectra of a vertical mode (paper Eq 24-25, Table 1):
 //! σ of the peak-point acceleration from Table 1's fits, times its peak factor.
 
+use super::hivoss_sdof::at_equivalent_damping;
 use crate::assess::method::{Method, MethodColumn, MethodInfo, MethodInput};
 use crate::assess::LoadModel;
 use crate::bridge::Direction;
@@ -41,26 +42,29 @@ impl HivossRs {
     }
 }
 
+/// The equations it follows, as the report and the calc sheet cite them.
+const SOURCE: &str = "Eq 24-25 with Table 1 (k₁, k₂, k_F, C, k_a,d)";
+/// What a table shows of it and the design chart sweeps.
+const COLUMNS: &[MethodColumn] = &[MethodColumn::acceleration(
+    "hivoss_rs_m_s2",
+    "a_max_m_s2",
+    "HiVOSS response spectra",
+    "HiVOSS RS",
+    true,
+)];
+
 impl Method for HivossRs {
     type Result = ResponseSpectraResult;
     type WithDamper = SdofWithDamper;
 
     fn info(&self) -> MethodInfo {
-        MethodInfo {
-            key: "hivoss_rs",
-            name: "HiVOSS response spectra",
-            source: "Eq 24-25 with Table 1 (k₁, k₂, k_F, C, k_a,d)",
-            quantity: "peak acceleration",
-            direction: Direction::Vertical,
-            columns: &[MethodColumn {
-                curve: "hivoss_rs_m_s2",
-                field: "a_max_m_s2",
-                label: "HiVOSS response spectra",
-                short: "HiVOSS RS",
-                unit: "m/s²",
-                comfort: true,
-            }],
-        }
+        MethodInfo::new(
+            "hivoss_rs",
+            "HiVOSS response spectra",
+            SOURCE,
+            Direction::Vertical,
+            COLUMNS,
+        )
     }
 
     fn result(&self, at: &MethodInput) -> ResponseSpectraResult {
@@ -81,13 +85,7 @@ impl Method for HivossRs {
 
     /// Table 1's fits at the equivalent damping ratio of structure and damper.
     fn with_damper(&self, at: &MethodInput, damper: &DamperOnMode) -> Option<SdofWithDamper> {
-        let xi = damper.equivalent_damping_ratio;
-        let a = self.a_max_m_s2(at, xi)?;
-        Some(SdofWithDamper {
-            a_max_m_s2: a,
-            equivalent_damping_ratio: xi,
-            comfort_class: ComfortClass::of_acceleration(a),
-        })
+        at_equivalent_damping(self, at, damper)
     }
 
     fn load_warnings(&self, load: &LoadModel, mode_index: usize) -> Vec<Warning> {

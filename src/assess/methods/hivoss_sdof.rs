@@ -28,6 +28,23 @@ pub struct SdofResult {
     pub lock_in_risk: Option<bool>,
 }
 
+/// A guideline method with a damper: its a_max at the equivalent damping
+/// ratio ξ_eq of structure and damper (docs/remedies.md), with its vertical
+/// comfort class.
+pub fn at_equivalent_damping<M: Method>(
+    method: &M,
+    at: &MethodInput,
+    damper: &DamperOnMode,
+) -> Option<SdofWithDamper> {
+    let xi = damper.equivalent_damping_ratio;
+    let a = method.a_max_m_s2(at, xi)?;
+    Some(SdofWithDamper {
+        a_max_m_s2: a,
+        equivalent_damping_ratio: xi,
+        comfort_class: ComfortClass::of_acceleration(a),
+    })
+}
+
 impl HivossSdof {
     /// N′ of Eq 22 \[1/m²\] and Eq 23 without ψ \[m/s²\] at damping ratio `xi`.
     fn without_psi(at: &MethodInput, xi: f64) -> (f64, f64) {
@@ -51,36 +68,38 @@ impl HivossSdof {
     }
 }
 
+/// The equations it follows, as the report and the calc sheet cite them.
+const SOURCE: &str = "with the reduction coefficient ψ (HiVOSS 2008): Eq 22 (N′ = 10.8√(ξNp)/S below 1 ped/m², 1.85√Np/S from 1), Eq 23; without ψ, the paper's printed Eq 23 (its Figures 9 and 11)";
+/// What a table shows of it and the design chart sweeps.
+const COLUMNS: &[MethodColumn] = &[
+    MethodColumn::acceleration(
+        "hivoss_sdof_m_s2",
+        "a_max_m_s2",
+        "HiVOSS SDOF",
+        "SDOF (ψ)",
+        true,
+    ),
+    MethodColumn::acceleration(
+        "hivoss_sdof_without_psi_m_s2",
+        "a_max_without_psi_m_s2",
+        "HiVOSS SDOF without ψ (Eq 23 as printed)",
+        "SDOF no ψ",
+        false,
+    ),
+];
+
 impl Method for HivossSdof {
     type Result = SdofResult;
     type WithDamper = SdofWithDamper;
 
     fn info(&self) -> MethodInfo {
-        MethodInfo {
-            key: "hivoss_sdof",
-            name: "HiVOSS SDOF",
-            source: "with the reduction coefficient ψ (HiVOSS 2008): Eq 22 (N′ = 10.8√(ξNp)/S below 1 ped/m², 1.85√Np/S from 1), Eq 23; without ψ, the paper's printed Eq 23 (its Figures 9 and 11)",
-            quantity: "peak acceleration",
-            direction: Direction::Vertical,
-            columns: &[
-                MethodColumn {
-                    curve: "hivoss_sdof_m_s2",
-                    field: "a_max_m_s2",
-                    label: "HiVOSS SDOF",
-                    short: "SDOF (ψ)",
-                    unit: "m/s²",
-                    comfort: true,
-                },
-                MethodColumn {
-                    curve: "hivoss_sdof_without_psi_m_s2",
-                    field: "a_max_without_psi_m_s2",
-                    label: "HiVOSS SDOF without ψ (Eq 23 as printed)",
-                    short: "SDOF no ψ",
-                    unit: "m/s²",
-                    comfort: false,
-                },
-            ],
-        }
+        MethodInfo::new(
+            "hivoss_sdof",
+            "HiVOSS SDOF",
+            SOURCE,
+            Direction::Vertical,
+            COLUMNS,
+        )
     }
 
     fn result(&self, at: &MethodInput) -> SdofResult {
@@ -105,13 +124,7 @@ impl Method for HivossSdof {
     /// The harmonic load at the 2-DOF system's worst frequency: N′ and Eq 23
     /// at the equivalent damping ratio (docs/remedies.md).
     fn with_damper(&self, at: &MethodInput, damper: &DamperOnMode) -> Option<SdofWithDamper> {
-        let xi = damper.equivalent_damping_ratio;
-        let a = self.a_max_m_s2(at, xi)?;
-        Some(SdofWithDamper {
-            a_max_m_s2: a,
-            equivalent_damping_ratio: xi,
-            comfort_class: ComfortClass::of_acceleration(a),
-        })
+        at_equivalent_damping(self, at, damper)
     }
 
     fn mode_warnings(&self, at: &MethodInput, mode_index: usize) -> Vec<Warning> {

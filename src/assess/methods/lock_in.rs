@@ -29,19 +29,16 @@ pub struct LockInWithDamper {
     pub equivalent_damping_ratio: f64,
 }
 
+/// The equations it follows, as the report and the calc sheet cite them.
+const SOURCE: &str =
+    "Dallard et al. (2001): critical number of walkers N_L = 8πξfM/k for a half-sine (k in N·s/m)";
+
 impl Method for LockIn {
     type Result = LockInResult;
     type WithDamper = LockInWithDamper;
 
     fn info(&self) -> MethodInfo {
-        MethodInfo {
-            key: "lock_in",
-            name: "Lock-in",
-            source: "Dallard et al. (2001): critical number of walkers N_L = 8πξfM/k for a half-sine (k in N·s/m)",
-            quantity: "critical number of walkers",
-            direction: Direction::Lateral,
-            columns: &[],
-        }
+        MethodInfo::new("lock_in", "Lock-in", SOURCE, Direction::Lateral, &[])
     }
 
     fn result(&self, at: &MethodInput) -> LockInResult {

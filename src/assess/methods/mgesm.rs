@@ -27,26 +27,24 @@ pub struct MgesmResult {
     pub comfort_class: ComfortClass,
 }
 
+/// The equations it follows, as the report and the calc sheet cite them.
+const SOURCE: &str =
+    "Eq 15 with the step-frequency pdf of Table 4, response Eq 16-19, peak factor Eq 20-21";
+/// What a table shows of it and the design chart sweeps.
+const COLUMNS: &[MethodColumn] = &[MethodColumn::acceleration(
+    "mgesm_m_s2",
+    "a_max_m_s2",
+    "M-GESM",
+    "M-GESM",
+    true,
+)];
+
 impl Method for Mgesm {
     type Result = MgesmResult;
     type WithDamper = SpectralWithDamper;
 
     fn info(&self) -> MethodInfo {
-        MethodInfo {
-            key: "mgesm",
-            name: "M-GESM",
-            source: "Eq 15 with the step-frequency pdf of Table 4, response Eq 16-19, peak factor Eq 20-21",
-            quantity: "peak acceleration",
-            direction: Direction::Vertical,
-            columns: &[MethodColumn {
-                curve: "mgesm_m_s2",
-                field: "a_max_m_s2",
-                label: "M-GESM",
-                short: "M-GESM",
-                unit: "m/s²",
-                comfort: true,
-            }],
-        }
+        MethodInfo::new("mgesm", "M-GESM", SOURCE, Direction::Vertical, COLUMNS)
     }
 
     fn result(&self, at: &MethodInput) -> MgesmResult {
@@ -65,7 +63,7 @@ impl Method for Mgesm {
     }
 
     fn a_max_m_s2(&self, at: &MethodInput, damping_ratio: f64) -> Option<f64> {
-        Some(spectral::sigma_m_s2(at, &at.load.mgesm, damping_ratio) * spectral::peak_factor(at))
+        Some(spectral::a_max_m_s2(at, &at.load.mgesm, damping_ratio))
     }
 
     fn with_damper(&self, at: &MethodInput, damper: &DamperOnMode) -> Option<SpectralWithDamper> {

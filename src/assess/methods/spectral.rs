@@ -14,6 +14,11 @@ pub fn sigma_m_s2(at: &MethodInput, force: &ModalForceSpectrum, xi: f64) -> f64 
     response::acceleration_variance_m2_s4(&at.damped(xi), force).sqrt()
 }
 
+/// g·σ of Eq 19-21 \[m/s²\] under `force` with the mode's damping ratio `xi`.
+pub fn a_max_m_s2(at: &MethodInput, force: &ModalForceSpectrum, xi: f64) -> f64 {
+    sigma_m_s2(at, force, xi) * peak_factor(at)
+}
+
 /// The Eq 21 peak factor g at the mode's frequency over the load's T.
 pub fn peak_factor(at: &MethodInput) -> f64 {
     peak::davenport_peak_factor(at.mode.frequency_hz, at.load.observation_time_s).0
