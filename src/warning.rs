@@ -51,18 +51,26 @@ impl Warning {
     }
 }
 
-/// Every distinct warning of `items`, once, in first-seen order. Two that
-/// differ only in their density are one, without a density (it concerns
-/// several).
+/// Every distinct warning of `items`, once, in first-seen order: two of the
+/// same code, message and mode are one, about the methods of both, and
+/// without a density when their densities differ (it concerns several).
 pub fn distinct<'a>(items: impl Iterator<Item = &'a Warning>) -> Vec<Warning> {
     let mut out: Vec<Warning> = Vec::new();
     for item in items {
-        match out.iter_mut().find(|w| {
+        let same = |w: &&mut Warning| {
             w.code == item.code && w.message == item.message && w.mode_index == item.mode_index
-        }) {
-            Some(seen) if seen.density_ped_m2 != item.density_ped_m2 => seen.density_ped_m2 = None,
-            Some(_) => {}
-            None => out.push(item.clone()),
+        };
+        let Some(seen) = out.iter_mut().find(same) else {
+            out.push(item.clone());
+            continue;
+        };
+        if seen.density_ped_m2 != item.density_ped_m2 {
+            seen.density_ped_m2 = None;
+        }
+        for &key in &item.methods {
+            if !seen.methods.contains(&key) {
+                seen.methods.push(key);
+            }
         }
     }
     out

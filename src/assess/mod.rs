@@ -18,7 +18,9 @@ pub use crate::remedies::Damper;
 pub use chart::{chart, chart_with, ChartRange, MAX_CHART_POINTS};
 pub use codes::{setra_limit_m_s2, UK_NA_NOT_REACHABLE};
 pub use load::LoadModel;
-pub use method::{Method, MethodInfo, MethodInput, MethodTable, TableMethod, NO_LATERAL_LIMIT};
+pub use method::{
+    Method, MethodColumn, MethodInfo, MethodInput, MethodTable, TableMethod, NO_LATERAL_LIMIT,
+};
 pub use methods::STABLE_AT_GIVEN;
 
 use crate::bridge::{Direction, Mode};
