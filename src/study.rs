@@ -2,48 +2,54 @@
 //! 0.3, 0.7, 1.1, 1.5 ped/m² on the L = 60 m deck, many runs per cell; job
 //! lists that can be split into shards, per-run results that merge, and the
 //! summary beside the paper (Table 4, Figure 2 / Eq 11). Above
-//! [`crate::simulate`]'s floor: it drives the crowd, the time-domain engine
-//! and `assess`. No files here (the CLI writes them); jobs run on threads
-//! through [`crate::parallel`].
+//! [`crate::simulate`]: each width is one `simulate` request (the
+//! agent-based crowd at Table 4's densities, the study's runs and seed, the
+//! modes of both example bridges), and a job is that request's run of its
+//! density, drawn from `simulate`'s stream of (seed, density, run). No files
+//! here (the CLI writes them); jobs run on threads through [`crate::parallel`].
 
 use crate::assess::{assess, AssessOptions};
-use crate::crowd::stats::{run_stats, RunStats};
-use crate::crowd::{simulate, CrowdParams, CrowdScenario};
+use crate::crowd::stats::RunStats;
+use crate::crowd::CrowdParams;
 use crate::error::Error;
 use crate::input::{parse_assess_json, AssessInput};
 use crate::parallel::map_in_order;
 use crate::pedestrian::{mean_speed_m_s, step_frequency_hz};
 use crate::signal::ensemble;
 use crate::signal::histogram::{BinSet, Histogram};
+use crate::simulate::{
+    check_traffic, parse_simulate_value, RunResult, RunWorkspace, SimulateInput, SimulatePlan,
+};
 use crate::spectral::mgesm::{TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS};
-use crate::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording, WalkerLoads};
-use rand::SeedableRng;
 use serde::{Deserialize, Serialize};
+use serde_json::{json, Value};
 
 /// Deck length of the paper's study \[m\] (§3.1).
 pub const STUDY_DECK_LENGTH_M: f64 = 60.0;
 
-/// One run of one cell.
+/// One run of one cell: run `run` of density number `density_index` of the
+/// request of width number `width_index` ([`study_input`]), whose seed is `seed`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct StudyJob {
     pub width_index: usize,
     pub density_index: usize,
     pub run: usize,
+    /// The study's seed (every job's): the run draws `simulate`'s stream of
+    /// (seed, density index, run).
     pub seed: u64,
 }
 
-/// Every job of a study with `runs` runs per cell; seeds `base_seed + 100000·cell + run`.
-pub fn study_jobs(runs: usize, base_seed: u64) -> Vec<StudyJob> {
+/// Every job of a study with `runs` runs per cell from seed `seed`, cell by cell.
+pub fn study_jobs(runs: usize, seed: u64) -> Vec<StudyJob> {
     let mut jobs = Vec::with_capacity(12 * runs);
     for width_index in 0..TABLE4_WIDTHS.len() {
         for density_index in 0..TABLE4_DENSITIES.len() {
-            let cell = (width_index * TABLE4_DENSITIES.len() + density_index) as u64;
             for run in 0..runs {
                 jobs.push(StudyJob {
                     width_index,
                     density_index,
                     run,
-                    seed: base_seed + 100_000 * cell + run as u64,
+                    seed,
                 });
             }
         }
@@ -83,72 +89,136 @@ fn study_bridges() -> Result<Vec<AssessInput>, Error> {
         .collect()
 }
 
+/// The `simulate` request of the cells of width number `width_index`: the
+/// agent-based crowd on the 60-m deck of that width at Table 4's densities,
+/// `runs` runs, seed `seed`, αG 280 N, and as the bridge's modes the first
+/// mode of each study bridge, in [`STUDY_BRIDGES`] order. The modes are
+/// uncoupled, so mode b's response is study bridge b's (reported for the
+/// B = 2.7 m cells only, the bridges' own width).
+pub fn study_input(width_index: usize, runs: usize, seed: u64) -> Result<SimulateInput, Error> {
+    let width_m = TABLE4_WIDTHS
+        .get(width_index)
+        .ok_or_else(|| Error::input("width_index", "no such width of Table 4"))?;
+    let mut modes = Vec::new();
+    for (name, text) in STUDY_BRIDGES {
+        let bridge: Value = serde_json::from_str(text)
+            .map_err(|e| Error::internal("STUDY_BRIDGES", format!("{name}: {e}")))?;
+        modes.push(bridge["bridge"]["modes"][0].clone());
+    }
+    parse_simulate_value(json!({
+        "bridge": { "length_m": STUDY_DECK_LENGTH_M, "width_m": width_m, "modes": modes },
+        "densities_ped_m2": TABLE4_DENSITIES,
+        "force_amplitude_n": FORCE_AMPLITUDE_N,
+        "traffic": { "model": "crowd" },
+        "runs": runs,
+        "seed": seed,
+    }))
+}
+
 /// What one job produced.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct JobResult {
     pub job: StudyJob,
     pub width_m: f64,
     pub density_ped_m2: f64,
+    /// The crowd's statistics over T_full (for a run without one, over its
+    /// fullest stretch, with `full_occupancy_s` 0: the summary leaves it out).
     pub stats: RunStats,
     pub agent_seconds: f64,
     pub completed: bool,
-    /// For the B = 2.7 m cells: max |antinode acceleration| over T_full of each
-    /// study bridge (first mode) from this run's trajectories [m/s²] (Eq 3, 6, 7).
+    /// For the B = 2.7 m cells with a T_full: max |antinode acceleration| over
+    /// T_full of each study bridge (first mode) in this run [m/s²] (Eq 3, 6, 7).
     #[serde(default)]
     pub a_max_m_s2: Vec<f64>,
 }
 
-/// Runs `jobs` on `threads` threads (native; one after another on wasm32),
-/// results in job order, calling `progress(done, total, result)` as each
-/// finishes; stops at the first error.
-pub fn run_jobs(
-    jobs: &[StudyJob],
-    params: &CrowdParams,
-    threads: usize,
-    progress: &(dyn Fn(usize, usize, &JobResult) + Sync),
-) -> Result<Vec<JobResult>, Error> {
-    map_in_order(
-        jobs,
-        threads,
-        || (),
-        |&job, _| run_job(job, params),
-        |done, r| progress(done, jobs.len(), r),
-    )
+/// The study's requests, each planned once: one [`SimulatePlan`] per width.
+#[derive(Debug)]
+pub struct StudyPlan {
+    seed: u64,
+    widths: Vec<SimulatePlan>,
 }
 
-/// Runs one job of the study.
-pub fn run_job(job: StudyJob, params: &CrowdParams) -> Result<JobResult, Error> {
-    let width_m = TABLE4_WIDTHS[job.width_index];
-    let density_ped_m2 = TABLE4_DENSITIES[job.density_index];
-    let scenario = CrowdScenario::new(STUDY_DECK_LENGTH_M, width_m, density_ped_m2)?;
-    let run = simulate(&scenario, params, job.seed)?;
-    let stats = run_stats(&scenario, &run.trajectories);
-    let mut a_max_m_s2 = Vec::new();
-    if width_m == STUDY_BRIDGE_WIDTH_M && stats.occupancy.full_occupancy_s > 0.0 {
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(job.seed ^ 0x5EED_F00D);
-        let loads = WalkerLoads::from_trajectories(&run.trajectories, FORCE_AMPLITUDE_N, &mut rng);
-        let window = RecordWindow {
-            start_sample: stats.full_from_sample,
-            end_sample: stats.full_to_sample,
-        };
-        let (mut workspace, mut recording) = (EngineWorkspace::default(), Recording::default());
-        for bridge in study_bridges()? {
-            let engine = Engine::new(&bridge.bridge, run.trajectories.sample_interval_s);
-            engine.run(&loads, window, &mut workspace, &mut recording);
-            let peak = recording
-                .acceleration_m_s2
-                .first()
-                .map_or(0.0, |a| ensemble::max_abs(a));
-            a_max_m_s2.push(peak);
-        }
+impl StudyPlan {
+    /// The plans of a study of `runs` runs per cell from seed `seed`, the
+    /// crowd model with `params`.
+    pub fn new(runs: usize, seed: u64, params: &CrowdParams) -> Result<Self, Error> {
+        let widths = (0..TABLE4_WIDTHS.len())
+            .map(|w| {
+                let input = study_input(w, runs, seed)?;
+                check_traffic(&input)?;
+                Ok(SimulatePlan::new(input).with_crowd_params(*params))
+            })
+            .collect::<Result<_, Error>>()?;
+        Ok(StudyPlan { seed, widths })
     }
+
+    /// Runs one job: its width's request's run of its density, reduced to
+    /// the study's numbers ([`job_result`]). An error names the job's field
+    /// that is not of this study.
+    pub fn run_job(&self, job: StudyJob, workspace: &mut RunWorkspace) -> Result<JobResult, Error> {
+        let plan = self
+            .widths
+            .get(job.width_index)
+            .ok_or_else(|| Error::input("width_index", "no such width of Table 4"))?;
+        if job.seed != self.seed {
+            return Err(Error::input(
+                "seed",
+                format!("{}: this study's seed is {}", job.seed, self.seed),
+            ));
+        }
+        if job.run >= plan.input().runs {
+            return Err(Error::input(
+                "run",
+                format!(
+                    "{}: this study has {} runs per cell",
+                    job.run,
+                    plan.input().runs
+                ),
+            ));
+        }
+        job_result(job, plan.run(job.density_index, job.run, workspace)?)
+    }
+
+    /// Runs `jobs` on `threads` threads (native; one after another on
+    /// wasm32), results in job order, calling `progress(done, total, result)`
+    /// as each finishes; stops at the first error.
+    pub fn run_jobs(
+        &self,
+        jobs: &[StudyJob],
+        threads: usize,
+        progress: &(dyn Fn(usize, usize, &JobResult) + Sync),
+    ) -> Result<Vec<JobResult>, Error> {
+        map_in_order(
+            jobs,
+            threads,
+            RunWorkspace::default,
+            |&job, workspace| self.run_job(job, workspace),
+            |done, r| progress(done, jobs.len(), r),
+        )
+    }
+}
+
+/// The study's numbers of `job`'s run: the crowd's own statistics over
+/// T_full and, for a B = 2.7 m run with a T_full, each study bridge's a_max.
+fn job_result(job: StudyJob, run: RunResult) -> Result<JobResult, Error> {
+    let crowd = run
+        .crowd
+        .ok_or_else(|| Error::internal("crowd", "a crowd run came back without its statistics"))?;
+    let width_m = TABLE4_WIDTHS[job.width_index];
+    let full = crowd.stats.occupancy.full_occupancy_s > 0.0;
+    let a_max_m_s2 = if width_m == STUDY_BRIDGE_WIDTH_M && full {
+        run.modes.iter().map(|m| m.a_max_m_s2).collect()
+    } else {
+        Vec::new()
+    };
     Ok(JobResult {
         job,
         width_m,
-        density_ped_m2,
-        stats,
-        agent_seconds: run.agent_seconds,
-        completed: run.completed,
+        density_ped_m2: TABLE4_DENSITIES[job.density_index],
+        stats: crowd.stats,
+        agent_seconds: crowd.agent_seconds,
+        completed: crowd.completed,
         a_max_m_s2,
     })
 }
@@ -328,6 +398,7 @@ pub fn summarize_response(results: &[JobResult]) -> Vec<ResponseSummary> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::simulate::parse_simulate_json;
 
     #[test]
     fn jobs_and_shards_cover_every_run_once() {
@@ -336,11 +407,60 @@ mod tests {
         let mut seen: Vec<StudyJob> = (0..3).flat_map(|i| shard(&jobs, i, 3)).collect();
         seen.sort_by_key(|j| (j.width_index, j.density_index, j.run));
         assert_eq!(seen, jobs);
+        assert!(jobs.iter().all(|j| j.seed == 1));
     }
 
     #[test]
     fn eq10_inverse() {
         // Eq 10 at v = 1: 1.69 Hz
         assert!((speed_for_step_frequency(1.69) - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_study_run_is_simulate_s_run_of_its_cell() {
+        // cell B 2.7 m, ρ 0.3 (width 1, density 0), run 1 of 2, seed 11, beside
+        // `simulate`'s run 1 of density 0 of the request a user would write
+        // for it: the crowd on the 60 × 2.7 m deck under both study bridges' modes
+        let input = parse_simulate_json(
+            r#"{"bridge": {"length_m": 60, "width_m": 2.7, "modes": [
+                {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005,
+                 "shape": {"sine_half_waves": 1}},
+                {"frequency_hz": 1.65, "modal_mass_kg": 151000, "damping_ratio": 0.005}]},
+                "densities_ped_m2": [0.3, 0.7, 1.1, 1.5], "traffic": {"model": "crowd"},
+                "runs": 2, "seed": 11}"#,
+        )
+        .unwrap();
+        assert_eq!(study_input(1, 2, 11).unwrap(), input);
+        let run = SimulatePlan::new(input)
+            .run(0, 1, &mut RunWorkspace::default())
+            .unwrap();
+        let study = StudyPlan::new(2, 11, &CrowdParams::default()).unwrap();
+        let job = StudyJob {
+            width_index: 1,
+            density_index: 0,
+            run: 1,
+            seed: 11,
+        };
+        let result = study.run_job(job, &mut RunWorkspace::default()).unwrap();
+        let crowd = run.crowd.unwrap();
+        assert_eq!(result.stats, crowd.stats);
+        assert_eq!(result.agent_seconds, crowd.agent_seconds);
+        assert_eq!(result.completed, crowd.completed);
+        // a ρ 0.3 crowd fills the deck (every run of the 100-run study did)
+        assert!(crowd.stats.occupancy.full_occupancy_s > 0.0);
+        let peaks: Vec<f64> = run.modes.iter().map(|m| m.a_max_m_s2).collect();
+        assert_eq!(result.a_max_m_s2, peaks);
+        // a job of another study is refused by the field that differs
+        let other = |job: StudyJob| study.run_job(job, &mut RunWorkspace::default());
+        assert_eq!(
+            other(StudyJob { seed: 12, ..job }).unwrap_err().field,
+            "seed"
+        );
+        assert_eq!(other(StudyJob { run: 2, ..job }).unwrap_err().field, "run");
+        let wide = StudyJob {
+            width_index: 3,
+            ..job
+        };
+        assert_eq!(other(wide).unwrap_err().field, "width_index");
     }
 }

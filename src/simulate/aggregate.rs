@@ -5,13 +5,14 @@
 //! and the M-GESM prediction beside them (Eq 15, 19-21).
 
 use super::calibration::calibrated_mgesm;
+use super::plan::{Damper, SimulatePlan};
 use super::report::{
     AccelerationPsdReport, AccelerationStats, ForcePsdReport, HistogramReport, SimulatedDensity,
     SimulatedStroke, SpectralReference, StepFrequencyStats,
 };
 use super::request::SimulateInput;
 use super::run::{ModeRun, RunResult};
-use crate::assess::{Damper, LoadModel};
+use crate::assess::LoadModel;
 use crate::bridge::{Direction, Mode};
 use crate::crowd::OccupancyStats;
 use crate::guidelines::classes::ComfortClass;
@@ -24,14 +25,15 @@ use crate::spectral::{mgesm, peak, response, GaussianStepPdf};
 use crate::timedomain::FORCE_STEP_S;
 
 /// Averages `runs` (any order, any subset) of density number `density_index`
-/// into one result per mode (empty for a density the input does not have).
+/// of `plan`'s request into one result per mode (empty for a density the
+/// input does not have).
 pub fn aggregate(
-    input: &SimulateInput,
+    plan: &SimulatePlan,
     density_index: usize,
     runs: &[RunResult],
 ) -> Vec<SimulatedDensity> {
-    let schedules = input.density_schedules();
-    let Some(schedule) = schedules.get(density_index) else {
+    let input = plan.input();
+    let Some(schedule) = plan.schedules().get(density_index) else {
         return Vec::new();
     };
     let ordered = runs_of_density(runs, density_index);
@@ -44,7 +46,7 @@ pub fn aggregate(
             .collect::<Vec<_>>(),
     );
     let crowd = crowd_means(&ordered);
-    let dampers = crate::assess::dampers(&input.assess);
+    let dampers = plan.dampers();
     let density = Density {
         input,
         density_index,
@@ -135,7 +137,10 @@ fn step_frequency_stats(
 
 /// Run means of the crowd's own T_full statistics (crowd traffic only).
 fn crowd_means(runs: &[&RunResult]) -> Option<OccupancyStats> {
-    let crowd_runs: Vec<OccupancyStats> = runs.iter().filter_map(|r| r.crowd).collect();
+    let crowd_runs: Vec<OccupancyStats> = runs
+        .iter()
+        .filter_map(|r| r.crowd.as_ref().map(|c| c.stats.occupancy))
+        .collect();
     OccupancyStats::mean_of(&crowd_runs)
 }
 
@@ -295,6 +300,8 @@ fn mean_spectra(runs: &[&ModeRun]) -> (ForcePsdReport, AccelerationPsdReport) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::crowd::RunStats;
+    use crate::simulate::traffic::crowd::CrowdRunStats;
 
     fn mode_run(variance: f64, a_max: f64, psd: &[f64], moments: [f64; 2]) -> ModeRun {
         ModeRun {
@@ -361,16 +368,29 @@ mod tests {
         assert_eq!(acceleration.psd_m2_s4_per_hz, vec![20.0, 30.0]);
     }
 
+    fn crowd_run(occupancy: OccupancyStats) -> Option<CrowdRunStats> {
+        Some(CrowdRunStats {
+            stats: RunStats {
+                full_from_sample: 0,
+                full_to_sample: 0,
+                occupancy,
+                step_frequency: Histogram::with_bins(BinSet::STEP_FREQUENCY_TABLE4),
+            },
+            agent_seconds: 0.0,
+            completed: true,
+        })
+    }
+
     #[test]
     fn crowd_means_only_over_crowd_runs() {
         let mut with = run(0, 0);
-        with.crowd = Some(OccupancyStats {
+        with.crowd = crowd_run(OccupancyStats {
             speed_mean_m_s: 1.0,
             deck_density_mean_ped_m2: 0.5,
             full_occupancy_s: 100.0,
         });
         let mut other = run(0, 1);
-        other.crowd = Some(OccupancyStats {
+        other.crowd = crowd_run(OccupancyStats {
             speed_mean_m_s: 2.0,
             deck_density_mean_ped_m2: 0.7,
             full_occupancy_s: 300.0,

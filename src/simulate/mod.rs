@@ -2,10 +2,11 @@
 //! 3.3) above both engines: the one entry point both boundaries call for
 //! `simulate`.
 //!
-//! Flow: [`request`] parses and validates → [`schedule`] gives each
-//! density's runs → per run a traffic adapter ([`traffic`]: the agent-based
-//! crowd or unrestricted traffic) gives the walkers' loads, the time-domain
-//! engine records the response and [`run::run_one`] reduces it to a
+//! Flow: [`request`] parses and validates → [`plan`] is built once per
+//! request: each density's [`schedule`], the dampers and the engines → per
+//! run ([`SimulatePlan::run`]) a traffic adapter ([`traffic`]: the
+//! agent-based crowd or unrestricted traffic) gives the walkers' loads, the
+//! plan's engine records the response and [`run`] reduces it to a
 //! [`RunResult`] → [`aggregate()`] averages runs into the [`report`].
 //! [`estimate()`] says what a request will cost before it runs.
 //!
@@ -19,6 +20,7 @@ pub mod aggregate;
 pub mod calibration;
 pub mod estimate;
 pub mod loaded;
+pub mod plan;
 pub mod report;
 pub mod request;
 pub mod run;
@@ -28,9 +30,10 @@ pub mod traffic;
 
 pub use aggregate::aggregate;
 pub use estimate::{estimate, CostEstimate};
+pub use plan::SimulatePlan;
 pub use report::SimulateReport;
 pub use request::{parse_simulate_json, parse_simulate_value, SimulateInput, TrafficModel};
-pub use run::{run_one, RunResult, RunWorkspace};
+pub use run::{RunResult, RunWorkspace};
 pub use traffic::check_traffic;
 
 use crate::error::Error;
@@ -58,28 +61,37 @@ pub fn simulate(
 }
 
 /// Every run of every density spread over `threads` threads (native only:
-/// the browser runs one worker per core instead), then [`report_from_runs`].
-/// Each run draws its own stream and the runs are aggregated in input order,
-/// so the report is the same bit for bit whatever `threads`; `progress`
-/// hears after each run, in completion order.
+/// the browser runs one worker per core instead), then [`report_from_runs`],
+/// all from one [`SimulatePlan`]. Each run draws its own stream and the runs
+/// are aggregated in input order, so the report is the same bit for bit
+/// whatever `threads`; `progress` hears after each run, in completion order.
 pub fn simulate_threaded(
     input: &SimulateInput,
     threads: usize,
     progress: &(dyn Fn(Progress) + Sync),
 ) -> Result<SimulateReport, Error> {
     check_traffic(input)?;
-    let schedules = input.density_schedules();
-    let engines: Vec<_> = (0..schedules.len())
-        .map(|d| run::engine(input, d))
-        .collect();
+    let plan = SimulatePlan::new(input.clone());
+    let runs = run_all(&plan, threads, progress)?;
+    Ok(report_from_runs(&plan, &runs))
+}
+
+/// Every run of `plan`'s request (density by density, run by run) on
+/// `threads` threads, in that order; `progress` hears after each run.
+fn run_all(
+    plan: &SimulatePlan,
+    threads: usize,
+    progress: &(dyn Fn(Progress) + Sync),
+) -> Result<Vec<RunResult>, Error> {
+    let schedules = plan.schedules();
     let jobs: Vec<(usize, usize)> = (0..schedules.len())
-        .flat_map(|d| (0..input.runs).map(move |r| (d, r)))
+        .flat_map(|d| (0..plan.input().runs).map(move |r| (d, r)))
         .collect();
-    let runs = crate::parallel::map_in_order(
+    crate::parallel::map_in_order(
         &jobs,
         threads,
         RunWorkspace::default,
-        |&(d, r), workspace| run::run_scheduled(input, &engines[d], &schedules[d], d, r, workspace),
+        |&(d, r), workspace| plan.run(d, r, workspace),
         |completed, run| {
             progress(Progress {
                 density_index: run.density_index,
@@ -89,21 +101,21 @@ pub fn simulate_threaded(
                 total: jobs.len(),
             })
         },
-    )?;
-    Ok(report_from_runs(input, &runs))
+    )
 }
 
-/// The report of any collection of finished runs (any order, any subset, as
-/// browser workers hand them back): [`aggregate()`] per density, densities
-/// without a finished run left out. With every run it is [`simulate`]'s report.
-pub fn report_from_runs(input: &SimulateInput, runs: &[RunResult]) -> SimulateReport {
-    let schedules = input.density_schedules();
+/// The report of any collection of finished runs of `plan`'s request (any
+/// order, any subset, as browser workers hand them back): [`aggregate()`]
+/// per density, densities without a finished run left out. With every run
+/// it is [`simulate`]'s report.
+pub fn report_from_runs(plan: &SimulatePlan, runs: &[RunResult]) -> SimulateReport {
+    let (input, schedules) = (plan.input(), plan.schedules());
     let per_density: Vec<Vec<report::SimulatedDensity>> = (0..schedules.len())
         .filter(|&d| runs.iter().any(|r| r.density_index == d))
-        .map(|d| aggregate(input, d, runs))
+        .map(|d| aggregate(plan, d, runs))
         .collect();
     let bridge = &input.assess.bridge;
-    let mut dampers = crate::assess::dampers(&input.assess).into_iter();
+    let mut dampers = plan.dampers().iter();
     let modes = bridge
         .modes
         .iter()
@@ -115,14 +127,17 @@ pub fn report_from_runs(input: &SimulateInput, runs: &[RunResult]) -> SimulateRe
             damping_ratio: mode.damping_ratio,
             shape: mode.shape.label(),
             direction: mode.direction,
-            tmd: dampers.next().flatten().map(|d| d.report),
+            tmd: dampers
+                .next()
+                .and_then(Option::as_ref)
+                .map(|d| d.report.clone()),
             results: per_density
                 .iter()
                 .filter_map(|d| d.get(m).cloned())
                 .collect(),
         })
         .collect();
-    let warnings = schedule::distinct_warnings(&schedules);
+    let warnings = schedule::distinct_warnings(schedules);
     SimulateReport {
         traffic: input.traffic,
         runs: input.runs,

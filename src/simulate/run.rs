@@ -2,20 +2,16 @@
 //! recording (Eq 3, 5-7) and its reduction to the run's statistics and Welch
 //! spectra (Section 3.3), serialisable so browser workers can hand it back.
 
+use super::plan::{DensityEngines, SimulatePlan};
 use super::request::{SimulateInput, TrafficModel};
-use super::schedule::DensitySchedule;
 use super::streams::run_rng;
-use super::traffic::crowd as crowd_traffic;
-use crate::bridge::Direction;
-use crate::crowd::OccupancyStats;
+use super::traffic::crowd::{self as crowd_traffic, CrowdRunStats};
 use crate::dynamics::sdof::SdofState;
 use crate::error::Error;
 use crate::signal::ensemble;
 use crate::signal::histogram::Histogram;
 use crate::signal::welch::{self, Welch, WELCH_WINDOW_SAMPLES};
-use crate::timedomain::lateral::LateralEngine;
-use crate::timedomain::{Engine, EngineWorkspace, RecordWindow, Recording, WalkerLoads};
-use crate::trajectory::CROWD_SAMPLE_INTERVAL_S;
+use crate::timedomain::{EngineWorkspace, RecordWindow, Recording, WalkerLoads};
 use serde::{Deserialize, Serialize};
 
 /// One mode's numbers from one run.
@@ -48,12 +44,13 @@ pub struct RunResult {
     /// Mean number of pedestrians on the deck over the recording.
     pub pedestrians_on_deck: f64,
     pub modes: Vec<ModeRun>,
-    /// The crowd run's own T_full statistics (crowd traffic only).
+    /// The crowd run's own statistics (crowd traffic only): T_full, the
+    /// speed and density over it, the step frequencies in the Table 4 bins.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub crowd: Option<OccupancyStats>,
+    pub crowd: Option<CrowdRunStats>,
 }
 
-/// Reusable buffers for [`run_one`].
+/// Reusable buffers for [`SimulatePlan::run`].
 #[derive(Debug)]
 pub struct RunWorkspace {
     engine: EngineWorkspace,
@@ -74,121 +71,72 @@ impl Default for RunWorkspace {
     }
 }
 
-/// Runs number `run_index` of density number `density_index`.
-pub fn run_one(
-    input: &SimulateInput,
-    density_index: usize,
-    run_index: usize,
-    workspace: &mut RunWorkspace,
-) -> Result<RunResult, Error> {
-    let schedule = input
-        .density_schedules()
-        .into_iter()
-        .nth(density_index)
-        .ok_or_else(|| Error::input("density_index", "no such density"))?;
-    let engine = engine(input, density_index);
-    run_scheduled(
-        input,
-        &engine,
-        &schedule,
-        density_index,
-        run_index,
-        workspace,
-    )
+impl SimulatePlan {
+    /// Runs number `run_index` of density number `density_index` of the
+    /// plan's request, on the plan's engines: its own random stream
+    /// ([`run_rng`]), the traffic model's loads, the recording and its reduction.
+    pub fn run(
+        &self,
+        density_index: usize,
+        run_index: usize,
+        ws: &mut RunWorkspace,
+    ) -> Result<RunResult, Error> {
+        let no_density = || Error::input("density_index", "no such density");
+        let schedule = self.schedules().get(density_index).ok_or_else(no_density)?;
+        let engines = self.engines(density_index).ok_or_else(no_density)?;
+        let input = self.input();
+        let engine = &engines.vertical;
+        let mut rng = run_rng(input.seed, density_index, run_index);
+        // Each model gives the loads of the run and the samples to record.
+        let mut crowd_stats = None;
+        let (loads, window) = match input.traffic {
+            TrafficModel::Unrestricted => (
+                schedule
+                    .traffic
+                    .generate(schedule.samples, engine.sample_interval_s(), &mut rng),
+                schedule.window,
+            ),
+            TrafficModel::Crowd => {
+                let bridge = &input.assess.bridge;
+                let (loads, window, own) = crowd_traffic::crowd_loads(
+                    bridge.length_m,
+                    bridge.width_m,
+                    schedule.density_ped_m2,
+                    input.assess.constants.force_amplitude_n,
+                    self.crowd_params(),
+                    &mut rng,
+                )?;
+                crowd_stats = Some(own);
+                (loads, window)
+            }
+        };
+        engine.run(&loads, window, &mut ws.engine, &mut ws.recording);
+        record_lateral_modes(engines, &loads, window, &mut ws.recording);
+        let mut result = reduce_recording(input, window, density_index, run_index, ws);
+        result.crowd = crowd_stats;
+        Ok(result)
+    }
 }
 
-/// The engine of the bridge the runs of density number `density_index` load
-/// ([`SimulateInput::bridge_at`]), each mode with the tuned mass damper
-/// `assess` designs for it (the exact 2-DOF step), if any.
-pub fn engine(input: &SimulateInput, density_index: usize) -> Engine {
-    let bridge = input.bridge_at(density_index);
-    let systems: Vec<_> = crate::assess::dampers(&input.assess)
-        .iter()
-        .zip(&bridge.modes)
-        .map(|(damper, mode)| damper.as_ref().map(|d| d.device.on(mode)))
-        .collect();
-    Engine::new(&bridge, CROWD_SAMPLE_INTERVAL_S).with_dampers(&systems)
-}
-
-/// Runs number `run_index` of the density `schedule` (number `density_index`)
-/// on a ready `engine`.
-pub fn run_scheduled(
-    input: &SimulateInput,
-    engine: &Engine,
-    schedule: &DensitySchedule,
-    density_index: usize,
-    run_index: usize,
-    ws: &mut RunWorkspace,
-) -> Result<RunResult, Error> {
-    let mut rng = run_rng(input.seed, density_index, run_index);
-    // Each model gives the loads of the run and the samples to record.
-    let mut crowd_stats = None;
-    let (loads, window) = match input.traffic {
-        TrafficModel::Unrestricted => (
-            schedule
-                .traffic
-                .generate(schedule.samples, engine.sample_interval_s(), &mut rng),
-            schedule.window,
-        ),
-        TrafficModel::Crowd => {
-            let bridge = &input.assess.bridge;
-            let (loads, window, own) = crowd_traffic::crowd_loads(
-                bridge.length_m,
-                bridge.width_m,
-                schedule.density_ped_m2,
-                input.assess.constants.force_amplitude_n,
-                &mut rng,
-            )?;
-            crowd_stats = Some(own);
-            (loads, window)
-        }
-    };
-    engine.run(&loads, window, &mut ws.engine, &mut ws.recording);
-    record_lateral_modes(
-        input,
-        density_index,
-        engine,
-        &loads,
-        window,
-        &mut ws.recording,
-    );
-    let mut result = reduce_recording(input, window, density_index, run_index, ws);
-    result.crowd = crowd_stats;
-    Ok(result)
-}
-
-/// Replaces the recording of every lateral mode by the lateral engine's
-/// ([`LateralEngine`]: the walkers' lateral force at half their step
+/// Replaces the recording of every lateral mode by its lateral engine's
+/// ([`crate::timedomain::lateral::LateralEngine`]: the walkers' lateral force at half their step
 /// frequency and, if asked for, Dallard's velocity feedback), over the same
 /// force steps as the vertical engine records.
 fn record_lateral_modes(
-    input: &SimulateInput,
-    density_index: usize,
-    engine: &Engine,
+    engines: &DensityEngines,
     loads: &WalkerLoads,
     window: RecordWindow,
     recording: &mut Recording,
 ) {
-    let bridge = &input.bridge_at(density_index);
-    let substeps = engine.substeps();
+    let substeps = engines.vertical.substeps();
     let end = window.end_sample.min(loads.samples.saturating_sub(1));
     let (from, to) = (window.start_sample.min(end) * substeps, end * substeps);
-    for (m, mode) in bridge.modes.iter().enumerate() {
-        if mode.direction != Direction::Lateral {
-            continue;
-        }
-        let lateral = LateralEngine::new(
-            bridge,
-            mode,
-            engine.sample_interval_s(),
-            input.lateral.force_amplitude_n,
-            input.lateral.feedback_n_s_m,
-        )
-        .run(loads, SdofState::default());
-        recording.modal_force_n[m].clear();
-        recording.modal_force_n[m].extend_from_slice(&lateral.modal_force_n[from..to]);
-        recording.acceleration_m_s2[m].clear();
-        recording.acceleration_m_s2[m].extend_from_slice(&lateral.acceleration_m_s2[from..to]);
+    for (m, lateral) in &engines.lateral {
+        let lateral = lateral.run(loads, SdofState::default());
+        recording.modal_force_n[*m].clear();
+        recording.modal_force_n[*m].extend_from_slice(&lateral.modal_force_n[from..to]);
+        recording.acceleration_m_s2[*m].clear();
+        recording.acceleration_m_s2[*m].extend_from_slice(&lateral.acceleration_m_s2[from..to]);
     }
 }
 

@@ -10,10 +10,13 @@ use super::{json_value, to_js};
 use crate::error::{Error, Range};
 use crate::report::to_checked_json;
 #[cfg(feature = "simulate-run")]
-use crate::simulate::{check_traffic, run_one, RunWorkspace};
+use crate::simulate::{check_traffic, RunWorkspace};
 use crate::simulate::{
-    estimate, parse_simulate_json, parse_simulate_value, report_from_runs, RunResult, SimulateInput,
+    estimate, parse_simulate_json, parse_simulate_value, report_from_runs, RunResult,
+    SimulateInput, SimulatePlan,
 };
+#[cfg(feature = "simulate-run")]
+use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 
 fn parse_simulate_input(input: &JsValue) -> Result<SimulateInput, Error> {
@@ -47,29 +50,50 @@ pub fn simulate_estimate(input: JsValue) -> JsValue {
     to_js(parse_simulate_input(&input).and_then(|input| to_checked_json(&estimate(&input)?)))
 }
 
+#[cfg(feature = "simulate-run")]
+thread_local! {
+    /// The plan of the request this worker ran last, and its run buffers: a
+    /// worker runs many runs of one request and builds the plan once for them.
+    static WORKER_PLAN: RefCell<Option<(SimulatePlan, RunWorkspace)>> = const { RefCell::new(None) };
+}
+
 /// Run number `run_index` of density number `density_index`: what one
 /// worker computes. Its random stream depends only on (seed, density index,
 /// run index), so the result is the same in whichever worker it runs.
-/// Returns the run (the CLI's internal `RunResult`) or `{error}`.
+/// Returns the run (the CLI's internal `RunResult`) or `{error}`. The
+/// request's plan is built at its first run in this worker and kept while
+/// the same request's runs follow.
 /// (Feature `simulate-run`, on by default; the page's lean module leaves it out.)
 #[cfg(feature = "simulate-run")]
 #[wasm_bindgen]
 pub fn simulate_run(input: JsValue, density_index: f64, run_index: f64) -> JsValue {
     let result = parse_simulate_input(&input).and_then(|input| {
-        check_traffic(&input)?;
-        let d = index("density_index", density_index, input.assess.loads.len())?;
-        let r = index("run_index", run_index, input.runs)?;
-        let run = run_one(&input, d, r, &mut RunWorkspace::default())?;
-        to_checked_json(&run)
+        WORKER_PLAN.with_borrow_mut(|worker| {
+            if worker
+                .as_ref()
+                .is_some_and(|(plan, _)| *plan.input() != input)
+            {
+                *worker = None;
+            }
+            if worker.is_none() {
+                check_traffic(&input)?;
+            }
+            let d = index("density_index", density_index, input.assess.loads.len())?;
+            let r = index("run_index", run_index, input.runs)?;
+            let (plan, workspace) =
+                worker.get_or_insert_with(|| (SimulatePlan::new(input), RunWorkspace::default()));
+            to_checked_json(&plan.run(d, r, workspace)?)
+        })
     });
     to_js(result)
 }
 
 /// The finished runs of one simulation, held in wasm memory so that each run
-/// crosses the boundary once and a report costs no re-parsing.
+/// crosses the boundary once and a report costs no re-parsing, beside the
+/// request's plan (built once, with the simulation).
 #[wasm_bindgen]
 pub struct SimulationResults {
-    input: Result<SimulateInput, Error>,
+    plan: Result<SimulatePlan, Error>,
     runs: Vec<RunResult>,
 }
 
@@ -80,7 +104,7 @@ impl SimulationResults {
     #[wasm_bindgen(constructor)]
     pub fn new(input: JsValue) -> SimulationResults {
         SimulationResults {
-            input: parse_simulate_input(&input),
+            plan: parse_simulate_input(&input).map(SimulatePlan::new),
             runs: Vec::new(),
         }
     }
@@ -104,15 +128,15 @@ impl SimulationResults {
     /// The `simulate` report of the runs held (densities without a finished
     /// run left out), or `{error}`.
     pub fn report(&self) -> JsValue {
-        let result = match &self.input {
-            Ok(input) => to_checked_json(&report_from_runs(input, &self.runs)),
+        let result = match &self.plan {
+            Ok(plan) => to_checked_json(&report_from_runs(plan, &self.runs)),
             Err(error) => Err(error.clone()),
         };
         to_js(result)
     }
 
     fn checked_run(&self, run: &JsValue) -> Result<RunResult, Error> {
-        let input = self.input.as_ref().map_err(Clone::clone)?;
+        let input = self.plan.as_ref().map_err(Clone::clone)?.input();
         let run: RunResult = serde_wasm_bindgen::from_value(run.clone())
             .map_err(|e| Error::input("run", format!("not a run of simulate_run: {e}")))?;
         index(

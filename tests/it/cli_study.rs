@@ -3,7 +3,8 @@
 
 use crate::common::cli_runner::{error_of, footbridge};
 use footbridge_crowd::crowd::CrowdParams;
-use footbridge_crowd::study::{run_job, StudyJob};
+use footbridge_crowd::simulate::RunWorkspace;
+use footbridge_crowd::study::{StudyJob, StudyPlan};
 
 #[test]
 fn study_arguments_are_checked_by_name() {
@@ -40,7 +41,8 @@ fn a_shard_merges_into_the_summary() {
         run: 0,
         seed: 5,
     };
-    let result = run_job(job, &CrowdParams::default()).unwrap();
+    let plan = StudyPlan::new(1, 5, &CrowdParams::default()).unwrap();
+    let result = plan.run_job(job, &mut RunWorkspace::default()).unwrap();
     let dir = std::env::temp_dir().join("footbridge-cli-study-merge");
     std::fs::create_dir_all(&dir).unwrap();
     let shard = dir.join("shard-0-of-1.json");

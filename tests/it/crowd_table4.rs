@@ -6,7 +6,10 @@
 //! 12 cells (README, `footbridge study`).
 
 use footbridge_crowd::crowd::CrowdParams;
-use footbridge_crowd::study::{run_job, summarize, StudyJob};
+use footbridge_crowd::study::{summarize, JobResult, StudyJob, StudyPlan};
+
+/// The study's seed in these tests.
+const SEED: u64 = 7_000;
 
 fn cells(width_index: usize, density_index: usize, runs: usize) -> Vec<StudyJob> {
     (0..runs)
@@ -14,9 +17,15 @@ fn cells(width_index: usize, density_index: usize, runs: usize) -> Vec<StudyJob>
             width_index,
             density_index,
             run,
-            seed: 7_000 + run as u64,
+            seed: SEED,
         })
         .collect()
+}
+
+/// `jobs` of a study of `runs` runs per cell with `params`.
+fn run_jobs(jobs: &[StudyJob], runs: usize, params: &CrowdParams) -> Vec<JobResult> {
+    let plan = StudyPlan::new(runs, SEED, params).unwrap();
+    plan.run_jobs(jobs, 1, &|_, _, _| {}).unwrap()
 }
 
 /// The study summary of `runs` runs of one cell with `params`.
@@ -26,11 +35,11 @@ fn cell_summary(
     runs: usize,
     params: &CrowdParams,
 ) -> footbridge_crowd::study::StudySummary {
-    let results: Vec<_> = cells(width_index, density_index, runs)
-        .iter()
-        .map(|&j| run_job(j, params).unwrap())
-        .collect();
-    summarize(&results)
+    summarize(&run_jobs(
+        &cells(width_index, density_index, runs),
+        runs,
+        params,
+    ))
 }
 
 #[test]
@@ -38,7 +47,7 @@ fn low_density_cells_match_table4() {
     let params = CrowdParams::default();
     let mut jobs = cells(0, 0, 4); // B 1.5, ρ 0.3: Table 4 1.6509 Hz, 0.0931 Hz
     jobs.extend(cells(1, 0, 3)); // B 2.7, ρ 0.3: Table 4 1.7894 Hz, 0.1042 Hz
-    let results: Vec<_> = jobs.iter().map(|&j| run_job(j, &params).unwrap()).collect();
+    let results = run_jobs(&jobs, 4, &params);
     // the B = 2.7 m runs also give both study bridges' time-domain peak
     for r in results.iter().filter(|r| r.width_m == 2.7) {
         assert_eq!(r.a_max_m_s2.len(), 2);

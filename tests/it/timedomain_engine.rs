@@ -3,7 +3,9 @@
 //! trajectories from any model, determinism and run independence.
 
 use footbridge_crowd::bridge::{Footbridge, Mode, ModeShape};
-use footbridge_crowd::simulate::{aggregate, parse_simulate_json, run_one, simulate, RunWorkspace};
+use footbridge_crowd::simulate::{
+    aggregate, parse_simulate_json, simulate, RunWorkspace, SimulatePlan,
+};
 use footbridge_crowd::timedomain::{
     Engine, EngineWorkspace, RecordWindow, Recording, WalkerLoad, WalkerLoads,
 };
@@ -218,15 +220,16 @@ fn runs_split_any_way_give_the_same_report() {
     // run depends only on (input, density, run), and aggregate sorts by run.
     let input = parse_simulate_json(SMALL).unwrap();
     let whole = simulate(&input, |_| {}).unwrap();
+    let plan = SimulatePlan::new(input.clone());
     for (d, _) in input.assess.loads.iter().enumerate() {
         let runs: Vec<_> = (0..input.runs)
             .rev()
-            .map(|r| run_one(&input, d, r, &mut RunWorkspace::default()).unwrap())
+            .map(|r| plan.run(d, r, &mut RunWorkspace::default()).unwrap())
             .collect();
         // through JSON, as a worker would hand them back
         let text = serde_json::to_string(&runs).unwrap();
         let back: Vec<footbridge_crowd::simulate::RunResult> = serde_json::from_str(&text).unwrap();
-        let split = aggregate(&input, d, &back);
+        let split = aggregate(&plan, d, &back);
         for (m, mode) in whole.modes.iter().enumerate() {
             assert_eq!(
                 serde_json::to_string(&mode.results[d]).unwrap(),
@@ -243,11 +246,12 @@ fn report_of_a_subset_of_runs_is_that_density_of_the_whole_report() {
     use footbridge_crowd::simulate::report_from_runs;
     let input = parse_simulate_json(SMALL).unwrap();
     let whole = simulate(&input, |_| {}).unwrap();
+    let plan = SimulatePlan::new(input);
     let runs: Vec<_> = [2, 0, 1]
         .iter()
-        .map(|&r| run_one(&input, 1, r, &mut RunWorkspace::default()).unwrap())
+        .map(|&r| plan.run(1, r, &mut RunWorkspace::default()).unwrap())
         .collect();
-    let partial = report_from_runs(&input, &runs);
+    let partial = report_from_runs(&plan, &runs);
     for (whole_mode, partial_mode) in whole.modes.iter().zip(&partial.modes) {
         assert_eq!(partial_mode.results.len(), 1);
         assert_eq!(
@@ -255,5 +259,5 @@ fn report_of_a_subset_of_runs_is_that_density_of_the_whole_report() {
             serde_json::to_string(&partial_mode.results[0]).unwrap()
         );
     }
-    assert!(report_from_runs(&input, &[]).modes[0].results.is_empty());
+    assert!(report_from_runs(&plan, &[]).modes[0].results.is_empty());
 }

@@ -42,12 +42,14 @@ const CROWD_INPUT: &str = include_str!("../fixtures/crowd_short.input.json");
 const CROWD_RUN_PATH: &str = "tests/fixtures/crowd_short.run-1-1.json";
 
 /// The native half of the worker check (`tests/web_worker.rs`): run 1 of
-/// density 1 of the short crowd simulation, as `run_one` computes it natively.
+/// density 1 of the short crowd simulation, as `SimulatePlan::run` computes it natively.
 #[test]
 fn native_crowd_run_matches_fixture() {
-    use footbridge_crowd::simulate::{run_one, RunWorkspace};
+    use footbridge_crowd::simulate::{RunWorkspace, SimulatePlan};
     let input = parse_simulate_json(CROWD_INPUT).unwrap();
-    let run = run_one(&input, 1, 1, &mut RunWorkspace::default()).unwrap();
+    let run = SimulatePlan::new(input)
+        .run(1, 1, &mut RunWorkspace::default())
+        .unwrap();
     let run = serde_json::to_value(run).unwrap();
     if std::env::var_os("UPDATE_FIXTURES").is_some() {
         std::fs::write(CROWD_RUN_PATH, serde_json::to_string(&run).unwrap() + "\n").unwrap();

@@ -5,7 +5,7 @@ use super::render::{markdown, table4_csv};
 use super::Args;
 use footbridge_crowd::crowd::CrowdParams;
 use footbridge_crowd::error::{Error, Range};
-use footbridge_crowd::study::{run_jobs, shard, study_jobs, summarize, JobResult};
+use footbridge_crowd::study::{shard, study_jobs, summarize, JobResult, StudyPlan};
 use serde_json::{json, Value};
 use std::path::Path;
 use std::time::Instant;
@@ -81,7 +81,7 @@ pub fn run_study(args: &Args) -> Result<Value, Error> {
             (shard(&all, i, n), Some(format!("shard-{i}-of-{n}.json")))
         }
     };
-    let params = CrowdParams::default();
+    let plan = StudyPlan::new(runs, seed, &CrowdParams::default())?;
     let started = Instant::now();
     let progress = |done: usize, total: usize, r: &JobResult| {
         eprintln!(
@@ -93,7 +93,7 @@ pub fn run_study(args: &Args) -> Result<Value, Error> {
             started.elapsed().as_secs_f64()
         );
     };
-    let results = run_jobs(&jobs, &params, threads, &progress)?;
+    let results = plan.run_jobs(&jobs, threads, &progress)?;
     let elapsed = started.elapsed().as_secs_f64();
     match shard_name {
         Some(name) => {

@@ -4,12 +4,24 @@
 //! statistics. Not the crowd itself (see [`crate::crowd`]).
 
 use crate::crowd::stats::{on_deck_counts, peak_occupancy_window, window_stats};
-use crate::crowd::{
-    run_stats, simulate as simulate_crowd, CrowdParams, CrowdScenario, OccupancyStats,
-};
+use crate::crowd::{run_stats, simulate as simulate_crowd, CrowdParams, CrowdScenario, RunStats};
 use crate::error::Error;
 use crate::timedomain::{RecordWindow, WalkerLoads};
 use rand::Rng;
+use serde::{Deserialize, Serialize};
+
+/// What one crowd run says of itself (paper §3.1-3.2): its statistics over
+/// the recording window (T_full; `full_occupancy_s` 0 when it had none) with
+/// the step frequencies in the Table 4 bins, and how the crowd run went.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CrowdRunStats {
+    #[serde(flatten)]
+    pub stats: RunStats,
+    /// Simulated agent-seconds of the crowd run.
+    pub agent_seconds: f64,
+    /// False if the crowd run hit its time limit before everyone crossed.
+    pub completed: bool,
+}
 
 /// Checks that the crowd model accepts this deck and density (errors name the field).
 pub fn check_scenario(
@@ -27,18 +39,19 @@ pub fn check_scenario(
     Ok(scenario)
 }
 
-/// Simulates the crowd (seed drawn from `rng`), and returns its loads with
-/// phases from `rng`, the recording window (T_full, or the run's fullest
-/// stretch if it never reached 95 % of ρBL) and the run's statistics.
+/// Simulates the crowd with `params` (seed drawn from `rng`), and returns
+/// its loads with phases from `rng`, the recording window (T_full, or the
+/// run's fullest stretch if it never reached 95 % of ρBL) and the run's statistics.
 pub fn crowd_loads(
     length_m: f64,
     width_m: f64,
     density_ped_m2: f64,
     force_amplitude_n: f64,
+    params: &CrowdParams,
     rng: &mut impl Rng,
-) -> Result<(WalkerLoads, RecordWindow, OccupancyStats), Error> {
+) -> Result<(WalkerLoads, RecordWindow, CrowdRunStats), Error> {
     let scenario = check_scenario(length_m, width_m, density_ped_m2)?;
-    let run = simulate_crowd(&scenario, &CrowdParams::default(), rng.random::<u64>())?;
+    let run = simulate_crowd(&scenario, params, rng.random::<u64>())?;
     let stats = run_stats(&scenario, &run.trajectories);
     // T_full; a run whose deck never holds 95 % of ρBL (the crowd's flow
     // saturates just below ρ, e.g. 2 of 20 runs at B 2.7 m, ρ 1.5) is
@@ -61,5 +74,10 @@ pub fn crowd_loads(
         start_sample: stats.full_from_sample,
         end_sample: stats.full_to_sample,
     };
-    Ok((loads, window, stats.occupancy))
+    let own = CrowdRunStats {
+        stats,
+        agent_seconds: run.agent_seconds,
+        completed: run.completed,
+    };
+    Ok((loads, window, own))
 }

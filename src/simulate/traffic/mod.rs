@@ -14,8 +14,8 @@ use crate::error::Error;
 pub fn check_traffic(input: &SimulateInput) -> Result<(), Error> {
     if input.traffic == TrafficModel::Crowd {
         let bridge = &input.assess.bridge;
-        for schedule in &input.density_schedules() {
-            crowd::check_scenario(bridge.length_m, bridge.width_m, schedule.density_ped_m2)?;
+        for load in &input.assess.loads {
+            crowd::check_scenario(bridge.length_m, bridge.width_m, load.density_ped_m2)?;
         }
     }
     Ok(())
