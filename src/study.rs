@@ -154,8 +154,9 @@ impl StudyPlan {
     }
 
     /// Runs one job: its width's request's run of its density, reduced to
-    /// the study's numbers ([`job_result`]). An error names the job's field
-    /// that is not of this study.
+    /// the study's numbers (the crowd's own statistics; for a B = 2.7 m run
+    /// with a T_full, each study bridge's a_max). An error names the job's
+    /// field that is not of this study.
     pub fn run_job(&self, job: StudyJob, workspace: &mut RunWorkspace) -> Result<JobResult, Error> {
         let plan = self
             .widths
