@@ -2,15 +2,20 @@
 //! and prints our Table 4 beside the paper's.
 //!
 //! cargo run --release --example calibrate -- [--runs N] [--threads N]
-//!     [--cells all|lo|B:RHO,...] [--width B] [--set name=value ...]
+//!     [--cells all|lo|B:RHO,...] [--width B] [--seed S] [--set name=value ...]
 //!
 //! `--width B` runs the cells' densities on a walkway B wide instead of their
-//! Table 4 width, beside M-GESM's interpolation of Table 4 at B.
+//! Table 4 width, beside M-GESM's interpolation of Table 4 at B. Run r of
+//! density d is the crowd run of `simulate`'s stream of (S, d, r), so with
+//! the default parameters it is run r of the study's cell (`footbridge study
+//! --seed S`, 1 unless given).
 
 use footbridge_crowd::crowd::stats::for_each_deck_sample;
-use footbridge_crowd::crowd::{run_stats, simulate, CrowdParams, CrowdScenario};
+use footbridge_crowd::crowd::{run_stats, CrowdParams, CrowdScenario};
 use footbridge_crowd::parallel::map_in_order;
 use footbridge_crowd::signal::histogram::{BinSet, Histogram};
+use footbridge_crowd::simulate::streams::run_rng;
+use footbridge_crowd::simulate::traffic::crowd::crowd_run;
 use footbridge_crowd::spectral::mgesm::{
     step_pdf, TABLE4_DENSITIES, TABLE4_MEAN_HZ, TABLE4_STD_HZ, TABLE4_WIDTHS,
 };
@@ -20,6 +25,7 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut runs = 2usize;
     let mut threads = 2usize;
+    let mut seed = 1u64;
     let mut width: Option<f64> = None;
     let mut cells: Vec<(usize, usize)> = (0..3).flat_map(|w| (0..4).map(move |d| (w, d))).collect();
     let mut params = serde_json::to_value(CrowdParams::default()).unwrap();
@@ -28,6 +34,7 @@ fn main() {
         match args[i].as_str() {
             "--runs" => runs = args[i + 1].parse().unwrap(),
             "--threads" => threads = args[i + 1].parse().unwrap(),
+            "--seed" => seed = args[i + 1].parse().unwrap(),
             "--width" => width = Some(args[i + 1].parse().unwrap()),
             "--cells" => {
                 if args[i + 1] != "all" {
@@ -51,19 +58,24 @@ fn main() {
     let params: CrowdParams = serde_json::from_value(params).unwrap();
     let width_of = |w: usize| width.unwrap_or(TABLE4_WIDTHS[w]);
     params.validate().unwrap();
-    let jobs: Vec<(usize, usize, u64)> = cells
+    let jobs: Vec<(usize, usize, usize)> = cells
         .iter()
-        .flat_map(|&(w, d)| (0..runs as u64).map(move |s| (w, d, s)))
+        .flat_map(|&(w, d)| (0..runs).map(move |r| (w, d, r)))
         .collect();
     let started = std::time::Instant::now();
     let results = map_in_order(
         &jobs,
         threads,
         || (),
-        |&(w, d, seed), _| {
-            let sc = CrowdScenario::new(60.0, width_of(w), TABLE4_DENSITIES[d])?;
+        |&(w, d, r), _| {
             let t0 = std::time::Instant::now();
-            let run = simulate(&sc, &params, seed + 1000 * (w * 4 + d) as u64)?;
+            let (sc, run) = crowd_run(
+                60.0,
+                width_of(w),
+                TABLE4_DENSITIES[d],
+                &params,
+                &mut run_rng(seed, d, r),
+            )?;
             let cpu = t0.elapsed().as_secs_f64();
             let st = run_stats(&sc, &run.trajectories);
             let between = between_agent_variance(

@@ -4,7 +4,9 @@
 //! statistics. Not the crowd itself (see [`crate::crowd`]).
 
 use crate::crowd::stats::{on_deck_counts, peak_occupancy_window, window_stats};
-use crate::crowd::{run_stats, simulate as simulate_crowd, CrowdParams, CrowdScenario, RunStats};
+use crate::crowd::{
+    run_stats, simulate as simulate_crowd, CrowdParams, CrowdRun, CrowdScenario, RunStats,
+};
 use crate::error::Error;
 use crate::timedomain::{RecordWindow, WalkerLoads};
 use rand::Rng;
@@ -39,7 +41,21 @@ pub fn check_scenario(
     Ok(scenario)
 }
 
-/// Simulates the crowd with `params` (seed drawn from `rng`), and returns
+/// The crowd run of a run's stream `rng`: the crowd on the deck at
+/// `density_ped_m2` with `params`, its seed the stream's first draw.
+pub fn crowd_run(
+    length_m: f64,
+    width_m: f64,
+    density_ped_m2: f64,
+    params: &CrowdParams,
+    rng: &mut impl Rng,
+) -> Result<(CrowdScenario, CrowdRun), Error> {
+    let scenario = check_scenario(length_m, width_m, density_ped_m2)?;
+    let run = simulate_crowd(&scenario, params, rng.random::<u64>())?;
+    Ok((scenario, run))
+}
+
+/// Simulates the crowd with `params` ([`crowd_run`]), and returns
 /// its loads with phases from `rng`, the recording window (T_full, or the
 /// run's fullest stretch if it never reached 95 % of ρBL) and the run's statistics.
 pub fn crowd_loads(
@@ -50,8 +66,7 @@ pub fn crowd_loads(
     params: &CrowdParams,
     rng: &mut impl Rng,
 ) -> Result<(WalkerLoads, RecordWindow, CrowdRunStats), Error> {
-    let scenario = check_scenario(length_m, width_m, density_ped_m2)?;
-    let run = simulate_crowd(&scenario, params, rng.random::<u64>())?;
+    let (scenario, run) = crowd_run(length_m, width_m, density_ped_m2, params, rng)?;
     let stats = run_stats(&scenario, &run.trajectories);
     // T_full; a run whose deck never holds 95 % of ρBL (the crowd's flow
     // saturates just below ρ, e.g. 2 of 20 runs at B 2.7 m, ρ 1.5) is
