@@ -4,9 +4,12 @@
 //! [`ErrorKind`] says whose it is (the user's input or command line, the file
 //! system, or a defect of this program), `field` names what is wrong as a JSON
 //! path (`bridge.modes[0].damping_ratio`) or an option (`--runs`), and
-//! `message` says what is allowed. Both boundaries (CLI, wasm) print the same
-//! envelope, `{"error": {"kind", "field", "message"}}`; nothing panics on bad
-//! input. This floor imports nothing of the crate.
+//! `message` says what is allowed. A document's checks gather every error
+//! among the fields they can check independently into [`Errors`] (with
+//! [`AllOk`]), so one call names every bad field. Both boundaries (CLI, wasm)
+//! print the same envelope, `{"error": {"kind", "field", "message"}, "errors":
+//! [...]}`: the first error and all of them; nothing panics on bad input. This
+//! floor imports nothing of the crate.
 
 use serde::Serialize;
 use std::fmt;
@@ -82,10 +85,169 @@ impl fmt::Display for Error {
 
 impl std::error::Error for Error {}
 
-/// The error envelope both boundaries emit: `{"error": {"kind", "field", "message"}}`.
+/// Every error of one document (at least one), in the order its fields are
+/// checked; the first is the one a single-error caller gets (`?` turns
+/// `Errors` into that [`Error`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Errors {
+    first: Error,
+    rest: Vec<Error>,
+}
+
+impl Errors {
+    /// The errors of `list` in order, `None` if it is empty.
+    pub fn from_vec(list: Vec<Error>) -> Option<Errors> {
+        let mut list = list.into_iter();
+        list.next().map(|first| Errors {
+            first,
+            rest: list.collect(),
+        })
+    }
+
+    /// The first error, the one the `error` of the envelope shows.
+    pub fn first(&self) -> &Error {
+        &self.first
+    }
+
+    /// How many errors there are (at least one).
+    pub fn count(&self) -> usize {
+        1 + self.rest.len()
+    }
+
+    /// The errors in order.
+    pub fn iter(&self) -> impl Iterator<Item = &Error> {
+        std::iter::once(&self.first).chain(&self.rest)
+    }
+
+    /// The field each error names, in order.
+    pub fn fields(&self) -> Vec<&str> {
+        self.iter().map(|e| e.field.as_str()).collect()
+    }
+
+    /// Each error turned by `f` (the CLI makes the chart's range usage errors of its options).
+    pub fn map(self, f: impl Fn(Error) -> Error) -> Errors {
+        Errors {
+            first: f(self.first),
+            rest: self.rest.into_iter().map(f).collect(),
+        }
+    }
+
+    /// These errors, then `more`.
+    fn append(&mut self, more: Errors) {
+        self.rest.push(more.first);
+        self.rest.extend(more.rest);
+    }
+}
+
+impl From<Error> for Errors {
+    fn from(first: Error) -> Self {
+        Errors {
+            first,
+            rest: Vec::new(),
+        }
+    }
+}
+
+impl From<Errors> for Error {
+    /// The first error, for callers that report one.
+    fn from(errors: Errors) -> Self {
+        errors.first
+    }
+}
+
+impl Serialize for Errors {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(self.iter())
+    }
+}
+
+/// `a` and `b`, or the errors of both, `a`'s first.
+fn both<A, B>(a: Result<A, Errors>, b: Result<B, Errors>) -> Result<(A, B), Errors> {
+    match (a, b) {
+        (Ok(a), Ok(b)) => Ok((a, b)),
+        (Err(mut errors), Err(more)) => {
+            errors.append(more);
+            Err(errors)
+        }
+        (Err(errors), Ok(_)) | (Ok(_), Err(errors)) => Err(errors),
+    }
+}
+
+/// The results of checks that do not depend on one another, combined: every
+/// value, or every error among them in order (a tuple of up to 8 results, or
+/// a `Vec` of them; each with an [`Error`] or [`Errors`]).
+pub trait AllOk {
+    type Values;
+    fn all_ok(self) -> Result<Self::Values, Errors>;
+}
+
+impl<T, E: Into<Errors>> AllOk for Vec<Result<T, E>> {
+    type Values = Vec<T>;
+    fn all_ok(self) -> Result<Vec<T>, Errors> {
+        let mut values = Vec::with_capacity(self.len());
+        let mut errors: Option<Errors> = None;
+        for result in self {
+            match (result, errors.as_mut()) {
+                (Ok(value), _) => values.push(value),
+                (Err(error), None) => errors = Some(error.into()),
+                (Err(error), Some(errors)) => errors.append(error.into()),
+            }
+        }
+        errors.map_or(Ok(values), Err)
+    }
+}
+
+/// `(a, (b, (c, ())))` of the results `a, b, c`, all their errors in order.
+macro_rules! nested_results {
+    () => { Ok(()) };
+    ($first:ident $(, $rest:ident)*) => {
+        both($first.map_err(Into::into), nested_results!($($rest),*))
+    };
+}
+
+/// The pattern `(a, (b, (c, ())))`.
+macro_rules! nested_pattern {
+    () => { () };
+    ($first:ident $(, $rest:ident)*) => { ($first, nested_pattern!($($rest),*)) };
+}
+
+macro_rules! all_ok_for_tuple {
+    ($($value:ident $error:ident $name:ident),+) => {
+        impl<$($value, $error: Into<Errors>),+> AllOk for ($(Result<$value, $error>,)+) {
+            type Values = ($($value,)+);
+            fn all_ok(self) -> Result<Self::Values, Errors> {
+                let ($($name,)+) = self;
+                let nested_pattern!($($name),+) = nested_results!($($name),+)?;
+                Ok(($($name,)+))
+            }
+        }
+    };
+}
+
+all_ok_for_tuple!(A EA a, B EB b);
+all_ok_for_tuple!(A EA a, B EB b, C EC c);
+all_ok_for_tuple!(A EA a, B EB b, C EC c, D ED d);
+all_ok_for_tuple!(A EA a, B EB b, C EC c, D ED d, E EE e);
+all_ok_for_tuple!(A EA a, B EB b, C EC c, D ED d, E EE e, F EF f);
+all_ok_for_tuple!(A EA a, B EB b, C EC c, D ED d, E EE e, F EF f, G EG g);
+all_ok_for_tuple!(A EA a, B EB b, C EC c, D ED d, E EE e, F EF f, G EG g, H EH h);
+
+/// The error envelope both boundaries emit: `{"error": {"kind", "field",
+/// "message"}, "errors": [...]}`, `error` the first of `errors`.
 #[derive(Debug, Serialize)]
 pub struct ErrorEnvelope<'a> {
     pub error: &'a Error,
+    pub errors: &'a Errors,
+}
+
+impl<'a> ErrorEnvelope<'a> {
+    /// The envelope of `errors`.
+    pub fn of(errors: &'a Errors) -> Self {
+        ErrorEnvelope {
+            error: errors.first(),
+            errors,
+        }
+    }
 }
 
 /// An allowed interval for a number, with its unit, that phrases its own message.
@@ -183,6 +345,11 @@ impl Range {
         }
     }
 
+    /// `value` checked if present (`None` if absent: the caller's default).
+    pub fn check_optional(&self, field: &str, value: Option<f64>) -> Result<Option<f64>, Error> {
+        value.map(|v| self.check(field, Some(v))).transpose()
+    }
+
     /// `value` if it is a whole number in range; otherwise an input error naming `field`.
     pub fn check_whole(&self, field: &str, value: Option<f64>) -> Result<u64, Error> {
         let whole = || format!("must be a whole number in {}", self.describe());
@@ -244,7 +411,77 @@ mod tests {
         let error = Error::internal("(report)", "non-finite a_max");
         assert_eq!(error.kind, ErrorKind::Internal);
         assert!(error.message.contains("please report it"));
-        let json = serde_json::to_string(&ErrorEnvelope { error: &error }).unwrap();
+        let errors = Errors::from(error);
+        let json = serde_json::to_string(&ErrorEnvelope::of(&errors)).unwrap();
         assert!(json.starts_with(r#"{"error":{"kind":"internal","field":"(report)""#));
+    }
+
+    fn bad(field: &str) -> Error {
+        Error::input(field, "bad")
+    }
+
+    #[test]
+    fn all_ok_gives_every_value_when_no_check_failed() {
+        let checks = (
+            Ok::<_, Error>(1),
+            Ok::<_, Errors>("two"),
+            Ok::<_, Error>(3.0),
+        );
+        assert_eq!(checks.all_ok(), Ok((1, "two", 3.0)));
+        let list: Vec<Result<u8, Error>> = vec![Ok(1), Ok(2)];
+        assert_eq!(list.all_ok(), Ok(vec![1, 2]));
+        assert_eq!(Vec::<Result<u8, Error>>::new().all_ok(), Ok(vec![]));
+    }
+
+    #[test]
+    fn all_ok_gathers_every_error_in_order() {
+        // two failed checks of three, one of them itself two errors: three errors, in order
+        let mut two = Errors::from(bad("b"));
+        two.append(Errors::from(bad("c")));
+        let checks = (
+            Err::<u8, _>(bad("a")),
+            Ok::<u8, Error>(7),
+            Err::<u8, _>(two),
+        );
+        let errors = checks.all_ok().unwrap_err();
+        assert_eq!(errors.fields(), ["a", "b", "c"]);
+        assert_eq!(errors.count(), 3);
+        assert_eq!(errors.first(), &bad("a"));
+        let eight = (
+            Ok::<u8, Error>(0),
+            Err::<u8, _>(bad("1")),
+            Ok::<u8, Error>(2),
+            Ok::<u8, Error>(3),
+            Ok::<u8, Error>(4),
+            Ok::<u8, Error>(5),
+            Ok::<u8, Error>(6),
+            Err::<u8, _>(bad("7")),
+        );
+        assert_eq!(eight.all_ok().unwrap_err().fields(), ["1", "7"]);
+        let list = vec![Err(bad("x")), Ok(1), Err(bad("y")), Err(bad("z"))];
+        assert_eq!(list.all_ok().unwrap_err().fields(), ["x", "y", "z"]);
+    }
+
+    #[test]
+    fn one_error_callers_get_the_first() {
+        fn one() -> Result<(), Error> {
+            (Err::<(), _>(bad("first")), Err::<(), _>(bad("second"))).all_ok()?;
+            Ok(())
+        }
+        assert_eq!(one().unwrap_err().field, "first");
+    }
+
+    #[test]
+    fn the_envelope_holds_the_first_and_all() {
+        let errors = vec![Err::<(), _>(bad("a")), Err(bad("b"))]
+            .all_ok()
+            .unwrap_err();
+        let json = serde_json::to_string(&ErrorEnvelope::of(&errors)).unwrap();
+        let a = r#"{"kind":"input","field":"a","message":"bad"}"#;
+        let b = r#"{"kind":"input","field":"b","message":"bad"}"#;
+        assert_eq!(json, format!(r#"{{"error":{a},"errors":[{a},{b}]}}"#));
+        let usage = errors.map(|e| Error::usage(format!("--{}", e.field), e.message));
+        assert_eq!(usage.fields(), ["--a", "--b"]);
+        assert_eq!(usage.first().kind, ErrorKind::Usage);
     }
 }
