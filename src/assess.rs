@@ -5,7 +5,7 @@
 //! lateral checks) and none of the vertical-only ones.
 
 use crate::bridge::{Direction, Footbridge, Mode};
-use crate::error::Error;
+use crate::error::{AllOk, Error, Errors};
 use crate::guidelines::classes::ComfortClass;
 use crate::guidelines::verdict::VerdictResult;
 use crate::guidelines::{
@@ -479,22 +479,32 @@ pub struct ChartRange {
 pub const MAX_CHART_POINTS: usize = 5000;
 
 impl ChartRange {
-    /// Checks the sweep: 0 < from < to ≤ 50 Hz, 2 to 5000 points.
+    /// Checks the sweep: 0 < from < to ≤ 50 Hz, 2 to 5000 points: the first error.
     pub fn new(from_hz: f64, to_hz: f64, points: usize) -> Result<Self, Error> {
-        let from_hz = FREQUENCY_RANGE.check("from", Some(from_hz))?;
-        let to_hz = FREQUENCY_RANGE.check("to", Some(to_hz))?;
-        if to_hz <= from_hz {
-            return Err(Error::input(
+        Ok(Self::new_all(from_hz, to_hz, points)?)
+    }
+
+    /// [`ChartRange::new`] with every error: `from`, `to` (above `from` when
+    /// both are good), `points`.
+    pub fn new_all(from_hz: f64, to_hz: f64, points: usize) -> Result<Self, Errors> {
+        let from = FREQUENCY_RANGE.check("from", Some(from_hz));
+        let to = FREQUENCY_RANGE.check("to", Some(to_hz));
+        let ordered = match (&from, &to) {
+            (Ok(from_hz), Ok(to_hz)) if to_hz <= from_hz => Err(Error::input(
                 "to",
                 format!("{to_hz} Hz must be above from = {from_hz} Hz"),
-            ));
-        }
-        if !(2..=MAX_CHART_POINTS).contains(&points) {
-            return Err(Error::input(
+            )),
+            _ => Ok(()),
+        };
+        let points = if (2..=MAX_CHART_POINTS).contains(&points) {
+            Ok(points)
+        } else {
+            Err(Error::input(
                 "points",
                 format!("{points} is out of range: allowed 2 to {MAX_CHART_POINTS}"),
-            ));
-        }
+            ))
+        };
+        let (from_hz, to_hz, (), points) = (from, to, ordered, points).all_ok()?;
         Ok(ChartRange {
             from_hz,
             to_hz,

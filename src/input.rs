@@ -1,9 +1,11 @@
-//! The assessment input: JSON → validated domain values, or an [`Error`]
-//! naming the field and the allowed range. Every number is checked for
-//! presence, finiteness and range here, so the physics never sees bad data.
+//! The assessment input: JSON → validated domain values, or the [`Errors`]
+//! of every bad field, each naming the field and the allowed range. Every
+//! number is checked for presence, finiteness and range here, so the physics
+//! never sees bad data. A document that does not parse (invalid JSON, an
+//! unknown key, a value of the wrong type) is one error.
 
 use crate::bridge::{Direction, Footbridge, Mode, ModeShape};
-use crate::error::{Error, Range};
+use crate::error::{AllOk, Error, Errors, Range};
 use crate::guidelines::classes::TrafficClass;
 use crate::guidelines::setra::{self, ComfortLevel, SetraClass, SetraRequest};
 use crate::guidelines::uk_na::{self, UkNaClass, UkNaRequest};
@@ -161,8 +163,13 @@ pub use crate::guidelines::uk_na::{
     K4_RANGE as UK_NA_K4_RANGE,
 };
 
-/// Parses and validates an assessment request from JSON text.
+/// Parses and validates an assessment request from JSON text: the first error.
 pub fn parse_assess_json(text: &str) -> Result<AssessInput, Error> {
+    Ok(parse_assess_json_all(text)?)
+}
+
+/// Parses and validates an assessment request from JSON text: every error.
+pub fn parse_assess_json_all(text: &str) -> Result<AssessInput, Errors> {
     let mut de = serde_json::Deserializer::from_str(text);
     let raw: RawInput = serde_path_to_error::deserialize(&mut de).map_err(path_error)?;
     de.end()
@@ -170,8 +177,13 @@ pub fn parse_assess_json(text: &str) -> Result<AssessInput, Error> {
     validate(raw)
 }
 
-/// Parses and validates an assessment request from an already parsed JSON value.
+/// Parses and validates an assessment request from an already parsed JSON value: the first error.
 pub fn parse_assess_value(value: serde_json::Value) -> Result<AssessInput, Error> {
+    Ok(parse_assess_value_all(value)?)
+}
+
+/// Parses and validates an assessment request from an already parsed JSON value: every error.
+pub fn parse_assess_value_all(value: serde_json::Value) -> Result<AssessInput, Errors> {
     let raw: RawInput = serde_path_to_error::deserialize(value).map_err(path_error)?;
     validate(raw)
 }
@@ -195,7 +207,14 @@ fn path_error(e: serde_path_to_error::Error<serde_json::Error>) -> Error {
     }
 }
 
-fn validate(mut raw: RawInput) -> Result<AssessInput, Error> {
+/// Every field of `raw` checked, every error gathered in the schema's order:
+/// the bridge, the constants, the loads, the codes, the remedies. Skipped
+/// while a field they need is bad (the document fails on that field's error):
+/// `traffic_classes` (their densities need the deck's area, `bridge.length_m`
+/// × `bridge.width_m`), the UK NA lateral check's need of
+/// `bridge.mass_per_m_kg` (the bridge and `codes`), and the dampers
+/// `bridge.modes[i].tmd` (the bridge: the span, the mode's shape and direction).
+fn validate(mut raw: RawInput) -> Result<AssessInput, Errors> {
     let raw_remedies = remedies::RawRemedies {
         target: raw.target.take(),
         pedestrian_mass: raw.pedestrian_mass.take(),
@@ -207,39 +226,51 @@ fn validate(mut raw: RawInput) -> Result<AssessInput, Error> {
             .map(|modes| modes.iter_mut().map(|m| m.tmd.take()).collect())
             .unwrap_or_default(),
     };
-    let bridge = validate_bridge(raw.bridge)?;
-    let constants = Constants {
-        force_amplitude_n: match raw.force_amplitude_n {
-            None => Constants::default().force_amplitude_n,
-            v => FORCE_RANGE.check("force_amplitude_n", v)?,
-        },
-        separation_m: match raw.separation_m {
-            None => Constants::default().separation_m,
-            v => SEPARATION_RANGE.check("separation_m", v)?,
-        },
-        peak_crossings: match raw.peak_crossings {
-            None => Constants::default().peak_crossings,
-            v => CROSSINGS_RANGE.check("peak_crossings", v)?,
-        },
-        lock_in_coefficient_n_s_m: match raw.lock_in_coefficient_n_s_m {
-            None => Constants::default().lock_in_coefficient_n_s_m,
-            v => LOCK_IN_COEFFICIENT_RANGE.check("lock_in_coefficient_n_s_m", v)?,
-        },
+    let deck_area_m2 = raw.bridge.as_ref().and_then(deck_area_m2);
+    let bridge = validate_bridge(raw.bridge.take());
+    let constants = validate_constants(&raw);
+    let loads = validate_loads(raw.densities_ped_m2, raw.traffic_classes, deck_area_m2);
+    let codes = validate_codes(raw.codes);
+    let lateral_bridge_mass = match (&bridge, &codes) {
+        (Ok(bridge), Ok(codes)) => check_lateral_bridge_mass(bridge, codes),
+        _ => Ok(()),
     };
-    let loads = validate_loads(
-        raw.densities_ped_m2,
-        raw.traffic_classes,
-        bridge.deck_area_m2(),
-    )?;
-    let codes = validate_codes(raw.codes)?;
-    check_lateral_bridge_mass(&bridge, &codes)?;
-    let remedies = remedies::validate(raw_remedies, &bridge)?;
+    let remedies = remedies::validate(raw_remedies, bridge.as_ref().ok());
+    let (bridge, constants, loads, codes, (), remedies) = (
+        bridge,
+        constants,
+        loads,
+        codes,
+        lateral_bridge_mass,
+        remedies,
+    )
+        .all_ok()?;
     Ok(AssessInput {
         bridge,
         loads,
         constants,
         codes,
         remedies,
+    })
+}
+
+/// `force_amplitude_n`, `separation_m`, `peak_crossings` and
+/// `lock_in_coefficient_n_s_m`, each its default when absent.
+fn validate_constants(raw: &RawInput) -> Result<Constants, Errors> {
+    let (force, separation, crossings, lock_in) = (
+        FORCE_RANGE.check_optional("force_amplitude_n", raw.force_amplitude_n),
+        SEPARATION_RANGE.check_optional("separation_m", raw.separation_m),
+        CROSSINGS_RANGE.check_optional("peak_crossings", raw.peak_crossings),
+        LOCK_IN_COEFFICIENT_RANGE
+            .check_optional("lock_in_coefficient_n_s_m", raw.lock_in_coefficient_n_s_m),
+    )
+        .all_ok()?;
+    let defaults = Constants::default();
+    Ok(Constants {
+        force_amplitude_n: force.unwrap_or(defaults.force_amplitude_n),
+        separation_m: separation.unwrap_or(defaults.separation_m),
+        peak_crossings: crossings.unwrap_or(defaults.peak_crossings),
+        lock_in_coefficient_n_s_m: lock_in.unwrap_or(defaults.lock_in_coefficient_n_s_m),
     })
 }
 
@@ -268,35 +299,35 @@ fn check_lateral_bridge_mass(bridge: &Footbridge, codes: &DesignCodes) -> Result
 }
 
 /// `codes`: the design codes asked for, each validated by name (absent: none).
-fn validate_codes(raw: Option<RawCodes>) -> Result<DesignCodes, Error> {
+fn validate_codes(raw: Option<RawCodes>) -> Result<DesignCodes, Errors> {
     let Some(raw) = raw else {
         return Ok(DesignCodes::default());
     };
-    Ok(DesignCodes {
-        setra: raw.setra.map(validate_setra).transpose()?,
-        uk_na: raw.uk_na.map(validate_uk_na).transpose()?,
-    })
+    let (setra, uk_na) = (
+        raw.setra.map(validate_setra).transpose(),
+        raw.uk_na.map(validate_uk_na).transpose(),
+    )
+        .all_ok()?;
+    Ok(DesignCodes { setra, uk_na })
 }
 
 /// `codes.setra`: the class (required) and the comfort level required (mean by default).
-fn validate_setra(raw: RawSetra) -> Result<SetraRequest, Error> {
+fn validate_setra(raw: RawSetra) -> Result<SetraRequest, Errors> {
     const CLASSES: &str = "\"I\", \"II\", \"III\", \"IV\"";
     let class = match raw.class.as_deref() {
-        None => {
-            return Err(Error::input(
-                "codes.setra.class",
-                format!("required: one of {CLASSES}"),
-            ))
-        }
+        None => Err(Error::input(
+            "codes.setra.class",
+            format!("required: one of {CLASSES}"),
+        )),
         Some(text) => SetraClass::parse(text).ok_or_else(|| {
             Error::input(
                 "codes.setra.class",
                 format!("\"{text}\" is not a Sétra class: allowed {CLASSES}"),
             )
-        })?,
+        }),
     };
     let required_comfort = match raw.required_comfort.as_deref() {
-        None => setra::DEFAULT_REQUIRED_COMFORT,
+        None => Ok(setra::DEFAULT_REQUIRED_COMFORT),
         Some(text) => ComfortLevel::parse_required(text).ok_or_else(|| {
             Error::input(
                 "codes.setra.required_comfort",
@@ -304,8 +335,9 @@ fn validate_setra(raw: RawSetra) -> Result<SetraRequest, Error> {
                     "\"{text}\" is not a Sétra comfort level: allowed \"maximum\", \"mean\", \"minimum\""
                 ),
             )
-        })?,
+        }),
     };
+    let (class, required_comfort) = (class, required_comfort).all_ok()?;
     Ok(SetraRequest {
         class,
         required_comfort,
@@ -313,45 +345,69 @@ fn validate_setra(raw: RawSetra) -> Result<SetraRequest, Error> {
 }
 
 /// `codes.uk_na`: the class (required) and k₁-k₄ (1.0 each by default), each in its range.
-fn validate_uk_na(raw: RawUkNa) -> Result<UkNaRequest, Error> {
+fn validate_uk_na(raw: RawUkNa) -> Result<UkNaRequest, Errors> {
     const CLASSES: &str = "\"A\", \"B\", \"C\", \"D\" (Table NA.7)";
     let class = match raw.class.as_deref() {
-        None => {
-            return Err(Error::input(
-                "codes.uk_na.class",
-                format!("required: one of {CLASSES}"),
-            ))
-        }
+        None => Err(Error::input(
+            "codes.uk_na.class",
+            format!("required: one of {CLASSES}"),
+        )),
         Some(text) => UkNaClass::parse(text).ok_or_else(|| {
             Error::input(
                 "codes.uk_na.class",
                 format!("\"{text}\" is not a UK NA bridge class: allowed {CLASSES}"),
             )
-        })?,
+        }),
     };
     let factor = |field: &str, range: Range, value: Option<f64>| match value {
         None => Ok(uk_na::FACTOR_DEFAULT),
         v => range.check(&format!("codes.uk_na.{field}"), v),
     };
+    let (class, k1, k2, k3, k4) = (
+        class,
+        factor("k1", UK_NA_K1_RANGE, raw.k1),
+        factor("k2", UK_NA_K2_RANGE, raw.k2),
+        factor("k3", UK_NA_K3_RANGE, raw.k3),
+        factor("k4", UK_NA_K4_RANGE, raw.k4),
+    )
+        .all_ok()?;
     Ok(UkNaRequest {
         class,
-        k1: factor("k1", UK_NA_K1_RANGE, raw.k1)?,
-        k2: factor("k2", UK_NA_K2_RANGE, raw.k2)?,
-        k3: factor("k3", UK_NA_K3_RANGE, raw.k3)?,
-        k4: factor("k4", UK_NA_K4_RANGE, raw.k4)?,
+        k1,
+        k2,
+        k3,
+        k4,
     })
 }
 
-fn validate_bridge(raw: Option<RawBridge>) -> Result<Footbridge, Error> {
+/// The deck's area L·B \[m²\] when both are good (the traffic classes' densities need it).
+fn deck_area_m2(raw: &RawBridge) -> Option<f64> {
+    let length_m = raw.length_m.filter(|&l| LENGTH_RANGE.contains(l))?;
+    let width_m = raw.width_m.filter(|&w| WIDTH_RANGE.contains(w))?;
+    Some(length_m * width_m)
+}
+
+fn validate_bridge(raw: Option<RawBridge>) -> Result<Footbridge, Errors> {
     let raw =
         raw.ok_or_else(|| Error::input("bridge", "required: { length_m, width_m, modes: [...] }"))?;
-    let length_m = LENGTH_RANGE.check("bridge.length_m", raw.length_m)?;
-    let width_m = WIDTH_RANGE.check("bridge.width_m", raw.width_m)?;
-    let mass_per_m_kg = raw
-        .mass_per_m_kg
-        .map(|m| MASS_PER_M_RANGE.check("bridge.mass_per_m_kg", Some(m)))
-        .transpose()?;
-    let raw_modes = raw.modes.ok_or_else(|| {
+    let (length_m, width_m, mass_per_m_kg, modes) = (
+        LENGTH_RANGE.check("bridge.length_m", raw.length_m),
+        WIDTH_RANGE.check("bridge.width_m", raw.width_m),
+        MASS_PER_M_RANGE.check_optional("bridge.mass_per_m_kg", raw.mass_per_m_kg),
+        validate_modes(raw.modes),
+    )
+        .all_ok()?;
+    Ok(Footbridge {
+        mass_per_m_kg,
+        length_m,
+        width_m,
+        modes,
+    })
+}
+
+/// `bridge.modes`: 1 to [`MAX_MODES`] modes, each checked.
+fn validate_modes(raw: Option<Vec<RawMode>>) -> Result<Vec<Mode>, Errors> {
+    let raw_modes = raw.ok_or_else(|| {
         Error::input(
             "bridge.modes",
             "required: a list of 1 to 20 modes (vertical or lateral)",
@@ -361,41 +417,47 @@ fn validate_bridge(raw: Option<RawBridge>) -> Result<Footbridge, Error> {
         return Err(Error::input(
             "bridge.modes",
             format!("{} modes given: allowed 1 to {MAX_MODES}", raw_modes.len()),
-        ));
+        )
+        .into());
     }
-    let modes = raw_modes
+    raw_modes
         .into_iter()
         .enumerate()
         .map(|(i, m)| validate_mode(&format!("bridge.modes[{i}]"), m))
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(Footbridge {
-        mass_per_m_kg,
-        length_m,
-        width_m,
-        modes,
-    })
+        .collect::<Vec<_>>()
+        .all_ok()
 }
 
-fn validate_mode(at: &str, raw: RawMode) -> Result<Mode, Error> {
+fn validate_mode(at: &str, raw: RawMode) -> Result<Mode, Errors> {
     let direction = match raw.direction.as_deref() {
-        None => Direction::Vertical,
+        None => Ok(Direction::Vertical),
         Some(text) => Direction::parse(text).ok_or_else(|| {
             Error::input(
                 format!("{at}.direction"),
                 format!("\"{text}\" is not a mode direction: allowed \"vertical\", \"lateral\""),
             )
-        })?,
+        }),
     };
+    let (direction, frequency_hz, modal_mass_kg, damping_ratio, shape) = (
+        direction,
+        FREQUENCY_RANGE.check(&format!("{at}.frequency_hz"), raw.frequency_hz),
+        MASS_RANGE.check(&format!("{at}.modal_mass_kg"), raw.modal_mass_kg),
+        DAMPING_RANGE.check(&format!("{at}.damping_ratio"), raw.damping_ratio),
+        validate_shape(&format!("{at}.shape"), raw.shape),
+    )
+        .all_ok()?;
     Ok(Mode {
         direction,
-        frequency_hz: FREQUENCY_RANGE.check(&format!("{at}.frequency_hz"), raw.frequency_hz)?,
-        modal_mass_kg: MASS_RANGE.check(&format!("{at}.modal_mass_kg"), raw.modal_mass_kg)?,
-        damping_ratio: DAMPING_RANGE.check(&format!("{at}.damping_ratio"), raw.damping_ratio)?,
-        shape: validate_shape(&format!("{at}.shape"), raw.shape)?,
+        frequency_hz,
+        modal_mass_kg,
+        damping_ratio,
+        shape,
     })
 }
 
-fn validate_shape(at: &str, raw: Option<RawShape>) -> Result<ModeShape, Error> {
+/// A mode's `shape`: a sine or samples; the all-zero check of the samples
+/// runs when every sample is a number.
+fn validate_shape(at: &str, raw: Option<RawShape>) -> Result<ModeShape, Errors> {
     let Some(raw) = raw else {
         return Ok(ModeShape::Sine { half_waves: 1 });
     };
@@ -407,7 +469,8 @@ fn validate_shape(at: &str, raw: Option<RawShape>) -> Result<ModeShape, Error> {
                 Err(Error::input(
                     format!("{at}.sine_half_waves"),
                     format!("{k} is out of range: allowed integers 1 to 20"),
-                ))
+                )
+                .into())
             }
         }
         (None, Some(samples)) => {
@@ -419,48 +482,55 @@ fn validate_shape(at: &str, raw: Option<RawShape>) -> Result<ModeShape, Error> {
                         "{} values given: allowed 3 to {MAX_SHAPE_SAMPLES} (stations from x = 0 to x = L)",
                         samples.len()
                     ),
-                ));
+                )
+                .into());
             }
             let any_number = Range::open(f64::NEG_INFINITY, f64::INFINITY, "");
             let values = samples
                 .into_iter()
                 .enumerate()
                 .map(|(i, v)| any_number.check(&format!("{field}[{i}]"), v))
-                .collect::<Result<Vec<_>, _>>()?;
+                .collect::<Vec<_>>()
+                .all_ok()?;
             if values.iter().all(|v| *v == 0.0) {
                 return Err(Error::input(
                     field,
                     "all values are zero: the mode shape needs a non-zero value",
-                ));
+                )
+                .into());
             }
             Ok(ModeShape::sampled_normalised(&values))
         }
         _ => Err(Error::input(
             at,
             "give exactly one of { \"sine_half_waves\": k } or { \"samples\": [...] }",
-        )),
+        )
+        .into()),
     }
 }
 
+/// `densities_ped_m2` or `traffic_classes` (the paper's four densities when
+/// neither is given), each entry checked; the traffic classes' densities
+/// need the deck's area: without it (a bad length or width, which fails the
+/// document) they are not checked and give no load.
 fn validate_loads(
     densities: Option<Vec<Option<f64>>>,
     classes: Option<Vec<TrafficClass>>,
-    deck_area_m2: f64,
-) -> Result<Vec<LoadCase>, Error> {
-    let loads: Vec<LoadCase> = match (densities, classes) {
-        (Some(_), Some(_)) => {
-            return Err(Error::input(
-                "traffic_classes",
-                "give densities_ped_m2 or traffic_classes, not both",
-            ))
-        }
-        (None, None) => DEFAULT_DENSITIES_PED_M2
+    deck_area_m2: Option<f64>,
+) -> Result<Vec<LoadCase>, Errors> {
+    match (densities, classes) {
+        (Some(_), Some(_)) => Err(Error::input(
+            "traffic_classes",
+            "give densities_ped_m2 or traffic_classes, not both",
+        )
+        .into()),
+        (None, None) => Ok(DEFAULT_DENSITIES_PED_M2
             .iter()
             .map(|&d| LoadCase {
                 density_ped_m2: d,
                 traffic_class: None,
             })
-            .collect(),
+            .collect()),
         (Some(list), None) => {
             check_count("densities_ped_m2", list.len())?;
             list.into_iter()
@@ -473,10 +543,14 @@ fn validate_loads(
                             traffic_class: None,
                         })
                 })
-                .collect::<Result<_, _>>()?
+                .collect::<Vec<_>>()
+                .all_ok()
         }
         (None, Some(list)) => {
             check_count("traffic_classes", list.len())?;
+            let Some(deck_area_m2) = deck_area_m2 else {
+                return Ok(Vec::new());
+            };
             list.into_iter()
                 .enumerate()
                 .map(|(i, tc)| {
@@ -488,10 +562,10 @@ fn validate_loads(
                             traffic_class: Some(tc),
                         })
                 })
-                .collect::<Result<_, _>>()?
+                .collect::<Vec<_>>()
+                .all_ok()
         }
-    };
-    Ok(loads)
+    }
 }
 
 fn check_count(field: &str, len: usize) -> Result<(), Error> {

@@ -4,7 +4,7 @@
 //! input.
 
 use crate::bridge::{Direction, Footbridge, Mode};
-use crate::error::{Error, Range};
+use crate::error::{AllOk, Error, Errors, Range};
 use crate::guidelines::classes::ComfortClass;
 use crate::remedies::pedestrian_mass::{self, PedestrianMassResult, PEDESTRIAN_MASS_KG};
 use crate::remedies::tmd::{TuningPoint, MAX_FREQUENCY_RATIO};
@@ -78,44 +78,28 @@ pub(super) struct RawRemedies {
     pub dampers: Vec<Option<RawTmd>>,
 }
 
-/// Checks the remedies against the validated `bridge`.
-pub(super) fn validate(raw: RawRemedies, bridge: &Footbridge) -> Result<Remedies, Error> {
-    let target = raw.target.map(validate_target).transpose()?;
-    let pedestrian_mass =
-        match (raw.pedestrian_mass, raw.pedestrian_mass_kg) {
-            (None, None) => None,
-            (None, Some(_)) => return Err(Error::input(
-                "pedestrian_mass_kg",
-                "given without pedestrian_mass: add \"pedestrian_mass\": \"include\" or \"auto\"",
-            )),
-            (Some(rule), mass) => {
-                let rule = PedestrianMassRule::parse(&rule).ok_or_else(|| {
-                    Error::input(
-                        "pedestrian_mass",
-                        format!(
-                        "\"{rule}\" is not an option: allowed \"exclude\", \"include\", \"auto\""
-                    ),
-                    )
-                })?;
-                let mass_per_pedestrian_kg = match mass {
-                    None => PEDESTRIAN_MASS_KG,
-                    m => PEDESTRIAN_MASS_RANGE.check("pedestrian_mass_kg", m)?,
-                };
-                Some(PedestrianMass {
-                    rule,
-                    mass_per_pedestrian_kg,
-                })
-            }
-        };
-    let dampers = raw
-        .dampers
-        .into_iter()
-        .enumerate()
-        .map(|(i, tmd)| {
-            tmd.map(|t| validate_tmd(&format!("bridge.modes[{i}].tmd"), t, bridge, i))
-                .transpose()
-        })
-        .collect::<Result<Vec<_>, _>>()?;
+/// Checks the remedies, every error gathered: the target and the
+/// pedestrians' mass always, the dampers against the validated `bridge`
+/// (`None` when it had errors: a damper's position and tuning need the span
+/// and the mode's shape and direction, so the dampers are then not checked
+/// and the document fails on the bridge's error).
+pub(super) fn validate(raw: RawRemedies, bridge: Option<&Footbridge>) -> Result<Remedies, Errors> {
+    let target = raw.target.map(validate_target).transpose();
+    let pedestrian_mass = validate_pedestrian_mass(raw.pedestrian_mass, raw.pedestrian_mass_kg);
+    let dampers = match bridge {
+        None => Ok(Vec::new()),
+        Some(bridge) => raw
+            .dampers
+            .into_iter()
+            .enumerate()
+            .map(|(i, tmd)| {
+                tmd.map(|t| validate_tmd(&format!("bridge.modes[{i}].tmd"), t, bridge, i))
+                    .transpose()
+            })
+            .collect::<Vec<_>>()
+            .all_ok(),
+    };
+    let (target, pedestrian_mass, dampers) = (target, pedestrian_mass, dampers).all_ok()?;
     Ok(Remedies {
         target,
         dampers,
@@ -123,120 +107,188 @@ pub(super) fn validate(raw: RawRemedies, bridge: &Footbridge) -> Result<Remedies
     })
 }
 
-fn validate_target(raw: RawTarget) -> Result<Target, Error> {
+/// `pedestrian_mass` (the rule) and `pedestrian_mass_kg` (with a rule only).
+fn validate_pedestrian_mass(
+    rule: Option<String>,
+    mass: Option<f64>,
+) -> Result<Option<PedestrianMass>, Errors> {
+    let rule =
+        match (rule, mass) {
+            (None, None) => return Ok(None),
+            (None, Some(_)) => return Err(Error::input(
+                "pedestrian_mass_kg",
+                "given without pedestrian_mass: add \"pedestrian_mass\": \"include\" or \"auto\"",
+            )
+            .into()),
+            (Some(rule), _) => rule,
+        };
+    let (rule, mass) = (
+        PedestrianMassRule::parse(&rule).ok_or_else(|| {
+            Error::input(
+                "pedestrian_mass",
+                format!("\"{rule}\" is not an option: allowed \"exclude\", \"include\", \"auto\""),
+            )
+        }),
+        PEDESTRIAN_MASS_RANGE.check_optional("pedestrian_mass_kg", mass),
+    )
+        .all_ok()?;
+    Ok(Some(PedestrianMass {
+        rule,
+        mass_per_pedestrian_kg: mass.unwrap_or(PEDESTRIAN_MASS_KG),
+    }))
+}
+
+fn validate_target(raw: RawTarget) -> Result<Target, Errors> {
     match (raw.comfort_class, raw.a_limit_m_s2) {
         (Some(class), None) => {
-            if raw.lateral_a_limit_m_s2.is_some() {
-                return Err(Error::input(
+            let no_lateral = match raw.lateral_a_limit_m_s2 {
+                None => Ok(()),
+                Some(_) => Err(Error::input(
                     "target.lateral_a_limit_m_s2",
                     "the comfort class gives the lateral limit too: give it with \"a_limit_m_s2\" only",
-                ));
-            }
+                )),
+            };
             let parsed = match class.as_str() {
                 "CL1" => Some(ComfortClass::CL1),
                 "CL2" => Some(ComfortClass::CL2),
                 "CL3" => Some(ComfortClass::CL3),
                 _ => None,
             };
-            parsed.and_then(Target::of_comfort_class).ok_or_else(|| {
+            let target = parsed.and_then(Target::of_comfort_class).ok_or_else(|| {
                 Error::input(
                     "target.comfort_class",
                     format!("\"{class}\" is not a comfort class with a limit: allowed \"CL1\", \"CL2\", \"CL3\""),
                 )
-            })
+            });
+            let ((), target) = (no_lateral, target).all_ok()?;
+            Ok(target)
         }
         (None, limit @ Some(_)) => {
-            let vertical = TARGET_LIMIT_RANGE.check("target.a_limit_m_s2", limit)?;
-            let lateral = raw
-                .lateral_a_limit_m_s2
-                .map(|l| TARGET_LIMIT_RANGE.check("target.lateral_a_limit_m_s2", Some(l)))
-                .transpose()?;
+            let (vertical, lateral) = (
+                TARGET_LIMIT_RANGE.check("target.a_limit_m_s2", limit),
+                TARGET_LIMIT_RANGE
+                    .check_optional("target.lateral_a_limit_m_s2", raw.lateral_a_limit_m_s2),
+            )
+                .all_ok()?;
             Ok(Target::of_limits(vertical, lateral))
         }
         _ => Err(Error::input(
             "target",
             "give exactly one of { \"comfort_class\": \"CL1\" | \"CL2\" | \"CL3\" } or { \"a_limit_m_s2\": x } (with \"lateral_a_limit_m_s2\": y for lateral modes)",
-        )),
+        )
+        .into()),
     }
 }
 
+/// A mode's damper: its mass ratio, position (its check of the shape there
+/// runs when the position is in the span) and tuning, every error gathered.
 fn validate_tmd(
     at: &str,
     raw: RawTmd,
     bridge: &Footbridge,
     mode_index: usize,
-) -> Result<DamperRequest, Error> {
-    let mass_ratio = TMD_MASS_RATIO_RANGE.check(&format!("{at}.mass_ratio"), raw.mass_ratio)?;
-    let position_field = format!("{at}.position_m");
-    let position_m =
-        Range::closed(0.0, bridge.length_m, "m").check(&position_field, raw.position_m)?;
-    let shape = bridge.modes[mode_index]
-        .shape
-        .value(position_m, bridge.length_m);
+) -> Result<DamperRequest, Errors> {
+    let mode = &bridge.modes[mode_index];
+    let (mass_ratio, position_m, tuning) = (
+        TMD_MASS_RATIO_RANGE.check(&format!("{at}.mass_ratio"), raw.mass_ratio),
+        validate_position(&format!("{at}.position_m"), raw.position_m, bridge, mode),
+        validate_tuning(&format!("{at}.tuning"), raw.tuning, mode.direction),
+    )
+        .all_ok()?;
+    Ok(DamperRequest {
+        mass_ratio,
+        position_m,
+        tuning,
+    })
+}
+
+/// A damper's `position_m` \[m\]: in the span, and not at a node of `mode`.
+fn validate_position(
+    field: &str,
+    position_m: Option<f64>,
+    bridge: &Footbridge,
+    mode: &Mode,
+) -> Result<f64, Error> {
+    let position_m = Range::closed(0.0, bridge.length_m, "m").check(field, position_m)?;
+    let shape = mode.shape.value(position_m, bridge.length_m);
     if shape.abs() < MIN_SHAPE_AT_DAMPER {
         return Err(Error::input(
-            position_field,
+            field,
             format!(
                 "the mode shape is {shape:.3} there (|φ| < {MIN_SHAPE_AT_DAMPER}): a damper at a node does nothing; place it near an antinode"
             ),
         ));
     }
-    let tuning_field = format!("{at}.tuning");
-    let tuning = match raw.tuning {
+    Ok(position_m)
+}
+
+/// A damper's `tuning`: a name (not `crowd` on a lateral mode) or a given
+/// point, whose two ratios are checked together.
+fn validate_tuning(
+    tuning_field: &str,
+    raw: Option<serde_json::Value>,
+    direction: Direction,
+) -> Result<Tuning, Errors> {
+    let tuning = match raw {
         None => {
             return Err(Error::input(
                 tuning_field,
                 "required: \"den_hartog\", \"warburton\", \"crowd\" or { \"frequency_ratio\": .., \"damping_ratio\": .. }",
-            ))
+            )
+            .into())
         }
         Some(serde_json::Value::String(name)) => match name.as_str() {
             "den_hartog" => Tuning::DenHartog,
             "warburton" => Tuning::Warburton,
-            "crowd" if bridge.modes[mode_index].direction == Direction::Lateral => {
+            "crowd" if direction == Direction::Lateral => {
                 return Err(Error::input(
                     tuning_field,
                     "\"crowd\" minimises the M-GESM σ, which is vertical: a lateral mode's damper takes \"den_hartog\", \"warburton\" or { \"frequency_ratio\": .., \"damping_ratio\": .. }",
-                ))
+                )
+                .into())
             }
             "crowd" => Tuning::Crowd,
             _ => {
                 return Err(Error::input(
                     tuning_field,
                     format!("\"{name}\" is not a tuning: allowed \"den_hartog\", \"warburton\", \"crowd\" or {{ \"frequency_ratio\": .., \"damping_ratio\": .. }}"),
-                ))
+                )
+                .into())
             }
         },
         Some(value @ serde_json::Value::Object(_)) => {
             let point: RawTuningPoint = serde_path_to_error::deserialize(value).map_err(|e| {
                 let path = e.path().to_string();
                 let field = if path.is_empty() || path == "." {
-                    tuning_field.clone()
+                    tuning_field.to_string()
                 } else {
                     format!("{tuning_field}.{path}")
                 };
                 Error::input(field, e.inner().to_string())
             })?;
-            Tuning::Given(TuningPoint {
-                frequency_ratio: TMD_FREQUENCY_RATIO_RANGE.check(
+            let (frequency_ratio, damping_ratio) = (
+                TMD_FREQUENCY_RATIO_RANGE.check(
                     &format!("{tuning_field}.frequency_ratio"),
                     point.frequency_ratio,
-                )?,
-                damping_ratio: TMD_DAMPING_RATIO_RANGE.check(
+                ),
+                TMD_DAMPING_RATIO_RANGE.check(
                     &format!("{tuning_field}.damping_ratio"),
                     point.damping_ratio,
-                )?,
+                ),
+            )
+                .all_ok()?;
+            Tuning::Given(TuningPoint {
+                frequency_ratio,
+                damping_ratio,
             })
         }
         Some(_) => {
             return Err(Error::input(
                 tuning_field,
                 "must be \"den_hartog\", \"warburton\", \"crowd\" or { \"frequency_ratio\": .., \"damping_ratio\": .. }",
-            ))
+            )
+            .into())
         }
     };
-    Ok(DamperRequest {
-        mass_ratio,
-        position_m,
-        tuning,
-    })
+    Ok(tuning)
 }

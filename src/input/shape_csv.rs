@@ -8,10 +8,11 @@
 //! Stations at unequal spacing are resampled: the piecewise-linear interpolant
 //! of the given points, read at [`RESAMPLED_STATIONS`] equal stations (see
 //! `docs/mode-shapes.md` for the error this makes). Every failure is an input
-//! [`Error`] naming the field and the line. Not here: the physics of the shape
-//! (that is `bridge::ModeShape`) or reading files (the boundaries do).
+//! [`Error`] naming the field and the line, every bad line of a text at once
+//! ([`parse_shape_csv_all`]). Not here: the physics of the shape (that is
+//! `bridge::ModeShape`) or reading files (the boundaries do).
 
-use crate::error::Error;
+use crate::error::{AllOk, Error, Errors};
 use serde::Serialize;
 
 use super::MAX_SHAPE_SAMPLES;
@@ -91,8 +92,17 @@ struct Rows {
 }
 
 /// Reads a mode shape from `text` for a deck of span `length_m` \[m\]; errors
-/// name `field` (e.g. `bridge.modes[0].shape`) and, for a line, its number.
+/// name `field` (e.g. `bridge.modes[0].shape`) and, for a line, its number:
+/// the first error.
 pub fn parse_shape_csv(text: &str, length_m: f64, field: &str) -> Result<ShapeFromCsv, Error> {
+    Ok(parse_shape_csv_all(text, length_m, field)?)
+}
+
+/// [`parse_shape_csv`] with every error: each bad line (and each bad value of
+/// it), then, once every line is read, the count of stations, and together
+/// the all-zero phi and the stations' ends and order. A text over
+/// [`MAX_SHAPE_CSV_BYTES`] is not read; a bad span leaves the stations unchecked.
+pub fn parse_shape_csv_all(text: &str, length_m: f64, field: &str) -> Result<ShapeFromCsv, Errors> {
     if text.len() > MAX_SHAPE_CSV_BYTES {
         return Err(Error::input(
             field,
@@ -100,15 +110,18 @@ pub fn parse_shape_csv(text: &str, length_m: f64, field: &str) -> Result<ShapeFr
                 "the CSV text is {} bytes: allowed at most {MAX_SHAPE_CSV_BYTES} (256 KiB)",
                 text.len()
             ),
-        ));
+        )
+        .into());
     }
-    if !(length_m.is_finite() && length_m > 0.0) {
-        return Err(Error::input(
+    let span = if length_m.is_finite() && length_m > 0.0 {
+        Ok(length_m)
+    } else {
+        Err(Error::input(
             "bridge.length_m",
             "required before a CSV shape: the span L [m] the stations run along",
-        ));
-    }
-    let rows = read_rows(text, field)?;
+        ))
+    };
+    let (length_m, rows) = (span, read_rows(text, field)).all_ok()?;
     let stations = rows.values.len();
     if stations < MIN_SHAPE_STATIONS {
         return Err(Error::input(
@@ -117,34 +130,37 @@ pub fn parse_shape_csv(text: &str, length_m: f64, field: &str) -> Result<ShapeFr
                 "{stations} stations given: allowed {MIN_SHAPE_STATIONS} to {MAX_SHAPE_SAMPLES} \
                  (lines of `x_m, phi` or of `phi`)"
             ),
-        ));
+        )
+        .into());
     }
     let has_x = rows.values[0].len() == 2;
     let phi: Vec<f64> = rows.values.iter().map(|v| v[v.len() - 1]).collect();
-    if phi.iter().all(|v| *v == 0.0) {
-        return Err(Error::input(
+    let not_zero = if phi.iter().all(|v| *v == 0.0) {
+        Err(Error::input(
             field,
             "all values of phi are zero: the mode shape needs a non-zero value",
-        ));
-    }
+        ))
+    } else {
+        Ok(())
+    };
     let mut warnings = Vec::new();
     if let Some(line) = rows.header_line {
         warnings.push(format!("line {line} read as a header"));
     }
-    let (samples, resampled) = if has_x {
+    let x = has_x.then(|| {
         let x: Vec<f64> = rows.values.iter().map(|v| v[0]).collect();
-        let x = check_stations(&x, &rows.lines, length_m, field, &mut warnings)?;
-        if equally_spaced(&x, length_m) {
-            (phi, false)
-        } else {
+        check_stations(&x, &rows.lines, length_m, field, &mut warnings)
+    });
+    let ((), x) = (not_zero, x.transpose()).all_ok()?;
+    let (samples, resampled) = match x {
+        Some(x) if !equally_spaced(&x, length_m) => {
             warnings.push(format!(
                 "{stations} stations at unequal spacing: resampled to {RESAMPLED_STATIONS} equal \
                  stations of the piecewise-linear shape"
             ));
             (resample_equal(&x, &phi, RESAMPLED_STATIONS), true)
         }
-    } else {
-        (phi, false)
+        _ => (phi, false),
     };
     Ok(ShapeFromCsv {
         samples: normalised(&samples),
@@ -157,13 +173,16 @@ pub fn parse_shape_csv(text: &str, length_m: f64, field: &str) -> Result<ShapeFr
 
 /// The rows of `text`: comments and blank lines skipped, one header line (the
 /// first content line, if none of its fields is a number) skipped, every row
-/// with the same count of values (1 or 2), each a finite number.
-fn read_rows(text: &str, field: &str) -> Result<Rows, Error> {
+/// with the same count of values (1 or 2), each a finite number; every bad
+/// line's errors, reading stopped after [`MAX_SHAPE_SAMPLES`] lines of values.
+fn read_rows(text: &str, field: &str) -> Result<Rows, Errors> {
     let mut rows = Rows {
         lines: Vec::new(),
         values: Vec::new(),
         header_line: None,
     };
+    let mut bad = Vec::new();
+    let mut value_lines = 0;
     for (index, raw_line) in text.lines().enumerate() {
         let line = index + 1;
         let content = raw_line.split('#').next().unwrap_or("").trim();
@@ -171,47 +190,76 @@ fn read_rows(text: &str, field: &str) -> Result<Rows, Error> {
             continue;
         }
         let at_line = |message: String| Error::input(field, format!("line {line}: {message}"));
-        let fields = split_fields(content).map_err(at_line)?;
+        let fields = match split_fields(content) {
+            Ok(fields) => fields,
+            Err(message) => {
+                bad.push(at_line(message));
+                value_lines += 1;
+                continue;
+            }
+        };
         let numbers: Vec<Option<f64>> = fields.iter().map(|f| parse_number(f)).collect();
-        let first_content = rows.values.is_empty() && rows.header_line.is_none();
-        if first_content && numbers.iter().all(Option::is_none) {
+        if value_lines == 0 && rows.header_line.is_none() && numbers.iter().all(Option::is_none) {
             rows.header_line = Some(line);
             continue;
         }
-        if fields.len() > 2 {
-            return Err(at_line(format!(
-                "{} values: give `x_m, phi` or `phi` (decimal commas are not read: use a point)",
-                fields.len()
-            )));
-        }
-        if let Some(first) = rows.values.first() {
-            if first.len() != fields.len() {
-                return Err(at_line(format!(
-                    "{} value{} where line {} has {}: every line gives `x_m, phi` or every line `phi`",
-                    fields.len(),
-                    if fields.len() == 1 { "" } else { "s" },
-                    rows.lines[0],
-                    first.len()
-                )));
+        value_lines += 1;
+        match row_values(&fields, &numbers, rows.values.first(), &rows.lines) {
+            Ok(values) if value_lines <= MAX_SHAPE_SAMPLES => {
+                rows.lines.push(line);
+                rows.values.push(values);
             }
+            Ok(_) => {}
+            Err(messages) => bad.extend(messages.into_iter().map(at_line)),
         }
-        let mut values = Vec::with_capacity(fields.len());
-        for (text, number) in fields.iter().zip(&numbers) {
-            match number {
-                Some(v) if v.is_finite() => values.push(*v),
-                Some(_) => return Err(at_line(format!("\"{text}\" is not a finite number"))),
-                None => return Err(at_line(format!("\"{text}\" is not a number"))),
-            }
-        }
-        if rows.values.len() == MAX_SHAPE_SAMPLES {
-            return Err(at_line(format!(
+        if value_lines > MAX_SHAPE_SAMPLES {
+            bad.push(at_line(format!(
                 "more than {MAX_SHAPE_SAMPLES} stations: allowed {MIN_SHAPE_STATIONS} to {MAX_SHAPE_SAMPLES}"
             )));
+            break;
         }
-        rows.lines.push(line);
-        rows.values.push(values);
     }
-    Ok(rows)
+    Errors::from_vec(bad).map_or(Ok(rows), Err)
+}
+
+/// The values of one line's `fields` (`numbers` as read), or what is wrong
+/// with it: too many values, a count unlike the first row's (`first`, on
+/// line `lines[0]`), each value that is not a finite number.
+fn row_values(
+    fields: &[&str],
+    numbers: &[Option<f64>],
+    first: Option<&Vec<f64>>,
+    lines: &[usize],
+) -> Result<Vec<f64>, Vec<String>> {
+    if fields.len() > 2 {
+        return Err(vec![format!(
+            "{} values: give `x_m, phi` or `phi` (decimal commas are not read: use a point)",
+            fields.len()
+        )]);
+    }
+    if let Some(first) = first.filter(|first| first.len() != fields.len()) {
+        return Err(vec![format!(
+            "{} value{} where line {} has {}: every line gives `x_m, phi` or every line `phi`",
+            fields.len(),
+            if fields.len() == 1 { "" } else { "s" },
+            lines[0],
+            first.len()
+        )]);
+    }
+    let bad: Vec<String> = fields
+        .iter()
+        .zip(numbers)
+        .filter_map(|(text, number)| match number {
+            Some(v) if v.is_finite() => None,
+            Some(_) => Some(format!("\"{text}\" is not a finite number")),
+            None => Some(format!("\"{text}\" is not a number")),
+        })
+        .collect();
+    if bad.is_empty() {
+        Ok(numbers.iter().flatten().copied().collect())
+    } else {
+        Err(bad)
+    }
 }
 
 /// The fields of one line: split at commas, semicolons or tabs when it has
@@ -245,49 +293,46 @@ fn parse_number(field: &str) -> Option<f64> {
 }
 
 /// The stations `x` \[m\] checked (the first within the tolerance of 0, the
-/// last of L, strictly increasing) and stretched to run exactly from 0 to L.
+/// last of L, strictly increasing: every error) and stretched to run exactly
+/// from 0 to L.
 fn check_stations(
     x: &[f64],
     lines: &[usize],
     length_m: f64,
     field: &str,
     warnings: &mut Vec<String>,
-) -> Result<Vec<f64>, Error> {
+) -> Result<Vec<f64>, Errors> {
     let tolerance_m = END_STATION_TOLERANCE * length_m;
     let (first, last) = (x[0], x[x.len() - 1]);
+    let mut bad = Vec::new();
     if first.abs() > tolerance_m {
-        return Err(Error::input(
-            field,
-            format!(
-                "line {}: the first station x = {first} m is not 0 (allowed within ±{tolerance_m} m, \
-                 0.1 % of L): stations run from 0 to L",
-                lines[0]
-            ),
+        bad.push(format!(
+            "line {}: the first station x = {first} m is not 0 (allowed within ±{tolerance_m} m, \
+             0.1 % of L): stations run from 0 to L",
+            lines[0]
         ));
     }
     for i in 1..x.len() {
         if x[i] <= x[i - 1] {
-            return Err(Error::input(
-                field,
-                format!(
-                    "line {}: x = {} m is not greater than x = {} m on line {}: stations must increase",
-                    lines[i],
-                    x[i],
-                    x[i - 1],
-                    lines[i - 1]
-                ),
+            bad.push(format!(
+                "line {}: x = {} m is not greater than x = {} m on line {}: stations must increase",
+                lines[i],
+                x[i],
+                x[i - 1],
+                lines[i - 1]
             ));
         }
     }
     if (last - length_m).abs() > tolerance_m {
-        return Err(Error::input(
-            field,
-            format!(
-                "line {}: the last station x = {last} m is not the span L = {length_m} m (allowed \
-                 within ±{tolerance_m} m, 0.1 % of L)",
-                lines[lines.len() - 1]
-            ),
+        bad.push(format!(
+            "line {}: the last station x = {last} m is not the span L = {length_m} m (allowed \
+             within ±{tolerance_m} m, 0.1 % of L)",
+            lines[lines.len() - 1]
         ));
+    }
+    let bad = bad.into_iter().map(|message| Error::input(field, message));
+    if let Some(errors) = Errors::from_vec(bad.collect()) {
+        return Err(errors);
     }
     if first != 0.0 || last != length_m {
         warnings.push(format!(
@@ -421,6 +466,44 @@ mod tests {
             .starts_with("line 1: the first station x = 1 m is not 0"));
         assert!(message("0,0\n30,1\n50,0\n", 60.0)
             .starts_with("line 3: the last station x = 50 m is not the span L = 60 m"));
+    }
+
+    #[test]
+    fn every_bad_line_and_station_is_named_at_once() {
+        let messages = |text: &str| -> Vec<String> {
+            let errors = parse_shape_csv_all(text, 60.0, FIELD).unwrap_err();
+            errors.iter().map(|e| e.message.clone()).collect()
+        };
+        assert_eq!(
+            messages("0\nabc\n1\ninf\n0\n"),
+            [
+                "line 2: \"abc\" is not a number",
+                "line 4: \"inf\" is not a finite number"
+            ]
+        );
+        // all φ zero, the first station 1 m from 0, 30 m twice, the last 10 m short of L = 60 m
+        let stations = messages("1,0\n30,0\n30,0\n50,0\n");
+        assert_eq!(stations.len(), 4, "{stations:?}");
+        assert!(stations[0].starts_with("all values of phi are zero"));
+        assert!(stations[1].starts_with("line 1: the first station x = 1 m is not 0"));
+        assert!(stations[2].starts_with("line 3: x = 30 m is not greater than x = 30 m on line 2"));
+        assert!(
+            stations[3].starts_with("line 4: the last station x = 50 m is not the span L = 60 m")
+        );
+        // no span and a bad line: both; the stations wait for the span
+        let errors = parse_shape_csv_all("0,0\nabc,1\n60,0\n", f64::NAN, FIELD).unwrap_err();
+        assert_eq!(errors.fields(), ["bridge.length_m", FIELD]);
+        // reading stops after 1 001 lines of values, bad ones too: 1 002 lines of three values
+        // read, each an error, and the line over the limit a second one
+        let bad_lines = "1,2,3\n".repeat(MAX_SHAPE_SAMPLES + 5);
+        let errors = parse_shape_csv_all(&bad_lines, 60.0, FIELD).unwrap_err();
+        assert_eq!(errors.count(), MAX_SHAPE_SAMPLES + 2);
+        assert!(errors
+            .iter()
+            .last()
+            .unwrap()
+            .message
+            .starts_with("line 1002: more than 1001"));
     }
 
     #[test]

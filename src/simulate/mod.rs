@@ -29,7 +29,10 @@ pub mod traffic;
 pub use aggregate::aggregate;
 pub use estimate::{estimate, CostEstimate};
 pub use report::SimulateReport;
-pub use request::{parse_simulate_json, parse_simulate_value, SimulateInput, TrafficModel};
+pub use request::{
+    parse_simulate_json, parse_simulate_json_all, parse_simulate_value, parse_simulate_value_all,
+    SimulateInput, TrafficModel,
+};
 pub use run::{run_one, RunResult, RunWorkspace};
 pub use traffic::check_traffic;
 

@@ -1,11 +1,12 @@
 //! The `simulate` request: the assessment input plus the Monte Carlo's own
 //! keys (`traffic`, `runs`, `seed`, `duration_s`, and for lateral modes
 //! `lateral_force_amplitude_n` and `lateral_feedback_n_s_m`), parsed and
-//! validated with errors that name the field.
+//! validated with errors that name the field, every error at once
+//! ([`parse_simulate_value_all`]).
 
 use crate::bridge::Direction;
-use crate::error::{Error, Range};
-use crate::input::{parse_assess_value, AssessInput};
+use crate::error::{AllOk, Error, Errors, Range};
+use crate::input::{parse_assess_value_all, AssessInput};
 use serde::Serialize;
 
 /// Defaults of the extra `simulate` input keys.
@@ -70,17 +71,31 @@ pub struct SimulateInput {
     pub lateral: LateralLoading,
 }
 
-/// Parses and validates a `simulate` request from JSON text.
+/// Parses and validates a `simulate` request from JSON text: the first error.
 pub fn parse_simulate_json(text: &str) -> Result<SimulateInput, Error> {
+    Ok(parse_simulate_json_all(text)?)
+}
+
+/// Parses and validates a `simulate` request from JSON text: every error.
+pub fn parse_simulate_json_all(text: &str) -> Result<SimulateInput, Errors> {
     let value: serde_json::Value = serde_json::from_str(text)
         .map_err(|e| Error::input("(document)", format!("invalid JSON: {e}")))?;
-    parse_simulate_value(value)
+    parse_simulate_value_all(value)
+}
+
+/// Parses and validates a `simulate` request from a JSON value: the first error.
+pub fn parse_simulate_value(value: serde_json::Value) -> Result<SimulateInput, Error> {
+    Ok(parse_simulate_value_all(value)?)
 }
 
 /// Parses and validates a `simulate` request from a JSON value: the keys
-/// `traffic`, `runs`, `seed`, `duration_s` are taken out, the rest is the
-/// `assess` input (unknown keys are still errors).
-pub fn parse_simulate_value(mut value: serde_json::Value) -> Result<SimulateInput, Error> {
+/// `traffic`, `runs`, `seed`, `duration_s` (and the lateral loading's) are
+/// taken out, the rest is the `assess` input (unknown keys are still
+/// errors). Every error, the assessment input's first, then the
+/// simulation's keys; checked only when the assessment input is good: its
+/// lateral modes' dampers and its modes' frequencies, and (when every key
+/// is good too) each density's pedestrians and crossing time.
+pub fn parse_simulate_value_all(mut value: serde_json::Value) -> Result<SimulateInput, Errors> {
     let (traffic, runs, seed, duration, lateral_force, lateral_feedback) =
         match value.as_object_mut() {
             Some(map) => (
@@ -93,35 +108,24 @@ pub fn parse_simulate_value(mut value: serde_json::Value) -> Result<SimulateInpu
             ),
             None => (None, None, None, None, None, None),
         };
-    let assess = parse_assess_value(value)?;
-    if let Some(index) = (0..assess.bridge.modes.len()).find(|&i| {
-        assess.bridge.modes[i].direction == Direction::Lateral
-            && assess.remedies.damper(i).is_some()
-    }) {
-        return Err(Error::input(
-            format!("bridge.modes[{index}].tmd"),
-            "the lateral engine has no damper: `simulate` takes dampers on vertical modes only (`assess` checks a lateral mode's damper)",
-        ));
-    }
-    let traffic = parse_traffic(traffic)?;
+    let assess = parse_assess_value_all(value);
+    let no_lateral_damper = assess.as_ref().map_or(Ok(()), check_no_lateral_damper);
     let runs = match runs {
-        None => DEFAULT_RUNS,
-        Some(v) => whole_number("runs", &v, 1, MAX_RUNS as u64)? as usize,
+        None => Ok(DEFAULT_RUNS),
+        Some(v) => whole_number("runs", &v, 1, MAX_RUNS as u64).map(|runs| runs as usize),
     };
     let seed = match seed {
-        None => DEFAULT_SEED,
-        Some(v) => whole_number("seed", &v, 0, MAX_SEED)?,
+        None => Ok(DEFAULT_SEED),
+        Some(v) => whole_number("seed", &v, 0, MAX_SEED),
     };
     let duration_s = match duration {
-        None => DEFAULT_DURATION_S,
+        None => Ok(DEFAULT_DURATION_S),
         Some(v) => match v.as_f64() {
-            Some(d) => DURATION_RANGE.check("duration_s", Some(d))?,
-            None => {
-                return Err(Error::input(
-                    "duration_s",
-                    "must be a number in [60, 3600] s",
-                ))
-            }
+            Some(d) => DURATION_RANGE.check("duration_s", Some(d)),
+            None => Err(Error::input(
+                "duration_s",
+                "must be a number in [60, 3600] s",
+            )),
         },
     };
     let number =
@@ -130,62 +134,114 @@ pub fn parse_simulate_value(mut value: serde_json::Value) -> Result<SimulateInpu
             Some(v) => range.check(field, v.as_f64()),
         };
     let defaults = LateralLoading::default();
-    let lateral = LateralLoading {
-        force_amplitude_n: number(
-            "lateral_force_amplitude_n",
-            lateral_force,
-            LATERAL_FORCE_RANGE,
-            defaults.force_amplitude_n,
-        )?,
-        feedback_n_s_m: number(
-            "lateral_feedback_n_s_m",
-            lateral_feedback,
-            LATERAL_FEEDBACK_RANGE,
-            defaults.feedback_n_s_m,
-        )?,
-    };
-    for (i, mode) in assess.bridge.modes.iter().enumerate() {
-        SIMULATED_FREQUENCY_RANGE.check(
-            &format!("bridge.modes[{i}].frequency_hz"),
-            Some(mode.frequency_hz),
-        )?;
-    }
+    let force_amplitude_n = number(
+        "lateral_force_amplitude_n",
+        lateral_force,
+        LATERAL_FORCE_RANGE,
+        defaults.force_amplitude_n,
+    );
+    let feedback_n_s_m = number(
+        "lateral_feedback_n_s_m",
+        lateral_feedback,
+        LATERAL_FEEDBACK_RANGE,
+        defaults.feedback_n_s_m,
+    );
+    let frequencies = assess.as_ref().map_or(Ok(()), check_simulated_frequencies);
+    let (assess, (), traffic, runs, seed, duration_s, (force_amplitude_n, feedback_n_s_m), ()) = (
+        assess,
+        no_lateral_damper,
+        parse_traffic(traffic),
+        runs,
+        seed,
+        duration_s,
+        (force_amplitude_n, feedback_n_s_m).all_ok(),
+        frequencies,
+    )
+        .all_ok()?;
     let input = SimulateInput {
         assess,
         traffic,
         runs,
         seed,
         duration_s,
-        lateral,
+        lateral: LateralLoading {
+            force_amplitude_n,
+            feedback_n_s_m,
+        },
     };
-    for (i, schedule) in input.density_schedules().iter().enumerate() {
-        let field = if input.assess.loads[i].traffic_class.is_some() {
-            format!("traffic_classes[{i}]")
-        } else {
-            format!("densities_ped_m2[{i}]")
-        };
-        if schedule.traffic.pedestrians > MAX_PEDESTRIANS_ON_DECK {
-            return Err(Error::input(
-                field,
-                format!(
-                    "gives {} pedestrians on the deck: the simulation allows at most {MAX_PEDESTRIANS_ON_DECK}",
-                    schedule.traffic.pedestrians
-                ),
-            ));
-        }
-        let crossing = schedule.traffic.crossing_time_s();
-        if crossing.is_nan() || crossing > MAX_CROSSING_S {
-            return Err(Error::input(
-                field,
-                format!(
-                    "one crossing at v_m = {:.4} m/s takes {:.0} s: the simulation allows at most {MAX_CROSSING_S} s",
-                    schedule.traffic.speed_m_s,
-                    schedule.traffic.crossing_time_s()
-                ),
-            ));
-        }
-    }
+    check_densities(&input)?;
     Ok(input)
+}
+
+/// The lateral engine has no damper: a lateral mode's `tmd` is refused.
+fn check_no_lateral_damper(assess: &AssessInput) -> Result<(), Error> {
+    match (0..assess.bridge.modes.len()).find(|&i| {
+        assess.bridge.modes[i].direction == Direction::Lateral
+            && assess.remedies.damper(i).is_some()
+    }) {
+        None => Ok(()),
+        Some(index) => Err(Error::input(
+            format!("bridge.modes[{index}].tmd"),
+            "the lateral engine has no damper: `simulate` takes dampers on vertical modes only (`assess` checks a lateral mode's damper)",
+        )),
+    }
+}
+
+/// Every mode's frequency in [`SIMULATED_FREQUENCY_RANGE`].
+fn check_simulated_frequencies(assess: &AssessInput) -> Result<(), Errors> {
+    assess
+        .bridge
+        .modes
+        .iter()
+        .enumerate()
+        .map(|(i, mode)| {
+            SIMULATED_FREQUENCY_RANGE.check(
+                &format!("bridge.modes[{i}].frequency_hz"),
+                Some(mode.frequency_hz),
+            )
+        })
+        .collect::<Vec<_>>()
+        .all_ok()
+        .map(|_| ())
+}
+
+/// Each density's pedestrians on the deck (at most [`MAX_PEDESTRIANS_ON_DECK`])
+/// and crossing time (at most [`MAX_CROSSING_S`]), every bad density named.
+fn check_densities(input: &SimulateInput) -> Result<(), Errors> {
+    let checks: Vec<Result<(), Error>> = input
+        .density_schedules()
+        .iter()
+        .enumerate()
+        .map(|(i, schedule)| {
+            let field = if input.assess.loads[i].traffic_class.is_some() {
+                format!("traffic_classes[{i}]")
+            } else {
+                format!("densities_ped_m2[{i}]")
+            };
+            if schedule.traffic.pedestrians > MAX_PEDESTRIANS_ON_DECK {
+                return Err(Error::input(
+                    field,
+                    format!(
+                        "gives {} pedestrians on the deck: the simulation allows at most {MAX_PEDESTRIANS_ON_DECK}",
+                        schedule.traffic.pedestrians
+                    ),
+                ));
+            }
+            let crossing = schedule.traffic.crossing_time_s();
+            if crossing.is_nan() || crossing > MAX_CROSSING_S {
+                return Err(Error::input(
+                    field,
+                    format!(
+                        "one crossing at v_m = {:.4} m/s takes {:.0} s: the simulation allows at most {MAX_CROSSING_S} s",
+                        schedule.traffic.speed_m_s,
+                        schedule.traffic.crossing_time_s()
+                    ),
+                ));
+            }
+            Ok(())
+        })
+        .collect();
+    checks.all_ok().map(|_| ())
 }
 
 fn parse_traffic(value: Option<serde_json::Value>) -> Result<TrafficModel, Error> {
