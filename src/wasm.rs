@@ -1,6 +1,7 @@
 //! The browser boundary: `assess` and `chart` over the core, taking and
 //! returning the same JSON shapes as the `footbridge` command line. Thin on
-//! purpose: JSON in, JSON out, every error a value `{error: {field, message}}`.
+//! purpose: JSON in, JSON out, every error a value `{error, errors}`: the
+//! first `{kind, field, message}` and every one of the request, in order.
 //!
 //! Inputs come in through serde-wasm-bindgen (a JS object → JSON value, NaN
 //! and ±∞ becoming null so validation names the field); reports go out as
@@ -14,7 +15,7 @@
 //! An escaped panic would trap; the panic hook installed at start-up puts its
 //! message on the console so the page can show a readable error.
 
-use crate::error::{Error, ErrorEnvelope};
+use crate::error::{Error, ErrorEnvelope, Errors};
 use crate::guidelines::{self, classes};
 use crate::input::shape_csv;
 use crate::report::to_checked_json;
@@ -41,29 +42,34 @@ struct AssessFlags {
 
 /// Every method for every mode and density, as `footbridge assess` prints it
 /// (`options.spectra` as `--spectra`). `input` is the CLI's input document, as
-/// an object or as JSON text. Returns the report or `{error: {field, message}}`.
+/// an object or as JSON text. Returns the report or `{error, errors}`: every
+/// bad field of the input (bad options are reported alone).
 #[wasm_bindgen]
 pub fn assess(input: JsValue, options: Option<JsValue>) -> JsValue {
-    let result = parse_flags(options).and_then(|flags| {
-        let input = parse_input(input)?;
-        to_checked_json(&crate::assess(
-            &input,
-            AssessOptions {
-                spectra: flags.spectra,
-            },
-        ))
-    });
+    let result = parse_flags(options)
+        .map_err(Errors::from)
+        .and_then(|flags| {
+            let input = parse_input(input)?;
+            Ok(to_checked_json(&crate::assess(
+                &input,
+                AssessOptions {
+                    spectra: flags.spectra,
+                },
+            ))?)
+        });
     to_js(result)
 }
 
 /// The design chart, as `footbridge chart --from --to --points` prints it:
 /// each mode's natural frequency swept from `from_hz` to `to_hz` in `points`
-/// steps. Returns the chart or `{error: {field, message}}`.
+/// steps. Returns the chart or `{error, errors}`: every bad argument of the
+/// sweep (`points` that is not a whole number alone), else every bad field of
+/// the input.
 #[wasm_bindgen]
 pub fn chart(input: JsValue, from_hz: f64, to_hz: f64, points: f64) -> JsValue {
     let result = chart_range(from_hz, to_hz, points).and_then(|range| {
         let input = parse_input(input)?;
-        to_checked_json(&crate::chart(&input, range))
+        Ok(to_checked_json(&crate::chart(&input, range))?)
     });
     to_js(result)
 }
@@ -96,15 +102,16 @@ pub fn version() -> String {
 /// A mode shape from CSV text (`x_m, phi` or `phi` per line; `docs/mode-shapes.md`) for mode
 /// `mode_index` of a deck of span `length_m` \[m\]: `{shape: {samples}, stations, has_x, resampled,
 /// warnings}` (samples at equal stations from 0 to L, normalised to max |φ| = 1, ready for the
-/// input's `bridge.modes[i].shape`), or `{error}` naming `bridge.modes[i].shape` and the line.
+/// input's `bridge.modes[i].shape`), or `{error, errors}` naming `bridge.modes[i].shape` and the
+/// line of each error.
 #[wasm_bindgen]
 pub fn mode_shape_from_csv(text: JsValue, length_m: f64, mode_index: u32) -> JsValue {
     let field = format!("bridge.modes[{mode_index}].shape");
     let result = text
         .as_string()
-        .ok_or_else(|| Error::input(&field, "required: the CSV text of the mode shape"))
-        .and_then(|text| shape_csv::parse_shape_csv(&text, length_m, &field))
-        .and_then(|shape| to_checked_json(&shape.report()));
+        .ok_or_else(|| Error::input(&field, "required: the CSV text of the mode shape").into())
+        .and_then(|text| shape_csv::parse_shape_csv_all(&text, length_m, &field))
+        .and_then(|shape| Ok(to_checked_json(&shape.report())?));
     to_js(result)
 }
 
@@ -130,29 +137,27 @@ fn parse_flags(options: Option<JsValue>) -> Result<AssessFlags, Error> {
         .map_err(|e| Error::input("options", format!("{e}; allowed: {{ spectra: boolean }}")))
 }
 
-fn parse_input(input: JsValue) -> Result<AssessInput, Error> {
+fn parse_input(input: JsValue) -> Result<AssessInput, Errors> {
     if let Some(text) = input.as_string() {
-        return crate::parse_assess_json(&text);
+        return crate::input::parse_assess_json_all(&text);
     }
     if input.is_undefined() || input.is_null() {
         return Err(Error::input(
             "(document)",
             "required: the input object { bridge, densities_ped_m2 | traffic_classes }",
-        ));
+        )
+        .into());
     }
     let value = json_value(&input)
         .map_err(|e| Error::input("(document)", format!("not a JSON document: {e}")))?;
-    crate::parse_assess_value(value)
+    crate::input::parse_assess_value_all(value)
 }
 
-fn chart_range(from_hz: f64, to_hz: f64, points: f64) -> Result<ChartRange, Error> {
+fn chart_range(from_hz: f64, to_hz: f64, points: f64) -> Result<ChartRange, Errors> {
     if !(points.is_finite() && points.fract() == 0.0 && points >= 0.0) {
-        return Err(Error::input(
-            "points",
-            format!("{points} is not a whole number"),
-        ));
+        return Err(Error::input("points", format!("{points} is not a whole number")).into());
     }
-    ChartRange::new(from_hz, to_hz, points as usize)
+    ChartRange::new_all(from_hz, to_hz, points as usize)
 }
 
 /// A JS value → JSON value through serde-wasm-bindgen (NaN and ±∞, which JSON
@@ -162,12 +167,13 @@ pub(crate) fn json_value(value: &JsValue) -> Result<Value, String> {
     serde_wasm_bindgen::from_value(value.clone()).map_err(|e| e.to_string())
 }
 
-/// Report or error → a plain JS object, through `JSON.parse` of its JSON text.
-pub(crate) fn to_js(result: Result<String, Error>) -> JsValue {
-    let text = result.or_else(|error| serde_json::to_string(&ErrorEnvelope { error: &error }));
+/// Report or errors → a plain JS object, through `JSON.parse` of its JSON
+/// text: the report, or the envelope `{error, errors}`.
+pub(crate) fn to_js(result: Result<String, impl Into<Errors>>) -> JsValue {
+    let text = result.or_else(|errors| serde_json::to_string(&ErrorEnvelope::of(&errors.into())));
     let text = text.unwrap_or_else(|_| {
         String::from(
-            r#"{"error":{"kind":"internal","field":"(report)","message":"could not serialise the report; this is a defect of footbridge-crowd: please report it with the input"}}"#,
+            r#"{"error":{"kind":"internal","field":"(report)","message":"could not serialise the report; this is a defect of footbridge-crowd: please report it with the input"},"errors":[{"kind":"internal","field":"(report)","message":"could not serialise the report; this is a defect of footbridge-crowd: please report it with the input"}]}"#,
         )
     });
     js_sys::JSON::parse(&text).unwrap_or(JsValue::NULL)

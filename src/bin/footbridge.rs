@@ -1,14 +1,15 @@
 //! `footbridge`: the command-line boundary over the core. JSON in (a file or
 //! `-` for stdin), JSON report on stdout; any error is one JSON line on stderr
-//! `{"error": {"kind": ..., "field": ..., "message": ...}}`, exit status 2 for
-//! an input, usage or I/O error and 70 for a defect (kind `internal`).
+//! `{"error": {"kind": ..., "field": ..., "message": ...}, "errors": [...]}`
+//! (the first error, and every bad field of the input), exit status 2 for an
+//! input, usage or I/O error and 70 for a defect (kind `internal`).
 
-use footbridge_crowd::error::{Error, ErrorEnvelope, ErrorKind};
-use footbridge_crowd::input::shape_csv::parse_shape_csv;
+use footbridge_crowd::error::{Error, ErrorEnvelope, ErrorKind, Errors};
+use footbridge_crowd::input::shape_csv::parse_shape_csv_all;
 use footbridge_crowd::input::MAX_MODES;
 use footbridge_crowd::report::to_checked_value;
-use footbridge_crowd::simulate::{parse_simulate_json, simulate_threaded};
-use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
+use footbridge_crowd::simulate::{parse_simulate_json_all, simulate_threaded};
+use footbridge_crowd::{assess, chart, parse_assess_json_all, AssessOptions, ChartRange};
 use std::io::{Read, Write};
 use std::process::ExitCode;
 
@@ -49,8 +50,9 @@ FILE.json is the assessment input (see README); `-` reads it from stdin.
            study.json, table4.csv, summary.md in DIR (with --shard I/N only
            shard-I-of-N.json, joined later by merge). Progress on stderr.
   merge    joins shard files into study.json, table4.csv and summary.md in DIR.
-Errors: one JSON line on stderr {\"error\": {\"kind\", \"field\", \"message\"}}; exit status 2
-for kind input, usage or io, 70 for internal (a defect: please report it).
+Errors: one JSON line on stderr {\"error\": {\"kind\", \"field\", \"message\"}, \"errors\": [...]}
+(the first error, then all: every bad field of the input); exit status 2 for kind
+input, usage or io, 70 for internal (a defect: please report it).
 ";
 
 /// Command-line arguments after the subcommand: one positional file and flags.
@@ -166,7 +168,7 @@ impl MultiArgs {
     }
 }
 
-fn run(argv: &[String]) -> Result<String, Error> {
+fn run(argv: &[String]) -> Result<String, Errors> {
     let (command, rest) = argv.split_first().ok_or_else(|| {
         Error::usage(
             "command",
@@ -176,7 +178,7 @@ fn run(argv: &[String]) -> Result<String, Error> {
     let value = match command.as_str() {
         "assess" => {
             let args = Args::parse(rest, &[], &["--spectra", "--compact"])?;
-            let input = parse_assess_json(&args.input_text()?)?;
+            let input = parse_assess_json_all(&args.input_text()?)?;
             let report = assess(
                 &input,
                 AssessOptions {
@@ -192,15 +194,16 @@ fn run(argv: &[String]) -> Result<String, Error> {
                 return Err(Error::usage(
                     "--points",
                     format!("{points} is not a whole number"),
-                ));
+                )
+                .into());
             }
-            let range = ChartRange::new(
+            let range = ChartRange::new_all(
                 args.number("--from", 1.0)?,
                 args.number("--to", 5.0)?,
                 points as usize,
             )
-            .map_err(|e| Error::usage(format!("--{}", e.field), e.message))?;
-            let input = parse_assess_json(&args.input_text()?)?;
+            .map_err(|errors| errors.map(|e| Error::usage(format!("--{}", e.field), e.message)))?;
+            let input = parse_assess_json_all(&args.input_text()?)?;
             (
                 to_checked_value(&chart(&input, range))?,
                 args.has("--compact"),
@@ -208,7 +211,7 @@ fn run(argv: &[String]) -> Result<String, Error> {
         }
         "simulate" => {
             let args = Args::parse(rest, &["--threads"], &["--quiet", "--compact"])?;
-            let input = parse_simulate_json(&args.input_text()?)?;
+            let input = parse_simulate_json_all(&args.input_text()?)?;
             let threads = study::whole(&args, "--threads", study::cores(), 1.0, 256.0)? as usize;
             let quiet = args.has("--quiet");
             let report = simulate_threaded(&input, threads, &|p| {
@@ -232,7 +235,7 @@ fn run(argv: &[String]) -> Result<String, Error> {
             let mode = study::whole(&args, "--mode", 0.0, 0.0, (MAX_MODES - 1) as f64)?;
             let text = args.input_text()?;
             let field = format!("bridge.modes[{mode}].shape");
-            let shape = parse_shape_csv(&text, length_m, &field)?;
+            let shape = parse_shape_csv_all(&text, length_m, &field)?;
             (to_checked_value(&shape.report())?, args.has("--compact"))
         }
         "study" => {
@@ -253,7 +256,8 @@ fn run(argv: &[String]) -> Result<String, Error> {
                 format!(
                 "unknown command '{other}': use assess, chart, simulate, shape, study or merge (see footbridge --help)"
             ),
-            ))
+            )
+            .into())
         }
     };
     let (json, compact) = value;
@@ -262,7 +266,7 @@ fn run(argv: &[String]) -> Result<String, Error> {
     } else {
         serde_json::to_string_pretty(&json)
     };
-    text.map_err(|e| Error::internal("(report)", e.to_string()))
+    Ok(text.map_err(|e| Error::internal("(report)", e.to_string()))?)
 }
 
 /// The exit status of an error: 2 for the user's input, command line or files,
@@ -294,15 +298,15 @@ fn main() -> ExitCode {
             let _ = writeln!(out, "{text}");
             ExitCode::SUCCESS
         }
-        Err(error) => {
+        Err(errors) => {
             let line =
-                serde_json::to_string(&ErrorEnvelope { error: &error }).unwrap_or_else(|_| {
+                serde_json::to_string(&ErrorEnvelope::of(&errors)).unwrap_or_else(|_| {
                     String::from(
-                        "{\"error\":{\"kind\":\"internal\",\"field\":\"(error)\",\"message\":\"unprintable error\"}}",
+                        "{\"error\":{\"kind\":\"internal\",\"field\":\"(error)\",\"message\":\"unprintable error\"},\"errors\":[{\"kind\":\"internal\",\"field\":\"(error)\",\"message\":\"unprintable error\"}]}",
                     )
                 });
             eprintln!("{line}");
-            ExitCode::from(exit_status(error.kind))
+            ExitCode::from(exit_status(errors.first().kind))
         }
     }
 }

@@ -4,31 +4,34 @@
 //! `SimulationResults` collects finished runs on the main thread and reports
 //! them — the same [`report_from_runs`] the command line's `simulate` ends
 //! with, so any split of the runs gives the CLI's report. Inputs are the
-//! CLI's `simulate` documents; every error is a value `{error: {kind, field, message}}`.
+//! CLI's `simulate` documents; every error is a value `{error, errors}` (the
+//! first `{kind, field, message}`, and every bad field of the request).
 
 use super::{json_value, to_js};
-use crate::error::{Error, Range};
+use crate::error::{Error, Errors, Range};
 use crate::report::to_checked_json;
 #[cfg(feature = "simulate-run")]
 use crate::simulate::{check_traffic, run_one, RunWorkspace};
 use crate::simulate::{
-    estimate, parse_simulate_json, parse_simulate_value, report_from_runs, RunResult, SimulateInput,
+    estimate, parse_simulate_json_all, parse_simulate_value_all, report_from_runs, RunResult,
+    SimulateInput,
 };
 use wasm_bindgen::prelude::*;
 
-fn parse_simulate_input(input: &JsValue) -> Result<SimulateInput, Error> {
+fn parse_simulate_input(input: &JsValue) -> Result<SimulateInput, Errors> {
     if let Some(text) = input.as_string() {
-        return parse_simulate_json(&text);
+        return parse_simulate_json_all(&text);
     }
     if input.is_undefined() || input.is_null() {
         return Err(Error::input(
             "(document)",
             "required: the simulate input { bridge, densities_ped_m2, traffic, runs, seed }",
-        ));
+        )
+        .into());
     }
     let value = json_value(input)
         .map_err(|e| Error::input("(document)", format!("not a JSON document: {e}")))?;
-    parse_simulate_value(value)
+    parse_simulate_value_all(value)
 }
 
 /// A whole number in [0, `count`) from JS, or an error naming `field`.
@@ -44,7 +47,7 @@ fn index(field: &str, value: f64, count: usize) -> Result<usize, Error> {
 /// estimate; or `{error}` (bad input, or a density the crowd model refuses).
 #[wasm_bindgen]
 pub fn simulate_estimate(input: JsValue) -> JsValue {
-    to_js(parse_simulate_input(&input).and_then(|input| to_checked_json(&estimate(&input)?)))
+    to_js(parse_simulate_input(&input).and_then(|input| Ok(to_checked_json(&estimate(&input)?)?)))
 }
 
 /// Run number `run_index` of density number `density_index`: what one
@@ -60,7 +63,7 @@ pub fn simulate_run(input: JsValue, density_index: f64, run_index: f64) -> JsVal
         let d = index("density_index", density_index, input.assess.loads.len())?;
         let r = index("run_index", run_index, input.runs)?;
         let run = run_one(&input, d, r, &mut RunWorkspace::default())?;
-        to_checked_json(&run)
+        Ok(to_checked_json(&run)?)
     });
     to_js(result)
 }
@@ -69,7 +72,7 @@ pub fn simulate_run(input: JsValue, density_index: f64, run_index: f64) -> JsVal
 /// crosses the boundary once and a report costs no re-parsing.
 #[wasm_bindgen]
 pub struct SimulationResults {
-    input: Result<SimulateInput, Error>,
+    input: Result<SimulateInput, Errors>,
     runs: Vec<RunResult>,
 }
 
@@ -105,13 +108,15 @@ impl SimulationResults {
     /// run left out), or `{error}`.
     pub fn report(&self) -> JsValue {
         let result = match &self.input {
-            Ok(input) => to_checked_json(&report_from_runs(input, &self.runs)),
-            Err(error) => Err(error.clone()),
+            Ok(input) => {
+                to_checked_json(&report_from_runs(input, &self.runs)).map_err(Errors::from)
+            }
+            Err(errors) => Err(errors.clone()),
         };
         to_js(result)
     }
 
-    fn checked_run(&self, run: &JsValue) -> Result<RunResult, Error> {
+    fn checked_run(&self, run: &JsValue) -> Result<RunResult, Errors> {
         let input = self.input.as_ref().map_err(Clone::clone)?;
         let run: RunResult = serde_wasm_bindgen::from_value(run.clone())
             .map_err(|e| Error::input("run", format!("not a run of simulate_run: {e}")))?;
@@ -129,7 +134,8 @@ impl SimulationResults {
                     run.modes.len(),
                     input.assess.bridge.modes.len()
                 ),
-            ));
+            )
+            .into());
         }
         if self
             .runs
@@ -142,7 +148,8 @@ impl SimulationResults {
                     "run {} of density {} was already added",
                     run.run_index, run.density_index
                 ),
-            ));
+            )
+            .into());
         }
         Ok(run)
     }
