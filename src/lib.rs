@@ -31,7 +31,4 @@ pub mod wasm;
 
 pub use assess::{assess, chart, AssessOptions, ChartRange};
 pub use error::{Error, Errors};
-pub use input::{
-    parse_assess_json, parse_assess_json_all, parse_assess_value, parse_assess_value_all,
-    AssessInput,
-};
+pub use input::{parse_assess_json, parse_assess_value, AssessInput};

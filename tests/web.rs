@@ -1,7 +1,8 @@
 //! The browser boundary (`src/wasm.rs`) under wasm-bindgen-test, in Node and
 //! in headless Chromium (see the Makefile's `test-wasm-node`, `test-wasm-chrome`):
 //! it returns the numbers of the native command line for the paper's examples,
-//! and bad input comes back as an error value naming the field.
+//! and bad input comes back as an error value naming the field: the envelope
+//! `{error, errors}`, every bad field of the input in `errors`.
 //!
 //! The expected reports in `tests/fixtures/native/` are the native CLI's output
 //! (`make fixtures`); `tests/native_fixtures.rs` checks natively that they still
@@ -66,7 +67,10 @@ fn assert_same(actual: &Value, expected: &Value, path: &str) {
     }
 }
 
+/// The first error's field and message, the envelope checked: `error` is
+/// the first of `errors`.
 fn error_of(value: &Value) -> (&str, &str) {
+    assert_eq!(value["errors"][0], value["error"], "{value}");
     let field = value["error"]["field"].as_str();
     let message = value["error"]["message"].as_str();
     match (field, message) {
@@ -136,6 +140,64 @@ fn damping_out_of_range_is_an_error_value_naming_the_field() {
     assert!(message.contains("allowed [0.0001, 0.2]"), "{message}");
 }
 
+/// `(field, message)` of each error of the envelope's `errors`.
+fn errors_of(value: &Value) -> Vec<(&str, &str)> {
+    error_of(value);
+    let errors = value["errors"].as_array().expect("errors");
+    errors
+        .iter()
+        .map(|e| (e["field"].as_str().unwrap(), e["message"].as_str().unwrap()))
+        .collect()
+}
+
+#[wasm_bindgen_test]
+fn every_bad_field_comes_back_in_one_call() {
+    // a negative span, ξ = 0.5 in the second mode, a density JavaScript has as NaN (null):
+    // L in [1, 2000] m, ξ in [0.0001, 0.2], ρ in (0, 5.4) ped/m² (the input's ranges)
+    let mut input = parsed(DE_GASPERI);
+    input["bridge"]["length_m"] = json!(-60);
+    input["bridge"]["modes"] = json!([
+        {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005},
+        {"frequency_hz": 3.1, "modal_mass_kg": 40000, "damping_ratio": 0.5}]);
+    input["densities_ped_m2"] = json!([0.3, 0.7, 1.1]);
+    let input = js(&input);
+    let densities = js_sys::Reflect::get(&input, &"densities_ped_m2".into()).unwrap();
+    js_sys::Reflect::set_u32(&densities, 1, &JsValue::from_f64(f64::NAN)).unwrap();
+    let out = rust(wasm::assess(input.clone(), None));
+    let expected = [
+        (
+            "bridge.length_m",
+            "-60 is out of range: allowed [1, 2000] m",
+        ),
+        (
+            "bridge.modes[1].damping_ratio",
+            "0.5 is out of range: allowed [0.0001, 0.2]",
+        ),
+        (
+            "densities_ped_m2[1]",
+            "required: a number in (0, 5.4) ped/m²",
+        ),
+    ];
+    assert_eq!(errors_of(&out), expected);
+    assert_eq!(out["error"]["kind"], "input");
+    // the simulation's estimate validates the same document, then its own keys
+    js_sys::Reflect::set(&input, &"runs".into(), &JsValue::from_f64(0.0)).unwrap();
+    let out = rust(wasm::simulate::simulate_estimate(input));
+    let fields: Vec<&str> = errors_of(&out).iter().map(|(field, _)| *field).collect();
+    assert_eq!(
+        fields,
+        [
+            "bridge.length_m",
+            "bridge.modes[1].damping_ratio",
+            "densities_ped_m2[1]",
+            "runs"
+        ]
+    );
+    // one error stands alone: `errors` is `[error]`
+    let out = rust(wasm::assess(JsValue::UNDEFINED, None));
+    assert_eq!(errors_of(&out).len(), 1);
+}
+
 #[wasm_bindgen_test]
 fn missing_and_wrongly_typed_fields_are_error_values() {
     let mut input = parsed(DE_GASPERI);
@@ -173,8 +235,18 @@ fn chart_range_errors_name_the_argument() {
     assert_eq!(error_of(&out).0, "points");
     let out = rust(wasm::chart(input.clone(), f64::NAN, 5.0, 400.0));
     assert_eq!(error_of(&out).0, "from");
-    let out = rust(wasm::chart(input, 1.0, 5.0, 1e9));
+    let out = rust(wasm::chart(input.clone(), 1.0, 5.0, 1e9));
     assert_eq!(error_of(&out).0, "points");
+    // every bad argument at once: from and to in [0.1, 50] Hz, 2 to 5000 points
+    let out = rust(wasm::chart(input, 0.0, 99.0, 1.0));
+    assert_eq!(
+        errors_of(&out),
+        [
+            ("from", "0 is out of range: allowed [0.1, 50] Hz"),
+            ("to", "99 is out of range: allowed [0.1, 50] Hz"),
+            ("points", "1 is out of range: allowed 2 to 5000"),
+        ]
+    );
 }
 
 #[wasm_bindgen_test]

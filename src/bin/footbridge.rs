@@ -6,10 +6,10 @@
 
 use footbridge_crowd::error::{Error, ErrorEnvelope, ErrorKind, Errors};
 use footbridge_crowd::input::shape_csv::parse_shape_csv_all;
-use footbridge_crowd::input::MAX_MODES;
+use footbridge_crowd::input::{parse_assess_json_all, MAX_MODES};
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::simulate::{parse_simulate_json_all, simulate_threaded};
-use footbridge_crowd::{assess, chart, parse_assess_json_all, AssessOptions, ChartRange};
+use footbridge_crowd::{assess, chart, AssessOptions, ChartRange};
 use std::io::{Read, Write};
 use std::process::ExitCode;
 

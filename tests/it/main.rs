@@ -17,6 +17,7 @@ mod cli_study;
 mod codes;
 mod crowd_physics;
 mod crowd_table4;
+mod input_errors;
 mod lateral;
 mod layering;
 mod native_fixtures;
