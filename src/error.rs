@@ -132,10 +132,23 @@ impl Errors {
         }
     }
 
+    /// `error` after these.
+    pub fn push(&mut self, error: Error) {
+        self.rest.push(error);
+    }
+
     /// These errors, then `more`.
     fn append(&mut self, more: Errors) {
         self.rest.push(more.first);
         self.rest.extend(more.rest);
+    }
+}
+
+impl IntoIterator for Errors {
+    type Item = Error;
+    type IntoIter = std::iter::Chain<std::iter::Once<Error>, std::vec::IntoIter<Error>>;
+    fn into_iter(self) -> Self::IntoIter {
+        std::iter::once(self.first).chain(self.rest)
     }
 }
 

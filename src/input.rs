@@ -1,8 +1,9 @@
 //! The assessment input: JSON → validated domain values, or the [`Errors`]
 //! of every bad field, each naming the field and the allowed range. Every
 //! number is checked for presence, finiteness and range here, so the physics
-//! never sees bad data. A document that does not parse (invalid JSON, an
-//! unknown key, a value of the wrong type) is one error.
+//! never sees bad data. A value of the wrong kind (a string for a number, an
+//! unknown key) is named too, and the rest checked without it (`read`); a
+//! document that is not JSON is one error.
 
 use crate::bridge::{Direction, Footbridge, Mode, ModeShape};
 use crate::error::{AllOk, Error, Errors, Range};
@@ -14,6 +15,7 @@ use crate::pedestrian::JAM_DENSITY_PED_M2;
 use crate::remedies::Remedies;
 use serde::Deserialize;
 
+mod read;
 pub mod remedies;
 pub mod shape_csv;
 
@@ -168,13 +170,26 @@ pub fn parse_assess_json(text: &str) -> Result<AssessInput, Error> {
     Ok(parse_assess_json_all(text)?)
 }
 
-/// Parses and validates an assessment request from JSON text: every error.
+/// Parses and validates an assessment request from JSON text: every error
+/// (the values of the wrong kind first, the first of them with its line and
+/// column in the text, then the checks of the rest).
 pub fn parse_assess_json_all(text: &str) -> Result<AssessInput, Errors> {
     let mut de = serde_json::Deserializer::from_str(text);
-    let raw: RawInput = serde_path_to_error::deserialize(&mut de).map_err(path_error)?;
-    de.end()
-        .map_err(|e| Error::input("(document)", format!("invalid JSON: {e}")))?;
-    validate(raw)
+    let failure = match serde_path_to_error::deserialize::<_, RawInput>(&mut de) {
+        Ok(raw) => {
+            de.end()
+                .map_err(|e| Error::input("(document)", format!("invalid JSON: {e}")))?;
+            return validate(raw);
+        }
+        Err(failure) => read::path_error(&failure),
+    };
+    match serde_json::from_str::<serde_json::Value>(text) {
+        Ok(value) if failure.field != "(document)" => match parse_assess_value_all(value) {
+            Ok(_) => Err(failure.into()),
+            Err(errors) => Err(read::joined(failure.into(), errors)),
+        },
+        _ => Err(failure.into()),
+    }
 }
 
 /// Parses and validates an assessment request from an already parsed JSON value: the first error.
@@ -182,29 +197,12 @@ pub fn parse_assess_value(value: serde_json::Value) -> Result<AssessInput, Error
     Ok(parse_assess_value_all(value)?)
 }
 
-/// Parses and validates an assessment request from an already parsed JSON value: every error.
+/// Parses and validates an assessment request from an already parsed JSON
+/// value: every error (the values of the wrong kind first, in the order of
+/// the document, then the checks of the rest).
 pub fn parse_assess_value_all(value: serde_json::Value) -> Result<AssessInput, Errors> {
-    let raw: RawInput = serde_path_to_error::deserialize(value).map_err(path_error)?;
-    validate(raw)
-}
-
-fn path_error(e: serde_path_to_error::Error<serde_json::Error>) -> Error {
-    use serde_json::error::Category;
-    let path = e.path().to_string();
-    let known_place = !(path.is_empty() || path == "." || path.contains('?'));
-    match e.inner().classify() {
-        Category::Syntax | Category::Eof | Category::Io => {
-            // a number out of range has a place; a truncated document does not
-            let field = if known_place && e.inner().classify() == Category::Syntax {
-                path
-            } else {
-                "(document)".to_string()
-            };
-            Error::input(field, format!("invalid JSON: {}", e.inner()))
-        }
-        Category::Data if known_place => Error::input(path, e.inner().to_string()),
-        Category::Data => Error::input("(document)", e.inner().to_string()),
-    }
+    let (raw, wrong_kind) = read::read_naming_each::<RawInput>(value)?;
+    read::with_checks(wrong_kind, validate(raw))
 }
 
 /// Every field of `raw` checked, every error gathered in the schema's order:

@@ -9,6 +9,8 @@
 //! are, so they cannot drift from the core.
 #![cfg(target_arch = "wasm32")]
 
+mod common;
+
 use footbridge_crowd::wasm;
 use serde_json::{json, Value};
 use wasm_bindgen::JsValue;
@@ -152,33 +154,12 @@ fn errors_of(value: &Value) -> Vec<(&str, &str)> {
 
 #[wasm_bindgen_test]
 fn every_bad_field_comes_back_in_one_call() {
-    // a negative span, ξ = 0.5 in the second mode, a density JavaScript has as NaN (null):
-    // L in [1, 2000] m, ξ in [0.0001, 0.2], ρ in (0, 5.4) ped/m² (the input's ranges)
-    let mut input = parsed(DE_GASPERI);
-    input["bridge"]["length_m"] = json!(-60);
-    input["bridge"]["modes"] = json!([
-        {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005},
-        {"frequency_hz": 3.1, "modal_mass_kg": 40000, "damping_ratio": 0.5}]);
-    input["densities_ped_m2"] = json!([0.3, 0.7, 1.1]);
-    let input = js(&input);
+    // a negative span, ξ = 0.5 in the second mode, a density JavaScript has as NaN (null)
+    let input = js(&parsed(common::THREE_BAD));
     let densities = js_sys::Reflect::get(&input, &"densities_ped_m2".into()).unwrap();
     js_sys::Reflect::set_u32(&densities, 1, &JsValue::from_f64(f64::NAN)).unwrap();
     let out = rust(wasm::assess(input.clone(), None));
-    let expected = [
-        (
-            "bridge.length_m",
-            "-60 is out of range: allowed [1, 2000] m",
-        ),
-        (
-            "bridge.modes[1].damping_ratio",
-            "0.5 is out of range: allowed [0.0001, 0.2]",
-        ),
-        (
-            "densities_ped_m2[1]",
-            "required: a number in (0, 5.4) ped/m²",
-        ),
-    ];
-    assert_eq!(errors_of(&out), expected);
+    assert_eq!(errors_of(&out), common::THREE_BAD_ERRORS);
     assert_eq!(out["error"]["kind"], "input");
     // the simulation's estimate validates the same document, then its own keys
     js_sys::Reflect::set(&input, &"runs".into(), &JsValue::from_f64(0.0)).unwrap();

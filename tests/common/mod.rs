@@ -26,3 +26,28 @@ pub fn one_mode(frequency_hz: f64, modal_mass_kg: f64, extra: &str) -> String {
             {{"frequency_hz": {frequency_hz}, "modal_mass_kg": {modal_mass_kg}, "damping_ratio": 0.005}}]}}{extra}}}"#
     )
 }
+
+/// Three bad fields in one document: a negative span, ξ = 0.5 in the second
+/// mode, and a density not given (`null`, what the page sends for NaN).
+pub const THREE_BAD: &str = r#"{"bridge": {"length_m": -60, "width_m": 2.7, "modes": [
+    {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005},
+    {"frequency_hz": 3.1, "modal_mass_kg": 40000, "damping_ratio": 0.5}]},
+    "densities_ped_m2": [0.3, null, 1.1]}"#;
+
+/// The errors of [`THREE_BAD`] in order, `(field, message)`: L in [1, 2000] m
+/// (`LENGTH_RANGE`), ξ in [0.0001, 0.2] (`DAMPING_RANGE`), ρ in (0, 5.4)
+/// ped/m² (`DENSITY_RANGE`, up to the jam density of Eq 11), written by hand.
+pub const THREE_BAD_ERRORS: [(&str, &str); 3] = [
+    (
+        "bridge.length_m",
+        "-60 is out of range: allowed [1, 2000] m",
+    ),
+    (
+        "bridge.modes[1].damping_ratio",
+        "0.5 is out of range: allowed [0.0001, 0.2]",
+    ),
+    (
+        "densities_ped_m2[1]",
+        "required: a number in (0, 5.4) ped/m²",
+    ),
+];

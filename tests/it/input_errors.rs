@@ -5,36 +5,14 @@
 //! input's range constants, written by hand.
 
 use crate::common::cli_runner::footbridge;
+use crate::common::{THREE_BAD, THREE_BAD_ERRORS};
 use footbridge_crowd::input::parse_assess_json_all;
 use footbridge_crowd::simulate::parse_simulate_json_all;
 use footbridge_crowd::{parse_assess_json, Errors};
 use serde_json::{json, Value};
 
-/// A negative span, ξ = 0.5 in the second mode, and a density not given
-/// (`null`, what the page sends for a number it cannot read).
-const THREE_BAD: &str = r#"{"bridge": {"length_m": -60, "width_m": 2.7, "modes": [
-    {"frequency_hz": 2.17, "modal_mass_kg": 51000, "damping_ratio": 0.005},
-    {"frequency_hz": 3.1, "modal_mass_kg": 40000, "damping_ratio": 0.5}]},
-    "densities_ped_m2": [0.3, null, 1.1]}"#;
-
-/// The three errors of [`THREE_BAD`]: L in [1, 2000] m (`LENGTH_RANGE`), ξ in
-/// [0.0001, 0.2] (`DAMPING_RANGE`), ρ in (0, 5.4) ped/m² (`DENSITY_RANGE`, up
-/// to the jam density of Eq 11).
 fn three_expected() -> Vec<(&'static str, &'static str)> {
-    vec![
-        (
-            "bridge.length_m",
-            "-60 is out of range: allowed [1, 2000] m",
-        ),
-        (
-            "bridge.modes[1].damping_ratio",
-            "0.5 is out of range: allowed [0.0001, 0.2]",
-        ),
-        (
-            "densities_ped_m2[1]",
-            "required: a number in (0, 5.4) ped/m²",
-        ),
-    ]
+    THREE_BAD_ERRORS.to_vec()
 }
 
 fn pairs(errors: &Errors) -> Vec<(&str, &str)> {
@@ -217,11 +195,40 @@ fn other_errors_stand_alone() {
         assert_eq!(v["error"]["kind"], kind, "{v}");
         assert_eq!(v["errors"].as_array().unwrap().len(), 1, "{v}");
     }
-    // a document that does not parse is one error where it stops
-    let v = envelope(
-        &["assess", "-"],
-        Some(r#"{"bridge": {"length_m": -1, "wide": 2}}"#),
-    );
+    // a document that is not JSON is one error
+    let v = envelope(&["assess", "-"], Some(r#"{"bridge": {"length_m": -1,"#));
     assert_eq!(v["errors"].as_array().unwrap().len(), 1, "{v}");
-    assert_eq!(v["error"]["field"], "bridge.wide");
+    assert_eq!(v["error"]["field"], "(document)");
+}
+
+#[test]
+fn values_of_the_wrong_kind_are_named_with_the_rest() {
+    // a string for the span (as the page sends what it cannot read as a number), one in
+    // the densities and an unknown key, then ξ = 0.5 of the checks: the span set aside is
+    // not also "required"; the first keeps its place in the text (the closing quote of
+    // "abc" is column 27 of the line)
+    let text = r#"{"bridge":{"length_m":"abc","width_m":2.7,"modes":[{"frequency_hz":2.17,"modal_mass_kg":51000,"damping_ratio":0.5}]},"densities_ped_m2":[0.3,"x"],"wide":1}"#;
+    let v = envelope(&["assess", "-"], Some(text));
+    let errors = envelope_pairs(&v);
+    let fields: Vec<&str> = errors.iter().map(|(field, _)| *field).collect();
+    assert_eq!(
+        fields,
+        [
+            "bridge.length_m",
+            "densities_ped_m2[1]",
+            "wide",
+            "bridge.modes[0].damping_ratio"
+        ]
+    );
+    assert_eq!(
+        errors[0].1,
+        "invalid type: string \"abc\", expected f64 at line 1 column 27"
+    );
+    assert_eq!(errors[1].1, "invalid type: string \"x\", expected f64");
+    assert!(
+        errors[2].1.starts_with("unknown field `wide`"),
+        "{}",
+        errors[2].1
+    );
+    assert_eq!(errors[3].1, "0.5 is out of range: allowed [0.0001, 0.2]");
 }
