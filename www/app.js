@@ -7,7 +7,7 @@ import { EXAMPLES, exampleState } from "./examples.js";
 import { stateFromQuery, queryFromState, coreInput, simulationInput, trafficClassInput, stateFromInput, pedestrianMassProbe, targetNeedsUkNaLimit } from "./state.js";
 import { writeForm, readForm, markErrors, labelCodeFields, showShapes } from "./form.js";
 import { resolveShapes, isCsvShape } from "./shape.js";
-import { inputErrors } from "./validation.js";
+import { inputErrors, errorsOf } from "./validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
 import { renderCodes } from "./codes.js";
 import { renderLateral } from "./lateral.js";
@@ -179,7 +179,7 @@ function update() {
   const byTrafficClass = report.error ? report : assessInput(trafficClassInput(input));
   if (report.error || byTrafficClass.error) {
     const internal = [report, byTrafficClass].find((r) => isInternal(r.error))?.error;
-    showInvalid(internal ? [] : inputErrors(input), internal, state, input);
+    showInvalid(internal ? [] : errorsOf(report), internal, state, input);
     return;
   }
   markErrors([]);

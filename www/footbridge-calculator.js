@@ -9,7 +9,7 @@ import { stateFromQuery, coreInput, trafficClassInput } from "./state.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results.js";
 import { renderCodes } from "./codes.js";
 import { renderLateral } from "./lateral.js";
-import { inputErrors } from "./validation.js";
+import { errorsOf } from "./validation.js";
 import { errorText, isInternal } from "./status.js";
 import { addCodeCurves, methodsChart } from "./designchart.js";
 import { OBSERVED_ATTRIBUTES, queryFromAttributes, attributeOfField } from "./embed-attributes.js";
@@ -167,7 +167,7 @@ export class FootbridgeCalculator extends HTMLElement {
     const byTrafficClass = report.error ? report : assessInput(trafficClassInput(input));
     if (report.error || byTrafficClass.error) {
       const internal = [report, byTrafficClass].find((r) => isInternal(r.error))?.error;
-      const errors = internal ? [internal] : inputErrors(input);
+      const errors = internal ? [internal] : errorsOf(report);
       this.#showErrors(errors.map((error) => this.#errorLine(error)), errors);
       return;
     }
