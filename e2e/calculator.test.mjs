@@ -9,7 +9,8 @@ import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
-import { runCli } from "./cli.mjs";
+import { spawnSync } from "node:child_process";
+import { cliPath, runCli } from "./cli.mjs";
 import { assertTableMatches, assertThreeDigits, readResultsTable } from "./compare.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
@@ -22,6 +23,13 @@ let problems;
 /** The native CLI's report for an input document. */
 function cliAssess(input) {
   return runCli(["assess", "-"], JSON.stringify(input));
+}
+
+/** The native CLI's error line for an input document it refuses: `{error, errors}`. */
+function cliErrors(input) {
+  const out = spawnSync(cliPath(), ["assess", "-"], { input: JSON.stringify(input), encoding: "utf8" });
+  assert.equal(out.status, 2, out.stderr);
+  return JSON.parse(out.stderr);
 }
 
 const settle = (generation) =>
@@ -114,6 +122,25 @@ test("invalid damping is marked with the core's message and no results are shown
   await page.fill("#L", "60");
   await page.waitForFunction(() => document.body.dataset.state === "ready");
   assert.equal(await page.locator(".field.invalid").count(), 0);
+});
+
+test("one edit marks both bad fields at once, with the messages of the CLI's errors", async () => {
+  // the core names every bad field in one call: the direction, which comes before the densities
+  // in the input and which no stand-in value could set aside, and the density the edit makes bad
+  await page.goto(site.url + DE_GASPERI_URL + "&dir=x");
+  await page.waitForFunction(() => document.body.dataset.state === "invalid");
+  assert.equal(await page.locator(".field.invalid").count(), 1);
+  await page.fill("#rho", "0.3,9");
+  await page.waitForFunction(() => document.querySelector('.field[data-field="rho"]').classList.contains("invalid"));
+  assert.equal(await page.getAttribute("#dir0", "aria-invalid"), "true");
+  assert.equal(await page.getAttribute("#rho", "aria-invalid"), "true");
+  const input = { bridge: { length_m: 60, width_m: 2.7, modes: [{ frequency_hz: 2.17, modal_mass_kg: 51000, damping_ratio: 0.005, direction: "x" }] }, densities_ped_m2: [0.3, 9] };
+  const { errors } = cliErrors(input);
+  assert.deepEqual(errors.map((e) => e.field), ["bridge.modes[0].direction", "densities_ped_m2[1]"]);
+  assert.equal(await page.locator('.field[data-field="dir0"] .field-error').textContent(), errors[0].message);
+  assert.equal(await page.locator('.field[data-field="rho"] .field-error').textContent(), errors[1].message);
+  assert.match(errors[1].message, /9 is out of range: allowed \(0, 5\.4\) ped\/m²/);
+  assert.equal(await page.locator("table.results-table").count(), 0, "no table from invalid input");
 });
 
 test("the paper-examples menu loads the ideal footbridge", async () => {
