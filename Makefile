@@ -15,7 +15,7 @@ TARGET_DIR = $(or $(CARGO_TARGET_DIR),$(shell $(CARGO) metadata --format-version
 	| python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])'))
 FOOTBRIDGE = $(TARGET_DIR)/release/footbridge
 
-.PHONY: all serve site test test-native test-wasm test-wasm-node test-wasm-chrome test-wasm-worker test-e2e \
+.PHONY: all serve site test test-native test-js test-wasm test-wasm-node test-wasm-chrome test-wasm-worker test-e2e \
 	bench bench-wasm bench-web fixtures fuzz screenshot cli tools-wasm tools-chromium fmt lint clean
 
 all: cli
@@ -61,7 +61,7 @@ pkg/footbridge_crowd_bg.wasm: $(shell find src -name '*.rs') Cargo.toml Cargo.lo
 # the npm package around it: pkg-config/ applied (wasm-pack rewrites pkg/package.json) and the
 # embeddable element with the page's modules it imports (pkg/embed/)
 pkg/embed/footbridge-calculator.js: pkg/footbridge_crowd_bg.wasm pkg-config/package.json pkg-config/README.md \
-		scripts/apply-pkg-config.mjs $(wildcard www/*.js www/*.css) node_modules/.package-lock.json
+		scripts/apply-pkg-config.mjs $(shell find www -name '*.js' -o -name '*.css') node_modules/.package-lock.json
 	node scripts/apply-pkg-config.mjs pkg
 
 # the page's main thread: the same core without `simulate_run` (feature simulate-run), so without
@@ -87,8 +87,9 @@ tools-chromium:
 	@test -x $(CHROMIUM) && test -x $(CHROMEDRIVER) \
 		|| (apt-get update && apt-get install -y --no-install-recommends chromium chromium-driver)
 
-## Every test: native (unit, integration, CLI, property), wasm in Node and Chromium, end to end
-test: test-native test-wasm test-e2e
+## Every test: native (unit, integration, CLI, property), the page's modules in Node, wasm in Node
+## and Chromium, end to end
+test: test-native test-js test-wasm test-e2e
 
 # Property tests draw from a fixed seed so every run checks the same cases;
 # `make test-native PROPTEST_RNG_SEED=$$RANDOM` explores new ones.
@@ -97,6 +98,11 @@ export PROPTEST_RNG_SEED
 
 test-native:
 	$(CARGO) test --profile ci
+
+## The page's URL ⇄ state ⇄ input module (tests/js/) under Node's test runner, as site/ ships it,
+## with the page's wasm core beside it
+test-js: site
+	node --test tests/js/
 
 test-wasm: test-wasm-node test-wasm-chrome test-wasm-worker
 
@@ -116,7 +122,7 @@ test-wasm-worker: tools-wasm tools-chromium
 test-e2e: site cli tools-chromium
 	node --test e2e/
 
-## Writes the native CLI's reports that tests/web.rs expects (tests/native_fixtures.rs checks them)
+## Writes the native CLI's reports that tests/web.rs expects (tests/it/native_fixtures.rs checks them)
 fixtures: cli
 	"$(FOOTBRIDGE)" assess examples/de-gasperi.json > tests/fixtures/native/de-gasperi.assess.json
 	"$(FOOTBRIDGE)" assess examples/ideal-footbridge.json > tests/fixtures/native/ideal-footbridge.assess.json
@@ -147,8 +153,9 @@ FUZZ_SEED ?= 1
 fuzz:
 	$(CARGO) run --release --example fuzz -- --documents $(FUZZ_DOCUMENTS) --seed $(FUZZ_SEED)
 
-## Browser benchmarks on the served site (not a test): the calculator, then the Simulate panel's
-## reduced Monte Carlo (~2 min); figures recorded in the README
+## Browser benchmarks on the served site (not a test): the calculator (a load's longest main-thread
+## task and the result after an edit among them), then the Simulate panel's reduced Monte Carlo
+## (~2 min); figures recorded in docs/benchmarks.md
 bench-web: site tools-chromium
 	node e2e/bench.mjs
 	node e2e/bench-simulate.mjs

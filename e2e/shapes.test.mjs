@@ -5,38 +5,23 @@
 // CSV names its line; a CSV file loads through the file input; Save writes the document
 // `footbridge assess` reads, and Open of it reproduces the form, the URL and the tables exactly.
 // axe-core (as in a11y.test.mjs) finds no serious violation with a CSV shape shown or in error.
-import { test, before, after } from "node:test";
+import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
-import { ARTIFACTS, ROOT, openSitePage } from "./serve.mjs";
+import { ARTIFACTS, openForTests } from "./serve.mjs";
 import { runCli } from "./cli.mjs";
-import { assertTableMatches, assertThreeDigits, readResultsTable } from "./compare.mjs";
+import { AXE_SCRIPT, seriousViolations } from "./axe.mjs";
+import { assertTableMatches, download, readResultsTable } from "./compare.mjs";
 
 const DE_GASPERI_URL = "?L=60&B=2.7&f=2.17&M=51000&xi=0.005&rho=0.3,0.7,1.1,1.5";
 const SPAN_M = 60;
-const AXE = join(ROOT, "node_modules/axe-core/axe.min.js");
 
-let opened;
 let site;
 let page;
 let problems;
 
-before(async () => {
-  opened = await openSitePage();
-  ({ site, page, problems } = opened);
-  await page.addInitScript({ path: AXE });
-});
-
-/** axe-core's serious and critical violations of the page as it is, one line each. */
-async function seriousViolations() {
-  const { violations } = await page.evaluate(() => window.axe.run(document, { resultTypes: ["violations"] }));
-  return violations
-    .filter((v) => v.impact === "serious" || v.impact === "critical")
-    .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")}`));
-}
-
-after(async () => opened?.close());
+openForTests({ initScripts: [{ path: AXE_SCRIPT }], setup: (opened) => ({ site, page, problems } = opened) });
 
 /**
  * The first mode of a continuous beam over two equal spans l = L/2 on pinned supports: each span
@@ -89,7 +74,7 @@ test("a two-span beam's first mode pasted at equal stations gives the CLI's numb
   const points = await page.getAttribute("#csv0-plot polyline", "points");
   assert.equal(points.split(" ").length, 41, "the plot draws the 41 samples the core returned");
   await page.locator("#modes").screenshot({ path: join(ARTIFACTS, "shapes-csv-mode.png") });
-  assert.deepEqual(await seriousViolations(), [], "axe-core with a CSV shape shown");
+  assert.deepEqual(await seriousViolations(page), [], "axe-core with a CSV shape shown");
 });
 
 test("the same mode at unequal stations is resampled as `footbridge shape` does", async () => {
@@ -118,7 +103,7 @@ test("a malformed CSV names its line, and a file loads into the field", async ()
   assert.equal(message, 'line 7: "abc" is not a number');
   assert.equal(await page.getAttribute("#csv0", "aria-invalid"), "true");
   assert.equal(await page.locator("table.results-table").count(), 0, "no table from an unreadable shape");
-  assert.deepEqual(await seriousViolations(), [], "axe-core with a CSV error shown");
+  assert.deepEqual(await seriousViolations(page), [], "axe-core with a CSV error shown");
 
   await afterUpdate(() => page.fill("#csv0", "0, 0\n30, 1\n50, 0\n"), "invalid");
   assert.match(await page.textContent('.field[data-field="csv0"] .field-error'), /^line 3: the last station x = 50 m is not the span L = 60 m/);
@@ -161,11 +146,10 @@ test("Save writes the CLI's document; Open of it reproduces the view exactly", a
   await pasteCsv(1, twoSpanCsv(xs));
   const saved = await view();
 
-  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#save-input")]);
-  assert.equal(download.suggestedFilename(), "footbridge-input.json");
-  const path = join(ARTIFACTS, "footbridge-input.json");
-  await download.saveAs(path);
-  const document = JSON.parse(readFileSync(path, "utf8"));
+  const file = await download(page, "#save-input", "footbridge-input.json");
+  assert.equal(file.suggested, "footbridge-input.json");
+  const { path } = file;
+  const document = JSON.parse(file.text);
   assert.equal(document.bridge.modes[1].shape.samples.length, 1001, "the resampled shape travels in the file");
   assert.deepEqual(document.codes.setra.class, "II");
   // the file is what `footbridge assess` reads: its numbers are the page's
@@ -184,10 +168,7 @@ test("Save writes the CLI's document; Open of it reproduces the view exactly", a
   assert.deepEqual(textOf(reopened), textOf(saved));
   assert.equal(reopened.query, saved.query);
   assert.deepEqual(reopened.tables, saved.tables);
-  const [again] = await Promise.all([page.waitForEvent("download"), page.click("#save-input")]);
-  const againPath = join(ARTIFACTS, "footbridge-input-again.json");
-  await again.saveAs(againPath);
-  assert.deepEqual(JSON.parse(readFileSync(againPath, "utf8")), document, "Save after Open writes the same document");
+  assert.deepEqual(JSON.parse((await download(page, "#save-input", "footbridge-input-again.json")).text), document, "Save after Open writes the same document");
 });
 
 test("Open reports what the form cannot show and refuses a file that is not an input", async () => {

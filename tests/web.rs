@@ -5,8 +5,8 @@
 //! `{error, errors}`, every bad field of the input in `errors`.
 //!
 //! The expected reports in `tests/fixtures/native/` are the native CLI's output
-//! (`make fixtures`); `tests/native_fixtures.rs` checks natively that they still
-//! are, so they cannot drift from the core.
+//! (`make fixtures`); `tests/it/native_fixtures.rs` checks natively that they
+//! still are, so they cannot drift from the core.
 #![cfg(target_arch = "wasm32")]
 
 mod common;
