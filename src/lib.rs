@@ -36,5 +36,5 @@ pub mod warning;
 pub mod wasm;
 
 pub use assess::{assess, chart, AssessOptions, ChartRange};
-pub use error::Error;
+pub use error::{Error, Errors};
 pub use input::{parse_assess_json, parse_assess_value, AssessInput};

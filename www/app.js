@@ -7,7 +7,7 @@ import { EXAMPLES, exampleState } from "./state/examples.js";
 import { stateFromQuery, queryFromState, coreInput, simulationInput, trafficClassInput, stateFromInput, pedestrianMassProbe, targetNeedsUkNaLimit } from "./state/state.js";
 import { writeForm, readForm, markErrors, labelCodeFields, showShapes } from "./form/form.js";
 import { resolveShapes, isCsvShape } from "./shape/shape.js";
-import { inputErrors } from "./form/validation.js";
+import { inputErrors, errorsOf } from "./form/validation.js";
 import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from "./results/results.js";
 import { renderCodes } from "./codes/codes.js";
 import { renderLateral } from "./results/lateral.js";
@@ -180,7 +180,7 @@ function update() {
   const byTrafficClass = report.error ? report : assessInput(trafficClassInput(input));
   if (report.error || byTrafficClass.error) {
     const internal = [report, byTrafficClass].find((r) => isInternal(r.error))?.error;
-    showInvalid(internal ? [] : inputErrors(input), internal, state, input);
+    showInvalid(internal ? [] : errorsOf(report), internal, state, input);
     return;
   }
   markErrors([]);

@@ -10,7 +10,7 @@ import { renderTable, renderWarnings, renderVerdicts, renderComfortLegend } from
 import { useMethods } from "./results/methods.js";
 import { renderCodes } from "./codes/codes.js";
 import { renderLateral } from "./results/lateral.js";
-import { inputErrors } from "./form/validation.js";
+import { errorsOf } from "./form/validation.js";
 import { errorText, isInternal } from "./core/status.js";
 import { addCodeCurves, methodsChart } from "./plots/designchart.js";
 import { OBSERVED_ATTRIBUTES, queryFromAttributes, attributeOfField } from "./embed/attributes.js";
@@ -169,7 +169,7 @@ export class FootbridgeCalculator extends HTMLElement {
     const byTrafficClass = report.error ? report : assessInput(trafficClassInput(input));
     if (report.error || byTrafficClass.error) {
       const internal = [report, byTrafficClass].find((r) => isInternal(r.error))?.error;
-      const errors = internal ? [internal] : inputErrors(input);
+      const errors = internal ? [internal] : errorsOf(report);
       this.#showErrors(errors.map((error) => this.#errorLine(error)), errors);
       return;
     }

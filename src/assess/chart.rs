@@ -6,7 +6,7 @@
 use super::method::{MethodInput, MethodTable};
 use super::{codes, methods, LoadModel};
 use crate::bridge::{Direction, Mode};
-use crate::error::Error;
+use crate::error::{AllOk, Error, Errors};
 use crate::input::{AssessInput, FREQUENCY_RANGE};
 use crate::report::{ChartDensity, ChartMode, ChartReport, Curves, Warning};
 use crate::warning::{distinct, mode_number};
@@ -23,22 +23,32 @@ pub struct ChartRange {
 pub const MAX_CHART_POINTS: usize = 5000;
 
 impl ChartRange {
-    /// Checks the sweep: 0 < from < to ≤ 50 Hz, 2 to 5000 points.
+    /// Checks the sweep: 0 < from < to ≤ 50 Hz, 2 to 5000 points: the first error.
     pub fn new(from_hz: f64, to_hz: f64, points: usize) -> Result<Self, Error> {
-        let from_hz = FREQUENCY_RANGE.check("from", Some(from_hz))?;
-        let to_hz = FREQUENCY_RANGE.check("to", Some(to_hz))?;
-        if to_hz <= from_hz {
-            return Err(Error::input(
+        Ok(Self::new_all(from_hz, to_hz, points)?)
+    }
+
+    /// [`ChartRange::new`] with every error: `from`, `to` (above `from` when
+    /// both are good), `points`.
+    pub fn new_all(from_hz: f64, to_hz: f64, points: usize) -> Result<Self, Errors> {
+        let from = FREQUENCY_RANGE.check("from", Some(from_hz));
+        let to = FREQUENCY_RANGE.check("to", Some(to_hz));
+        let ordered = match (&from, &to) {
+            (Ok(from_hz), Ok(to_hz)) if to_hz <= from_hz => Err(Error::input(
                 "to",
                 format!("{to_hz} Hz must be above from = {from_hz} Hz"),
-            ));
-        }
-        if !(2..=MAX_CHART_POINTS).contains(&points) {
-            return Err(Error::input(
+            )),
+            _ => Ok(()),
+        };
+        let points = if (2..=MAX_CHART_POINTS).contains(&points) {
+            Ok(points)
+        } else {
+            Err(Error::input(
                 "points",
                 format!("{points} is out of range: allowed 2 to {MAX_CHART_POINTS}"),
-            ));
-        }
+            ))
+        };
+        let (from_hz, to_hz, (), points) = (from, to, ordered, points).all_ok()?;
         Ok(ChartRange {
             from_hz,
             to_hz,

@@ -14,7 +14,6 @@ mod method;
 pub mod methods;
 mod spectra;
 
-pub use crate::remedies::Damper;
 pub use chart::{chart, chart_with, ChartRange, MAX_CHART_POINTS};
 pub use codes::{setra_limit_m_s2, UK_NA_NOT_REACHABLE};
 pub use load::LoadModel;
@@ -25,7 +24,7 @@ pub use methods::STABLE_AT_GIVEN;
 
 use crate::bridge::{Direction, Mode};
 use crate::input::AssessInput;
-use crate::remedies::damper::{self, DamperOnMode};
+use crate::remedies::damper::{self, Damper, DamperOnMode};
 use crate::remedies::pedestrian_mass::PedestrianMassResult;
 use crate::remedies::tmd::Stroke;
 use crate::report::{DensityResult, Keyed, ModeReport, Report, Warning};
@@ -220,7 +219,7 @@ impl<'a> ModePlan<'a> {
             traffic_class: load.load.traffic_class,
             pedestrians: load.pedestrians,
             mean_speed_m_s: load.mean_speed_m_s,
-            pedestrian_mass: pedestrian_mass.clone(),
+            pedestrian_mass: *pedestrian_mass,
             methods: Keyed(
                 methods
                     .iter()

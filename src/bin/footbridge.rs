@@ -1,14 +1,15 @@
 //! `footbridge`: the command-line boundary over the core. JSON in (a file or
 //! `-` for stdin), JSON report on stdout; any error is one JSON line on stderr
-//! `{"error": {"kind": ..., "field": ..., "message": ...}}`, exit status 2 for
-//! an input, usage or I/O error and 70 for a defect (kind `internal`).
+//! `{"error": {"kind": ..., "field": ..., "message": ...}, "errors": [...]}`
+//! (the first error, and every bad field of the input), exit status 2 for an
+//! input, usage or I/O error and 70 for a defect (kind `internal`).
 
-use footbridge_crowd::error::{whole_number, Error, ErrorEnvelope, ErrorKind};
-use footbridge_crowd::input::shape_csv::parse_shape_csv;
-use footbridge_crowd::input::MAX_MODES;
+use footbridge_crowd::error::{whole_number, Error, ErrorEnvelope, ErrorKind, Errors};
+use footbridge_crowd::input::shape_csv::parse_shape_csv_all;
+use footbridge_crowd::input::{parse_assess_json_all, MAX_MODES};
 use footbridge_crowd::report::to_checked_value;
-use footbridge_crowd::simulate::{parse_simulate_json, simulate_threaded};
-use footbridge_crowd::{assess, chart, parse_assess_json, AssessOptions, ChartRange};
+use footbridge_crowd::simulate::{parse_simulate_json_all, simulate_threaded};
+use footbridge_crowd::{assess, chart, AssessOptions, ChartRange};
 use serde_json::Value;
 use std::io::Write;
 use std::process::ExitCode;
@@ -31,9 +32,9 @@ struct Printed {
 }
 
 /// `assess FILE.json [--spectra] [--compact]`.
-fn assess_command(raw: &[String]) -> Result<Printed, Error> {
+fn assess_command(raw: &[String]) -> Result<Printed, Errors> {
     let args = Args::parse(raw, &[], &["--spectra", "--compact"])?;
-    let input = parse_assess_json(&args.input_text()?)?;
+    let input = parse_assess_json_all(&args.input_text()?)?;
     let options = AssessOptions {
         spectra: args.has("--spectra"),
     };
@@ -41,23 +42,23 @@ fn assess_command(raw: &[String]) -> Result<Printed, Error> {
 }
 
 /// `chart FILE.json [--from HZ] [--to HZ] [--points N] [--compact]`.
-fn chart_command(raw: &[String]) -> Result<Printed, Error> {
+fn chart_command(raw: &[String]) -> Result<Printed, Errors> {
     let args = Args::parse(raw, &["--from", "--to", "--points"], &["--compact"])?;
     let points = whole_number("--points", args.number("--points", 400.0)?).map_err(as_usage)?;
-    let range = ChartRange::new(
+    let range = ChartRange::new_all(
         args.number("--from", 1.0)?,
         args.number("--to", 5.0)?,
         usize::try_from(points).unwrap_or(usize::MAX),
     )
-    .map_err(|e| Error::usage(format!("--{}", e.field), e.message))?;
-    let input = parse_assess_json(&args.input_text()?)?;
+    .map_err(|errors| errors.map(|e| Error::usage(format!("--{}", e.field), e.message)))?;
+    let input = parse_assess_json_all(&args.input_text()?)?;
     printed(&chart(&input, range), &args)
 }
 
 /// `simulate FILE.json [--threads N] [--quiet] [--compact]`.
-fn simulate_command(raw: &[String]) -> Result<Printed, Error> {
+fn simulate_command(raw: &[String]) -> Result<Printed, Errors> {
     let args = Args::parse(raw, &["--threads"], &["--quiet", "--compact"])?;
-    let input = parse_simulate_json(&args.input_text()?)?;
+    let input = parse_simulate_json_all(&args.input_text()?)?;
     let threads = args.whole("--threads", cores(), 1.0, 256.0)? as usize;
     let quiet = args.has("--quiet");
     let report = simulate_threaded(&input, threads, &|p| {
@@ -72,7 +73,7 @@ fn simulate_command(raw: &[String]) -> Result<Printed, Error> {
 }
 
 /// `shape FILE.csv --length L [--mode I] [--compact]`.
-fn shape_command(raw: &[String]) -> Result<Printed, Error> {
+fn shape_command(raw: &[String]) -> Result<Printed, Errors> {
     let args = Args::parse(raw, &["--length", "--mode"], &["--compact"])?;
     let length_m = number(
         "--length",
@@ -81,12 +82,12 @@ fn shape_command(raw: &[String]) -> Result<Printed, Error> {
     let mode = args.whole("--mode", 0.0, 0.0, (MAX_MODES - 1) as f64)?;
     let text = args.input_text()?;
     let field = format!("bridge.modes[{mode}].shape");
-    let shape = parse_shape_csv(&text, length_m, &field)?;
+    let shape = parse_shape_csv_all(&text, length_m, &field)?;
     printed(&shape.report(), &args)
 }
 
 /// `study --runs N --out DIR [--shard I/N] [--threads N] [--seed S] [--compact]`.
-fn study_command(raw: &[String]) -> Result<Printed, Error> {
+fn study_command(raw: &[String]) -> Result<Printed, Errors> {
     let args = Args::parse(
         raw,
         &["--runs", "--out", "--shard", "--threads", "--seed"],
@@ -97,7 +98,7 @@ fn study_command(raw: &[String]) -> Result<Printed, Error> {
 }
 
 /// `merge --out DIR SHARD.json...`.
-fn merge_command(raw: &[String]) -> Result<Printed, Error> {
+fn merge_command(raw: &[String]) -> Result<Printed, Errors> {
     let args = MultiArgs::parse(raw)?;
     let report = study::merge(&args.out, &args.files)?;
     Ok(Printed {
@@ -107,7 +108,7 @@ fn merge_command(raw: &[String]) -> Result<Printed, Error> {
 }
 
 /// A command's report, checked for non-finite numbers, to print as `--compact` says.
-fn printed(report: &impl serde::Serialize, args: &Args) -> Result<Printed, Error> {
+fn printed(report: &impl serde::Serialize, args: &Args) -> Result<Printed, Errors> {
     Ok(Printed {
         report: to_checked_value(report)?,
         compact: args.has("--compact"),
@@ -115,7 +116,7 @@ fn printed(report: &impl serde::Serialize, args: &Args) -> Result<Printed, Error
 }
 
 /// The command `argv` names, run on the rest of `argv`: the text to print.
-fn run(argv: &[String]) -> Result<String, Error> {
+fn run(argv: &[String]) -> Result<String, Errors> {
     let (name, rest) = argv.split_first().ok_or_else(|| {
         Error::usage(
             "command",
@@ -137,7 +138,7 @@ fn run(argv: &[String]) -> Result<String, Error> {
     } else {
         serde_json::to_string_pretty(&report)
     };
-    text.map_err(|e| Error::internal("(report)", e.to_string()))
+    Ok(text.map_err(|e| Error::internal("(report)", e.to_string()))?)
 }
 
 /// The exit status of an error: 2 for the user's input, command line or files,
@@ -169,15 +170,15 @@ fn main() -> ExitCode {
             let _ = writeln!(out, "{text}");
             ExitCode::SUCCESS
         }
-        Err(error) => {
+        Err(errors) => {
             let line =
-                serde_json::to_string(&ErrorEnvelope { error: &error }).unwrap_or_else(|_| {
+                serde_json::to_string(&ErrorEnvelope::of(&errors)).unwrap_or_else(|_| {
                     String::from(
-                        "{\"error\":{\"kind\":\"internal\",\"field\":\"(error)\",\"message\":\"unprintable error\"}}",
+                        "{\"error\":{\"kind\":\"internal\",\"field\":\"(error)\",\"message\":\"unprintable error\"},\"errors\":[{\"kind\":\"internal\",\"field\":\"(error)\",\"message\":\"unprintable error\"}]}",
                     )
                 });
             eprintln!("{line}");
-            ExitCode::from(exit_status(error.kind))
+            ExitCode::from(exit_status(errors.first().kind))
         }
     }
 }

@@ -32,7 +32,10 @@ pub use aggregate::aggregate;
 pub use estimate::{estimate, CostEstimate};
 pub use plan::SimulatePlan;
 pub use report::SimulateReport;
-pub use request::{parse_simulate_json, parse_simulate_value, SimulateInput, TrafficModel};
+pub use request::{
+    parse_simulate_json, parse_simulate_json_all, parse_simulate_value, parse_simulate_value_all,
+    SimulateInput, TrafficModel,
+};
 pub use run::{RunResult, RunWorkspace};
 pub use traffic::check_traffic;
 

@@ -14,8 +14,9 @@ use crate::timedomain::Engine;
 use crate::trajectory::CROWD_SAMPLE_INTERVAL_S;
 use std::sync::OnceLock;
 
-/// The tuned mass damper `assess` designs: its one path into `simulate`.
-pub(crate) use crate::assess::{dampers as design_dampers, Damper};
+/// The tuned mass dampers `assess` designs: their one path into `simulate`.
+pub(crate) use crate::assess::dampers as design_dampers;
+pub(crate) use crate::remedies::Damper;
 
 /// The engines the runs of one density integrate.
 #[derive(Debug, Clone)]

@@ -19,6 +19,7 @@ mod crowd_params_doc;
 mod crowd_physics;
 mod crowd_table4;
 mod doc_paths;
+mod input_errors;
 mod lateral;
 mod layering;
 mod method_table;

@@ -2,7 +2,7 @@
 //! what the help text and the command errors are written from. Not here:
 //! parsing the commands' flags ([`super::args`]) or what they do.
 
-use super::{Error, Printed};
+use super::{Errors, Printed};
 
 /// What the tool does, the help's first lines.
 const ABOUT: &str = "\
@@ -17,7 +17,7 @@ pub struct Command {
     name: &'static str,
     arguments: &'static str,
     about: &'static str,
-    pub run: fn(&[String]) -> Result<Printed, Error>,
+    pub run: fn(&[String]) -> Result<Printed, Errors>,
 }
 
 /// Every command of the CLI, in the help's order.
@@ -114,8 +114,9 @@ pub fn usage() -> String {
         }
     }
     text.push_str(
-        "Errors: one JSON line on stderr {\"error\": {\"kind\", \"field\", \"message\"}}; exit status 2\n\
-         for kind input, usage or io, 70 for internal (a defect: please report it).\n",
+        "Errors: one JSON line on stderr {\"error\": {\"kind\", \"field\", \"message\"}, \"errors\": [...]}\n\
+         (the first error, then all: every bad field of the input); exit status 2 for kind\n\
+         input, usage or io, 70 for internal (a defect: please report it).\n",
     );
     text
 }
