@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Writes the CLI's JSON for every examples/*.json into OUT_DIR: assess, assess --spectra,
 # chart, and simulate with 2 runs (each example as given, and with the agent-based crowd
-# on a 120-s record); and for every validation case's input (tests/cases/*.json) assess,
+# on a 120-s record); and for every validation case with an input (tests/cases/*.json) assess,
 # assess --spectra and chart. Two snapshots of two builds compare with `diff -r`: a change
 # of layout must leave them byte-identical.
 #   scripts/cli-snapshot.sh path/to/footbridge OUT_DIR
@@ -38,6 +38,8 @@ PY
 done
 for case in tests/cases/*.json; do
   name=case-$(basename "$case" .json)
+  # a case checked by a native test alone has no assessment input
+  grep -q '"input"' "$case" || continue
   python3 -c 'import json, sys; print(json.dumps(json.load(open(sys.argv[1]))["input"]))' \
     "$case" > "$out/$name.assess.input.json"
   "$bin" assess "$out/$name.assess.input.json" > "$out/$name.assess.json" 2>&1 || true

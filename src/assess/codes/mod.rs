@@ -2,7 +2,7 @@
 //! ([`DesignCode`]), and the standard table `assess` and `chart` walk. A
 //! code's rules live in `guidelines/`; its object here takes the mode and
 //! its damper and returns the check with its required damping and its
-//! result with the damper, one [`Check`](crate::report::Check) each.
+//! result with the damper, one [`Check`] each.
 //! A new code is its rules in `guidelines/`, its request in
 //! [`crate::guidelines::DesignCodes`] (validated in `input`), a file here
 //! and one line in [`STANDARD`] (docs/ARCHITECTURE.md, "How to add a code").
