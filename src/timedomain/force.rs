@@ -46,9 +46,8 @@ pub fn force_over_interval(
     step_s: f64,
     out: &mut [f64],
 ) {
-    let rate = (end_hz - start_hz) / interval_s; // dn/dt [Hz/s]
-    let (mut zs, mut zc) = sin_cos_cycles(start_phase_cycles);
-    let (mut rs, mut rc) = sin_cos_cycles(start_hz * step_s + 0.5 * rate * step_s * step_s);
+    let (rate, (mut zs, mut zc), (mut rs, mut rc)) =
+        recurrence_start(start_phase_cycles, start_hz, end_hz, interval_s, step_s);
     if rate == 0.0 {
         for f in out.iter_mut() {
             *f = amplitude_n * zs;
@@ -83,9 +82,8 @@ pub fn force_and_sine_modal_force_over_interval(
     force: &mut [f64],
     modal_force: &mut [f64],
 ) {
-    let rate = (end_hz - start_hz) / interval_s;
-    let (mut zs, mut zc) = sin_cos_cycles(start_phase_cycles);
-    let (mut rs, mut rc) = sin_cos_cycles(start_hz * step_s + 0.5 * rate * step_s * step_s);
+    let (rate, (mut zs, mut zc), (mut rs, mut rc)) =
+        recurrence_start(start_phase_cycles, start_hz, end_hz, interval_s, step_s);
     let (qs, qc) = sin_cos_cycles(rate * step_s * step_s);
     let (mut ws, mut wc) = sin_cos_cycles(cycles_per_m * x0_m);
     let (vs, vc) = sin_cos_cycles(cycles_per_m * dx_m);
@@ -97,6 +95,23 @@ pub fn force_and_sine_modal_force_over_interval(
         (rs, rc) = rotate((rs, rc), (qs, qc));
         (ws, wc) = rotate((ws, wc), (vs, vc));
     }
+}
+
+/// The start of Eq 6's rotation recurrence over one interval: the frequency's
+/// rate dn/dt \[Hz/s\], the (sin, cos) of the start phase and that of the first
+/// step's phase increment.
+#[inline(always)]
+fn recurrence_start(
+    start_phase_cycles: f64,
+    start_hz: f64,
+    end_hz: f64,
+    interval_s: f64,
+    step_s: f64,
+) -> (f64, (f64, f64), (f64, f64)) {
+    let rate = (end_hz - start_hz) / interval_s;
+    let start = sin_cos_cycles(start_phase_cycles);
+    let first_step = sin_cos_cycles(start_hz * step_s + 0.5 * rate * step_s * step_s);
+    (rate, start, first_step)
 }
 
 /// Angle addition: (sin, cos) of a + b from those of a and b.
