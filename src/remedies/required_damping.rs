@@ -119,7 +119,12 @@ mod tests {
         let closed = xi * (a(xi) / target).powi(2);
         // 1.2095 m/s² at 0.5 %: ξ_req = 0.005 · (1.2095/0.5)² ≈ 0.02926
         assert!((closed - 0.02926).abs() < 1e-4);
-        let got = required_damping(&a, xi, target)
+        assert_finds(&a, xi, target, closed);
+    }
+
+    /// The search finds `closed` to 1e-6 relative.
+    fn assert_finds(a: &impl Fn(f64) -> f64, xi: f64, target: f64, closed: f64) {
+        let got = required_damping(a, xi, target)
             .required_damping_ratio
             .unwrap();
         assert!((got / closed - 1.0).abs() < 1e-6, "{got} vs {closed}");
@@ -131,10 +136,7 @@ mod tests {
         let a = sdof(1.5);
         let (xi, target) = (0.005, 1.0);
         let closed = xi * a(xi) / target;
-        let got = required_damping(&a, xi, target)
-            .required_damping_ratio
-            .unwrap();
-        assert!((got / closed - 1.0).abs() < 1e-6, "{got} vs {closed}");
+        assert_finds(&a, xi, target, closed);
     }
 
     #[test]
