@@ -11,7 +11,8 @@ pub mod cli_runner;
 pub mod json_compare;
 pub mod spectra;
 
-use footbridge_crowd::{parse_assess_json, AssessInput};
+use footbridge_crowd::report::to_checked_value;
+use footbridge_crowd::{assess, parse_assess_json, AssessInput, AssessOptions};
 use std::path::{Path, PathBuf};
 
 /// De Gasperi footbridge (paper Section 4.1).
@@ -68,3 +69,19 @@ pub const THREE_BAD_ERRORS: [(&str, &str); 3] = [
         "required: a number in (0, 5.4) ped/m²",
     ),
 ];
+
+/// Assesses `doc` (valid by construction) and checks its report: every
+/// number finite and the verdict of both codes (Sétra, UK NA) of the first
+/// mode giving a reason. The parsed input, or what is wrong.
+pub fn assess_with_code_reasons(doc: &serde_json::Value) -> Result<AssessInput, String> {
+    let input = parse_assess_json(&doc.to_string()).map_err(|e| format!("{e:?}"))?;
+    let v = to_checked_value(&assess(&input, AssessOptions::default()))
+        .map_err(|e| format!("{e:?}"))?;
+    for code in ["setra", "uk_na"] {
+        let reason = v["modes"][0]["codes"][code]["verdict"]["reason"].as_str();
+        if !matches!(reason, Some(r) if !r.is_empty()) {
+            return Err(format!("{code}: no reason"));
+        }
+    }
+    Ok(input)
+}

@@ -263,13 +263,7 @@ proptest! {
                 "uk_na": {"class": uk_class, "k1": k1, "k2": k2, "k3": k3, "k4": k4}
             }
         });
-        let input = parse_assess_json(&doc.to_string()).expect("valid by construction");
-        let v = to_checked_value(&assess(&input, AssessOptions::default()));
-        prop_assert!(v.is_ok(), "{:?}", v.err());
-        let v = v.unwrap();
-        for code in ["setra", "uk_na"] {
-            let reason = v["modes"][0]["codes"][code]["verdict"]["reason"].as_str().unwrap();
-            prop_assert!(!reason.is_empty());
-        }
+        let checked = crate::common::assess_with_code_reasons(&doc);
+        prop_assert!(checked.is_ok(), "{:?}", checked.err());
     }
 }

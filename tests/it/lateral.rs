@@ -304,14 +304,9 @@ proptest! {
             "lock_in_coefficient_n_s_m": k,
             "codes": {"setra": {"class": setra_class}, "uk_na": {"class": uk_class}}
         });
-        let input = parse_assess_json(&doc.to_string()).expect("valid by construction");
-        let v = to_checked_value(&assess(&input, AssessOptions::default()));
-        prop_assert!(v.is_ok(), "{:?}", v.err());
-        let v = v.unwrap();
-        for code in ["setra", "uk_na"] {
-            let reason = v["modes"][0]["codes"][code]["verdict"]["reason"].as_str().unwrap();
-            prop_assert!(!reason.is_empty());
-        }
+        let checked = crate::common::assess_with_code_reasons(&doc);
+        prop_assert!(checked.is_ok(), "{:?}", checked.err());
+        let input = checked.unwrap();
         let c = to_checked_value(&chart(&input, ChartRange::new(0.2, 2.0, 10).unwrap()));
         prop_assert!(c.is_ok(), "{:?}", c.err());
     }
