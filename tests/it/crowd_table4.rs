@@ -62,6 +62,12 @@ fn low_density_cells_match_table4() {
 
 /// Each cell's mean within 0.03 Hz and std within 25 % of Table 4, each
 /// widened by three standard errors of the run-to-run spread; every run full.
+/// The step-frequency std of the summary's first cell over Table 4's.
+fn std_over_paper(summary: &footbridge_crowd::study::StudySummary) -> f64 {
+    let cell = &summary.cells[0];
+    cell.step_std_hz / cell.paper_step_std_hz
+}
+
 fn assert_cells_match(summary: &footbridge_crowd::study::StudySummary) {
     for c in &summary.cells {
         let allowance = 3.0 * c.step_mean_standard_error_hz;
@@ -105,9 +111,7 @@ fn narrow_deck_at_mid_density_walks_at_one_pace() {
         pressure_yield: 0.0,
         ..params
     };
-    let summary = cell_summary(0, 1, 3, &no_pressure);
-    let cell = &summary.cells[0];
-    assert!(cell.step_std_hz / cell.paper_step_std_hz > 1.25);
+    assert!(std_over_paper(&cell_summary(0, 1, 3, &no_pressure)) > 1.25);
 }
 
 #[test]
@@ -125,7 +129,5 @@ fn wide_dense_cell_keeps_its_spread_with_its_own_paces() {
         wide_walkway_m: 10.0,
         ..params
     };
-    let summary = cell_summary(2, 2, 2, &one_limit);
-    let cell = &summary.cells[0];
-    assert!(cell.step_std_hz / cell.paper_step_std_hz < 0.75);
+    assert!(std_over_paper(&cell_summary(2, 2, 2, &one_limit)) < 0.75);
 }

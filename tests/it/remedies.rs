@@ -21,6 +21,14 @@ fn de_gasperi(extra_mode: &str, extra: &str) -> String {
     )
 }
 
+/// [`de_gasperi`] with a 2 % damper at midspan, its other fields `tmd_fields`.
+fn de_gasperi_tmd(tmd_fields: &str) -> String {
+    de_gasperi(
+        &format!(r#", "tmd": {{"mass_ratio": 0.02, "position_m": 30{tmd_fields}}}"#),
+        "",
+    )
+}
+
 fn report(text: &str) -> Value {
     let input = parse_assess_json(text).expect("input parses");
     to_checked_value(&assess(&input, AssessOptions::default())).expect("report is finite")
@@ -260,42 +268,24 @@ fn errors_name_the_new_fields() {
             "bridge.modes[0].tmd.position_m",
         ),
         (
-            de_gasperi(
-                r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "best"}"#,
-                "",
-            ),
+            de_gasperi_tmd(r#", "tuning": "best""#),
             "bridge.modes[0].tmd.tuning",
         ),
+        (de_gasperi_tmd(""), "bridge.modes[0].tmd.tuning"),
         (
-            de_gasperi(r#", "tmd": {"mass_ratio": 0.02, "position_m": 30}"#, ""),
-            "bridge.modes[0].tmd.tuning",
-        ),
-        (
-            de_gasperi(
-                r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": {"frequency_ratio": 2.5, "damping_ratio": 0.1}}"#,
-                "",
-            ),
+            de_gasperi_tmd(r#", "tuning": {"frequency_ratio": 2.5, "damping_ratio": 0.1}"#),
             "bridge.modes[0].tmd.tuning.frequency_ratio",
         ),
         (
-            de_gasperi(
-                r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": {"frequency_ratio": 0.9, "damping_ratio": 1}}"#,
-                "",
-            ),
+            de_gasperi_tmd(r#", "tuning": {"frequency_ratio": 0.9, "damping_ratio": 1}"#),
             "bridge.modes[0].tmd.tuning.damping_ratio",
         ),
         (
-            de_gasperi(
-                r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": {"frequency_ratio": 0.9, "zeta": 0.1}}"#,
-                "",
-            ),
+            de_gasperi_tmd(r#", "tuning": {"frequency_ratio": 0.9, "zeta": 0.1}"#),
             "bridge.modes[0].tmd.tuning.zeta",
         ),
         (
-            de_gasperi(
-                r#", "tmd": {"mass_ratio": 0.02, "position_m": 30, "tuning": "crowd", "stroke": 1}"#,
-                "",
-            ),
+            de_gasperi_tmd(r#", "tuning": "crowd", "stroke": 1"#),
             "bridge.modes[0].tmd.stroke",
         ),
         (

@@ -24,14 +24,26 @@ use crate::common::json_compare::compare;
 fn native_report_matches_fixture() {
     let input = parse_simulate_json(INPUT).unwrap();
     let report = serde_json::to_value(simulate(&input, |_| {}).unwrap()).unwrap();
+    assert_matches_fixture(&report, REPORT_PATH, |report| {
+        serde_json::to_string_pretty(report).unwrap()
+    });
+}
+
+/// Compares `value` with the JSON file at `path` (rewriting the file first,
+/// as `written` renders it, when `UPDATE_FIXTURES` is set). Same code, same
+/// platform: the same bits (tolerance only for another CPU's FFT kernels;
+/// rustfft picks SIMD paths at run time).
+fn assert_matches_fixture(
+    value: &serde_json::Value,
+    path: &str,
+    written: impl Fn(&serde_json::Value) -> String,
+) {
     if std::env::var_os("UPDATE_FIXTURES").is_some() {
-        std::fs::write(REPORT_PATH, serde_json::to_string_pretty(&report).unwrap()).unwrap();
+        std::fs::write(path, written(value)).unwrap();
     }
-    let text = std::fs::read_to_string(REPORT_PATH).expect("fixture present");
+    let text = std::fs::read_to_string(path).expect("fixture present");
     let fixture: serde_json::Value = serde_json::from_str(&text).unwrap();
-    let (worst, differing, at) = compare(&report, &fixture, "").expect("same shape");
-    // Same code, same platform: the same bits (tolerance only for another CPU's
-    // FFT kernels; rustfft picks SIMD paths at run time).
+    let (worst, differing, at) = compare(value, &fixture, "").expect("same shape");
     assert!(
         worst < 1e-12,
         "worst relative difference {worst} at {at}, {differing} numbers differ"
@@ -51,14 +63,7 @@ fn native_crowd_run_matches_fixture() {
         .run(1, 1, &mut RunWorkspace::default())
         .unwrap();
     let run = serde_json::to_value(run).unwrap();
-    if std::env::var_os("UPDATE_FIXTURES").is_some() {
-        std::fs::write(CROWD_RUN_PATH, serde_json::to_string(&run).unwrap() + "\n").unwrap();
-    }
-    let text = std::fs::read_to_string(CROWD_RUN_PATH).expect("fixture present");
-    let fixture: serde_json::Value = serde_json::from_str(&text).unwrap();
-    let (worst, differing, at) = compare(&run, &fixture, "").expect("same shape");
-    assert!(
-        worst < 1e-12,
-        "worst relative difference {worst} at {at}, {differing} numbers differ"
-    );
+    assert_matches_fixture(&run, CROWD_RUN_PATH, |run| {
+        serde_json::to_string(run).unwrap() + "\n"
+    });
 }
