@@ -260,7 +260,6 @@ pub struct Stroke {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bridge::ModeShape;
     use crate::numeric::quadrature;
 
     #[test]
@@ -275,23 +274,12 @@ mod tests {
         assert!((w.damping_ratio - 0.070_187).abs() < 1e-6);
     }
 
-    /// A vertical mode shaped as one sine half-wave.
-    fn vertical_first_sine(frequency_hz: f64, modal_mass_kg: f64, damping_ratio: f64) -> Mode {
-        Mode {
-            frequency_hz,
-            modal_mass_kg,
-            damping_ratio,
-            shape: ModeShape::Sine { half_waves: 1 },
-            direction: crate::bridge::Direction::Vertical,
-        }
-    }
-
     /// ∫₀^∞ |X/X_st|² dg of an undamped unit structure with the damper: the
     /// displacement variance under a unit white-noise force, up to a constant.
     /// Panels of 0.005 over \[0, 3\] (the peaks are ≥ 0.02 wide) and the tail
     /// through g = 3/t.
     fn white_noise_variance(mu: f64, p: TuningPoint) -> f64 {
-        let mode = vertical_first_sine(1.0, 1.0, 0.0);
+        let mode = crate::remedies::two_dof::tests::mode(1.0, 1.0, 0.0);
         let system = TwoDof::new(&mode, mu, p.frequency_ratio, p.damping_ratio, 1.0);
         let body = quadrature::uniform(0.0, 3.0, 600, |g| {
             system.displacement_amplification(g).powi(2)
@@ -329,7 +317,7 @@ mod tests {
         // De Gasperi 51 000 kg, 2.17 Hz, μ 0.02 at the antinode, Den Hartog:
         // m_T = 1020 kg, f_T = 2.17/1.02 = 2.127451 Hz, ω_T = 13.367169 rad/s,
         // k_T = 1020·13.367169² = 182 254.8 N/m, c_T = 2·0.085749·1020·13.367169 = 2338.3 N·s/m
-        let mode = vertical_first_sine(2.17, 51_000.0, 0.005);
+        let mode = crate::remedies::two_dof::tests::mode(2.17, 51_000.0, 0.005);
         let request = DamperRequest {
             mass_ratio: 0.02,
             position_m: 30.0,

@@ -212,14 +212,14 @@ fn golden_maximum(f: impl Fn(f64) -> f64, a: f64, b: f64) -> (f64, f64) {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::bridge::Mode;
     use crate::bridge::ModeShape;
     use crate::remedies::tmd;
     use crate::spectral::{response, GaussianStepPdf};
 
-    fn mode(frequency_hz: f64, modal_mass_kg: f64, damping_ratio: f64) -> Mode {
+    pub(crate) fn mode(frequency_hz: f64, modal_mass_kg: f64, damping_ratio: f64) -> Mode {
         Mode {
             frequency_hz,
             modal_mass_kg,
