@@ -1,5 +1,5 @@
-//! The time-domain response of one lateral mode to walkers (issue 19's
-//! lateral engine, not yet behind `simulate`): each walker's lateral force
+//! The time-domain response of one lateral mode to walkers (the lateral
+//! engine `simulate` runs for a lateral mode): each walker's lateral force
 //! repeats once per two steps, so it is αG·sin 2πψᵢ(t) with the lateral phase
 //! ψᵢ = ψᵢ₀ + ½∫nᵢ dt (Eq 6's phase integral at half the step frequency,
 //! αG = 35 N unless given), applied at the walker's position (Eq 7, φ zero off
