@@ -45,38 +45,23 @@ pub fn assess(input: &AssessInput, options: AssessOptions) -> Report {
 
 /// [`assess`] with the methods of `table`.
 pub fn assess_with(input: &AssessInput, options: AssessOptions, table: MethodTable) -> Report {
-    let modes: Vec<ModeReport> = input
+    let (modes, code_warnings): (Vec<ModeReport>, Vec<Vec<Warning>>) = input
         .bridge
         .modes
         .iter()
         .enumerate()
         .map(|(index, mode)| ModePlan::new(input, index, mode).report(options, table))
-        .collect();
+        .unzip();
     let result_warnings = modes
         .iter()
         .flat_map(|m| m.results.iter().flat_map(|r| r.warnings.iter()));
-    let code_warnings: Vec<Warning> = modes.iter().flat_map(code_warnings).collect();
+    let code_warnings = code_warnings.iter().flatten();
     Report {
-        warnings: distinct(result_warnings.chain(code_warnings.iter())),
+        warnings: distinct(result_warnings.chain(code_warnings)),
         modes,
         target: input.remedies.target,
         methods: table.infos(),
     }
-}
-
-/// The warnings of a mode's code checks (the UK NA's), typed.
-fn code_warnings(mode: &ModeReport) -> Vec<Warning> {
-    let Some(codes) = &mode.codes else {
-        return Vec::new();
-    };
-    codes
-        .0
-        .iter()
-        .filter_map(|c| c.body.get("warnings")?.as_array())
-        .flatten()
-        .filter_map(|w| w.as_str())
-        .map(|w| Warning::of_mode("uk_na", mode.index, w))
-        .collect()
 }
 
 /// Each mode's tuned mass damper as [`assess`] designs it (`None` where the
@@ -144,7 +129,8 @@ impl<'a> ModePlan<'a> {
         }
     }
 
-    fn report(&self, options: AssessOptions, table: MethodTable) -> ModeReport {
+    /// The mode's report, and the warnings of its code checks (each under its code's key).
+    fn report(&self, options: AssessOptions, table: MethodTable) -> (ModeReport, Vec<Warning>) {
         let mode = self.mode;
         let vertical = mode.direction == Direction::Vertical;
         let results = (0..self.loads.len())
@@ -153,16 +139,25 @@ impl<'a> ModePlan<'a> {
         let spectra = (options.spectra && vertical)
             .then(|| spectra::mode_spectra(mode, &self.loads, &self.used, self.damper.as_ref()));
         let damper = self.damper.as_ref();
+        let mut code_warnings = Vec::new();
         let codes = self.input.codes.any().then(|| {
             Keyed(
                 codes::STANDARD
                     .iter()
                     .filter_map(|code| code.check(self.input, mode, damper))
-                    .map(|c| c.check)
+                    .map(|c| {
+                        let key = c.check.key;
+                        code_warnings.extend(
+                            c.warnings
+                                .into_iter()
+                                .map(|w| Warning::of_mode(key, self.index, w)),
+                        );
+                        c.check
+                    })
                     .collect(),
             )
         });
-        ModeReport {
+        let report = ModeReport {
             index: self.index,
             frequency_hz: mode.frequency_hz,
             modal_mass_kg: mode.modal_mass_kg,
@@ -173,7 +168,8 @@ impl<'a> ModePlan<'a> {
             spectra,
             codes,
             tmd: self.damper.as_ref().map(|d| d.report.clone()),
-        }
+        };
+        (report, code_warnings)
     }
 
     /// Density `d`'s result: every method of the mode's direction, once.
