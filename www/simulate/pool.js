@@ -6,10 +6,13 @@
 // terminates every worker at once; runs already handed back are kept by the caller.
 import { errorValue } from "../core/status.js";
 
-/** Workers for this machine: one per logical processor less one, so the main thread has a core
- * to draw and fold the results on; at least one. */
-export function poolSize() {
-  return Math.max(1, (Number(navigator.hardwareConcurrency) || 1) - 1);
+/** Workers for `cores` logical processors (navigator.hardwareConcurrency): one per processor less
+ * one, so the main thread has a core to draw and fold the results on; at least one. Two workers on
+ * two cores would run the panel about twice as fast but stretch the main thread's tasks past
+ * 50 ms while the runs come back (docs/benchmarks.md, "The Simulate panel with two workers, and
+ * the native floor"). */
+export function poolSize(cores = Number(navigator.hardwareConcurrency) || 1) {
+  return Math.max(1, (Math.floor(cores) || 1) - 1);
 }
 
 /**
