@@ -19,6 +19,7 @@ mod code_requests;
 mod constants;
 mod read;
 pub mod remedies;
+mod required_class;
 pub mod shape_csv;
 mod uk_na_request;
 

@@ -21,6 +21,10 @@ mod args;
 mod help;
 #[path = "footbridge/loads.rs"]
 mod loads;
+#[path = "footbridge/merge.rs"]
+mod merge;
+#[path = "footbridge/output.rs"]
+mod output;
 #[path = "footbridge/render.rs"]
 mod render;
 #[path = "footbridge/simulate.rs"]
@@ -129,7 +133,7 @@ fn study_command(raw: &[String]) -> Result<Printed, Errors> {
 /// `merge --out DIR SHARD.json...`.
 fn merge_command(raw: &[String]) -> Result<Printed, Errors> {
     let args = MultiArgs::parse(raw)?;
-    let report = study::merge(&args.out, &args.files)?;
+    let report = merge::merge(&args.out, &args.files)?;
     Ok(Printed {
         report,
         compact: false,

@@ -5,7 +5,8 @@
 //!
 //! - [`params`]: the table of every parameter (default, unit, range, source),
 //!   validated by name;
-//! - [`scenario`]: deck, starting area, initial placement and desired speeds;
+//! - [`scenario`]: deck, starting area and the scenario's kind;
+//! - [`placement`]: where the walkers start and their desired speeds;
 //! - [`grid`]: cell-grid neighbour search;
 //! - [`model`]: the operational-model trait and the social-force crowd;
 //! - [`engine`]: the step loop as a pipeline (sample, exit, neighbourhood,
@@ -20,6 +21,7 @@ pub mod engine;
 pub mod grid;
 pub mod model;
 pub mod params;
+pub mod placement;
 pub mod scenario;
 pub mod stats;
 pub mod steady;

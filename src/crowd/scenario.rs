@@ -1,18 +1,11 @@
 //! The paper's crowd scenario (Section 3.1): a deck L × B preceded by a
-//! starting area 10 L long and B wide, 10 ρ B L pedestrians placed there
-//! uniformly at random without overlaps, walls on both sides, everyone walking
-//! towards +x; or the steady scenario beside it ([`super::steady`]), its
-//! walkers placed the same way on a ring that holds ρ from the start. Not the
-//! motion (see [`super::model`]).
+//! starting area 10 L long and B wide, 10 ρ B L pedestrians, walls on both
+//! sides, everyone walking towards +x; or the steady scenario beside it
+//! ([`super::steady`]), a ring that holds ρ from the start. Not where the
+//! walkers start (see [`super::placement`]) nor the motion (see [`super::model`]).
 
-use super::grid::{Around, CellGrid};
 use super::model::Corridor;
-use super::params::CrowdParams;
-use super::steady::Ring;
 use crate::error::{Error, Range};
-use rand::Rng;
-use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, Normal};
 use serde::{Deserialize, Serialize};
 
 /// Length of the starting area as a multiple of the deck length (paper §3.1).
@@ -21,8 +14,6 @@ pub const START_AREA_FACTOR: f64 = 10.0;
 /// desired speed (2.05 m/s) 5 s of walking is 10.25 m, so the 5-s moving
 /// average of speed is warm when the pedestrian steps on the deck.
 pub const RECORD_BEFORE_DECK_M: f64 = 12.0;
-/// Extra clearance kept between placed discs \[m\], so no two start in contact.
-pub const PLACEMENT_CLEARANCE_M: f64 = 0.02;
 
 /// Where the walkers come from (`traffic.crowd.scenario`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -136,110 +127,4 @@ impl CrowdScenario {
     pub fn start_area_length_m(&self) -> f64 {
         START_AREA_FACTOR * self.deck_length_m
     }
-}
-
-/// Initial position and desired speed of every pedestrian.
-pub struct Placement {
-    /// Position along the walkway of each pedestrian (−10L to 0) \[m\].
-    pub x_m: Vec<f64>,
-    /// Position across the walkway of each pedestrian \[m\].
-    pub y_m: Vec<f64>,
-    /// Desired speed v⁰ of each pedestrian [m/s].
-    pub desired_speed_m_s: Vec<f64>,
-}
-
-/// Places 10ρBL discs of radius r uniformly in [−10L, 0] × [r, B − r] (the
-/// steady scenario: ρBP on its ring) by random sequential addition
-/// (rejecting overlaps), and draws each desired speed from the truncated
-/// Gaussian of paper §3.1 (by rejection).
-pub fn place(
-    scenario: &CrowdScenario,
-    params: &CrowdParams,
-    rng: &mut ChaCha8Rng,
-) -> Result<Placement, Error> {
-    let r = params.body_radius_m;
-    let b = scenario.deck_width_m;
-    if b < 2.0 * r + 0.1 {
-        return Err(Error::input(
-            "bridge.width_m",
-            format!("{b} m is too narrow for pedestrians of radius {r} m"),
-        ));
-    }
-    let (x_lo, x_hi, n) = match scenario.kind {
-        ScenarioKind::Paper => (-scenario.start_area_length_m(), 0.0, scenario.pedestrians()),
-        ScenarioKind::Steady => {
-            let ring = Ring::of(scenario, params);
-            (ring.start_m, ring.end_m, ring.pedestrians(scenario))
-        }
-    };
-    let (x_m, y_m) = place_discs(scenario, [x_lo, x_hi], n, r, rng)?;
-    let desired_speed_m_s = desired_speeds(params, x_m.len(), rng)?;
-    Ok(Placement {
-        x_m,
-        y_m,
-        desired_speed_m_s,
-    })
-}
-
-/// Positions of `n` discs of radius `r` in [x_lo, x_hi] across the deck's
-/// width, by random sequential addition (rejecting overlaps).
-fn place_discs(
-    scenario: &CrowdScenario,
-    [x_lo, x_hi]: [f64; 2],
-    n: usize,
-    r: f64,
-    rng: &mut ChaCha8Rng,
-) -> Result<(Vec<f64>, Vec<f64>), Error> {
-    let b = scenario.deck_width_m;
-    let length = x_hi - x_lo;
-    let min_gap = 2.0 * r + PLACEMENT_CLEARANCE_M;
-    let mut grid = CellGrid::new(min_gap.max(0.5));
-    grid.reset_bounds(x_lo, x_hi, b);
-    let (mut x_m, mut y_m) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    let mut attempts_left = 2000 * n + 10_000;
-    while x_m.len() < n {
-        if attempts_left == 0 {
-            return Err(Error::input(
-                "densities_ped_m2",
-                format!(
-                    "{} ped/m² cannot be placed without overlaps",
-                    scenario.density_ped_m2
-                ),
-            ));
-        }
-        attempts_left -= 1;
-        let x = x_lo + rng.random::<f64>() * length;
-        let y = r + rng.random::<f64>() * (b - 2.0 * r);
-        let mut free = true;
-        grid.for_each_near(Around::square(x, y, min_gap), |p| {
-            let (dx, dy) = (p.x - x, p.y - y);
-            if dx * dx + dy * dy < min_gap * min_gap {
-                free = false;
-            }
-        });
-        if free {
-            grid.insert_unsorted(x, y, x_m.len() as u32);
-            x_m.push(x);
-            y_m.push(y);
-        }
-    }
-    Ok((x_m, y_m))
-}
-
-/// `n` desired speeds from the truncated Gaussian of paper §3.1 (by rejection).
-fn desired_speeds(params: &CrowdParams, n: usize, rng: &mut ChaCha8Rng) -> Result<Vec<f64>, Error> {
-    let normal = Normal::new(
-        params.desired_speed_mean_m_s,
-        params.desired_speed_std_m_s.max(1e-12),
-    )
-    .map_err(|e| Error::input("traffic.crowd.desired_speed_std_m_s", e.to_string()))?;
-    let (lo, hi) = (params.desired_speed_min_m_s, params.desired_speed_max_m_s);
-    Ok((0..n)
-        .map(|_| loop {
-            let v = normal.sample(rng);
-            if (lo..=hi).contains(&v) {
-                break v;
-            }
-        })
-        .collect())
 }

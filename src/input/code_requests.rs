@@ -3,6 +3,7 @@
 //! 1995-2 Annex B's none, AISC Design Guide 11's setting; the UK NA's in
 //! `uk_na_request`), every field named in its error.
 
+use super::required_class::required_class;
 use crate::error::{AllOk, Error, Errors};
 use crate::guidelines::aashto::AashtoRequest;
 use crate::guidelines::aisc_dg11::{AiscDg11Request, Setting};
@@ -26,27 +27,6 @@ pub(super) struct RawCodes {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawAashto {}
-
-/// A design code's required class, field `field`: `given` read by `parse`,
-/// or an error naming the field and the `allowed` classes (what is given not
-/// being "a `kind`").
-pub(super) fn required_class<T>(
-    field: &str,
-    given: Option<&str>,
-    parse: impl Fn(&str) -> Option<T>,
-    kind: &str,
-    allowed: &str,
-) -> Result<T, Error> {
-    match given {
-        None => Err(Error::input(field, format!("required: one of {allowed}"))),
-        Some(text) => parse(text).ok_or_else(|| {
-            Error::input(
-                field,
-                format!("\"{text}\" is not a {kind}: allowed {allowed}"),
-            )
-        }),
-    }
-}
 
 /// `codes.setra` as written.
 #[derive(Deserialize)]

@@ -33,7 +33,7 @@ pub(super) struct RawUkNa {
 /// given per mode (NA.2.44.4; each against its bridge's span in
 /// `input::check_given_effective_spans`); each in its range.
 pub(super) fn validate(raw: RawUkNa) -> Result<UkNaRequest, Errors> {
-    let class = super::code_requests::required_class(
+    let class = super::required_class::required_class(
         "codes.uk_na.class",
         raw.class.as_deref(),
         UkNaClass::parse,

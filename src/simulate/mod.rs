@@ -20,7 +20,9 @@
 pub mod aggregate;
 pub mod calibration;
 pub mod chart;
+pub mod chart_filter;
 pub mod chart_methods;
+pub mod chart_request;
 pub mod estimate;
 pub mod loaded;
 pub mod plan;

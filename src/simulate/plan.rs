@@ -5,7 +5,7 @@
 //! and the crowd model's parameters. Every run and the report of the request
 //! read it; nothing below builds its own.
 
-use super::chart::{chart_filters, ChartFilter};
+use super::chart_filter::{chart_filters, ChartFilter};
 use super::request::SimulateInput;
 use super::schedule::DensitySchedule;
 use crate::bridge::Direction;
@@ -124,8 +124,10 @@ impl SimulatePlan {
             .bridge
             .modes
             .iter()
-            .enumerate()
-            .map(|(m, mode)| chart_filters(self, mode, m, density_index, step_s))
+            .zip(&self.dampers)
+            .map(|(mode, damper)| {
+                chart_filters(&self.input, mode, damper.as_ref(), density_index, step_s)
+            })
             .collect();
         DensityEngines {
             vertical,

@@ -158,7 +158,7 @@ pub fn parse_simulate_value_all(mut value: serde_json::Value) -> Result<Simulate
         defaults.feedback_n_s_m,
     );
     let frequencies = assess.as_ref().map_or(Ok(()), check_simulated_frequencies);
-    let chart = super::chart::parse_chart(chart);
+    let chart = super::chart_request::parse_chart(chart);
     let (
         assess,
         (),
@@ -192,7 +192,11 @@ pub fn parse_simulate_value_all(mut value: serde_json::Value) -> Result<Simulate
         },
         chart,
     };
-    super::chart::check_chart_modes(&input)?;
+    super::chart_request::check_chart_modes(
+        input.chart,
+        &input.assess.bridge.modes,
+        input.lateral.feedback_n_s_m,
+    )?;
     check_densities(&input)?;
     Ok(input)
 }

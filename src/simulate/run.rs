@@ -2,7 +2,8 @@
 //! recording (Eq 3, 5-7) and its reduction to the run's statistics and Welch
 //! spectra (Section 3.3), serialisable so browser workers can hand it back.
 
-use super::chart::chart_run;
+use super::chart_filter::chart_run;
+pub use super::chart_filter::ChartRun;
 use super::plan::{DensityEngines, SimulatePlan};
 use super::request::{SimulateInput, TrafficModel};
 use super::streams::run_rng;
@@ -36,15 +37,6 @@ pub struct ModeRun {
     /// The run's chart of the mode, when the request has `chart`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub chart: Option<ChartRun>,
-}
-
-/// One run's response at every chart frequency ([`super::chart`]).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ChartRun {
-    /// Variance of the antinode acceleration over the recording [(m/s²)²].
-    pub acceleration_variance_m2_s4: Vec<f64>,
-    /// max |p̈| over the recording [m/s²].
-    pub a_max_m_s2: Vec<f64>,
 }
 
 /// One run's results: what a worker hands back.

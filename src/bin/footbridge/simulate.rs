@@ -5,7 +5,7 @@
 //! `footbridge_crowd::simulate`, the shards' split is the study's.
 
 use super::args::{cores, Args};
-use super::study::{to_json, write};
+use super::output::{to_json, write};
 use footbridge_crowd::error::{Error, Errors};
 use footbridge_crowd::report::to_checked_value;
 use footbridge_crowd::simulate::{

@@ -1,32 +1,18 @@
-//! `study` and `merge` arms: argument checks, files and progress; the work
-//! is in `footbridge_crowd::study`, the files' text in [`super::render`].
-//! `merge` takes the shards of `study` or of `simulate` ([`super::simulate`]).
+//! `study` arm: argument checks, files and progress; the work is in
+//! `footbridge_crowd::study`, the files' text in [`super::render`].
 
 use super::args::{cores, Args};
+use super::output::{to_json, write};
 use super::render::{markdown, table4_csv};
-use super::simulate::{merge_simulate, SimulateShard, SHARD_KEY};
 use footbridge_crowd::crowd::{CrowdParams, ScenarioKind};
-use footbridge_crowd::error::{Error, Errors};
+use footbridge_crowd::error::Error;
 use footbridge_crowd::study::{shard, study_jobs, summarize, JobResult, StudyPlan};
 use serde_json::{json, Value};
 use std::path::Path;
 use std::time::Instant;
 
-/// Writes `text` to `dir/name`: the path written, or an error naming `--out`.
-pub fn write(dir: &Path, name: &str, text: &str) -> Result<String, Error> {
-    let path = dir.join(name);
-    std::fs::write(&path, text)
-        .map_err(|e| Error::io("--out", format!("cannot write {}: {e}", path.display())))?;
-    Ok(path.display().to_string())
-}
-
-/// `value` as indented JSON.
-pub fn to_json(value: &impl serde::Serialize) -> Result<String, Error> {
-    serde_json::to_string_pretty(value).map_err(|e| Error::internal("(report)", e.to_string()))
-}
-
 /// Writes study.json, table4.csv and summary.md for `results`.
-fn write_summary(
+pub fn write_summary(
     dir: &Path,
     results: &[JobResult],
     elapsed_s: f64,
@@ -89,59 +75,4 @@ pub fn run_study(args: &Args) -> Result<Value, Error> {
         }
         None => write_summary(dir, &results, elapsed, Some(scenario)),
     }
-}
-
-/// `merge --out DIR SHARD.json...`: study shards (lists of runs) into the
-/// study's files, or simulate shards (objects with `simulate_shard`) into
-/// `DIR/simulate.json`; one kind at a time.
-pub fn merge(out: &str, files: &[String]) -> Result<Value, Errors> {
-    let mut study: Vec<JobResult> = Vec::new();
-    let mut simulate: Vec<SimulateShard> = Vec::new();
-    for f in files {
-        let text = std::fs::read_to_string(f)
-            .map_err(|e| Error::io("FILE", format!("cannot read {f}: {e}")))?;
-        let value: Value = serde_json::from_str(&text)
-            .map_err(|e| Error::input("FILE", format!("{f} is not JSON: {e}")))?;
-        if value.get(SHARD_KEY).is_some() {
-            simulate.push(
-                serde_json::from_value(value).map_err(|e| {
-                    Error::input("FILE", format!("{f} is not a simulate shard: {e}"))
-                })?,
-            );
-        } else {
-            let mut part: Vec<JobResult> = serde_json::from_value(value)
-                .map_err(|e| Error::input("FILE", format!("{f} is not a study shard: {e}")))?;
-            study.append(&mut part);
-        }
-    }
-    if !simulate.is_empty() && simulate.len() != files.len() {
-        return Err(Error::input(
-            "FILE",
-            "give the shards of a study or of a simulation, not both",
-        )
-        .into());
-    }
-    let dir = Path::new(out);
-    std::fs::create_dir_all(dir)
-        .map_err(|e| Error::io("--out", format!("cannot create {out}: {e}")))?;
-    if !simulate.is_empty() {
-        return merge_simulate(dir, files, simulate);
-    }
-    study.sort_by_key(|r| {
-        (
-            r.job.width_index,
-            r.job.density_index,
-            r.job.run,
-            r.job.seed,
-        )
-    });
-    study.dedup_by_key(|r| {
-        (
-            r.job.width_index,
-            r.job.density_index,
-            r.job.run,
-            r.job.seed,
-        )
-    });
-    Ok(write_summary(dir, &study, 0.0, None)?)
 }

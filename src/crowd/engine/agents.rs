@@ -11,7 +11,7 @@
 use super::GRID_CELL_M;
 use crate::crowd::grid::{Around, CellGrid, Neighbour};
 use crate::crowd::model::{fluctuation, AgentState, Intent, OperationalModel, PairSums};
-use crate::crowd::scenario::Placement;
+use crate::crowd::placement::Placement;
 use crate::crowd::steady::Ring;
 
 /// Every agent of a run, double-buffered.
