@@ -47,7 +47,7 @@ fn module_of(src: &Path, file: &Path) -> Option<String> {
 
 /// The source without comments: `//` to the end of the line (so `///` and
 /// `//!` doc links go too).
-fn code_only(text: &str) -> String {
+pub(super) fn code_only(text: &str) -> String {
     text.lines()
         .map(|line| line.find("//").map_or(line, |at| &line[..at]))
         .collect::<Vec<_>>()
@@ -55,7 +55,7 @@ fn code_only(text: &str) -> String {
 }
 
 /// Names at the top level of a `{a, b::c, d::{e}}` group (the text after `{`).
-fn group_heads(after_brace: &str) -> Vec<String> {
+pub(super) fn group_heads(after_brace: &str) -> Vec<String> {
     let (mut depth, mut current, mut heads) = (0i32, String::new(), Vec::new());
     for c in after_brace.chars() {
         match c {

@@ -24,6 +24,7 @@ mod crowd_physics;
 mod crowd_steady;
 mod crowd_table4;
 mod doc_paths;
+mod import_circles;
 mod input_errors;
 mod lateral;
 mod layering;
