@@ -104,9 +104,18 @@ fn named_paths(own: &[String], code: &str) -> Vec<ModulePath> {
     named
 }
 
-/// A file's code before its unit tests.
+/// A file's code before its unit tests (`#[cfg(test)]` on a `mod tests`
+/// block, at the file's end).
 fn before_tests(code: &str) -> &str {
-    code.split("\n#[cfg(test)]").next().unwrap_or(code)
+    let mut end = code.len();
+    for (at, _) in code.match_indices("\n#[cfg(test)]\n") {
+        let next = code[at..].lines().nth(2).unwrap_or("");
+        if next.ends_with("mod tests {") {
+            end = at;
+            break;
+        }
+    }
+    &code[..end]
 }
 
 /// Per folder, its modules' arrows to the modules beside them: (folder, from, to).
@@ -207,10 +216,14 @@ fn the_checker_finds_a_circle_of_siblings_and_ignores_comments_parents_and_items
         let path: ModulePath = path.split('/').map(String::from).collect();
         (path, code.to_string())
     };
-    // a → b by `super::b`, b → c by a group, c → a by `crate::`: one circle of three
+    // a → b by `super::b`, b → c by a group (after a test-only item, which ends nothing),
+    // c → a by `crate::`: one circle of three
     let circle = [
         file("m/a", "use super::b::Thing;"),
-        file("m/b", "use super::{c::Other, Item};"),
+        file(
+            "m/b",
+            "#[cfg(test)]\npub(crate) mod fixtures;\nuse super::{c::Other, Item};",
+        ),
         file("m/c", "let x = crate::m::a::f();"),
         file("m", "mod a; use self::a::Thing;"),
     ];
@@ -220,7 +233,7 @@ fn the_checker_finds_a_circle_of_siblings_and_ignores_comments_parents_and_items
         file("m/a", "use super::b::Thing;"),
         file(
             "m/b",
-            "// use super::a::Thing;\nuse super::Item;\nuse crate::m;\n#[cfg(test)]\nuse super::a::f;",
+            "// use super::a::Thing;\nuse super::Item;\nuse crate::m;\n#[cfg(test)]\nmod tests {\n    use super::super::a::f;\n}",
         ),
         file("m", "pub struct Item;"),
     ];
