@@ -2,8 +2,7 @@
 //! recording (Eq 3, 5-7) and its reduction to the run's statistics and Welch
 //! spectra (Section 3.3), serialisable so browser workers can hand it back.
 
-use super::chart_filter::chart_run;
-pub use super::chart_filter::ChartRun;
+use super::chart_filter::{chart_run, ChartRun};
 use super::plan::{DensityEngines, SimulatePlan};
 use super::request::{SimulateInput, TrafficModel};
 use super::streams::run_rng;
