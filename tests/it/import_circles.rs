@@ -8,7 +8,9 @@
 //! `super::super::x`) the module `x` beside it or beside an ancestor;
 //! `crate::a::b::x` the module `x` inside `a::b`. A name that is not a module
 //! (an item of the parent's own file) is no arrow; a parent naming its child
-//! or a child its parent is not one either.
+//! or a child its parent is not one either. A file's unit tests (its `mod
+//! tests` block, at its end) are left out: a test may check one module
+//! against the one beside it.
 
 use super::layering::{code_only, group_heads};
 use crate::common::rust_files;
@@ -40,8 +42,8 @@ fn module_path(src: &Path, file: &Path) -> ModulePath {
     path
 }
 
-/// The paths `code` names after `at` (the text right after `super::` or
-/// `crate::`): `a::b::c`, or `a::{b, c::d}` as [a, b] and [a, c].
+/// The paths named by `rest`, the text right after a `super::` or
+/// `crate::`: `a::b::c`, or `a::{b, c::d}` as [a, b] and [a, c].
 fn paths_after(rest: &str) -> Vec<ModulePath> {
     let mut prefix = Vec::new();
     let mut rest = rest;
