@@ -5,6 +5,7 @@
 use super::chart_filter::{chart_run, ChartRun};
 use super::plan::{DensityEngines, SimulatePlan};
 use super::request::{SimulateInput, TrafficModel};
+use super::schedule::DensitySchedule;
 use super::streams::run_rng;
 use super::traffic::crowd::{self as crowd_traffic, CrowdRunStats};
 use crate::dynamics::sdof::SdofState;
@@ -85,8 +86,7 @@ impl SimulatePlan {
         run_index: usize,
         ws: &mut RunWorkspace,
     ) -> Result<RunResult, Error> {
-        let no_density = || Error::input("density_index", "no such density");
-        let schedule = self.schedules().get(density_index).ok_or_else(no_density)?;
+        let schedule = self.schedule_of(density_index)?;
         let engines = self.engines(density_index).ok_or_else(no_density)?;
         let input = self.input();
         let engine = &engines.vertical;
@@ -101,9 +101,8 @@ impl SimulatePlan {
                 schedule.window,
             ),
             TrafficModel::Crowd => {
-                let bridge = &input.assess.bridge;
                 let (loads, window, own) = crowd_traffic::crowd_loads(
-                    [bridge.length_m, bridge.width_m, schedule.density_ped_m2],
+                    self.crowd_deck(schedule),
                     input.crowd_scenario,
                     input.assess.constants.force_amplitude_n,
                     self.crowd_params(),
@@ -147,20 +146,32 @@ impl SimulatePlan {
                 "the crowd's statistics need \"crowd\"",
             ));
         }
-        let schedule = self
-            .schedules()
-            .get(density_index)
-            .ok_or_else(|| Error::input("density_index", "no such density"))?;
-        let bridge = &input.assess.bridge;
+        let schedule = self.schedule_of(density_index)?;
         let mut rng = run_rng(input.seed, density_index, run_index);
         let (_, own) = crowd_traffic::crowd_with_stats(
-            [bridge.length_m, bridge.width_m, schedule.density_ped_m2],
+            self.crowd_deck(schedule),
             input.crowd_scenario,
             self.crowd_params(),
             &mut rng,
         )?;
         Ok(own)
     }
+
+    /// The schedule of density number `density_index`.
+    fn schedule_of(&self, density_index: usize) -> Result<&DensitySchedule, Error> {
+        self.schedules().get(density_index).ok_or_else(no_density)
+    }
+
+    /// [L, B, ρ] of the crowd that walks `schedule`'s density on the deck.
+    fn crowd_deck(&self, schedule: &DensitySchedule) -> [f64; 3] {
+        let bridge = &self.input().assess.bridge;
+        [bridge.length_m, bridge.width_m, schedule.density_ped_m2]
+    }
+}
+
+/// The error of a density index past the request's last.
+fn no_density() -> Error {
+    Error::input("density_index", "no such density")
 }
 
 /// Replaces the recording of every lateral mode by its lateral engine's
